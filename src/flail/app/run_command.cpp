@@ -119,7 +119,7 @@ class RunWriter {
     bonds_ << '\n';
     bonds_.flush();
     write_breaks(sim);
-    if (sim.scenario().write_vtk && sim.scenario().bonds.any()) write_bond_vtk(sim, frames_.size());
+    if (sim.scenario().write_vtk && sim.uses_bonds()) write_bond_vtk(sim, frames_.size());
     if (sim.scenario().write_vtk) {
       for (std::size_t m = 0; m < sim.meshes().size(); ++m) {
         const MeshWall& wall = sim.meshes()[m];
@@ -192,7 +192,7 @@ class RunWriter {
       }
       parts_.push_back("vtk/mesh_" + safe);
     }
-    if (sim.scenario().bonds.any()) parts_.push_back("vtk/bonds");
+    if (sim.uses_bonds()) parts_.push_back("vtk/bonds");
   }
 
   std::ofstream series_, probes_, loads_, bonds_, breaks_;
@@ -285,9 +285,16 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
     fmt::print("flail run: scenario '{}' ({}){}\n", scenario.name, scenario.source,
                setup.resumed ? fmt::format(", resumed at step {} (t = {:.4g} s)", first_step, sim.time()) : "");
     fmt::print("  particles            {}\n", sim.particles().size());
+    for (std::size_t f = 0; f < scenario.factories.size(); ++f) {
+      const FactorySpec& spec = scenario.factories[f];
+      const FactoryStatus& st = sim.factory_status()[f];
+      fmt::print("  factory '{}'{} {} copies of {} ({} spheres, {} bonds, {:.4g} g each) from t = {:.4g} s to {:.4g} s, {} placed so far\n",
+                 spec.name, std::string(spec.name.size() < 11 ? 11 - spec.name.size() : 0, ' '), st.planned, spec.part,
+                 spec.resolved.spheres.size(), spec.resolved.bonds.size(), 1e3 * spec.resolved.mass, spec.start, spec.end, st.placed);
+    }
     fmt::print("  Rayleigh time step   {:.4g} s\n", sim.rayleigh_time_step());
     fmt::print("  time step            {:.4g} s ({:.1f} % of Rayleigh)\n", dt, 100.0 * dt / sim.rayleigh_time_step());
-    if (scenario.bonds.any()) {
+    if (sim.uses_bonds()) {
       fmt::print("  bond time step       {:.4g} s ({}; time step {:.1f} % of it)\n", sim.bond_time_step(),
                  sim.bonds_formed() ? fmt::format("{} intact bonds of {} types", sim.bonds().size(), sim.bond_types().size())
                                     : fmt::format("bonds form at t = {:.4g} s", scenario.bonds.formation_time),
@@ -354,7 +361,18 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   summary["final_kinetic_rotational_j"] = e.kinetic_rotational;
   summary["intact_bonds"] = sim.bonds().size();
   summary["bond_breaks"] = sim.bond_breaks().size();
-  if (scenario.bonds.any()) summary["bond_time_step_s"] = sim.bond_time_step();
+  if (sim.uses_bonds()) summary["bond_time_step_s"] = sim.bond_time_step();
+  if (!scenario.factories.empty()) {
+    nlohmann::ordered_json factories = nlohmann::ordered_json::array();
+    for (std::size_t f = 0; f < scenario.factories.size(); ++f) {
+      const FactoryStatus& st = sim.factory_status()[f];
+      factories.push_back({{"name", scenario.factories[f].name}, {"part", scenario.factories[f].part},
+                           {"template_spheres", scenario.factories[f].resolved.spheres.size()},
+                           {"template_mass_kg", scenario.factories[f].resolved.mass}, {"planned", st.planned},
+                           {"due", st.next}, {"placed", st.placed}, {"not_placed", st.failed}});
+    }
+    summary["factories"] = factories;
+  }
   summary["contacts"] = sim.statistics().contacts;
   summary["wall_contacts"] = sim.statistics().wall_contacts;
   summary["neighbour_rebuilds"] = sim.neighbours().rebuild_count();

@@ -35,6 +35,12 @@ class BondTypeTable {
  public:
   std::size_t add(BondType type);  // validates; throws InputError on a duplicate name
   std::size_t index_of(const std::string& name) const;  // throws InputError if unknown
+  bool contains(const std::string& name) const {
+    for (const auto& t : types_) {
+      if (t.name == name) return true;
+    }
+    return false;
+  }
   const BondType& operator[](std::size_t i) const { return types_[i]; }
   std::size_t size() const { return types_.size(); }
 

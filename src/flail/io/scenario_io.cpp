@@ -267,9 +267,9 @@ MeshSpec read_mesh(const YamlMap& m) {
 }
 
 // The template of each `plants` entry: read from its file or built.
-std::vector<plant::PlantTemplate> load_plant_templates(const Scenario& s) {
+std::vector<plant::PlantTemplate> load_plant_templates_of(const std::vector<PlantSpec>& specs) {
   std::vector<plant::PlantTemplate> out;
-  for (const PlantSpec& spec : s.plants) {
+  for (const PlantSpec& spec : specs) {
     if (!spec.template_file.empty()) {
       out.push_back(plant::read_template_file(spec.template_file));
     } else {
@@ -280,6 +280,52 @@ std::vector<plant::PlantTemplate> load_plant_templates(const Scenario& s) {
     }
   }
   return out;
+}
+
+std::vector<plant::PlantTemplate> load_plant_templates(const Scenario& s) { return load_plant_templates_of(s.plants); }
+
+// The `plant` block of a plants or factories entry: a template file or a fidelity.
+void read_plant_source(const YamlMap& m, const std::string& file, PlantSpec& p) {
+  p.template_file = m.text("template", "");
+  if (!p.template_file.empty() && std::filesystem::path(p.template_file).is_relative() && file.find('<') != 0) {
+    p.template_file = (std::filesystem::path(file).parent_path() / p.template_file).string();
+  }
+  p.fidelity = m.choice("fidelity", "coarse", {"full", "medium", "coarse"});
+  p.thousand_grain_mass_g = m.number("thousand_grain_mass_g", 48.5, Range::positive());
+}
+
+// factories: templates inserted during the run (docs/factory.md).
+FactorySpec read_factory(const YamlMap& m, std::size_t index, const std::string& file) {
+  FactorySpec f;
+  f.name = m.text("name", fmt::format("factory{}", index));
+  const YamlMap plant_block = m.map("plant");
+  read_plant_source(plant_block, file, f.plant);
+  plant_block.reject_unknown_keys();
+  f.part = m.choice("part", "plant", plant::template_parts());
+  if (m.has("count") == m.has("mass_rate_kg_s")) m.fail("count", "give exactly one of count (copies) and mass_rate_kg_s (kg/s)");
+  f.count = m.integer("count", 0, 1, 100'000'000);
+  f.mass_rate = m.number("mass_rate_kg_s", 0.0, Range::positive());
+  f.start = m.number("start_s", 0.0, Range::non_negative());
+  f.end = m.number("end_s", Range::positive());
+  if (!(f.end > f.start)) m.fail("end_s", fmt::format("must be larger than start_s ({:g} s)", f.start));
+  const YamlMap region = m.map("region");
+  if (!m.has("region")) m.fail("region", "required key is missing; expected {min_m: [x, y, z], max_m: [x, y, z]}");
+  f.lower = region.vector3("min_m");
+  f.upper = region.vector3("max_m");
+  for (int a = 0; a < 3; ++a) {
+    if (f.upper[a] < f.lower[a]) region.fail("max_m", "every component must be >= min_m's (equal: a plane patch or a line)");
+  }
+  region.reject_unknown_keys();
+  f.velocity = m.vector3("velocity_m_s", Vec3::Zero());
+  f.orientation = m.choice("orientation", "aligned", {"aligned", "random", "cone"});
+  f.direction = m.vector3("direction", Vec3::UnitX());
+  if (f.direction.norm() < 1e-12) m.fail("direction", "must not be the zero vector");
+  f.cone_angle_deg = m.number("cone_angle_deg", 0.0, Range::closed(0.0, 180.0));
+  f.spin = m.boolean("spin", true);
+  f.seed = m.integer("seed", 0, 0, UINT64_MAX >> 1);
+  f.attempts = static_cast<int>(m.integer("attempts", 200, 1, 1'000'000));
+  m.reject_unknown_keys();
+  return f;
 }
 
 // Plants become ordinary groups and bond-list entries, marked generated.
@@ -331,12 +377,7 @@ Scenario read(const YamlMap& root) {
   }
   for (const auto& m : root.list_of_maps("plants")) {
     PlantSpec p;
-    p.template_file = m.text("template", "");
-    if (!p.template_file.empty() && std::filesystem::path(p.template_file).is_relative() && root.file().find('<') != 0) {
-      p.template_file = (std::filesystem::path(root.file()).parent_path() / p.template_file).string();
-    }
-    p.fidelity = m.choice("fidelity", "coarse", {"full", "medium", "coarse"});
-    p.thousand_grain_mass_g = m.number("thousand_grain_mass_g", 48.5, Range::positive());
+    read_plant_source(m, root.file(), p);
     p.count = m.integer("count", 1, 1, 1'000'000);
     p.origin = m.vector3("origin_m", Vec3::Zero());
     p.spacing = m.vector3("spacing_m", Vec3(0.02, 0, 0));
@@ -351,6 +392,21 @@ Scenario read(const YamlMap& root) {
   } catch (const InputError& e) {
     root.fail("plants", e.what());
   }
+  std::vector<plant::PlantTemplate> factory_templates;
+  {
+    std::size_t index = 0;
+    for (const auto& m : root.list_of_maps("factories")) {
+      FactorySpec f = read_factory(m, index++, root.file());
+      try {
+        factory_templates.push_back(load_plant_templates_of({f.plant}).front());
+        f.resolved = plant::make_insert_template(factory_templates.back(), f.part);
+      } catch (const InputError& e) {
+        m.fail("plant", e.what());
+      }
+      s.factories.push_back(std::move(f));
+    }
+  }
+  for (const auto& t : factory_templates) templates.push_back(t);  // their materials too
   for (const auto& t : templates) {
     for (const auto& mat : t.materials) {
       bool known = false;
@@ -432,10 +488,11 @@ Scenario read(const YamlMap& root) {
   s.bonds = read_bonds(root, s.bond_types);
   try {
     expand_plants(s, templates);
+    for (const auto& t : factory_templates) plant::add_plant_definitions(t, s);
   } catch (const InputError& e) {
     root.fail("plants", e.what());
   }
-  if (s.groups.empty()) root.fail("particles", "at least one particle group (or plants entry) is required");
+  if (s.groups.empty() && s.factories.empty()) root.fail("particles", "at least one particle group (or plants or factories entry) is required");
 
   // Every pair of materials that can meet needs its interaction parameters.
   auto has_pair = [&](const std::string& a, const std::string& b) {
@@ -444,6 +501,26 @@ Scenario read(const YamlMap& root) {
     }
     return false;
   };
+  // Factories' materials meet everything too.
+  for (const auto& f : s.factories) {
+    std::vector<std::string> used;
+    for (const auto& sp : f.resolved.spheres) {
+      if (std::find(used.begin(), used.end(), sp.material) == used.end()) used.push_back(sp.material);
+    }
+    std::vector<std::string> others = used;
+    for (const auto& g : s.groups) others.push_back(g.material);
+    for (const auto& o : s.factories) {
+      for (const auto& sp : o.resolved.spheres) others.push_back(sp.material);
+    }
+    for (const auto& a : used) {
+      for (const auto& b : others) {
+        if (!has_pair(a, b)) root.fail("interactions", fmt::format("missing the interaction of materials [{}, {}] (factory '{}' inserts '{}')", a, b, f.name, a));
+      }
+      for (const auto& w : s.walls) {
+        if (!has_pair(a, w.material)) root.fail("interactions", fmt::format("missing the interaction of materials [{}, {}] (factory '{}' and wall '{}')", a, w.material, f.name, w.name));
+      }
+    }
+  }
   for (std::size_t i = 0; i < s.groups.size(); ++i) {
     for (std::size_t j = i; j < s.groups.size(); ++j) {
       if (!has_pair(s.groups[i].material, s.groups[j].material)) {
@@ -699,6 +776,34 @@ std::string write_scenario(const Scenario& s) {
     e << YAML::Key << "velocity_m_s" << YAML::Value;
     emit_vec(e, p.velocity);
     e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "factories" << YAML::Value << YAML::BeginSeq;
+  for (const auto& f : s.factories) {
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << f.name << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
+    if (!f.plant.template_file.empty()) {
+      e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(f.plant.template_file).string();
+    } else {
+      e << YAML::Key << "fidelity" << YAML::Value << f.plant.fidelity << YAML::Key << "thousand_grain_mass_g" << YAML::Value
+        << f.plant.thousand_grain_mass_g;
+    }
+    e << YAML::EndMap << YAML::Key << "part" << YAML::Value << f.part;
+    if (f.count > 0) {
+      e << YAML::Key << "count" << YAML::Value << f.count;
+    } else {
+      e << YAML::Key << "mass_rate_kg_s" << YAML::Value << f.mass_rate;
+    }
+    e << YAML::Key << "start_s" << YAML::Value << f.start << YAML::Key << "end_s" << YAML::Value << f.end;
+    e << YAML::Key << "region" << YAML::Value << YAML::BeginMap << YAML::Key << "min_m" << YAML::Value;
+    emit_vec(e, f.lower);
+    e << YAML::Key << "max_m" << YAML::Value;
+    emit_vec(e, f.upper);
+    e << YAML::EndMap << YAML::Key << "velocity_m_s" << YAML::Value;
+    emit_vec(e, f.velocity);
+    e << YAML::Key << "orientation" << YAML::Value << f.orientation << YAML::Key << "direction" << YAML::Value;
+    emit_vec(e, f.direction);
+    e << YAML::Key << "cone_angle_deg" << YAML::Value << f.cone_angle_deg << YAML::Key << "spin" << YAML::Value << f.spin
+      << YAML::Key << "seed" << YAML::Value << f.seed << YAML::Key << "attempts" << YAML::Value << f.attempts << YAML::EndMap;
   }
   e << YAML::EndSeq;
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap

@@ -18,4 +18,17 @@ std::size_t scenario_particle_count(const Scenario& scenario);
 void add_plant_to_scenario(const PlantTemplate& plant, const Eigen::Isometry3d& placement, Scenario& scenario,
                            const std::string& name_prefix = "plant_");
 
+// The template's materials, interactions and bond types the scenario does not have yet
+// (same rules as add_plant_to_scenario).
+void add_plant_definitions(const PlantTemplate& plant, Scenario& scenario);
+
+// Parts a factory can insert: plant | glume_with_grain | half_glume | grain (the part
+// of spikelet 0 for the last three).
+const std::vector<std::string>& template_parts();
+
+// A factory template of the whole plant or one part (spheres tagged with organ, spikelet and
+// glume half; the bonds inside the part). Frame: centred on the bounding box; the plant's
+// axis, or the part's longest principal axis, along +z.
+InsertTemplate make_insert_template(const PlantTemplate& plant, const std::string& part);
+
 }  // namespace flail::plant

@@ -23,40 +23,44 @@ std::vector<RigidBody> make_rigid_bodies(const Scenario& s, const std::vector<st
         if (g.spheres[k].body >= 0) by_label[g.spheres[k].body].push_back(begin + k);
       }
       for (const auto& [label, ids] : by_label) {
-        RigidBody b;
-        std::vector<rigid::MemberSphere> spheres;
-        for (std::size_t id : ids) spheres.push_back({p.position[id], p.radius[id]});
+        const SphereSpec& first = g.spheres[ids.front() - begin];
         const double density = materials[p.material[ids.front()]].density;
-        rigid::MassProperties mp;
         try {
-          mp = rigid::multi_sphere_mass_properties(spheres, density);
+          bodies.push_back(make_rigid_body(ids, p, density, first.velocity, first.angular_velocity,
+                                           static_cast<std::int32_t>(bodies.size())));
         } catch (const InputError& e) {
           throw InputError(fmt::format("{}: particles group '{}': body {}: {}", s.source, g.name, label, e.what()));
         }
-        b.mass = mp.mass;
-        b.principal_moments = mp.principal_moments;
-        b.member_offsets = mp.member_positions_body;
-        b.state.position = mp.centre_of_mass;
-        b.state.orientation = mp.orientation;
-        const SphereSpec& first = g.spheres[ids.front() - begin];
-        b.state.velocity = first.velocity;
-        b.state.angular_momentum = rigid::angular_momentum_from(mp.orientation, first.angular_velocity, mp.principal_moments);
-        const auto index = static_cast<std::int32_t>(bodies.size());
-        for (std::size_t id : ids) {
-          b.members.push_back(p.id[id]);
-          p.body[id] = index;
-          p.inv_mass[id] = 1.0 / mp.mass;
-          p.inv_inertia[id] = 1.0 / mp.principal_moments.minCoeff();
-          // Members move with the body from the start.
-          p.velocity[id] = b.state.velocity + first.angular_velocity.cross(p.position[id] - b.state.position);
-          p.angular_velocity[id] = first.angular_velocity;
-        }
-        bodies.push_back(std::move(b));
       }
     }
     begin = end;
   }
   return bodies;
+}
+
+RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& p, double density, const Vec3& velocity,
+                          const Vec3& angular_velocity, std::int32_t index) {
+  RigidBody b;
+  std::vector<rigid::MemberSphere> spheres;
+  for (std::size_t i : ids) spheres.push_back({p.position[i], p.radius[i]});
+  const rigid::MassProperties mp = rigid::multi_sphere_mass_properties(spheres, density);
+  b.mass = mp.mass;
+  b.principal_moments = mp.principal_moments;
+  b.member_offsets = mp.member_positions_body;
+  b.state.position = mp.centre_of_mass;
+  b.state.orientation = mp.orientation;
+  b.state.velocity = velocity;
+  b.state.angular_momentum = rigid::angular_momentum_from(mp.orientation, angular_velocity, mp.principal_moments);
+  for (std::size_t i : ids) {
+    b.members.push_back(p.id[i]);
+    p.body[i] = index;
+    p.inv_mass[i] = 1.0 / mp.mass;
+    p.inv_inertia[i] = 1.0 / mp.principal_moments.minCoeff();
+    // Members move with the body from the start.
+    p.velocity[i] = velocity + angular_velocity.cross(p.position[i] - b.state.position);
+    p.angular_velocity[i] = angular_velocity;
+  }
+  return b;
 }
 
 void advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>& index_by_id, double span, double dt,

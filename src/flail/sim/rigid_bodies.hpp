@@ -29,6 +29,12 @@ struct RigidBody {
 std::vector<RigidBody> make_rigid_bodies(const Scenario& scenario, const std::vector<std::size_t>& group_ends,
                                          const MaterialTable& materials, ParticleStore& particles);
 
+// One body of the member spheres at store indices `ids` (mass properties of their union at
+// `density`), moving at `velocity` and `angular_velocity`; the members get the body's index,
+// its inverse mass and the body's velocity field. Throws InputError for a degenerate body.
+RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& particles, double density, const Vec3& velocity,
+                          const Vec3& angular_velocity, std::int32_t index);
+
 // Sums the members' loads, kicks the body over `span` (dt, or dt/2 on the first step),
 // rotates and drifts it over dt, and places the members with the body's velocity field;
 // clears the members' forces. index_by_id maps ids to store indices.

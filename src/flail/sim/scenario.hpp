@@ -123,6 +123,54 @@ struct PlantSpec {
   Vec3 velocity = Vec3::Zero();  // m/s
 };
 
+// A rigid arrangement of spheres and bonds that a factory inserts during the run (a plant,
+// a half glume, a glume with its grain). Built by io/ from the factory's `plant` block; not
+// written back (the factory entry is). Positions are in the template frame, centred on the
+// template's bounding-box centre; the template's long axis is +z.
+struct TemplateSphere {
+  Vec3 position = Vec3::Zero();  // m
+  double radius = 1e-3;          // m
+  std::string material;
+  long body = -1;                // spheres with the same label >= 0 move as one rigid body
+  double contact_radius = 0.0;   // m, for bond formation (0: the physical radius)
+  // Labels for analysis (plants: organ index, spikelet instance, glume half; -1 when none).
+  std::int32_t kind = -1, instance = -1, part = -1;
+};
+struct TemplateBond {
+  std::uint32_t a = 0, b = 0;  // sphere indices, a < b
+  std::string type;            // bond type name
+};
+struct InsertTemplate {
+  std::string name;
+  std::vector<TemplateSphere> spheres;
+  std::vector<TemplateBond> bonds;
+  std::vector<std::string> kind_names;  // names of the `kind` labels (plants: organs)
+  double bounding_radius = 0.0;          // m, of the sphere surfaces about the origin
+  double mass = 0.0;                     // kg, sum of the spheres' masses
+};
+
+// A factory (docs/factory.md): inserts copies of a template during the run, `count` copies
+// evenly between start and end, or at a mass rate; each copy placed at a random point of
+// the box region with the chosen orientation, never overlapping particles already there
+// (up to `attempts` tries per copy, then counted as not placed).
+struct FactorySpec {
+  std::string name = "factory";
+  PlantSpec plant;                   // the template (template_file or fidelity, thousand_grain_mass_g)
+  std::string part = "plant";        // plant | glume_with_grain | half_glume | grain
+  std::uint64_t count = 0;           // copies (0: from mass_rate)
+  double mass_rate = 0.0;            // kg/s (used when count = 0)
+  double start = 0.0, end = 0.0;     // s; copies are due at start + k * interval, < end
+  Vec3 lower = Vec3::Zero(), upper = Vec3::Zero();  // m, region for the template centres
+  Vec3 velocity = Vec3::Zero();      // m/s, initial velocity of every sphere
+  std::string orientation = "aligned";  // aligned | random | cone
+  Vec3 direction = Vec3::UnitX();    // aligned, cone: the template's +z axis points along it
+  double cone_angle_deg = 0.0;       // degrees (kept in degrees so the resolved file round-trips), cone: half angle about `direction`
+  bool spin = true;                  // aligned, cone: random turn about the axis
+  std::uint64_t seed = 0;            // 0: derived from the scenario seed and the factory index
+  int attempts = 200;                // placement tries per copy
+  InsertTemplate resolved;           // built by io/ (not written back)
+};
+
 // Parallel bonds (docs/bonds.md): when and how they form.
 struct BondsSpec {
   double formation_time = 0.0;      // s; bonds form once, at the first step at or after it
@@ -158,6 +206,7 @@ struct Scenario {
   std::vector<WallSpec> walls;
   std::vector<ParticleGroupSpec> groups;
   std::vector<PlantSpec> plants;
+  std::vector<FactorySpec> factories;
   std::vector<bond::BondType> bond_types;
   BondsSpec bonds;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -17,6 +18,8 @@
 #include "flail/geometry/stl.hpp"
 #include "flail/geometry/triangle_contact.hpp"
 #include "flail/io/binary_stream.hpp"
+#include "flail/rigid/mass_properties.hpp"
+#include "flail/sim/factory.hpp"
 
 namespace flail {
 
@@ -153,26 +156,54 @@ Simulation::Simulation(Scenario scenario)
   std::vector<std::size_t> group_ends;
   create_particles(s, materials_, particles_, rng, &group_ends);
   bodies_ = make_rigid_bodies(s, group_ends, materials_, particles_);
-  if (particles_.size() == 0) throw InputError(fmt::format("{}: particles: the scenario creates no particles", s.source));
+  if (particles_.size() == 0 && s.factories.empty()) throw InputError(fmt::format("{}: particles: the scenario creates no particles", s.source));
   if (particles_.size() >= std::numeric_limits<Index>::max()) throw InputError("too many particles for one process");
 
   index_by_id_.resize(particles_.size());
   for (std::size_t i = 0; i < particles_.size(); ++i) index_by_id_[particles_.id[i]] = static_cast<Index>(i);
 
+  initial_count_ = particles_.size();
+  next_id_ = static_cast<ParticleId>(particles_.size());
+
+  // Factories: due times, seeds, and the spheres they will insert (they count for the
+  // Rayleigh step, the skin and the ids the probes may name).
+  std::size_t planned_ids = particles_.size();
+  for (std::size_t f = 0; f < s.factories.size(); ++f) {
+    const FactorySpec& spec = s.factories[f];
+    if (spec.resolved.spheres.empty()) throw InputError(fmt::format("{}: factories[{}] '{}': the template has no spheres", s.source, f, spec.name));
+    for (const auto& sp : spec.resolved.spheres) {
+      if (!materials_.contains(sp.material))
+        throw InputError(fmt::format("{}: factories[{}] '{}': unknown material '{}'", s.source, f, spec.name, sp.material));
+    }
+    factory_times_.push_back(factory_times(spec));
+    factory_seed_.push_back(spec.seed != 0 ? spec.seed : factory_copy_seed(s.seed, 1000 + f));
+    FactoryStatus st;
+    st.planned = factory_times_.back().size();
+    factory_status_.push_back(st);
+    planned_ids += st.planned * spec.resolved.spheres.size();
+  }
+
   double largest = 0.0;
   rayleigh_ = std::numeric_limits<double>::max();
-  std::size_t smallest_at = 0;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    largest = std::max(largest, particles_.radius[i]);
-    const double t = rayleigh_time(particles_.radius[i], materials_[particles_.material[i]]);
+  std::string smallest_what;
+  auto consider = [&](double radius, MaterialIndex material, const std::string& what) {
+    largest = std::max(largest, radius);
+    const double t = rayleigh_time(radius, materials_[material]);
     if (t < rayleigh_) {
       rayleigh_ = t;
-      smallest_at = i;
+      smallest_what = fmt::format("{} of material '{}', radius {:.4g} m", what, materials_[material].name, radius);
     }
+  };
+  for (std::size_t i = 0; i < particles_.size(); ++i) consider(particles_.radius[i], particles_.material[i], fmt::format("particle {}", particles_.id[i]));
+  for (std::size_t f = 0; f < s.factories.size(); ++f) {
+    const auto& t = s.factories[f].resolved;
+    for (std::size_t k = 0; k < t.spheres.size(); ++k)
+      consider(t.spheres[k].radius, materials_.index_of(t.spheres[k].material), fmt::format("sphere {} of factory '{}'", k, s.factories[f].name));
   }
   for (ParticleId probe : s.probes) {
-    if (probe >= particles_.size()) {
-      throw InputError(fmt::format("{}: output.probes: particle id {} does not exist; the scenario creates {} particles (ids 0 to {})", s.source, probe, particles_.size(), particles_.size() - 1));
+    if (probe >= planned_ids) {
+      throw InputError(fmt::format("{}: output.probes: particle id {} does not exist; the scenario creates {} particles (ids 0 to {}){}", s.source, probe,
+                                   planned_ids, planned_ids - 1, s.factories.empty() ? "" : ", factories included"));
     }
   }
 
@@ -206,6 +237,33 @@ Simulation::Simulation(Scenario scenario)
   }
   bonds_pending_ = s.bonds.any();
   if (bonds_pending_) bond_limit_ = bond_limit_of(bond_candidates());
+  // Bonds of the factories' templates: their critical step from the template geometry
+  // (each sphere's own mass: a rigid member's body is heavier, so this errs on the safe side).
+  for (std::size_t f = 0; f < s.factories.size(); ++f) {
+    const auto& t = s.factories[f].resolved;
+    for (const auto& b : t.bonds) {
+      if (!bond_types_.contains(b.type))
+        throw InputError(fmt::format("{}: factories[{}] '{}': unknown bond type '{}'", s.source, f, s.factories[f].name, b.type));
+      const auto type = static_cast<std::uint32_t>(bond_types_.index_of(b.type));
+      const TemplateSphere& sa = t.spheres[b.a];
+      const TemplateSphere& sb = t.spheres[b.b];
+      auto mass = [&](const TemplateSphere& x) { return materials_[materials_.index_of(x.material)].density * 4.0 / 3.0 * pi * x.radius * x.radius * x.radius; };
+      const double ma = mass(sa), mb = mass(sb);
+      const bond::BondParameters bp = bond::resolve(bond_types_[type], sa.radius, sb.radius);
+      const bond::BondTimeStep ts = bond::bond_critical_time_step(bp, ma, mb, 0.4 * ma * sa.radius * sa.radius, 0.4 * mb * sb.radius * sb.radius,
+                                                                  sa.radius, sb.radius, (sa.position - sb.position).norm());
+      if (ts.critical < template_bond_limit_.time_step) {
+        template_bond_limit_.time_step = ts.critical;
+        template_bond_limit_.type = type;
+        template_bond_limit_.a = b.a;
+        template_bond_limit_.b = b.b;
+        template_bond_limit_.mode = ts.critical == ts.axial ? "axial" : ts.critical == ts.twisting ? "twisting" : "shear-bending";
+      }
+    }
+    uses_bonds_ = uses_bonds_ || !t.bonds.empty();
+  }
+  uses_bonds_ = uses_bonds_ || s.bonds.any();
+  if (template_bond_limit_.time_step < bond_limit_.time_step) bond_limit_ = template_bond_limit_;
 
   dt_ = s.time_step > 0.0 ? s.time_step : s.rayleigh_fraction * rayleigh_;
   // With bonds the automatic step is also at most a fraction (default 0.2, physics.md
@@ -217,10 +275,9 @@ Simulation::Simulation(Scenario scenario)
   if (dt_ > rayleigh_ && !s.force_time_step) {
     throw InputError(fmt::format(
         "{}: time: the time step {:.4g} s exceeds the Rayleigh time step {:.4g} s of this scenario "
-        "(particle {} of material '{}', radius {:.4g} m); choose time.time_step_s <= {:.4g} s or "
+        "({}); choose time.time_step_s <= {:.4g} s or "
         "time.rayleigh_fraction <= 1 (typical 0.1 to 0.4), or set time.force_time_step: true (or --force-dt) to run anyway",
-        s.source, dt_, rayleigh_, particles_.id[smallest_at], materials_[particles_.material[smallest_at]].name,
-        particles_.radius[smallest_at], rayleigh_));
+        s.source, dt_, rayleigh_, smallest_what, rayleigh_));
   }
 
   check_bond_time_step("");
@@ -252,6 +309,7 @@ std::vector<Simulation::BondCandidate> Simulation::bond_candidates() const {
     const auto type = static_cast<std::uint32_t>(bond_types_.index_of(spec.type));
     const std::size_t listed = out.size();
     for (const auto& [a, b] : overlapping_contact_spheres(particles_, contact_radius_by_id_)) {
+      if (b >= initial_count_) continue;  // inserted copies bring their own bonds
       const BondCandidate c{a, b, type};
       const bool in_list = std::binary_search(out.begin(), out.begin() + static_cast<long>(listed), c, [](const BondCandidate& x, const BondCandidate& y) {
         return std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b);
@@ -300,14 +358,17 @@ void Simulation::check_bond_time_step(const char* when) const {
 void Simulation::form_bonds() {
   const ParticleStore& p = particles_;
   const std::vector<BondCandidate> candidates = bond_candidates();
-  bonds_ = BondStore{};
+  // Bonds of copies inserted before the formation time are already there (formed when
+  // their copy came in); the formation adds those of the scenario's own particles.
   for (const auto& c : candidates) {
     const auto i = static_cast<std::size_t>(index_by_id_[c.a]), j = static_cast<std::size_t>(index_by_id_[c.b]);
     bonds_.add(c.a, c.b, c.type, bond::resolve(bond_types_[c.type], p.radius[i], p.radius[j]), bond::form_bond(p.position[i], p.position[j]));
   }
+  bonds_.sort_by_ids();
   bonds_.refresh(index_by_id_, p.size());
   bonds_pending_ = false;
   bond_limit_ = bond_limit_of(candidates);
+  if (template_bond_limit_.time_step < bond_limit_.time_step) bond_limit_ = template_bond_limit_;
   if (steps_ > 0) check_bond_time_step(fmt::format(" formed at t = {:.6g} s", time_).c_str());
 }
 
@@ -331,7 +392,116 @@ long Simulation::index_of(ParticleId id) const {
   return static_cast<long>(index_by_id_[id]);
 }
 
+// Inserts every factory copy due by now; true when one was placed.
+bool Simulation::insert_due() {
+  bool any = false;
+  for (std::uint32_t f = 0; f < factory_times_.size(); ++f) {
+    const FactorySpec& spec = scenario_.factories[f];
+    FactoryStatus& st = factory_status_[f];
+    const std::vector<double>& times = factory_times_[f];
+    while (st.next < times.size() && times[st.next] <= time_ + 1e-9 * dt_) {
+      const std::uint64_t copy = st.next++;
+      const auto placement = place_copy(spec, factory_copy_seed(factory_seed_[f], copy), particles_);
+      if (!placement) {
+        ++st.failed;
+        continue;
+      }
+      insert_copy(f, copy, placement->position, placement->orientation, false);
+      ++st.placed;
+      any = true;
+    }
+  }
+  return any;
+}
+
+// Appends one copy's spheres, rigid bodies and bonds. With `restore` (reading a checkpoint)
+// only what the checkpoint does not hold is rebuilt: the bodies' mass properties and the
+// contact radii (the store, the bonds and the body states are read from the file).
+void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& position, const Eigen::Quaterniond& orientation,
+                             bool restore) {
+  const FactorySpec& spec = scenario_.factories[f];
+  const InsertTemplate& t = spec.resolved;
+  ParticleStore& p = particles_;
+  InsertedCopy rec;
+  rec.factory = f;
+  rec.copy = copy;
+  rec.time = time_;
+  rec.first_id = next_id_;
+  rec.position = position;
+  rec.orientation = orientation.coeffs();
+  rec.first_body = static_cast<std::uint32_t>(bodies_.size());
+  // The store holds half-step velocities after the first step: v(n + 1/2) = v0 - dt/2 g
+  // gives v = v0 at the insertion time.
+  const Vec3 v_store = half_step_ ? Vec3(spec.velocity - 0.5 * dt_ * scenario_.gravity) : spec.velocity;
+  std::vector<Vec3> lab(t.spheres.size());
+  for (std::size_t k = 0; k < t.spheres.size(); ++k) lab[k] = position + orientation * t.spheres[k].position;
+  const std::size_t old_n = p.size();
+  if (!restore) {
+    for (std::size_t k = 0; k < t.spheres.size(); ++k) {
+      const TemplateSphere& sp = t.spheres[k];
+      const MaterialIndex mat = materials_.index_of(sp.material);
+      p.add_sphere(next_id_ + static_cast<ParticleId>(k), mat, sp.radius, materials_[mat].density, lab[k], v_store, Vec3::Zero());
+    }
+  }
+  next_id_ += static_cast<ParticleId>(t.spheres.size());
+  for (const auto& sp : t.spheres) contact_radius_by_id_.push_back(sp.contact_radius > 0.0 ? sp.contact_radius : sp.radius);
+
+  // Rigid bodies by label, in label order; from the copy's lab positions (bitwise the same
+  // when restored, so the principal frames agree).
+  std::map<long, std::vector<std::size_t>> by_label;
+  for (std::size_t k = 0; k < t.spheres.size(); ++k) {
+    if (t.spheres[k].body >= 0) by_label[t.spheres[k].body].push_back(k);
+  }
+  for (const auto& [label, members] : by_label) {
+    const double density = materials_[materials_.index_of(t.spheres[members.front()].material)].density;
+    if (!restore) {
+      std::vector<std::size_t> ids;
+      for (std::size_t k : members) ids.push_back(old_n + k);
+      bodies_.push_back(make_rigid_body(ids, p, density, v_store, Vec3::Zero(), static_cast<std::int32_t>(bodies_.size())));
+    } else {
+      std::vector<rigid::MemberSphere> spheres;
+      for (std::size_t k : members) spheres.push_back({lab[k], t.spheres[k].radius});
+      const rigid::MassProperties mp = rigid::multi_sphere_mass_properties(spheres, density);
+      RigidBody b;
+      for (std::size_t k : members) b.members.push_back(rec.first_id + static_cast<ParticleId>(k));
+      b.member_offsets = mp.member_positions_body;
+      b.mass = mp.mass;
+      b.principal_moments = mp.principal_moments;
+      bodies_.push_back(std::move(b));
+    }
+  }
+  inserted_.push_back(rec);
+  if (restore) return;
+
+  const std::size_t n = p.size();
+  index_by_id_.resize(next_id_, std::numeric_limits<Index>::max());
+  for (std::size_t i = old_n; i < n; ++i) index_by_id_[p.id[i]] = static_cast<Index>(i);
+  // New particles have empty rows in the lists until the rebuild that follows.
+  auto extend = [&](std::vector<std::uint32_t>& rows) {
+    if (rows.size() == old_n + 1) rows.resize(n + 1, rows.back());
+  };
+  extend(walls_.row_offset);
+  extend(mesh_contacts_.row_offset);
+  extend(search_.list().row_offset);
+  for (const auto& b : t.bonds) {
+    const ParticleId a = rec.first_id + b.a, c = rec.first_id + b.b;
+    const auto ia = static_cast<std::size_t>(index_by_id_[a]), ic = static_cast<std::size_t>(index_by_id_[c]);
+    const auto type = static_cast<std::uint32_t>(bond_types_.index_of(b.type));
+    bonds_.add(a, c, type, bond::resolve(bond_types_[type], p.radius[ia], p.radius[ic]), bond::form_bond(p.position[ia], p.position[ic]));
+  }
+  if (!t.bonds.empty()) {
+    bonds_.sort_by_ids();
+    bonds_.refresh(index_by_id_, n);
+  }
+}
+
 void Simulation::rebuild_lists() {
+  if (particles_.size() == 0) {  // nothing yet (factories insert later)
+    walls_ = WallContactList{};
+    walls_.row_offset.assign(1, 0);
+    displacement_bound_ = 0.0;
+    return;
+  }
   const std::vector<Index> order = search_.rebuild(particles_);
   displacement_bound_ = 0.0;
   const std::size_t n = particles_.size();
@@ -624,6 +794,7 @@ void Simulation::check_health() {
 void Simulation::initialise() {
   if (forces_ready_) return;
   ParticleStore& p = particles_;
+  insert_due();
   rebuild_lists();
   parallel_for(p.size(), [&](std::size_t i) {
     p.force[i].setZero();
@@ -728,6 +899,7 @@ void Simulation::step() {
   time_ = static_cast<double>(steps_) * dt_;
   non_finite_ = first_bad < n ? static_cast<long>(first_bad) : -1;
   if (non_finite_ >= 0) check_health();
+  if (!factory_times_.empty() && insert_due()) moved = true;
   if (moved) rebuild_lists();
   place_meshes(time_);
   mesh_contacts();
@@ -962,6 +1134,19 @@ void Simulation::write_state(std::ostream& out) const {
   io::write_pod(out, static_cast<std::uint8_t>(forces_ready_));
   io::write_pod(out, static_cast<std::uint8_t>(half_step_));
   io::write_pod(out, displacement_bound_);
+  // Factories before the store: a resumed run re-creates the inserted copies' bodies first.
+  io::write_pod(out, static_cast<std::uint64_t>(factory_status_.size()));
+  for (const auto& st : factory_status_) io::write_pod(out, st);
+  io::write_pod(out, static_cast<std::uint64_t>(inserted_.size()));
+  for (const auto& c : inserted_) {
+    io::write_pod(out, c.factory);
+    io::write_pod(out, c.copy);
+    io::write_pod(out, c.time);
+    io::write_pod(out, c.first_id);
+    io::write_pod(out, c.position);
+    io::write_pod(out, c.orientation);
+    io::write_pod(out, c.first_body);
+  }
   const_cast<ParticleStore&>(particles_).for_each_field([&](auto& field) { io::write_vector(out, field); });
   io::write_pod(out, static_cast<std::uint64_t>(particles_.owned));
   search_.write_state(out);
@@ -1010,10 +1195,10 @@ void Simulation::read_state(std::istream& in) {
   io::read_pod(in, count);
   double dt = 0.0;
   io::read_pod(in, dt);
-  if (count != particles_.size() || dt != dt_) {
-    throw std::runtime_error(fmt::format("checkpoint holds {} particles at dt = {:.6g} s; the scenario has {} at dt = {:.6g} s",
-                                         count, dt, particles_.size(), dt_));
+  if (dt != dt_) {
+    throw std::runtime_error(fmt::format("checkpoint was written at dt = {:.6g} s; the scenario has dt = {:.6g} s", dt, dt_));
   }
+  if (!inserted_.empty() || particles_.size() != initial_count_) throw std::runtime_error("read_state needs a fresh simulation");
   io::read_pod(in, steps_);
   io::read_pod(in, time_);
   std::uint8_t flag = 0;
@@ -1022,6 +1207,31 @@ void Simulation::read_state(std::istream& in) {
   io::read_pod(in, flag);
   half_step_ = flag != 0;
   io::read_pod(in, displacement_bound_);
+  std::uint64_t factory_count = 0, copy_count = 0;
+  io::read_pod(in, factory_count);
+  if (factory_count != factory_status_.size()) throw std::runtime_error("checkpoint holds another number of factories");
+  for (auto& st : factory_status_) io::read_pod(in, st);
+  io::read_pod(in, copy_count);
+  std::size_t expected = initial_count_;
+  for (std::uint64_t k = 0; k < copy_count; ++k) {
+    InsertedCopy c;
+    io::read_pod(in, c.factory);
+    io::read_pod(in, c.copy);
+    io::read_pod(in, c.time);
+    io::read_pod(in, c.first_id);
+    io::read_pod(in, c.position);
+    io::read_pod(in, c.orientation);
+    io::read_pod(in, c.first_body);
+    if (c.factory >= factory_status_.size() || c.first_id != next_id_) throw std::runtime_error("checkpoint is damaged (factory copies)");
+    Eigen::Quaterniond q;
+    q.coeffs() = c.orientation;
+    insert_copy(c.factory, c.copy, c.position, q, true);
+    inserted_.back().time = c.time;
+    expected += scenario_.factories[c.factory].resolved.spheres.size();
+  }
+  if (count != expected) {
+    throw std::runtime_error(fmt::format("checkpoint holds {} particles; the scenario has {} at this point", count, expected));
+  }
   particles_.for_each_field([&](auto& field) { io::read_vector(in, field); });
   std::uint64_t owned = 0;
   io::read_pod(in, owned);

@@ -81,6 +81,25 @@ struct EnergyReport {
   double total() const { return kinetic_translational + kinetic_rotational + gravitational + elastic; }
 };
 
+// One copy of a template that a factory inserted (docs/factory.md).
+struct InsertedCopy {
+  std::uint32_t factory = 0;    // index among the scenario's factories
+  std::uint64_t copy = 0;       // index among the factory's due copies
+  double time = 0.0;            // s
+  ParticleId first_id = 0;      // its spheres have ids first_id + template index
+  Vec3 position = Vec3::Zero(); // m, template origin
+  Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);  // quaternion (x, y, z, w)
+  std::uint32_t first_body = 0; // index of its first rigid body (if any)
+};
+
+// Progress of one factory.
+struct FactoryStatus {
+  std::uint64_t planned = 0;  // copies due over the whole run
+  std::uint64_t next = 0;     // copies due so far (the next one's index)
+  std::uint64_t placed = 0;
+  std::uint64_t failed = 0;   // due but not placed (no free pose in `attempts` tries)
+};
+
 // Rayleigh time step of one sphere (EDEM; physics.md §1.6):
 //   T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766)
 double rayleigh_time(double radius, const Material& material);
@@ -128,6 +147,14 @@ class Simulation {
   double bond_time_step() const { return bond_limit_.time_step; }
   // Contact radius of a particle (bond formation), by id.
   double contact_radius(ParticleId id) const { return contact_radius_by_id_[id]; }
+
+  // Factories: the copies inserted so far (in insertion order) and each factory's progress.
+  const std::vector<InsertedCopy>& inserted() const { return inserted_; }
+  const std::vector<FactoryStatus>& factory_status() const { return factory_status_; }
+  // Particles created at t = 0 (ids 0 .. n - 1); inserted ones follow.
+  std::size_t initial_particle_count() const { return initial_count_; }
+  // Bonds configured: a bonds block or a factory template with bonds.
+  bool uses_bonds() const { return uses_bonds_; }
 
   // Index of a particle by id (after sorting); -1 when absent.
   long index_of(ParticleId id) const;
@@ -181,6 +208,9 @@ class Simulation {
   void form_bonds();
   void bond_forces(double span);
 
+  bool insert_due();
+  void insert_copy(std::uint32_t factory, std::uint64_t copy, const Vec3& position, const Eigen::Quaterniond& orientation,
+                   bool restore);
   void rebuild_lists();
   void place_meshes(double t);
   void mesh_contacts();
@@ -209,6 +239,14 @@ class Simulation {
   std::vector<double> contact_radius_by_id_;  // m
   bool bonds_pending_ = false;               // bonds configured and not yet formed
   BondLimit bond_limit_;
+  BondLimit template_bond_limit_;            // bonds of the factories' templates
+  bool uses_bonds_ = false;
+  std::vector<std::vector<double>> factory_times_;
+  std::vector<std::uint64_t> factory_seed_;
+  std::vector<FactoryStatus> factory_status_;
+  std::vector<InsertedCopy> inserted_;
+  ParticleId next_id_ = 0;
+  std::size_t initial_count_ = 0;
   StepStatistics stats_;
   double dt_ = 0.0;
   double rayleigh_ = 0.0;
