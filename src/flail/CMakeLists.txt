@@ -9,6 +9,7 @@ file(GLOB FLAIL_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/bond/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/rigid/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/plant/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/thresh/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/integrate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/create/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
@@ -22,6 +23,8 @@ target_link_libraries(flail_core
 
 # Design of experiments and statistics (independent of the physics).
 add_subdirectory(doe)
+# Threshing reports draw their figures with the DOE library's gnuplot helper.
+target_link_libraries(flail_core PUBLIC flail_doe)
 
 # The default scenario is compiled in, so `flail run` needs no input file.
 file(READ ${PROJECT_SOURCE_DIR}/scenarios/default.yaml FLAIL_DEFAULT_SCENARIO)

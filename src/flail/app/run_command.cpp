@@ -20,6 +20,7 @@
 #include "flail/io/scenario_io.hpp"
 #include "flail/io/vtk.hpp"
 #include "flail/sim/simulation.hpp"
+#include "flail/thresh/monitor.hpp"
 
 namespace fs = std::filesystem;
 
@@ -31,10 +32,27 @@ namespace {
 // The run folder's series: time series, probes, VTK snapshots and the .pvd collection.
 class RunWriter {
  public:
-  static constexpr std::size_t series_count = 5;  // the CSV series cut back on resume
+  // The CSV series cut back on resume (a threshing run adds threshing.csv and tracked.csv).
+  static std::vector<std::string> series_files(const Scenario& s) {
+    std::vector<std::string> f{"timeseries.csv", "probes.csv", "mesh_forces.csv", "bonds.csv", "bond_breaks.csv"};
+    if (s.threshing.enabled) {
+      f.push_back("threshing.csv");
+      f.push_back("tracked.csv");
+    }
+    return f;
+  }
 
   // Fresh run: writes the resolved scenario and the CSV headers.
   RunWriter(const std::string& dir, const Simulation& sim) : dir_(dir) {
+    if (sim.scenario().threshing.enabled) {
+      monitor_ = std::make_unique<thresh::ThreshingMonitor>(sim.scenario());
+      threshing_.open(path("threshing.csv"));
+      threshing_ << monitor_->series_header();
+      traces_.open(path("tracked.csv"));
+      traces_ << monitor_->traces_header();
+      threshing_.flush();
+      traces_.flush();
+    }
     io::write_file_atomic(path("scenario.resolved.yaml"), io::write_scenario(sim.scenario()));
     series_.open(path("timeseries.csv"));
     series_ << "time_s,step,kinetic_energy_j,kinetic_translational_j,kinetic_rotational_j,"
@@ -59,10 +77,16 @@ class RunWriter {
 
   // Resumed run: the series are cut back to where the checkpoint was taken (a run killed
   // after it may have written more) and continue from there.
-  RunWriter(const std::string& dir, const Simulation& sim, const std::array<std::uint64_t, series_count>& sizes,
+  RunWriter(const std::string& dir, const Simulation& sim, const std::vector<std::uint64_t>& sizes,
             std::vector<std::pair<double, std::string>> frames)
       : dir_(dir), frames_(std::move(frames)) {
-    for (std::size_t k = 0; k < series_count; ++k) fs::resize_file(path(series_files[k]), sizes[k]);
+    const auto files = series_files(sim.scenario());
+    for (std::size_t k = 0; k < files.size(); ++k) fs::resize_file(path(files[k]), sizes[k]);
+    if (sim.scenario().threshing.enabled) {
+      monitor_ = std::make_unique<thresh::ThreshingMonitor>(sim.scenario());
+      threshing_.open(path("threshing.csv"), std::ios::app);
+      traces_.open(path("tracked.csv"), std::ios::app);
+    }
     series_.open(path("timeseries.csv"), std::ios::app);
     probes_.open(path("probes.csv"), std::ios::app);
     loads_.open(path("mesh_forces.csv"), std::ios::app);
@@ -73,8 +97,6 @@ class RunWriter {
     if (!frames_.empty()) io::write_pvd(path("particles.pvd"), frames_, parts_);
   }
 
-  static constexpr const char* series_files[series_count] = {"timeseries.csv", "probes.csv", "mesh_forces.csv", "bonds.csv",
-                                                             "bond_breaks.csv"};
 
   // Appends the bond breaks logged since the last call to bond_breaks.csv.
   void write_breaks(const Simulation& sim) {
@@ -119,6 +141,12 @@ class RunWriter {
     bonds_ << '\n';
     bonds_.flush();
     write_breaks(sim);
+    if (monitor_) {
+      threshing_ << monitor_->series_row(monitor_->measure(sim));
+      threshing_.flush();
+      traces_ << monitor_->traces_rows(sim);
+      traces_.flush();
+    }
     if (sim.scenario().write_vtk && sim.uses_bonds()) write_bond_vtk(sim, frames_.size());
     if (sim.scenario().write_vtk) {
       for (std::size_t m = 0; m < sim.meshes().size(); ++m) {
@@ -146,7 +174,9 @@ class RunWriter {
     std::ostringstream out(std::ios::binary);
     io::write_pod(out, checkpoint_magic);
     io::write_string(out, io::write_scenario(sim.scenario()));
-    for (const char* f : series_files) io::write_pod(out, static_cast<std::uint64_t>(fs::file_size(path(f))));
+    const auto files = series_files(sim.scenario());
+    io::write_pod(out, static_cast<std::uint64_t>(files.size()));
+    for (const auto& f : files) io::write_pod(out, static_cast<std::uint64_t>(fs::file_size(path(f))));
     io::write_pod(out, static_cast<std::uint64_t>(frames_.size()));
     for (const auto& [t, file] : frames_) {
       io::write_pod(out, t);
@@ -157,6 +187,7 @@ class RunWriter {
   }
 
   std::uint64_t records() const { return records_; }
+  const thresh::ThreshingMonitor* monitor() const { return monitor_.get(); }
   std::string last_snapshot() const { return frames_.empty() ? "" : frames_.back().second; }
   std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
 
@@ -195,7 +226,8 @@ class RunWriter {
     if (sim.uses_bonds()) parts_.push_back("vtk/bonds");
   }
 
-  std::ofstream series_, probes_, loads_, bonds_, breaks_;
+  std::ofstream series_, probes_, loads_, bonds_, breaks_, threshing_, traces_;
+  std::unique_ptr<thresh::ThreshingMonitor> monitor_;
   std::size_t breaks_written_ = 0;
   std::vector<std::string> parts_;  // file prefixes of the machine parts' VTK series
   std::vector<std::pair<double, std::string>> frames_;
@@ -239,8 +271,7 @@ RunResult resume_run(const RunOptions& options) {
   setup.sim = std::make_unique<Simulation>(scenario);
   std::ifstream in(checkpoint, std::ios::binary);
   try {
-    std::uint64_t magic = 0, frame_count = 0;
-    std::array<std::uint64_t, RunWriter::series_count> sizes{};
+    std::uint64_t magic = 0, frame_count = 0, series_count = 0;
     io::read_pod(in, magic);
     if (magic != RunWriter::checkpoint_magic) throw std::runtime_error("not a flail checkpoint");
     std::string resolved;
@@ -248,6 +279,10 @@ RunResult resume_run(const RunOptions& options) {
     if (resolved != io::write_scenario(setup.sim->scenario())) {
       throw std::runtime_error("it was written for another scenario than scenario.resolved.yaml");
     }
+    const auto files = RunWriter::series_files(scenario);
+    io::read_pod(in, series_count);
+    if (series_count != files.size()) throw std::runtime_error("it lists another set of output series");
+    std::vector<std::uint64_t> sizes(files.size());
     for (auto& size : sizes) io::read_pod(in, size);
     io::read_pod(in, frame_count);
     std::vector<std::pair<double, std::string>> frames(frame_count);
@@ -257,8 +292,8 @@ RunResult resume_run(const RunOptions& options) {
     }
     setup.sim->read_state(in);
     for (std::size_t k = 0; k < sizes.size(); ++k) {
-      if (!fs::exists(dir / RunWriter::series_files[k]) || fs::file_size(dir / RunWriter::series_files[k]) < sizes[k]) {
-        throw std::runtime_error(fmt::format("{} is shorter than when the checkpoint was written", RunWriter::series_files[k]));
+      if (!fs::exists(dir / files[k]) || fs::file_size(dir / files[k]) < sizes[k]) {
+        throw std::runtime_error(fmt::format("{} is shorter than when the checkpoint was written", files[k]));
       }
     }
     setup.writer = std::make_unique<RunWriter>(dir.string(), *setup.sim, sizes, std::move(frames));
@@ -378,7 +413,18 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   summary["neighbour_rebuilds"] = sim.neighbours().rebuild_count();
   summary["solver_memory_bytes"] = sim.memory_bytes();
   summary["last_snapshot"] = writer.last_snapshot();
+  if (writer.monitor()) summary["threshing"] = writer.monitor()->summary(sim);
   io::write_file_atomic(writer.path("summary.json"), summary.dump(2) + "\n");
+  if (writer.monitor()) {
+    writer.monitor()->write_report(options.out_dir, sim, summary);
+    if (!options.quiet) {
+      const auto& t = summary["threshing"];
+      fmt::print("  threshing            {} plants fed, non-threshing rate {:.2f} % ({} of {} grains), {} grains through the concave\n",
+                 t["plants_fed"].get<std::size_t>(), 100.0 * t["non_threshing_rate"].get<double>(), t["unthreshed_grains"].get<std::size_t>(),
+                 t["grains_fed"].get<std::size_t>(), t["grains"]["through_concave"]["count"].get<std::size_t>());
+      fmt::print("  report               {}/report.md\n", options.out_dir);
+    }
+  }
   if (!options.quiet && status != "diverged") {
     fmt::print("  wall time            {:.3g} s ({:.3g} particle-steps/s)\n", wall, summary["particle_steps_per_second"].get<double>());
     fmt::print("  results              {}/summary.json{}\n", options.out_dir, status == "stopped" ? " (stopped; continue with --resume)" : "");

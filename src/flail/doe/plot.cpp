@@ -78,6 +78,10 @@ PlotOutcome run_gnuplot(const std::string& script, const std::string& data, cons
 
 bool gnuplot_available() { return !png_terminal().empty(); }
 
+PlotOutcome plot_with_gnuplot(const std::string& script, const std::string& data, const std::filesystem::path& png) {
+  return run_gnuplot(script, data, png);
+}
+
 PlotOutcome plot_polynomial_fit(const PolynomialFit& fit, std::span<const double> x,
                                 std::span<const double> y, std::optional<double> target,
                                 const std::string& x_label, const std::string& y_label,

@@ -20,6 +20,10 @@ struct PlotOutcome {
   std::string message;  ///< why it was not written (empty on success)
 };
 
+/// Runs a gnuplot script on `data` (available to the script as "data.dat") into `png`; the
+/// terminal and output are set before the script. Used by other modules' reports.
+[[nodiscard]] PlotOutcome plot_with_gnuplot(const std::string& script, const std::string& data, const std::filesystem::path& png);
+
 /// True if `gnuplot` runs and offers a PNG terminal.
 [[nodiscard]] bool gnuplot_available();
 

@@ -80,6 +80,8 @@ void revolve(const Vec3& base, const Eigen::Matrix3d& frame, const std::vector<R
   if (cap_last) cap(rings.size() - 1, true);
 }
 
+}  // namespace
+
 void append_box(const Vec3& centre, const Vec3& size, const Eigen::Matrix3d& orientation,
                 std::vector<Vec3>& vertices, std::vector<Triangle>& triangles) {
   const auto first = static_cast<std::uint32_t>(vertices.size());
@@ -117,8 +119,6 @@ void append_box(const Vec3& centre, const Vec3& size, const Eigen::Matrix3d& ori
     }
   }
 }
-
-}  // namespace
 
 Eigen::Matrix3d frame_around_axis(const Vec3& axis) {
   const Vec3 a = axis.normalized();

@@ -110,6 +110,11 @@ struct ThreshingDrumSpec {
 };
 TriangleMesh make_threshing_drum(const ThreshingDrumSpec& spec);
 
+// Appends a closed box (12 outward triangles): edge lengths `size` along the columns of
+// `orientation`, centred at `centre`.
+void append_box(const Vec3& centre, const Vec3& size, const Eigen::Matrix3d& orientation,
+                std::vector<Vec3>& vertices, std::vector<Triangle>& triangles);
+
 // Right-handed orthonormal frame (e1, e2, axis) around a unit axis, chosen deterministically;
 // angles of the generated cylinders are measured from e1 towards e2.
 Eigen::Matrix3d frame_around_axis(const Vec3& axis);

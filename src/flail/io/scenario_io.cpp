@@ -13,6 +13,7 @@
 #include "flail/plant/plant.hpp"
 #include "flail/plant/scenario_plant.hpp"
 #include "flail/plant/template_io.hpp"
+#include "flail/thresh/device.hpp"
 
 namespace flail::io {
 
@@ -328,6 +329,135 @@ FactorySpec read_factory(const YamlMap& m, std::size_t index, const std::string&
   return f;
 }
 
+// threshing: the device, its feed and the tracked particles (docs/threshing.md).
+ThreshingSpec read_threshing(const YamlMap& root) {
+  ThreshingSpec t;
+  if (!root.has("threshing")) return t;
+  const YamlMap m = root.map("threshing");
+  t.enabled = true;
+  t.material = m.text("material", "steel");
+  auto stl_path = [&](const YamlMap& part) {
+    std::string f = part.text("stl", "");
+    if (!f.empty() && std::filesystem::path(f).is_relative() && root.file().find('<') != 0)
+      f = (std::filesystem::path(root.file()).parent_path() / f).string();
+    return f;
+  };
+  const YamlMap drum = m.map("drum");
+  t.tip_diameter = drum.number("tip_diameter_m", t.tip_diameter, Range::positive());
+  t.length = drum.number("length_m", t.length, Range::positive());
+  t.speed_rpm = drum.number("speed_rpm", t.speed_rpm, Range::non_negative());
+  t.tooth_columns = static_cast<int>(drum.integer("tooth_columns", 6, 0, 1000));
+  t.teeth_per_column = static_cast<int>(drum.integer("teeth_per_column", 10, 0, 1000));
+  t.tooth_height = drum.number("tooth_height_m", t.tooth_height, Range::positive());
+  t.tooth_width = drum.number("tooth_width_m", t.tooth_width, Range::positive());
+  t.tooth_thickness = drum.number("tooth_thickness_m", t.tooth_thickness, Range::positive());
+  t.tooth_axial_spacing = drum.number("tooth_axial_spacing_m", t.tooth_axial_spacing, Range::positive());
+  t.tooth_column_stagger = drum.number("tooth_column_stagger_m", t.tooth_column_stagger, Range::non_negative());
+  t.drum_segments = static_cast<int>(drum.integer("segments", 96, 8, 100000));
+  t.drum_stl = stl_path(drum);
+  drum.reject_unknown_keys();
+  const YamlMap concave = m.map("concave");
+  t.concave_clearance = concave.number("clearance_m", t.concave_clearance, Range::positive());
+  t.concave_start_deg = concave.number("start_deg", t.concave_start_deg, Range::open(180.0, 270.0));
+  t.concave_wrap_deg = concave.number("wrap_deg", t.concave_wrap_deg, Range::open(0.0, 180.0));
+  t.bar_width = concave.number("bar_width_m", t.bar_width, Range::positive());
+  t.bar_depth = concave.number("bar_depth_m", t.bar_depth, Range::positive());
+  t.bar_gap = concave.number("bar_gap_m", t.bar_gap, Range::positive());
+  t.wire_thickness = concave.number("wire_thickness_m", t.wire_thickness, Range::positive());
+  t.wire_pitch = concave.number("wire_pitch_m", t.wire_pitch, Range::positive());
+  t.concave_stl = stl_path(concave);
+  concave.reject_unknown_keys();
+  const YamlMap cover = m.map("cover");
+  t.cover_clearance = cover.number("clearance_m", t.cover_clearance, Range::positive());
+  t.cover_start_deg = cover.number("start_deg", t.cover_start_deg, Range::closed(0.0, 180.0));
+  t.cover_end_deg = cover.number("end_deg", t.cover_end_deg, Range::closed(0.0, 270.0));
+  t.cover_stl = stl_path(cover);
+  cover.reject_unknown_keys();
+  const YamlMap chute = m.map("chute");
+  t.chute_length = chute.number("length_m", t.chute_length, Range::positive());
+  chute.reject_unknown_keys();
+  const YamlMap receiver = m.map("receiver");
+  t.bins = static_cast<int>(receiver.integer("bins", 8, 1, 1000));
+  t.receiver_depth = receiver.number("depth_m", t.receiver_depth, Range::positive());
+  receiver.reject_unknown_keys();
+  t.stl_scale = m.number("stl_scale", 1.0, Range::positive());
+  const YamlMap feed = m.map("feed");
+  const YamlMap plant_block = feed.map("plant");
+  read_plant_source(plant_block, root.file(), t.plant);
+  plant_block.reject_unknown_keys();
+  t.plants = feed.integer("plants", 100, 1, 100'000'000);
+  t.feed_rate = feed.number("feed_rate_kg_s", 12.0, Range::positive());
+  t.feed_speed = feed.number("speed_m_s", 8.0, Range::non_negative());
+  t.feed_start = feed.number("start_s", 0.0, Range::non_negative());
+  t.orientation = feed.choice("orientation", "aligned", {"aligned", "cone"});
+  t.cone_angle_deg = feed.number("cone_angle_deg", 10.0, Range::closed(0.0, 90.0));
+  feed.reject_unknown_keys();
+  for (const auto& k : m.list_of_maps("track")) {
+    ThreshingTrack tr;
+    tr.plant = k.integer("plant", 0, 0, t.plants - 1);
+    if (k.has("grain") == k.has("glume")) k.fail("grain", "give exactly one of grain: N (a grain) and glume: N (a half glume, with half: 0 or 1)");
+    if (k.has("grain")) {
+      tr.organ = "grain";
+      tr.spikelet = static_cast<int>(k.integer("grain", 0, 0, 10000));
+    } else {
+      tr.organ = "glume";
+      tr.spikelet = static_cast<int>(k.integer("glume", 0, 0, 10000));
+      tr.half = static_cast<int>(k.integer("half", 0, 0, 1));
+    }
+    tr.label = k.text("label", tr.organ == "grain" ? fmt::format("grain {} of plant {}", tr.spikelet, tr.plant)
+                                                   : fmt::format("glume {} half {} of plant {}", tr.spikelet, tr.half, tr.plant));
+    k.reject_unknown_keys();
+    t.track.push_back(tr);
+  }
+  m.reject_unknown_keys();
+  return t;
+}
+
+void emit_threshing(YAML::Emitter& e, const ThreshingSpec& t) {
+  auto stl = [&](const std::string& f) {
+    if (!f.empty()) e << YAML::Key << "stl" << YAML::Value << std::filesystem::absolute(f).string();
+  };
+  e << YAML::Key << "threshing" << YAML::Value << YAML::BeginMap << YAML::Key << "material" << YAML::Value << t.material;
+  e << YAML::Key << "drum" << YAML::Value << YAML::BeginMap << YAML::Key << "tip_diameter_m" << YAML::Value << t.tip_diameter
+    << YAML::Key << "length_m" << YAML::Value << t.length << YAML::Key << "speed_rpm" << YAML::Value << t.speed_rpm
+    << YAML::Key << "tooth_columns" << YAML::Value << t.tooth_columns << YAML::Key << "teeth_per_column" << YAML::Value << t.teeth_per_column
+    << YAML::Key << "tooth_height_m" << YAML::Value << t.tooth_height << YAML::Key << "tooth_width_m" << YAML::Value << t.tooth_width
+    << YAML::Key << "tooth_thickness_m" << YAML::Value << t.tooth_thickness << YAML::Key << "tooth_axial_spacing_m" << YAML::Value
+    << t.tooth_axial_spacing << YAML::Key << "tooth_column_stagger_m" << YAML::Value << t.tooth_column_stagger << YAML::Key
+    << "segments" << YAML::Value << t.drum_segments;
+  stl(t.drum_stl);
+  e << YAML::EndMap << YAML::Key << "concave" << YAML::Value << YAML::BeginMap << YAML::Key << "clearance_m" << YAML::Value
+    << t.concave_clearance << YAML::Key << "start_deg" << YAML::Value << t.concave_start_deg << YAML::Key << "wrap_deg" << YAML::Value
+    << t.concave_wrap_deg << YAML::Key << "bar_width_m" << YAML::Value << t.bar_width << YAML::Key << "bar_depth_m" << YAML::Value
+    << t.bar_depth << YAML::Key << "bar_gap_m" << YAML::Value << t.bar_gap << YAML::Key << "wire_thickness_m" << YAML::Value
+    << t.wire_thickness << YAML::Key << "wire_pitch_m" << YAML::Value << t.wire_pitch;
+  stl(t.concave_stl);
+  e << YAML::EndMap << YAML::Key << "cover" << YAML::Value << YAML::BeginMap << YAML::Key << "clearance_m" << YAML::Value
+    << t.cover_clearance << YAML::Key << "start_deg" << YAML::Value << t.cover_start_deg << YAML::Key << "end_deg" << YAML::Value
+    << t.cover_end_deg;
+  stl(t.cover_stl);
+  e << YAML::EndMap << YAML::Key << "chute" << YAML::Value << YAML::BeginMap << YAML::Key << "length_m" << YAML::Value << t.chute_length
+    << YAML::EndMap << YAML::Key << "receiver" << YAML::Value << YAML::BeginMap << YAML::Key << "bins" << YAML::Value << t.bins
+    << YAML::Key << "depth_m" << YAML::Value << t.receiver_depth << YAML::EndMap << YAML::Key << "stl_scale" << YAML::Value << t.stl_scale;
+  e << YAML::Key << "feed" << YAML::Value << YAML::BeginMap << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
+  if (!t.plant.template_file.empty()) {
+    e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(t.plant.template_file).string();
+  } else {
+    e << YAML::Key << "fidelity" << YAML::Value << t.plant.fidelity << YAML::Key << "thousand_grain_mass_g" << YAML::Value
+      << t.plant.thousand_grain_mass_g;
+  }
+  e << YAML::EndMap << YAML::Key << "plants" << YAML::Value << t.plants << YAML::Key << "feed_rate_kg_s" << YAML::Value << t.feed_rate
+    << YAML::Key << "speed_m_s" << YAML::Value << t.feed_speed << YAML::Key << "start_s" << YAML::Value << t.feed_start << YAML::Key
+    << "orientation" << YAML::Value << t.orientation << YAML::Key << "cone_angle_deg" << YAML::Value << t.cone_angle_deg << YAML::EndMap;
+  e << YAML::Key << "track" << YAML::Value << YAML::BeginSeq;
+  for (const auto& k : t.track) {
+    e << YAML::BeginMap << YAML::Key << "plant" << YAML::Value << k.plant << YAML::Key << k.organ << YAML::Value << k.spikelet;
+    if (k.organ == "glume") e << YAML::Key << "half" << YAML::Value << k.half;
+    e << YAML::Key << "label" << YAML::Value << k.label << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
+}
+
 // Plants become ordinary groups and bond-list entries, marked generated.
 void expand_plants(Scenario& s, const std::vector<plant::PlantTemplate>& templates) {
   std::size_t k = 0;
@@ -404,6 +534,16 @@ Scenario read(const YamlMap& root) {
         m.fail("plant", e.what());
       }
       s.factories.push_back(std::move(f));
+    }
+  }
+  s.threshing = read_threshing(root);
+  InsertTemplate threshing_feed;
+  if (s.threshing.enabled) {
+    try {
+      factory_templates.push_back(load_plant_templates_of({s.threshing.plant}).front());
+      threshing_feed = plant::make_insert_template(factory_templates.back(), "plant");
+    } catch (const InputError& e) {
+      root.map("threshing").map("feed").fail("plant", e.what());
     }
   }
   for (const auto& t : factory_templates) templates.push_back(t);  // their materials too
@@ -484,6 +624,14 @@ Scenario read(const YamlMap& root) {
     check_material(m, "material", g.material);
     s.groups.push_back(std::move(g));
   }
+  if (s.threshing.enabled) {
+    check_material(root.map("threshing"), "material", s.threshing.material);
+    try {
+      thresh::expand_threshing(s, threshing_feed, root.file());
+    } catch (const InputError& e) {
+      root.fail("threshing", e.what());
+    }
+  }
   s.bond_types = read_bond_types(root);
   s.bonds = read_bonds(root, s.bond_types);
   try {
@@ -543,7 +691,7 @@ Scenario read(const YamlMap& root) {
   output.reject_unknown_keys();
 
   const YamlMap divergence = root.map("divergence");
-  s.max_overlap_fraction = divergence.number("max_overlap_fraction", 0.3, Range::left_open(0.0, 1.0));
+  s.max_overlap_fraction = divergence.number("max_overlap_fraction", 0.3, Range::left_open(0.0, 2.0));
   divergence.reject_unknown_keys();
 
   root.reject_unknown_keys();
@@ -659,6 +807,7 @@ std::string write_scenario(const Scenario& s) {
     << YAML::Key << "skin_m" << YAML::Value << s.skin << YAML::EndMap;
   e << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
   for (const auto& w : s.walls) {
+    if (w.generated) continue;  // written as its `threshing` block
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << w.name
       << YAML::Key << "type" << YAML::Value << w.type << YAML::Key << "material" << YAML::Value << w.material;
     if (w.type == "mesh") {
@@ -780,6 +929,7 @@ std::string write_scenario(const Scenario& s) {
   e << YAML::EndSeq;
   e << YAML::Key << "factories" << YAML::Value << YAML::BeginSeq;
   for (const auto& f : s.factories) {
+    if (f.generated) continue;  // written as its `threshing` block
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << f.name << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
     if (!f.plant.template_file.empty()) {
       e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(f.plant.template_file).string();
@@ -806,6 +956,7 @@ std::string write_scenario(const Scenario& s) {
       << YAML::Key << "seed" << YAML::Value << f.seed << YAML::Key << "attempts" << YAML::Value << f.attempts << YAML::EndMap;
   }
   e << YAML::EndSeq;
+  if (s.threshing.enabled) emit_threshing(e, s.threshing);
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap
     << YAML::Key << "interval_s" << YAML::Value << s.output_interval
     << YAML::Key << "vtk" << YAML::Value << s.write_vtk

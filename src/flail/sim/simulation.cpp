@@ -38,7 +38,10 @@ MeshWall make_mesh_wall(const WallSpec& spec, MaterialIndex material, std::uint1
   w.wall = index;
   w.material = material;
   try {
-    if (!g.stl.empty()) {
+    if (g.generated_mesh) {
+      w.body = *g.generated_mesh;
+      w.body.set_material(material);
+    } else if (!g.stl.empty()) {
       StlReadOptions options;
       options.unit_scale = g.stl_scale;
       options.material = material;
@@ -610,6 +613,7 @@ void Simulation::rebuild_lists() {
       tally.worst_fraction = fraction;
       tally.worst_a = p.id[i];
       tally.worst_is_wall = true;
+      tally.worst_wall = w.wall;
     }
   }
 }
@@ -738,10 +742,12 @@ void Simulation::compute_forces() {
   worst_a_ = total.worst_a;
   worst_b_ = total.worst_b;
   worst_is_wall_ = total.worst_is_wall;
+  if (worst_is_wall_ && total.worst_wall < scenario_.walls.size()) worst_wall_name_ = scenario_.walls[total.worst_wall].name;
   stats_.wall_contacts += mesh_contact_count_;
   if (mesh_worst_ > stats_.max_overlap_fraction) {
     stats_.max_overlap_fraction = mesh_worst_;
     worst_a_ = mesh_worst_id_;
+    worst_wall_name_ = meshes_[mesh_worst_mesh_].name;
     worst_is_wall_ = true;
   }
   mesh_worst_ = 0.0;
@@ -775,14 +781,14 @@ void Simulation::check_health() {
   }
   if (steps_ == 0 && stats_.max_overlap_fraction > scenario_.max_overlap_fraction) {
     // Not a blow-up: the initial state is wrong (a fill region crossing a wall, say).
-    const std::string who = worst_is_wall_ ? fmt::format("particle {} and a wall", worst_a_)
+    const std::string who = worst_is_wall_ ? fmt::format("particle {} and the wall '{}'", worst_a_, worst_wall_name_)
                                            : fmt::format("particles {} and {}", worst_a_, worst_b_);
     throw InputError(fmt::format("{}: particles: at t = 0 {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
                                  "check that the fill regions and listed spheres lie inside the walls and do not overlap",
                                  scenario_.source, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction));
   }
   if (stats_.max_overlap_fraction > scenario_.max_overlap_fraction) {
-    const std::string who = worst_is_wall_ ? fmt::format("particle {} and a wall", worst_a_)
+    const std::string who = worst_is_wall_ ? fmt::format("particle {} and the wall '{}'", worst_a_, worst_wall_name_)
                                            : fmt::format("particles {} and {}", worst_a_, worst_b_);
     throw DivergenceError(fmt::format(
         "diverged at t = {:.6g} s (step {}): {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
@@ -990,6 +996,7 @@ void Simulation::mesh_contacts() {
     std::size_t contacts = 0;
     double worst = 0.0;
     ParticleId worst_id = 0;
+    std::size_t worst_mesh = 0;
   };
   auto run_block = [&](std::size_t begin, std::size_t end, Block& b) {
     std::vector<std::uint32_t> candidates;
@@ -1044,6 +1051,7 @@ void Simulation::mesh_contacts() {
           if (c.overlap / r > b.worst) {
             b.worst = c.overlap / r;
             b.worst_id = p.id[i];
+            b.worst_mesh = mi;
           }
         }
       }
@@ -1085,6 +1093,7 @@ void Simulation::mesh_contacts() {
     if (b.worst > mesh_worst_) {
       mesh_worst_ = b.worst;
       mesh_worst_id_ = b.worst_id;
+      mesh_worst_mesh_ = b.worst_mesh;
     }
   }
   mesh_contacts_ = std::move(joined);

@@ -175,6 +175,7 @@ class Simulation {
     double worst_fraction = 0.0;
     ParticleId worst_a = 0, worst_b = 0;
     bool worst_is_wall = false;
+    std::uint16_t worst_wall = 0;  // index among the scenario's walls
     void merge(const ForceTally& o) {
       contacts += o.contacts;
       wall_contacts += o.wall_contacts;
@@ -186,6 +187,7 @@ class Simulation {
         worst_a = o.worst_a;
         worst_b = o.worst_b;
         worst_is_wall = o.worst_is_wall;
+        worst_wall = o.worst_wall;
       }
     }
   };
@@ -232,6 +234,8 @@ class Simulation {
   std::size_t mesh_contact_count_ = 0;
   double mesh_worst_ = 0.0;          // largest mesh overlap fraction of the step
   ParticleId mesh_worst_id_ = 0;
+  std::size_t mesh_worst_mesh_ = 0;
+  std::string worst_wall_name_;     // the wall of the worst overlap, for messages
   std::vector<Index> index_by_id_;
   bond::BondTypeTable bond_types_;
   BondStore bonds_;
