@@ -4,6 +4,7 @@ add_executable(geometry_tests
   test_stl.cpp
   test_triangle_contact.cpp
   test_primitives.cpp
-  test_mesh_grid.cpp)
+  test_mesh_grid.cpp
+  test_sphere_fill.cpp)
 target_link_libraries(geometry_tests PRIVATE flail_core GTest::gtest_main flail_warnings)
 gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60)

@@ -78,7 +78,7 @@ plants:
 )";
   const Scenario s = io::read_scenario_string(yaml, "p.yaml");
   EXPECT_EQ(s.groups.size(), 8u);  // 4 organs x 2 plants
-  EXPECT_EQ(s.bonds.list.size(), 2u * 9592u);
+  EXPECT_EQ(s.bonds.list.size(), 2u * 9480u);  // coarse plant bonds (docs/plant.md §1)
   std::size_t spheres = 0;
   for (const auto& g : s.groups) spheres += g.spheres.size();
   EXPECT_EQ(spheres, 2u * 3657u);

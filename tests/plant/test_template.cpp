@@ -63,7 +63,7 @@ TEST(PlantTemplate, ReaderErrorsNameFileAndField) {
   };
   EXPECT_EQ(error_of(good.dump()), "");
   EXPECT_NE(error_of("{ not json").find("plants/p.json: not valid JSON"), std::string::npos);
-  EXPECT_NE(with([](auto& j) { j["format_version"] = 2; }).find("plants/p.json: format_version:"), std::string::npos);
+  EXPECT_NE(with([](auto& j) { j["format_version"] = 9; }).find("plants/p.json: format_version:"), std::string::npos);
   EXPECT_NE(with([](auto& j) { j.erase("bonds"); }).find("plants/p.json: bonds: missing"), std::string::npos);
   EXPECT_NE(with([](auto& j) { j["spheres"][7]["radius_m"] = -1.0; }).find("plants/p.json: spheres[7].radius_m: expected a number > 0"),
             std::string::npos);

@@ -7,18 +7,50 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <mutex>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "flail/core/error.hpp"
 #include "flail/plant/shell_fill.hpp"
+#include "flail/rigid/mass_properties.hpp"
 
 namespace flail::plant {
 
 namespace {
 constexpr double pi = std::numbers::pi;
 double sphere_volume(double r) { return 4.0 / 3.0 * pi * r * r * r; }
+
+// Volume of the union of the spheres of one rigid body (as the solver integrates it,
+// rigid/mass_properties.hpp). The union volume depends only on the radii and the pairwise
+// distances, so it is cached under them (distances to 1e-12 m): all grains of a plant are
+// congruent copies and cost one integration.
+double union_volume(const std::vector<const PlantSphere*>& members) {
+  static std::mutex mutex;
+  static std::map<std::vector<long long>, double> cache;
+  std::vector<long long> key;
+  for (const auto* s : members) key.push_back(std::llround(s->radius * 1e12));
+  for (std::size_t i = 0; i < members.size(); ++i)
+    for (std::size_t j = i + 1; j < members.size(); ++j)
+      key.push_back(std::llround((members[i]->position - members[j]->position).norm() * 1e12));
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  std::vector<rigid::MemberSphere> spheres;
+  for (const auto* s : members) spheres.push_back({s->position, s->radius});
+  const double v = rigid::multi_sphere_mass_properties(spheres, 1.0).volume;
+  cache.emplace(std::move(key), v);
+  return v;
+}
+
+// Union volume of the body of `organ` spheres of one instance (their common body label).
+double body_volume(const PlantTemplate& t, Organ organ, int instance) {
+  std::vector<const PlantSphere*> members;
+  for (const auto& s : t.spheres)
+    if (s.organ == organ && s.instance == instance && s.body >= 0) members.push_back(&s);
+  return union_volume(members);
+}
 }  // namespace
 
 const char* organ_name(Organ organ) {
@@ -60,6 +92,14 @@ int half_glume_spheres(Fidelity f) {
     case Fidelity::coarse: return 60;  // largest sphere that still clears the grain
   }
   return 280;
+}
+
+const char* grain_model_name(GrainModel m) { return m == GrainModel::rigid ? "rigid" : "bonded"; }
+
+GrainModel grain_model_from_name(const std::string& name) {
+  if (name == "bonded") return GrainModel::bonded;
+  if (name == "rigid") return GrainModel::rigid;
+  throw InputError(fmt::format("unknown grain model '{}' (expected bonded or rigid)", name));
 }
 
 std::size_t PlantTemplate::bond_count(const std::string& type) const {
@@ -144,7 +184,7 @@ struct Builder {
     t.bonds.push_back({a, b, type});
   }
   std::uint32_t add(Organ organ, int instance, int half, const Vec3& x, double r) {
-    t.spheres.push_back({organ, instance, half, x, r, organ_name(organ)});
+    t.spheres.push_back({organ, instance, half, -1, x, r, organ_name(organ)});
     return static_cast<std::uint32_t>(t.spheres.size() - 1);
   }
   // Pairs of one organ instance closer than factor (ri + rj).
@@ -216,24 +256,15 @@ PlantTemplate build_plant(const PlantParameters& p) {
   b.neighbour_bonds(rachis_begin, rachis_end, p.chain_bond_factor, "rachis");
   b.bond(stem_end - 1, rachis_begin, "stem_rachis");
 
-  // Grain in its own frame: spheres along x' with radii following the ellipsoid profile of
-  // the equivalent round section s = sqrt(w h)/2; the end spheres reach +/- L/2 exactly.
-  const double ga = p.grain_length / 2.0, gs = std::sqrt(p.grain_width * p.grain_height) / 2.0;
-  if (gs >= ga) throw InputError("plant: the grain must be longer than it is wide");
-  auto profile = [&](double x) { return gs * std::sqrt(std::max(0.0, 1.0 - x * x / (ga * ga))); };
-  double lo = 0.0, hi = ga * (1.0 - 1e-12);
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (mid + profile(mid) - ga < 0.0 ? lo : hi) = mid;
-  }
-  const double x_end = 0.5 * (lo + hi);
-  std::vector<Vec3> grain_local;
-  std::vector<double> grain_radius;
-  for (int k = 0; k < p.grain_spheres; ++k) {
-    const double x = x_end * (-1.0 + 2.0 * k / (p.grain_spheres - 1));
-    grain_local.emplace_back(x, 0.0, 0.0);
-    grain_radius.push_back(profile(x));
-  }
+  // Grain in its own frame: the ellipsoid of Table 1 as a closed mesh, filled along its long
+  // axis x' (radii of the round section of the same area, s = sqrt(w h)/2 at the middle; the
+  // end spheres reach +/- L/2 exactly). shell_fill.hpp, docs/cad-fill.md.
+  const double ga = p.grain_length / 2.0;
+  const GrainFill grain = fill_grain(p.grain_length, p.grain_width, p.grain_height, p.grain_spheres);
+  const std::vector<Vec3>& grain_local = grain.centres;
+  const std::vector<double>& grain_radius = grain.radii;
+  const bool rigid_grains = p.grain_model == GrainModel::rigid;
+  t.grain_model = grain_model_name(p.grain_model);
 
   // Half glume in its frame: mid-surface semi-axes (outer - wall/2).
   const int n_half = p.half_glume_spheres_override > 0 ? p.half_glume_spheres_override : half_glume_spheres(p.fidelity);
@@ -286,6 +317,8 @@ PlantTemplate build_plant(const PlantParameters& p) {
     const auto grain_begin = static_cast<std::uint32_t>(t.spheres.size());
     for (std::size_t g = 0; g < grain_local.size(); ++g)
       b.add(Organ::grain, k, -1, local_to_world(centre, grain_local[g]), grain_radius[g]);
+    if (rigid_grains)
+      for (std::uint32_t g = grain_begin; g < t.spheres.size(); ++g) t.spheres[g].body = k;
     const auto grain_end = static_cast<std::uint32_t>(t.spheres.size());
     std::array<std::uint32_t, 3> half_begin{};
     for (int half = 0; half < 2; ++half) {
@@ -296,7 +329,7 @@ PlantTemplate build_plant(const PlantParameters& p) {
       }
     }
     half_begin[2] = static_cast<std::uint32_t>(t.spheres.size());
-    b.neighbour_bonds(grain_begin, grain_end, p.chain_bond_factor, "grain_internal");
+    if (!rigid_grains) b.neighbour_bonds(grain_begin, grain_end, p.chain_bond_factor, "grain_internal");
     for (int half = 0; half < 2; ++half)
       b.neighbour_bonds(half_begin[half], half_begin[half + 1], p.shell_bond_factor, "glume_internal");
     // Seam: stations evenly spaced in angle around the split ellipse of the mid-surface.
@@ -339,7 +372,7 @@ PlantTemplate build_plant(const PlantParameters& p) {
   for (auto& m : t.materials) {
     if (m.name == "stem") m.density = stem_mass / volume_of(Organ::stem);
     if (m.name == "rachis") m.density = rachis_mass / volume_of(Organ::rachis);
-    if (m.name == "grain") m.density = grain_mass / volume_of(Organ::grain);
+    if (m.name == "grain") m.density = grain_mass / (rigid_grains ? body_volume(t, Organ::grain, 0) : volume_of(Organ::grain));
     if (m.name == "glume") m.density = half_glume_mass / volume_of(Organ::glume);
   }
 
@@ -384,9 +417,13 @@ double organ_mass(const PlantTemplate& t, Organ organ, int instance, int half) {
   std::map<std::string, double> density;
   for (const auto& m : t.materials) density[m.name] = m.density;
   double mass = 0.0;
+  std::map<std::pair<int, int>, std::vector<const PlantSphere*>> bodies;  // (instance, body) -> members
   for (const auto& s : t.spheres)
-    if (s.organ == organ && (instance < 0 || s.instance == instance) && (half < 0 || s.half == half))
-      mass += density.at(s.material) * sphere_volume(s.radius);
+    if (s.organ == organ && (instance < 0 || s.instance == instance) && (half < 0 || s.half == half)) {
+      if (s.body >= 0) bodies[{s.instance, s.body}].push_back(&s);
+      else mass += density.at(s.material) * sphere_volume(s.radius);
+    }
+  for (const auto& [key, members] : bodies) mass += density.at(members.front()->material) * union_volume(members);
   return mass;
 }
 
@@ -414,7 +451,7 @@ std::vector<OrganSummary> summarise(const PlantTemplate& t) {
 
 std::string format_organ_table(const PlantTemplate& t) {
   std::ostringstream out;
-  out << fmt::format("plant ({} fidelity): {} spheres, {} bonds\n", t.fidelity, t.spheres.size(), t.bonds.size());
+  out << fmt::format("plant ({} fidelity, {} grains): {} spheres, {} bonds\n", t.fidelity, t.grain_model, t.spheres.size(), t.bonds.size());
   out << fmt::format("{:<8} {:>9} {:>8} {:>12} {:>14} {:>7}\n", "organ", "instances", "spheres", "mass_g", "mass_each_mg", "bonds");
   double total = 0.0;
   for (const auto& r : t.organs) {

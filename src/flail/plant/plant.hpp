@@ -27,6 +27,14 @@ const char* fidelity_name(Fidelity f);
 Fidelity fidelity_from_name(const std::string& name);  // throws InputError if unknown
 int half_glume_spheres(Fidelity f);                     // 280 | 120 | 60
 
+// How a grain's spheres hold together: bonded (grain_internal parallel bonds between
+// neighbours) or rigid (one rigid multi-sphere body per grain, no internal bonds; cheaper and
+// with no internal bond to resolve, for coarse runs). Glume-grain bonds attach to the member
+// spheres either way.
+enum class GrainModel { bonded, rigid };
+const char* grain_model_name(GrainModel m);
+GrainModel grain_model_from_name(const std::string& name);  // throws InputError if unknown
+
 // Every number the builder uses; defaults from Table 1 and docs/plant.md.
 struct PlantParameters {
   Fidelity fidelity = Fidelity::full;
@@ -40,6 +48,7 @@ struct PlantParameters {
   int grain_count = 28;
   double grain_length = 6.8e-3, grain_width = 3.0e-3, grain_height = 2.3e-3;
   int grain_spheres = 8;
+  GrainModel grain_model = GrainModel::bonded;
   double thousand_grain_mass = 48.5e-3;  // kg per 1000 grains (Zhengmai 1860, §2.1)
   double grain_density = 0.0;            // kg/m^3 of the ellipsoid; > 0 overrides the TGM
   // Glume: thin-walled elliptic shell (Table 1), split in its middle plane into two halves.
@@ -65,6 +74,7 @@ struct PlantSphere {
   Organ organ = Organ::stem;
   int instance = 0;   // grain / glume: spikelet index 0..n-1; stem, rachis: 0
   int half = -1;      // glume: 0 (z' > 0 in the glume frame) or 1; other organs: -1
+  int body = -1;      // rigid body label (rigid grains: the spikelet index); -1: a free sphere
   Vec3 position = Vec3::Zero();
   double radius = 0.0;
   std::string material;
@@ -97,6 +107,7 @@ struct ShellFillReport {
 struct PlantTemplate {
   int format_version = 1;
   std::string fidelity = "full";
+  std::string grain_model = "bonded";  // bonded | rigid
   std::vector<Material> materials;
   std::vector<InteractionSpec> interactions;
   std::vector<bond::BondType> bond_types;
@@ -126,7 +137,8 @@ std::string format_organ_table(const PlantTemplate& t);
 std::string organs_csv(const PlantTemplate& t);
 
 // Mass of the spheres (density of their material x sphere volume) of one organ, one
-// instance (instance < 0: all) and one half (half < 0: both).
+// instance (instance < 0: all) and one half (half < 0: both). Spheres with a body label count
+// as the union of their body's spheres (as the solver's rigid bodies do: overlaps once).
 double organ_mass(const PlantTemplate& t, Organ organ, int instance = -1, int half = -1);
 
 }  // namespace flail::plant

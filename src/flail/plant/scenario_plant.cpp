@@ -70,6 +70,7 @@ void add_plant_to_scenario(const PlantTemplate& plant, const Eigen::Isometry3d& 
       SphereSpec sphere;
       sphere.position = placement * s.position;
       sphere.radius = s.radius;
+      sphere.body = s.body;  // rigid grains: one body per grain (labels are per group)
       group.spheres.push_back(sphere);
       id_of[i] = static_cast<ParticleId>(next++);
     }

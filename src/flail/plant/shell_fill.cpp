@@ -2,14 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "flail/core/error.hpp"
+#include "flail/geometry/sphere_fill.hpp"
 
 namespace flail::plant {
 namespace {
 
-constexpr double pi = std::numbers::pi;
 constexpr int table_steps = 4096;
 
 // Meridian angle phi in [0, pi]: x = -a cos(phi), rho = R sin(phi), R = sqrt(b c).
@@ -45,21 +46,6 @@ Vec3 surface_point(const HalfShell& s, double phi, double theta) {
   return {-s.a * std::cos(phi), s.b * sn * std::cos(theta), s.c * sn * std::sin(theta)};
 }
 
-// Nearest-parameter projection onto the half surface, keeping z >= min(r, local height) so
-// that a sphere does not cross the split plane (its mirror twin in the other half touches it).
-Vec3 project(const HalfShell& s, const Vec3& p, double r) {
-  // Keep centres where the shell is at least 1.3 r high (off the tip caps), so that the
-  // allowed band of theta below is never degenerate and points cannot collapse there.
-  const double phi_min = std::asin(std::min(1.0, 1.3 * r / s.c));
-  const double phi = std::clamp(std::acos(std::clamp(-p.x() / s.a, -1.0, 1.0)), phi_min, pi - phi_min);
-  double theta = std::atan2(p.z() / s.c, p.y() / s.b);
-  theta = std::clamp(theta, 0.0, pi);
-  const double height = s.c * std::sin(phi);
-  const double theta_min = std::asin(std::min(1.0, r / height));  // z >= r: no sphere crosses the split plane
-  theta = std::clamp(theta, theta_min, pi - theta_min);
-  return surface_point(s, phi, theta);
-}
-
 }  // namespace
 
 double half_shell_area(const HalfShell& shell) { return AreaTable(shell).total; }
@@ -72,36 +58,20 @@ HalfShellFill fill_half_shell(const HalfShell& shell, int spheres) {
   const double n = spheres;
   out.radius = std::sqrt(out.area / (2.0 * std::sqrt(3.0) * n));
   const double r = out.radius;
-  const double golden = (std::sqrt(5.0) - 1.0) / 2.0;
-  out.centres.resize(spheres);
-  // Start points only on the band the projection allows (off the tip caps).
-  const double phi_min = std::asin(std::min(1.0, 1.3 * r / shell.c));
-  const double cap = table.cumulative[static_cast<std::size_t>(phi_min / pi * table_steps)] / table.total;
-  for (int i = 0; i < spheres; ++i) {
-    const double t = cap + (1.0 - 2.0 * cap) * (i + 0.5) / n;
-    const double frac = std::fmod((i + 0.5) * golden, 1.0);
-    out.centres[i] = project(shell, surface_point(shell, table.phi_at(t), pi * frac), r);
+  // The generic shell filler on the meshed half mid-surface, keeping z >= r.
+  geometry::ShellFillOptions options;
+  options.count = static_cast<std::size_t>(spheres);
+  options.radius = r;
+  options.keep_to.push_back({Vec3::Zero(), Vec3::UnitZ(), r});
+  const geometry::SphereFill fill = geometry::fill_shell(half_ellipsoid_mesh(shell.a, shell.b, shell.c), options, "half glume");
+  // From the facets onto the exact ellipsoid, radially: the facets lie inside it, so every
+  // centre moves outwards and z only grows.
+  out.centres.reserve(fill.centres.size());
+  for (const Vec3& c : fill.centres) {
+    const double q = c.x() * c.x() / (shell.a * shell.a) + c.y() * c.y() / (shell.b * shell.b) + c.z() * c.z() / (shell.c * shell.c);
+    out.centres.push_back(c / std::sqrt(q));
   }
-  // Relaxation towards spacing 2r (Jacobi sweeps in a fixed order: deterministic).
-  std::vector<Vec3> shift(spheres);
   const double target = 2.0 * r;
-  for (int sweep = 0; sweep < 150; ++sweep) {
-    std::fill(shift.begin(), shift.end(), Vec3::Zero());
-    for (int i = 0; i < spheres; ++i) {
-      for (int j = i + 1; j < spheres; ++j) {
-        const Vec3 d = out.centres[i] - out.centres[j];
-        const double dist = d.norm();
-        if (dist < target) {
-          // Coincident points (clamped to one spot): separate them along a fixed direction.
-          const Vec3 dir = dist > 1e-15 * target ? Vec3(d / dist) : Vec3((i + j) % 2 == 0 ? Vec3::UnitX() : Vec3::UnitY());
-          const Vec3 push = 0.25 * (target - dist) * dir;
-          shift[i] += push;
-          shift[j] -= push;
-        }
-      }
-    }
-    for (int i = 0; i < spheres; ++i) out.centres[i] = project(shell, out.centres[i] + shift[i], r);
-  }
   double min_d = std::numeric_limits<double>::infinity();
   for (int i = 0; i < spheres; ++i)
     for (int j = i + 1; j < spheres; ++j) min_d = std::min(min_d, (out.centres[i] - out.centres[j]).norm());
@@ -124,6 +94,67 @@ HalfShellFill fill_half_shell(const HalfShell& shell, int spheres) {
   }
   out.measured_coverage = static_cast<double>(covered) / samples;
   return out;
+}
+
+
+namespace {
+
+// Ellipsoid surface x = -a cos(phi), y = b sin(phi) cos(theta), z = c sin(phi) sin(theta);
+// phi in [0, pi] (poles on the x axis), theta over [0, 2 pi) (closed) or [0, pi] (half z >= 0).
+geometry::TriangleMesh ellipsoid_surface(double a, double b, double c, int rings, int segments, bool half, const char* name) {
+  if (rings < 2 || segments < 3) throw InputError("ellipsoid mesh: at least 2 rings and 3 segments");
+  std::vector<Vec3> v;
+  std::vector<geometry::Triangle> t;
+  const int per_ring = half ? segments + 1 : segments;
+  v.emplace_back(-a, 0.0, 0.0);
+  for (int i = 1; i < rings; ++i) {
+    const double phi = pi * i / rings;
+    for (int j = 0; j < per_ring; ++j) {
+      const double theta = (half ? pi : 2.0 * pi) * j / segments;
+      v.emplace_back(-a * std::cos(phi), b * std::sin(phi) * std::cos(theta), c * std::sin(phi) * std::sin(theta));
+    }
+  }
+  v.emplace_back(a, 0.0, 0.0);
+  const auto south = 0u, north = static_cast<std::uint32_t>(v.size() - 1);
+  auto at = [&](int ring, int j) { return static_cast<std::uint32_t>(1 + (ring - 1) * per_ring + (half ? j : j % segments)); };
+  auto add = [&](std::uint32_t p, std::uint32_t q, std::uint32_t s) {
+    // Outward: the normal agrees with the gradient of the ellipsoid at the centroid.
+    const Vec3 m = (v[p] + v[q] + v[s]) / 3.0;
+    const Vec3 n = (v[q] - v[p]).cross(v[s] - v[p]);
+    const Vec3 grad(m.x() / (a * a), m.y() / (b * b), m.z() / (c * c));
+    if (n.dot(grad) >= 0.0) t.push_back({p, q, s});
+    else t.push_back({p, s, q});
+  };
+  for (int j = 0; j < segments; ++j) {
+    add(south, at(1, j), at(1, j + 1));
+    add(north, at(rings - 1, j + 1), at(rings - 1, j));
+    for (int i = 1; i + 1 < rings; ++i) {
+      add(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      add(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  }
+  return geometry::TriangleMesh(name, std::move(v), std::move(t));
+}
+
+}  // namespace
+
+geometry::TriangleMesh ellipsoid_mesh(double a, double b, double c, int rings, int segments) {
+  return ellipsoid_surface(a, b, c, rings, segments, false, "ellipsoid");
+}
+
+geometry::TriangleMesh half_ellipsoid_mesh(double a, double b, double c, int rings, int segments) {
+  return ellipsoid_surface(a, b, c, rings, segments, true, "half_ellipsoid");
+}
+
+GrainFill fill_grain(double length, double width, double height, int spheres) {
+  if (spheres < 2) throw InputError("plant: a grain needs at least 2 spheres");
+  if (std::sqrt(width * height) >= length) throw InputError("plant: the grain must be longer than it is wide");
+  geometry::SolidFillOptions options;
+  options.method = geometry::SolidFillMethod::axis;
+  options.count = static_cast<std::size_t>(spheres);
+  options.coverage_samples = 2000;  // the builder does not report the grain's coverage
+  const geometry::SphereFill fill = geometry::fill_solid(ellipsoid_mesh(length / 2.0, width / 2.0, height / 2.0), options, "grain");
+  return {fill.centres, fill.radii};
 }
 
 }  // namespace flail::plant

@@ -1,5 +1,6 @@
 #include "flail/plant/template_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -83,8 +84,11 @@ json strength(double x) { return std::isinf(x) ? json("inf") : json(x); }
 std::string write_template_json(const PlantTemplate& t) {
   json j;
   j["format"] = "flail-plant-template";
-  j["format_version"] = template_format_version;
+  const bool has_bodies = std::any_of(t.spheres.begin(), t.spheres.end(), [](const PlantSphere& s) { return s.body >= 0; });
+  const bool version_2 = has_bodies || t.grain_model != "bonded";
+  j["format_version"] = version_2 ? 2 : 1;
   j["fidelity"] = t.fidelity;
+  if (version_2) j["grain_model"] = t.grain_model;
   j["units"] = "SI (m, kg, Pa)";
   json materials = json::array();
   for (const auto& m : t.materials)
@@ -116,8 +120,10 @@ std::string write_template_json(const PlantTemplate& t) {
   json spheres = json::array();
   for (std::size_t i = 0; i < t.spheres.size(); ++i) {
     const auto& s = t.spheres[i];
-    spheres.push_back({{"id", i}, {"organ", organ_name(s.organ)}, {"instance", s.instance}, {"half", s.half},
-                       {"position_m", vec(s.position)}, {"radius_m", s.radius}, {"material", s.material}});
+    json e = {{"id", i}, {"organ", organ_name(s.organ)}, {"instance", s.instance}, {"half", s.half},
+              {"position_m", vec(s.position)}, {"radius_m", s.radius}, {"material", s.material}};
+    if (s.body >= 0) e["body"] = s.body;
+    spheres.push_back(e);
   }
   j["spheres"] = spheres;
   json bonds = json::array();
@@ -137,11 +143,15 @@ PlantTemplate read_template_json(const std::string& text, const std::string& sou
   if (!j.is_object()) r.fail("(top level)", "expected an object");
   if (r.string(j, "format", "") != "flail-plant-template") r.fail("format", "expected \"flail-plant-template\"");
   const auto version = r.integer(j, "format_version", "");
-  if (version != template_format_version)
-    r.fail("format_version", fmt::format("this flail reads version {} (got {})", template_format_version, version));
+  if (version != 1 && version != 2)
+    r.fail("format_version", fmt::format("this flail reads versions 1 and 2 (got {})", version));
   PlantTemplate t;
   t.format_version = static_cast<int>(version);
   t.fidelity = r.string(j, "fidelity", "");
+  if (version >= 2) {
+    t.grain_model = r.string(j, "grain_model", "");
+    if (t.grain_model != "bonded" && t.grain_model != "rigid") r.fail("grain_model", "expected bonded or rigid");
+  }
   std::set<std::string> material_names;
   const json& materials = r.array(j, "materials", "");
   for (std::size_t i = 0; i < materials.size(); ++i) {
@@ -196,6 +206,7 @@ PlantTemplate read_template_json(const std::string& text, const std::string& sou
     if (!type_names.insert(b.name).second) r.fail(path + ".name", fmt::format("duplicate bond type '{}'", b.name));
     t.bond_types.push_back(b);
   }
+  std::map<int, Organ> body_organ;
   const json& spheres = r.array(j, "spheres", "");
   for (std::size_t i = 0; i < spheres.size(); ++i) {
     const std::string path = fmt::format("spheres[{}]", i);
@@ -216,6 +227,17 @@ PlantTemplate read_template_json(const std::string& text, const std::string& sou
     s.radius = r.number(e, "radius_m", path, 0.0, true);
     s.material = r.string(e, "material", path);
     if (!material_names.count(s.material)) r.fail(path + ".material", fmt::format("unknown material '{}'", s.material));
+    if (e.is_object() && e.contains("body")) {
+      if (version < 2) r.fail(path + ".body", "body labels need format_version 2");
+      s.body = static_cast<int>(r.integer(e, "body", path));
+      if (s.body < -1) r.fail(path + ".body", "expected an integer >= 0 (or -1: no body)");
+    }
+    if (s.body >= 0) {
+      // The scenario adapter makes one group per organ; a body label lives inside one group.
+      const auto [it, fresh] = body_organ.emplace(s.body, s.organ);
+      if (!fresh && it->second != s.organ)
+        r.fail(path + ".body", fmt::format("body {} has spheres of two organs ({}, {})", s.body, organ_name(it->second), organ_name(s.organ)));
+    }
     t.spheres.push_back(s);
   }
   std::set<std::pair<std::uint32_t, std::uint32_t>> seen;

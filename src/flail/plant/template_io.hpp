@@ -1,12 +1,15 @@
 #pragma once
-// The plant template file (JSON, docs/plant.md §5, format_version 1) and the plant's VTK.
+// The plant template file (JSON, docs/plant.md §5) and the plant's VTK.
+// Versions: 1 (bonded grains); 2 adds the top-level "grain_model" and a sphere's "body" label
+// (rigid grains). The writer writes version 1 whenever the plant has no body labels, so such
+// files stay readable by older flail; the reader reads both.
 #include <string>
 
 #include "flail/plant/plant.hpp"
 
 namespace flail::plant {
 
-inline constexpr int template_format_version = 1;
+inline constexpr int template_format_version = 2;  // newest this flail reads and writes
 
 std::string write_template_json(const PlantTemplate& t);
 // `source` names the file in messages: "<source>: <field>: <what was expected>".
