@@ -157,6 +157,8 @@ plants:
     const std::size_t formed = sim.bonds().size();
     EXPECT_EQ(formed, coarse(GrainModel::rigid).bonds.size());
     const auto& grain = sim.rigid_bodies()[5];
+    // The solver integrates the union in the body's own axes: the mass agrees to ~1e-4.
+    EXPECT_NEAR(grain.mass, 48.5e-6, 2e-4 * 48.5e-6);
     auto distances = [&] {
       std::vector<double> d;
       for (std::size_t a = 0; a < grain.members.size(); ++a)
