@@ -129,7 +129,7 @@ TEST(SolidMoments, BoxVolumeCentroidAndSectionAreExact) {
   EXPECT_NEAR((s.centroid - (m.centroid + Vec3(0.004, 0, 0))).norm(), 0.0, 1e-15);
 }
 
-// docs/cad-fill.md, tolerances of the cvt fill: count exact; union volume within 2 % of the
+// docs/cad-fill.md, tolerances of the cvt fill: count exact; union volume within 1 % of the
 // mesh volume; at least 85 % of the mesh volume covered; at most 15 % of it spilled outside.
 TEST(SolidFill, SphereAndBoxStlReachCountAndVolume) {
   const TriangleMesh ball = via_stl(uv_sphere(0.01, Vec3(0.005, 0, 0), 32, 64), "ball.stl");
@@ -142,7 +142,7 @@ TEST(SolidFill, SphereAndBoxStlReachCountAndVolume) {
       SCOPED_TRACE(mesh->name() + " " + std::to_string(count));
       ASSERT_EQ(f.centres.size(), count);
       EXPECT_EQ(f.radii.size(), count);
-      EXPECT_NEAR(f.union_volume / f.mesh_volume, 1.0, 0.02);
+      EXPECT_NEAR(f.union_volume / f.mesh_volume, 1.0, 0.01);
       EXPECT_GT(f.volume_coverage, 0.85);
       EXPECT_LT(f.volume_outside, 0.15);
       EXPECT_GT(f.surface_coverage, 0.2);
@@ -166,7 +166,7 @@ TEST(SolidFill, ByRadiusChoosesTheCountForTheVolume) {
   const SphereFill f = fill_solid(box, o);
   for (double r : f.radii) EXPECT_EQ(r, 1.5e-3);
   // The count is the one whose volume-matching radius is closest to the requested one.
-  EXPECT_NEAR(f.union_volume / f.mesh_volume, 1.0, 0.08);
+  EXPECT_NEAR(f.union_volume / f.mesh_volume, 1.0, 0.03);
   EXPECT_GT(f.centres.size(), 200 * 8 * 1.6 / (4.0 / 3.0 * pi * 3.375) * 0.5);
   std::cout << fmt::format("[measured] box r=1.5 mm: N={} union/V={:.4f}\n", f.centres.size(), f.union_volume / f.mesh_volume);
 }

@@ -296,25 +296,26 @@ double cvt_fill(const TriangleMesh& mesh, const InsideTest& inside, double volum
   for (int k = 0; k < 3; ++k) n[k] = std::max(1L, static_cast<long>(std::ceil(box.size()[k] / spacing)));
   // One seeded random point in each grid cell (stratified sampling): no aliasing between the
   // grid and the sphere centres, and far less noise than plain Monte Carlo.
-  Rng rng(o.seed);
+  auto stratified = [&](std::uint64_t seed, std::vector<Vec3>& all, std::vector<Vec3>& interior) {
+    Rng rng(seed);
+    for (long k = 0; k < n[2]; ++k)
+      for (long j = 0; j < n[1]; ++j)
+        for (long i = 0; i < n[0]; ++i) {
+          const double x = static_cast<double>(i) + rng.uniform(), y = static_cast<double>(j) + rng.uniform(),
+                       z = static_cast<double>(k) + rng.uniform();
+          const Vec3 p = box.lower + spacing * Vec3(x, y, z);
+          all.push_back(p);
+          if (inside.inside(p)) interior.push_back(p);
+        }
+  };
   std::vector<Vec3> interior, all;
-  std::vector<char> is_inside;
-  for (long k = 0; k < n[2]; ++k)
-    for (long j = 0; j < n[1]; ++j)
-      for (long i = 0; i < n[0]; ++i) {
-        const double x = static_cast<double>(i) + rng.uniform(), y = static_cast<double>(j) + rng.uniform(),
-                     z = static_cast<double>(k) + rng.uniform();
-        const Vec3 p = box.lower + spacing * Vec3(x, y, z);
-        const bool in = inside.inside(p);
-        all.push_back(p);
-        is_inside.push_back(in);
-        if (in) interior.push_back(p);
-      }
+  stratified(o.seed, all, interior);
   if (interior.size() < count)
     throw InputError(fmt::format("the solid holds only {} grid points for {} spheres", interior.size(), count));
   if (count <= 3000) {
     centres = farthest_points(interior, count);
   } else {  // seeded distinct picks (farthest-point sampling is O(N M))
+    Rng rng(o.seed);
     std::vector<std::size_t> order(interior.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     for (std::size_t i = 0; i < count; ++i) std::swap(order[i], order[i + static_cast<std::size_t>(rng.uniform() * static_cast<double>(order.size() - i))]);
@@ -331,7 +332,11 @@ double cvt_fill(const TriangleMesh& mesh, const InsideTest& inside, double volum
       if ((p - c).squaredNorm() < best) best = (p - c).squaredNorm(), at = p;
     c = at;
   }
-  // Common radius: the union covers as many grid points as lie inside the mesh.
+  // Common radius: the union covers as many points as lie inside the mesh, counted on a fresh
+  // stratified set (the centres were fitted to the first one, which would bias r low).
+  all.clear();
+  interior.clear();
+  stratified(o.seed + 3, all, interior);
   const CentreGrid grid(centres, cell);
   std::vector<double> nearest(all.size());
   for (std::size_t s = 0; s < all.size(); ++s) nearest[s] = std::sqrt(grid.nearest(all[s]).second);

@@ -8,7 +8,7 @@
 // generated as an open triangle mesh (half_ellipsoid_mesh) and filled by geometry::fill_shell
 // with the half-space z >= r (no sphere crosses the split plane, so the two halves never
 // overlap); the centres are then moved radially from the mesh's facets onto the exact
-// ellipsoid (a few micrometres). See docs/plant.md §1 and docs/cad-fill.md.
+// ellipsoid (below a micrometre). See docs/plant.md §1 and docs/cad-fill.md.
 //
 // Grain: a closed ellipsoid mesh filled by geometry::fill_solid with the axis method (a chain
 // of spheres along the long axis whose radii are those of the round section of the same
