@@ -184,7 +184,7 @@ struct Builder {
     t.bonds.push_back({a, b, type});
   }
   std::uint32_t add(Organ organ, int instance, int half, const Vec3& x, double r) {
-    t.spheres.push_back({organ, instance, half, -1, x, r, organ_name(organ)});
+    t.spheres.push_back({organ, instance, half, x, r, organ_name(organ)});
     return static_cast<std::uint32_t>(t.spheres.size() - 1);
   }
   // Pairs of one organ instance closer than factor (ri + rj).

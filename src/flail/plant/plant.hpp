@@ -74,10 +74,10 @@ struct PlantSphere {
   Organ organ = Organ::stem;
   int instance = 0;   // grain / glume: spikelet index 0..n-1; stem, rachis: 0
   int half = -1;      // glume: 0 (z' > 0 in the glume frame) or 1; other organs: -1
-  int body = -1;      // rigid body label (rigid grains: the spikelet index); -1: a free sphere
   Vec3 position = Vec3::Zero();
   double radius = 0.0;
   std::string material;
+  int body = -1;      // rigid body label (rigid grains: the spikelet index); -1: a free sphere
 };
 
 struct PlantBond {
