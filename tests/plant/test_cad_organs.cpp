@@ -132,7 +132,7 @@ TEST(RigidGrains, TemplateVersion2KeepsBodyLabels) {
 }
 
 // A rigid-grain plant from a template file in a scenario: 28 rigid bodies, glume-grain bonds on
-// member spheres; it falls onto a plate, nothing breaks, every grain stays rigid, and the run is
+// member spheres; standing on its stem 20 um above a plate at 0.5 m/s, it lands, nothing breaks, every grain stays rigid, and the run is
 // bitwise identical on 1 and 2 threads.
 TEST(RigidGrains, PlantFromTemplateDropsOntoPlate) {
   const fs::path dir = fs::path(::testing::TempDir()) / "flail_rigid_grains";
@@ -142,7 +142,7 @@ TEST(RigidGrains, PlantFromTemplateDropsOntoPlate) {
   }
   const std::string yaml = R"(name: rigid-grain-drop
 walls:
-  - {type: plane, material: steel, point_m: [0, 0, -0.003]}
+  - {type: plane, material: steel, point_m: [0, 0, -0.00002]}
 plants:
   - {template: plant.json, count: 1, velocity_m_s: [0, 0, -0.5]}
 )";
@@ -169,7 +169,12 @@ plants:
     };
     const std::vector<double> before = distances();
     const double z0 = grain.state.position.z();
-    sim.run_steps(150);
+    std::size_t wall_contacts = 0;  // the stem's foot lands after ~30 steps
+    for (int chunk = 0; chunk < 6; ++chunk) {
+      sim.run_steps(50);
+      wall_contacts = std::max(wall_contacts, sim.statistics().wall_contacts);
+    }
+    EXPECT_GT(wall_contacts, 0u);
     EXPECT_EQ(sim.bonds().size(), formed);  // nothing breaks
     const std::vector<double> after = distances();
     for (std::size_t k = 0; k < before.size(); ++k) EXPECT_NEAR(after[k], before[k], 1e-12 * before[k]);
