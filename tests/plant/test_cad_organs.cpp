@@ -115,6 +115,7 @@ TEST(RigidGrains, TemplateVersion2KeepsBodyLabels) {
   const PlantTemplate back = read_template_json(text, "rigid.json");
   for (std::size_t i = 0; i < back.spheres.size(); ++i) EXPECT_EQ(back.spheres[i].body, coarse(GrainModel::rigid).spheres[i].body);
   EXPECT_EQ(write_template_json(back), text);
+  EXPECT_NE(plant_vtp(back).find("Name=\"body\""), std::string::npos);  // colour by body in ParaView
   // Bonded plants stay version 1 (readable by older flail).
   EXPECT_NE(write_template_json(coarse(GrainModel::bonded)).find("\"format_version\": 1"), std::string::npos);
   // Body labels in a version 1 file, or a body spanning two organs, are refused.

@@ -285,6 +285,8 @@ std::string plant_vtp(const PlantTemplate& t) {
   for (const auto& s : t.spheres) out += fmt::format("{}\n", s.instance);
   out += "</DataArray>\n<DataArray type=\"Int32\" Name=\"half\" format=\"ascii\">\n";
   for (const auto& s : t.spheres) out += fmt::format("{}\n", s.half);
+  out += "</DataArray>\n<DataArray type=\"Int32\" Name=\"body\" format=\"ascii\">\n";
+  for (const auto& s : t.spheres) out += fmt::format("{}\n", s.body);
   out += "</DataArray>\n<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
   for (const auto& s : t.spheres) out += fmt::format("{:.9g}\n", s.radius);
   out += "</DataArray>\n</PointData>\n<CellData Scalars=\"bond_type\">\n<DataArray type=\"Int32\" Name=\"bond_type\" format=\"ascii\">\n";

@@ -16,7 +16,7 @@ std::string write_template_json(const PlantTemplate& t);
 PlantTemplate read_template_json(const std::string& text, const std::string& source);
 PlantTemplate read_template_file(const std::string& path);  // throws InputError
 
-// VTK XML PolyData (ASCII): spheres as vertices (point data organ, instance, half, radius)
+// VTK XML PolyData (ASCII): spheres as vertices (point data organ, instance, half, body, radius)
 // and bonds as lines; cell data bond_type (index into t.bond_types; -1 for the vertices).
 std::string plant_vtp(const PlantTemplate& t);
 
