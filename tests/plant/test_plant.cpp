@@ -209,7 +209,7 @@ TEST(ShellFill, HalfGlumeCoverage) {
   EXPECT_NEAR(fill.area, M_PI * b * b * (1 + a / (b * e) * std::asin(e)), 1e-6 * fill.area);
   EXPECT_NEAR(fill.nominal_coverage, M_PI / (2 * std::sqrt(3.0)), 1e-12);
   EXPECT_GT(fill.measured_coverage, 0.75);
-  EXPECT_GT(fill.min_spacing_ratio, 0.6);  // measured 0.62 (tip crowding, docs/plant.md §7)
+  EXPECT_GT(fill.min_spacing_ratio, 0.6);  // measured 0.83 (docs/plant.md §1)
   for (const auto& c : fill.centres) {
     EXPECT_GE(c.z(), -1e-15);
     EXPECT_NEAR(c.x() * c.x() / (a * a) + (c.y() * c.y() + c.z() * c.z()) / (b * b), 1.0, 1e-9);

@@ -76,6 +76,7 @@ void add_plant_to_scenario(const PlantTemplate& plant, const Eigen::Isometry3d& 
       SphereSpec sphere;
       sphere.position = placement * s.position;
       sphere.radius = s.radius;
+      sphere.body = s.body;  // rigid grains: one body per grain (labels are per group)
       group.spheres.push_back(sphere);
       id_of[i] = static_cast<ParticleId>(next++);
     }
@@ -105,6 +106,13 @@ InsertTemplate make_insert_template(const PlantTemplate& plant, const std::strin
     if (take) keep.push_back(i);
   }
   if (keep.empty()) throw InputError(fmt::format("plant template has no spheres for the part '{}'", part));
+  // Factory copies carry no rigid-body labels yet: rigid grains would fall apart into loose
+  // spheres (they have no grain_internal bonds), so such templates are refused here.
+  for (std::size_t i : keep)
+    if (plant.spheres[i].body >= 0)
+      throw InputError(fmt::format("plant template ({} grains): factories cannot insert rigid bodies yet; build the template "
+                                   "with --grain-model bonded",
+                                   plant.grain_model));
   std::vector<long> local(plant.spheres.size(), -1);
   for (std::size_t k = 0; k < keep.size(); ++k) local[keep[k]] = static_cast<long>(k);
 
