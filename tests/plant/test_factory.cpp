@@ -18,22 +18,28 @@ using namespace flail;
 
 namespace {
 
-const plant::PlantTemplate& coarse_plant() {
-  static const plant::PlantTemplate t = [] {
+const plant::PlantTemplate& coarse_plant(bool rigid = false) {
+  static const plant::PlantTemplate bonded = [] {
     plant::PlantParameters p;
     p.fidelity = plant::Fidelity::coarse;
     return plant::build_plant(p);
   }();
-  return t;
+  static const plant::PlantTemplate rigid_grains = [] {
+    plant::PlantParameters p;
+    p.fidelity = plant::Fidelity::coarse;
+    p.grain_model = plant::GrainModel::rigid;
+    return plant::build_plant(p);
+  }();
+  return rigid ? rigid_grains : bonded;
 }
 
 // Glumes with grains poured into a box above a floor.
-Scenario glume_rain(std::uint64_t count, double end, Vec3 lower, Vec3 upper) {
+Scenario glume_rain(std::uint64_t count, double end, Vec3 lower, Vec3 upper, bool rigid = false) {
   Scenario s;
   s.name = "glume-rain";
   s.duration = 1.0;
   s.seed = 3;
-  plant::add_plant_definitions(coarse_plant(), s);
+  plant::add_plant_definitions(coarse_plant(rigid), s);
   WallSpec floor;
   floor.name = "floor";
   floor.type = "plane";
@@ -50,7 +56,7 @@ Scenario glume_rain(std::uint64_t count, double end, Vec3 lower, Vec3 upper) {
   f.upper = upper;
   f.velocity = Vec3(0.5, 0, -1.0);
   f.orientation = "random";
-  f.resolved = plant::make_insert_template(coarse_plant(), f.part);
+  f.resolved = plant::make_insert_template(coarse_plant(rigid), f.part);
   s.factories.push_back(f);
   return s;
 }
@@ -171,9 +177,35 @@ TEST(Factory, BitwiseIdenticalOnOneAndTwoThreads) {
   EXPECT_TRUE(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)) == 0);
 }
 
-TEST(Factory, ResumedRunMatchesTheUninterruptedOne) {
+TEST(Factory, RigidGrainsBecomeOneBodyPerCopy) {
+  omp_set_num_threads(1);
+  Simulation sim(glume_rain(3, 1e-9, Vec3(-0.03, -0.03, 0), Vec3(0.03, 0.03, 0.02), true));
+  sim.step();
+  ASSERT_EQ(sim.factory_status()[0].placed, 3u);
+  ASSERT_EQ(sim.rigid_bodies().size(), 3u);
+  const plant::PlantTemplate& t = coarse_plant(true);
+  const double grain_mass = plant::organ_mass(t, plant::Organ::grain, 0);
+  for (const auto& b : sim.rigid_bodies()) {
+    EXPECT_EQ(b.members.size(), 8u);
+    EXPECT_NEAR(b.mass, grain_mass, 2e-4 * grain_mass);
+  }
+  // The grain moves as one body: after some steps its members keep their distances.
+  const auto& body = sim.rigid_bodies()[1];
+  auto gap = [&] {
+    const auto i = static_cast<std::size_t>(sim.index_of(body.members.front()));
+    const auto j = static_cast<std::size_t>(sim.index_of(body.members.back()));
+    return (sim.particles().position[i] - sim.particles().position[j]).norm();
+  };
+  const double before = gap();
+  sim.run_steps(300);
+  EXPECT_NEAR(gap(), before, 1e-12);
+}
+
+class FactoryResume : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FactoryResume, ResumedRunMatchesTheUninterruptedOne) {
   omp_set_num_threads(2);
-  const Scenario s = glume_rain(8, 4e-4, Vec3(-0.03, -0.03, 0), Vec3(0.03, 0.03, 0.02));
+  const Scenario s = glume_rain(8, 4e-4, Vec3(-0.03, -0.03, 0), Vec3(0.03, 0.03, 0.02), GetParam());
   Simulation straight(s);
   straight.run_steps(500);
   Simulation first(s);
@@ -190,7 +222,10 @@ TEST(Factory, ResumedRunMatchesTheUninterruptedOne) {
   ASSERT_EQ(a.size(), b.size());
   EXPECT_TRUE(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
   EXPECT_EQ(second.bonds().size(), straight.bonds().size());
+  EXPECT_EQ(second.rigid_bodies().size(), straight.rigid_bodies().size());
 }
+
+INSTANTIATE_TEST_SUITE_P(BondedAndRigidGrains, FactoryResume, ::testing::Values(false, true));
 
 TEST(Factory, ScenarioKeysRoundTripAndBadInputIsNamed) {
   const std::string text = R"(name: f

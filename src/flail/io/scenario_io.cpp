@@ -276,6 +276,7 @@ std::vector<plant::PlantTemplate> load_plant_templates_of(const std::vector<Plan
     } else {
       plant::PlantParameters parameters;
       parameters.fidelity = plant::fidelity_from_name(spec.fidelity);
+      parameters.grain_model = plant::grain_model_from_name(spec.grain_model);
       parameters.thousand_grain_mass = spec.thousand_grain_mass_g * 1e-3;
       out.push_back(plant::build_plant(parameters));
     }
@@ -292,6 +293,8 @@ void read_plant_source(const YamlMap& m, const std::string& file, PlantSpec& p) 
     p.template_file = (std::filesystem::path(file).parent_path() / p.template_file).string();
   }
   p.fidelity = m.choice("fidelity", "coarse", {"full", "medium", "coarse"});
+  p.grain_model = m.choice("grain_model", "bonded", {"bonded", "rigid"});
+  if (!p.template_file.empty() && m.has("grain_model")) m.fail("grain_model", "a template file has its own grain model; give it when building the template (flail plant build --grain-model)");
   p.thousand_grain_mass_g = m.number("thousand_grain_mass_g", 48.5, Range::positive());
 }
 
@@ -443,7 +446,7 @@ void emit_threshing(YAML::Emitter& e, const ThreshingSpec& t) {
   if (!t.plant.template_file.empty()) {
     e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(t.plant.template_file).string();
   } else {
-    e << YAML::Key << "fidelity" << YAML::Value << t.plant.fidelity << YAML::Key << "thousand_grain_mass_g" << YAML::Value
+    e << YAML::Key << "fidelity" << YAML::Value << t.plant.fidelity << YAML::Key << "grain_model" << YAML::Value << t.plant.grain_model << YAML::Key << "thousand_grain_mass_g" << YAML::Value
       << t.plant.thousand_grain_mass_g;
   }
   e << YAML::EndMap << YAML::Key << "plants" << YAML::Value << t.plants << YAML::Key << "feed_rate_kg_s" << YAML::Value << t.feed_rate
@@ -915,7 +918,7 @@ std::string write_scenario(const Scenario& s) {
     if (!p.template_file.empty()) {
       e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(p.template_file).string();
     } else {
-      e << YAML::Key << "fidelity" << YAML::Value << p.fidelity << YAML::Key << "thousand_grain_mass_g" << YAML::Value
+      e << YAML::Key << "fidelity" << YAML::Value << p.fidelity << YAML::Key << "grain_model" << YAML::Value << p.grain_model << YAML::Key << "thousand_grain_mass_g" << YAML::Value
         << p.thousand_grain_mass_g;
     }
     e << YAML::Key << "count" << YAML::Value << p.count << YAML::Key << "origin_m" << YAML::Value;
@@ -934,7 +937,7 @@ std::string write_scenario(const Scenario& s) {
     if (!f.plant.template_file.empty()) {
       e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(f.plant.template_file).string();
     } else {
-      e << YAML::Key << "fidelity" << YAML::Value << f.plant.fidelity << YAML::Key << "thousand_grain_mass_g" << YAML::Value
+      e << YAML::Key << "fidelity" << YAML::Value << f.plant.fidelity << YAML::Key << "grain_model" << YAML::Value << f.plant.grain_model << YAML::Key << "thousand_grain_mass_g" << YAML::Value
         << f.plant.thousand_grain_mass_g;
     }
     e << YAML::EndMap << YAML::Key << "part" << YAML::Value << f.part;

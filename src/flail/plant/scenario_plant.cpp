@@ -106,13 +106,6 @@ InsertTemplate make_insert_template(const PlantTemplate& plant, const std::strin
     if (take) keep.push_back(i);
   }
   if (keep.empty()) throw InputError(fmt::format("plant template has no spheres for the part '{}'", part));
-  // Factory copies carry no rigid-body labels yet: rigid grains would fall apart into loose
-  // spheres (they have no grain_internal bonds), so such templates are refused here.
-  for (std::size_t i : keep)
-    if (plant.spheres[i].body >= 0)
-      throw InputError(fmt::format("plant template ({} grains): factories cannot insert rigid bodies yet; build the template "
-                                   "with --grain-model bonded",
-                                   plant.grain_model));
   std::vector<long> local(plant.spheres.size(), -1);
   for (std::size_t k = 0; k < keep.size(); ++k) local[keep[k]] = static_cast<long>(k);
 
@@ -145,6 +138,7 @@ InsertTemplate make_insert_template(const PlantTemplate& plant, const std::strin
     ts.kind = static_cast<std::int32_t>(s.organ);
     ts.instance = s.instance;
     ts.part = s.half;
+    ts.body = s.body;  // rigid grains: one body per grain in each copy
     lo = lo.cwiseMin(ts.position - Vec3::Constant(s.radius));
     hi = hi.cwiseMax(ts.position + Vec3::Constant(s.radius));
     t.spheres.push_back(ts);
