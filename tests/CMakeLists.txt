@@ -16,6 +16,8 @@ flail_test(verification_tests verification/test_impact.cpp verification/test_rol
            verification/test_bonds_loop.cpp)
 flail_test(cli_tests cli/test_cli.cpp)
 add_dependencies(cli_tests flail)
+flail_test(thresh_tests thresh/test_threshing.cpp)
+add_dependencies(thresh_tests flail)
 
 add_subdirectory(doe)
 foreach(dir geometry bond plant)

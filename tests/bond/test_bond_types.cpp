@@ -56,8 +56,11 @@ TEST(BondType, MessagesNameTheParameterAndRange) {
   t.shear_stiffness_per_area = std::nan("");
   EXPECT_NE(message_of(t).find("shear_stiffness_per_area"), std::string::npos);
   t = stem();
-  t.critical_shear_stress = 0;
+  t.critical_shear_stress = std::nan("");
   EXPECT_NE(message_of(t).find("critical_shear_stress"), std::string::npos);
+  t = stem();
+  t.critical_shear_stress = 0;  // zero strength: allowed, breaks at its first pass
+  EXPECT_EQ(message_of(t), "");
   t = stem();
   t.critical_normal_stress = -5;
   EXPECT_NE(message_of(t).find("critical_normal_stress"), std::string::npos);

@@ -338,3 +338,18 @@ TEST(ParallelBond, RigidRotationLeavesStressesUnchanged) {
   std::printf("rigid turn: worst stress change %.2e, stored shear force direction error %.2e\n", worst,
               shear_error);
 }
+
+TEST(ParallelBond, ZeroStrengthBreaksAtTheFirstPassEvenUnloaded) {
+  BondParameters p = params();
+  p.critical_normal_stress = 0.0;
+  BondPair k = pair_along(Vec3::UnitX(), 2 * radius);
+  BondState st = form_bond(k.position_i, k.position_j);
+  EXPECT_EQ(parallel_bond(p, k, 1e-6, st).failure, BondFailure::normal);  // no load at all
+  p = params();
+  p.critical_shear_stress = 0.0;
+  st = form_bond(k.position_i, k.position_j);
+  EXPECT_EQ(parallel_bond(p, k, 1e-6, st).failure, BondFailure::shear);
+  p = params();  // positive strength, unloaded: intact
+  st = form_bond(k.position_i, k.position_j);
+  EXPECT_EQ(parallel_bond(p, k, 1e-6, st).failure, BondFailure::none);
+}

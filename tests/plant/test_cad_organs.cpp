@@ -106,9 +106,13 @@ TEST(RigidGrains, OneBodyPerGrainNoInternalBondsSameMasses) {
   // The grain keeps its mass as a rigid body: density x union volume (overlaps once).
   for (int k = 0; k < 28; k += 9) EXPECT_NEAR(organ_mass(rigid, Organ::grain, k), 48.5e-6, 1e-9 * 48.5e-6) << k;
   for (const Organ o : {Organ::stem, Organ::rachis, Organ::glume}) EXPECT_EQ(organ_mass(rigid, o), organ_mass(bonded, o));
-  // Factories do not carry body labels yet: a rigid-grain template is refused, not split up.
-  EXPECT_THROW(make_insert_template(rigid, "glume_with_grain"), InputError);
-  EXPECT_NO_THROW(make_insert_template(bonded, "glume_with_grain"));
+  // Factory templates keep the body labels (one rigid body per grain) and the union mass.
+  const InsertTemplate part = make_insert_template(rigid, "glume_with_grain");
+  std::size_t members = 0;
+  for (const auto& s : part.spheres) members += s.body >= 0 ? 1u : 0u;
+  EXPECT_EQ(members, 8u);
+  EXPECT_NEAR(part.mass, organ_mass(rigid, Organ::grain, 0) + organ_mass(rigid, Organ::glume, 0), 1e-12);
+  for (const auto& s : make_insert_template(bonded, "glume_with_grain").spheres) EXPECT_LT(s.body, 0);
 }
 
 TEST(RigidGrains, TemplateVersion2KeepsBodyLabels) {

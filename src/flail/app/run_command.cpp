@@ -353,6 +353,7 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
   std::string status = "completed";
+  bool estimated = false;
   try {
     if (!setup.resumed) writer.record(sim);
     while (sim.step_count() < stop_at) {
@@ -360,6 +361,23 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
       for (std::uint64_t s = 0; s < chunk; ++s) {
         sim.step();
         if (!options.quiet && (s & 63) == 0) progress.update(sim.time(), sim.statistics().contacts);
+        if (!options.quiet && !estimated && sim.step_count() - first_step >= std::min<std::uint64_t>(32, stop_at - first_step)) {
+          // The first steps' rate, scaled to the particles the run will hold once every
+          // factory has fed (the progress lines then refine the estimate).
+          estimated = true;
+          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const double done = static_cast<double>(sim.step_count() - first_step);
+          const double rate = elapsed > 0 ? static_cast<double>(sim.particles().size()) * done / elapsed : 0.0;
+          double full = static_cast<double>(sim.initial_particle_count());
+          for (std::size_t f = 0; f < scenario.factories.size(); ++f)
+            full += static_cast<double>(sim.factory_status()[f].planned * scenario.factories[f].resolved.spheres.size());
+          const double left = static_cast<double>(total_steps - sim.step_count());
+          const double seconds = rate > 0 ? left * std::max(full, static_cast<double>(sim.particles().size())) / rate : 0.0;
+          fmt::print("  estimate             {:.3g} particle-steps/s on the first steps; at full feed {:.0f} spheres; "
+                     "estimated wall time {} for the {} steps left\n",
+                     rate, full, io::format_duration(seconds), total_steps - sim.step_count());
+          std::fflush(stdout);
+        }
       }
       const bool at_output = sim.step_count() % steps_per_output == 0 || sim.step_count() == total_steps;
       if (at_output) writer.record(sim);

@@ -20,7 +20,7 @@ void require(bool ok, const BondType& t, const char* parameter, double value, co
 }
 
 bool positive_finite(double x) { return std::isfinite(x) && x > 0.0; }
-bool positive_or_infinite(double x) { return !std::isnan(x) && x > 0.0; }
+bool non_negative_or_infinite(double x) { return !std::isnan(x) && x >= 0.0; }
 
 // Critical step of an oscillator of angular frequency w with damping ratio zeta, integrated by
 // central differences (Belytschko, Liu & Moran, Nonlinear Finite Elements, §6.2).
@@ -37,10 +37,10 @@ void validate(const BondType& t) {
           t.normal_stiffness_per_area, "a finite value > 0 (typical 1e8 to 1e12)");
   require(positive_finite(t.shear_stiffness_per_area), t, "shear_stiffness_per_area (N/m^3)",
           t.shear_stiffness_per_area, "a finite value > 0 (typical 0.3 to 1 times the normal one)");
-  require(positive_or_infinite(t.critical_normal_stress), t, "critical_normal_stress (Pa)",
-          t.critical_normal_stress, "> 0 (inf for a bond that never breaks)");
-  require(positive_or_infinite(t.critical_shear_stress), t, "critical_shear_stress (Pa)",
-          t.critical_shear_stress, "> 0 (inf for a bond that never breaks)");
+  require(non_negative_or_infinite(t.critical_normal_stress), t, "critical_normal_stress (Pa)",
+          t.critical_normal_stress, ">= 0 (0: breaks at its first pass; inf: never breaks)");
+  require(non_negative_or_infinite(t.critical_shear_stress), t, "critical_shear_stress (Pa)",
+          t.critical_shear_stress, ">= 0 (0: breaks at its first pass; inf: never breaks)");
   const bool absolute = t.bonded_disk_radius != 0.0;
   const bool scaled = t.bonded_disk_scale != 0.0;
   if (absolute == scaled) {

@@ -58,6 +58,7 @@
 // and do not enter the stresses (a bond fails on its elastic load, as in P&C).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 
 #include "flail/core/types.hpp"
@@ -230,8 +231,11 @@ inline BondResult parallel_bond(const BondParameters& p, const BondPair& k, doub
   r.axial_force = axial_force;
   bond_stresses(p, sec, axial_force, state.shear_force.norm(), state.twisting_moment.norm(),
                 state.bending_moment.norm(), r.normal_stress, r.shear_stress);
-  const double normal_ratio = r.normal_stress / p.critical_normal_stress;
-  const double shear_ratio = r.shear_stress / p.critical_shear_stress;
+  // A strength of 0 means the bond breaks at its first pass (the "zero strength" limit).
+  const double normal_ratio = p.critical_normal_stress > 0.0 ? r.normal_stress / p.critical_normal_stress
+                                                             : std::numeric_limits<double>::infinity();
+  const double shear_ratio = p.critical_shear_stress > 0.0 ? r.shear_stress / p.critical_shear_stress
+                                                           : std::numeric_limits<double>::infinity();
   if (normal_ratio >= 1.0 || shear_ratio >= 1.0) {
     r.failure = normal_ratio >= shear_ratio ? BondFailure::normal : BondFailure::shear;
     return r;  // a broken bond carries nothing

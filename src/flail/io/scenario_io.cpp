@@ -118,8 +118,8 @@ std::vector<bond::BondType> read_bond_types(const YamlMap& root) {
     t.name = m.text("name");
     t.normal_stiffness_per_area = m.number("normal_stiffness_per_area_n_m3", Range::positive());
     t.shear_stiffness_per_area = m.number("shear_stiffness_per_area_n_m3", Range::positive());
-    t.critical_normal_stress = m.number("critical_normal_stress_pa", Range::positive());
-    t.critical_shear_stress = m.number("critical_shear_stress_pa", Range::positive());
+    t.critical_normal_stress = m.number("critical_normal_stress_pa", Range::non_negative());  // 0: breaks at once
+    t.critical_shear_stress = m.number("critical_shear_stress_pa", Range::non_negative());
     if (m.has("bonded_disk_radius_m") == m.has("bonded_disk_scale")) {
       m.fail("bonded_disk_scale", "give exactly one of bonded_disk_radius_m (m, absolute) and bonded_disk_scale (-, times the smaller radius, in (0, 1])");
     }
@@ -499,7 +499,9 @@ Scenario read(const YamlMap& root) {
   for (const auto& m : root.list_of_maps("materials")) {
     Material mat;
     mat.name = m.text("name");
-    mat.density = m.number("density_kg_m3", Range::positive());
+    // Plant organ materials may leave the density out: the plant builder's sphere density
+    // (which keeps each organ's mass) is used; their stiffness can be overridden here.
+    mat.density = m.number("density_kg_m3", 0.0, Range::positive());
     mat.poisson_ratio = m.number("poisson_ratio", Range::open(-1.0, 0.5));
     mat.shear_modulus = m.number("shear_modulus_pa", Range::positive());
     m.reject_unknown_keys();
@@ -550,6 +552,18 @@ Scenario read(const YamlMap& root) {
     }
   }
   for (const auto& t : factory_templates) templates.push_back(t);  // their materials too
+  for (std::size_t k = 0; k < s.materials.size(); ++k) {
+    Material& mat = s.materials[k];
+    if (mat.density > 0.0) continue;
+    for (const auto& t : templates) {
+      for (const auto& tm : t.materials) {
+        if (tm.name == mat.name) mat.density = tm.density;
+      }
+    }
+    if (!(mat.density > 0.0)) {
+      root.list_of_maps("materials")[k].fail("density_kg_m3", "required key is missing; expected a value in (0, inf) (only the materials of plant organs take their density from the plant)");
+    }
+  }
   for (const auto& t : templates) {
     for (const auto& mat : t.materials) {
       bool known = false;

@@ -38,9 +38,11 @@ void add_plant_definitions(const PlantTemplate& plant, Scenario& scenario) {
       continue;
     }
     const bool organ_material = std::any_of(plant.spheres.begin(), plant.spheres.end(), [&](const PlantSphere& s) { return s.material == m.name; });
-    if (organ_material && (it->density != m.density || it->poisson_ratio != m.poisson_ratio || it->shear_modulus != m.shear_modulus))
-      throw InputError(fmt::format("plant: the scenario already has a material '{}' with other values (density {:g} kg/m^3, "
-                                   "the plant's {:g}); rename one of them",
+    // The scenario may override an organ's stiffness (poisson_ratio, shear_modulus_pa) by
+    // name, not its density: the builder's sphere density keeps the organ's mass.
+    if (organ_material && it->density != m.density)
+      throw InputError(fmt::format("plant: the scenario already has a material '{}' with another density ({:g} kg/m^3, "
+                                   "the plant's {:g}); leave density_kg_m3 out to take the plant's, or rename the material",
                                    m.name, it->density, m.density));
   }
   for (const auto& i : plant.interactions) {
@@ -147,8 +149,16 @@ InsertTemplate make_insert_template(const PlantTemplate& plant, const std::strin
   for (auto& ts : t.spheres) {
     ts.position -= mid;
     t.bounding_radius = std::max(t.bounding_radius, ts.position.norm() + ts.radius);
-    const auto m = std::find_if(plant.materials.begin(), plant.materials.end(), [&](const Material& x) { return x.name == ts.material; });
-    if (m != plant.materials.end()) t.mass += m->density * 4.0 / 3.0 * pi * ts.radius * ts.radius * ts.radius;
+  }
+  // Mass from the organ masses (a rigid grain weighs the union of its spheres, not their sum).
+  if (part == "plant") {
+    for (int o = 0; o < organ_count; ++o) t.mass += organ_mass(plant, static_cast<Organ>(o));
+  } else if (part == "glume_with_grain") {
+    t.mass = organ_mass(plant, Organ::grain, 0) + organ_mass(plant, Organ::glume, 0);
+  } else if (part == "half_glume") {
+    t.mass = organ_mass(plant, Organ::glume, 0, 0);
+  } else {
+    t.mass = organ_mass(plant, Organ::grain, 0);
   }
   for (const auto& b : plant.bonds) {
     if (local[b.a] < 0 || local[b.b] < 0) continue;
