@@ -18,7 +18,7 @@ flail_test(cli_tests cli/test_cli.cpp)
 add_dependencies(cli_tests flail)
 
 add_subdirectory(doe)
-foreach(dir geometry bond plant)
+foreach(dir geometry bond plant calib)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -28,3 +28,6 @@ file(READ ${PROJECT_SOURCE_DIR}/scenarios/default.yaml FLAIL_DEFAULT_SCENARIO)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/default.yaml)
 configure_file(io/default_scenario.hpp.in ${PROJECT_BINARY_DIR}/generated/flail/io/default_scenario.hpp @ONLY)
 target_include_directories(flail_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
+
+# Calibration rigs and campaigns (uses the core and the DOE library).
+add_subdirectory(calib)

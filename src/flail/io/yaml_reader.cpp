@@ -213,6 +213,64 @@ std::vector<std::uint64_t> YamlMap::list_of_integers(const std::string& key) con
   return out;
 }
 
+namespace {
+
+double element_number(const YAML::Node& e, const std::string& where, const std::string& path, Range range) {
+  double x = 0.0;
+  if (!e.IsScalar() || !YAML::convert<double>::decode(e, x) || !std::isfinite(x))
+    throw InputError(fmt::format("{}: {}: expected a number in {}, got {}", where, path, range.describe(), kind_of(e)));
+  if (!range.contains(x))
+    throw InputError(fmt::format("{}: {}: {} is out of range; expected a value in {}", where, path, e.Scalar(), range.describe()));
+  return x;
+}
+
+}  // namespace
+
+std::vector<double> YamlMap::list_of_numbers(const std::string& key, Range range) const {
+  std::vector<double> out;
+  const YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return out;
+  if (!v.IsSequence()) fail(key, fmt::format("expected a list of numbers in {}, got {}", range.describe(), kind_of(v)));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out.push_back(element_number(v[i], where(v[i]), fmt::format("{}[{}]", key_path(key), i), range));
+  return out;
+}
+
+std::vector<std::vector<double>> YamlMap::list_of_number_lists(const std::string& key, Range range) const {
+  std::vector<std::vector<double>> out;
+  const YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return out;
+  if (!v.IsSequence()) fail(key, fmt::format("expected a list of lists of numbers, got {}", kind_of(v)));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string p = fmt::format("{}[{}]", key_path(key), i);
+    if (!v[i].IsSequence()) throw InputError(fmt::format("{}: {}: expected a list of numbers, got {}", where(v[i]), p, kind_of(v[i])));
+    std::vector<double> row;
+    for (std::size_t j = 0; j < v[i].size(); ++j)
+      row.push_back(element_number(v[i][j], where(v[i][j]), fmt::format("{}[{}]", p, j), range));
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+std::vector<std::vector<std::string>> YamlMap::list_of_text_lists(const std::string& key) const {
+  std::vector<std::vector<std::string>> out;
+  const YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) return out;
+  if (!v.IsSequence()) fail(key, fmt::format("expected a list of lists of names, got {}", kind_of(v)));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string p = fmt::format("{}[{}]", key_path(key), i);
+    if (!v[i].IsSequence()) throw InputError(fmt::format("{}: {}: expected a list of names, got {}", where(v[i]), p, kind_of(v[i])));
+    std::vector<std::string> row;
+    for (std::size_t j = 0; j < v[i].size(); ++j) {
+      if (!v[i][j].IsScalar())
+        throw InputError(fmt::format("{}: {}[{}]: expected a name, got {}", where(v[i][j]), p, j, kind_of(v[i][j])));
+      row.push_back(v[i][j].Scalar());
+    }
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
 void YamlMap::reject_unknown_keys() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {

@@ -51,6 +51,10 @@ class YamlMap {
   std::vector<YamlMap> list_of_maps(const std::string& key) const;  // missing key: empty
   std::vector<std::string> list_of_text(const std::string& key) const;
   std::vector<std::uint64_t> list_of_integers(const std::string& key) const;
+  // Missing key: empty. Each element checked against `range`; messages name key[i] (and [j]).
+  std::vector<double> list_of_numbers(const std::string& key, Range range) const;
+  std::vector<std::vector<double>> list_of_number_lists(const std::string& key, Range range) const;
+  std::vector<std::vector<std::string>> list_of_text_lists(const std::string& key) const;
 
   // Throws InputError naming the first key that was never read.
   void reject_unknown_keys() const;

@@ -1,0 +1,449 @@
+#include "flail/calib/rigs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "flail/core/error.hpp"
+#include "flail/core/rng.hpp"
+#include "flail/io/scenario_io.hpp"
+#include "flail/sim/simulation.hpp"
+
+namespace flail::calib {
+
+namespace {
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+constexpr double deg = pi / 180.0;
+
+bool has_material(const Scenario& s, const std::string& name) {
+  return std::any_of(s.materials.begin(), s.materials.end(), [&](const Material& m) { return m.name == name; });
+}
+
+// Scenario skeleton: time step, gravity, materials and interactions of the campaign.
+Scenario base_scenario(const RigSpec& spec, std::uint64_t seed, const std::string& name) {
+  Scenario s;
+  s.name = name;
+  s.source = "<calibration rig " + spec.rig + ">";
+  s.seed = seed;
+  s.time_step = spec.physics.time_step;
+  s.rayleigh_fraction = spec.physics.rayleigh_fraction;
+  s.rolling_model = spec.physics.rolling_model;
+  s.gravity = spec.physics.gravity;
+  s.materials = spec.physics.materials;
+  s.interactions = spec.physics.interactions;
+  s.write_vtk = false;
+  s.checkpoint_every = 0;
+  return s;
+}
+
+void ensure_steel(Scenario& s, const std::string& name) {
+  if (has_material(s, name)) return;
+  if (name != "steel") throw InputError(fmt::format("rig: material '{}' is not defined (add it to the campaign's materials)", name));
+  s.materials.push_back(q235_steel());
+}
+
+// Place specimens; a single-sphere specimen is a plain sphere (no rigid body).
+void place(const Specimen& sp, const std::vector<Eigen::Isometry3d>& poses, Scenario& s) {
+  add_specimens(sp, poses, s);
+  if (sp.spheres.size() == 1)
+    for (auto& x : s.groups.back().spheres) x.body = -1;
+}
+
+// Positions of one specimen's spheres and its centre of mass in a running simulation.
+struct Tracker {
+  const Simulation& sim;
+  std::size_t per = 1;     // spheres per specimen (ids k*per .. k*per + per - 1)
+  std::size_t base = 0;    // id of the first specimen sphere
+  bool rigid = false;
+  Vec3 centre(std::size_t k) const {
+    if (rigid) return sim.rigid_bodies()[k].state.position;
+    return sim.particles().position[static_cast<std::size_t>(sim.index_of(base + k * per))];
+  }
+  Vec3 velocity(std::size_t k) const {
+    if (rigid) return sim.rigid_bodies()[k].state.velocity;
+    return sim.velocity(static_cast<std::size_t>(sim.index_of(base + k * per)));
+  }
+  double lowest(std::size_t k) const {
+    double z = 1e300;
+    const auto& p = sim.particles();
+    for (std::size_t j = 0; j < per; ++j) {
+      const auto i = static_cast<std::size_t>(sim.index_of(base + k * per + j));
+      z = std::min(z, p.position[i].z() - p.radius[i]);
+    }
+    return z;
+  }
+};
+
+Tracker tracker_for(const Simulation& sim, const Specimen& sp) {
+  return Tracker{sim, sp.spheres.size(), 0, sp.spheres.size() > 1};
+}
+
+Eigen::Isometry3d pose_of(const Eigen::Matrix3d& rotation, const Vec3& translation) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.linear() = rotation;
+  p.translation() = translation;
+  return p;
+}
+
+// --- bounce -------------------------------------------------------------------------
+
+Scenario bounce_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp) {
+  const BounceSettings& b = spec.bounce;
+  if (!(b.drop_height > 0.0)) throw InputError("bounce: drop height must be > 0");
+  Scenario s = base_scenario(spec, seed, "bounce");
+  const Eigen::Matrix3d r = b.random_orientation ? random_rotation(seed) : Eigen::Matrix3d::Identity();
+  place(sp, {pose_of(r, Vec3(0, 0, b.drop_height - sp.lowest_point(r)))}, s);
+  ensure_steel(s, b.plate_material);
+  WallSpec plate;
+  plate.name = "plate";
+  plate.type = "plane";
+  plate.material = b.plate_material;
+  s.walls.push_back(plate);
+  const double fall = std::sqrt(2.0 * b.drop_height / spec.physics.gravity.norm());
+  s.duration = b.max_time > 0.0 ? b.max_time : 4.0 * fall;
+  s.output_interval = s.duration;
+  return s;
+}
+
+// --- incline ------------------------------------------------------------------------
+
+// Plate frame: downhill +x, across y, the plate's upper surface z = 0, centred at the
+// origin; the lower edge (the hinge) at x = L/2. Lab = rotation about +y through the hinge.
+Eigen::Isometry3d plate_tilt(const InclineSettings& in, double angle) {
+  const Vec3 hinge(0.5 * in.plate_length, 0, 0);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(hinge);
+  t.rotate(Eigen::AngleAxisd(angle, Vec3::UnitY()));
+  t.translate(-hinge);
+  return t;
+}
+
+Eigen::Matrix3d placement_rotation(const InclineSettings& in) {
+  if (in.placement == "longitudinal") return Eigen::Matrix3d::Identity();
+  if (in.placement == "transverse") return Eigen::AngleAxisd(0.5 * pi, Vec3::UnitZ()).toRotationMatrix();
+  throw InputError(fmt::format("incline: placement '{}' is not longitudinal or transverse", in.placement));
+}
+
+// Plate at `angle` while the specimens settle; with `tilting`, it then turns at the tilt
+// rate up to the maximum angle.
+Scenario incline_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp, double angle, bool tilting) {
+  const InclineSettings& in = spec.incline;
+  if (in.specimens < 1) throw InputError("incline: specimens must be >= 1");
+  if (!(in.tilt_rate > 0.0)) throw InputError("incline: tilt rate must be > 0");
+  Scenario s = base_scenario(spec, seed, tilting ? "incline_tilting" : fmt::format("incline_fixed_{:.4f}deg", angle / deg));
+  const Eigen::Matrix3d r = placement_rotation(in);
+  const Vec3 extent = sp.half_extent(r);
+  const double spacing = in.spacing > 0.0 ? in.spacing : 3.0 * extent.y();
+  if ((in.specimens - 1) * spacing + 2 * extent.y() > in.plate_width || 2 * extent.x() > 0.5 * in.plate_length)
+    throw InputError(fmt::format("incline: {} specimens {:.3g} mm apart do not fit on the {:.3g} x {:.3g} mm plate", in.specimens,
+                                 spacing * 1e3, in.plate_length * 1e3, in.plate_width * 1e3));
+  const Eigen::Isometry3d tilt = plate_tilt(in, angle);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 0; k < in.specimens; ++k) {
+    const Vec3 at(0.0, (k - 0.5 * (in.specimens - 1)) * spacing, in.drop_gap - sp.lowest_point(r));
+    poses.push_back(tilt * pose_of(r, at));
+  }
+  place(sp, poses, s);
+  ensure_steel(s, in.plate_material);
+  WallSpec plate;
+  plate.name = "plate";
+  plate.type = "mesh";
+  plate.material = in.plate_material;
+  plate.mesh.primitive = "plate";
+  plate.mesh.centre = tilt * Vec3::Zero();
+  plate.mesh.normal = tilt.linear() * Vec3::UnitZ();
+  plate.mesh.length_direction = tilt.linear() * Vec3::UnitX();
+  plate.mesh.length = in.plate_length;
+  plate.mesh.width = in.plate_width;
+  if (tilting) {
+    MotionSpec m;
+    m.kind = MotionSpec::Kind::rotation;
+    m.point = Vec3(0.5 * in.plate_length, 0, 0);
+    m.axis = Vec3::UnitY();
+    m.angular_velocity = in.tilt_rate;
+    m.start = in.settle_time;
+    m.stop = in.settle_time + std::max(0.0, in.max_angle - angle) / in.tilt_rate;
+    plate.mesh.motion.push_back(m);
+    s.duration = m.stop;
+  } else {
+    s.duration = in.settle_time + in.hold_time;
+  }
+  s.walls.push_back(plate);
+  s.output_interval = s.duration;
+  return s;
+}
+
+// --- accumulation -------------------------------------------------------------------
+
+Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp) {
+  const AccumulationSettings& a = spec.accumulation;
+  if (a.method != "cylinder")
+    throw InputError(fmt::format("accumulation: method '{}' is not implemented (only 'cylinder'; the funnel is a known gap)", a.method));
+  if (a.specimens < 1 || !(a.cylinder_radius > 0) || !(a.cylinder_height > 0) || !(a.lift_speed > 0))
+    throw InputError("accumulation: specimens, cylinder radius, height and lift speed must be > 0");
+  Scenario s = base_scenario(spec, seed, "accumulation");
+  const double rb = sp.bounding_radius();
+  const double pitch = a.fill_spacing > 0.0 ? a.fill_spacing : 2.4 * rb;
+  const double reach = a.cylinder_radius - 0.55 * pitch;
+  if (reach < 0.0) throw InputError("accumulation: the cylinder is narrower than one specimen");
+  // Square lattice of sites inside the cylinder, layer by layer, jittered and turned at random.
+  std::vector<Vec3> layer;
+  const int n = static_cast<int>(std::floor(reach / pitch));
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      if (std::hypot(i * pitch, j * pitch) <= reach) layer.emplace_back(i * pitch, j * pitch, 0.0);
+  Rng rng(seed);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 0; static_cast<int>(poses.size()) < a.specimens; ++k) {
+    for (const Vec3& site : layer) {
+      if (static_cast<int>(poses.size()) == a.specimens) break;
+      const double jitter = 0.08 * pitch;
+      const Vec3 at = site + Vec3(rng.uniform(-jitter, jitter), rng.uniform(-jitter, jitter), (k + 0.5) * pitch + 0.02 * pitch);
+      const Eigen::Matrix3d r = sp.spheres.size() > 1 ? random_rotation(seed * 1000003ULL + poses.size()) : Eigen::Matrix3d::Identity();
+      poses.push_back(pose_of(r, at));
+    }
+  }
+  const double top = poses.back().translation().z() + rb;
+  if (top > a.cylinder_height)
+    throw InputError(fmt::format("accumulation: {} specimens stacked at a {:.3g} mm pitch reach {:.3g} mm, above the {:.3g} mm cylinder",
+                                 a.specimens, pitch * 1e3, top * 1e3, a.cylinder_height * 1e3));
+  place(sp, poses, s);
+  ensure_steel(s, a.floor_material);
+  ensure_steel(s, a.cylinder_material);
+  WallSpec floor;
+  floor.name = "floor";
+  floor.type = "plane";
+  floor.point = Vec3(0, 0, a.image.floor);
+  floor.material = a.floor_material;
+  s.walls.push_back(floor);
+  WallSpec cyl;
+  cyl.name = "cylinder";
+  cyl.type = "mesh";
+  cyl.material = a.cylinder_material;
+  cyl.mesh.primitive = "cylinder";
+  cyl.mesh.base = Vec3(0, 0, a.image.floor);
+  cyl.mesh.axis = Vec3::UnitZ();
+  cyl.mesh.radius = a.cylinder_radius;
+  cyl.mesh.length = a.cylinder_height;
+  cyl.mesh.segments = a.cylinder_segments;
+  cyl.mesh.closed = false;
+  cyl.mesh.inward = true;
+  MotionSpec lift;
+  lift.kind = MotionSpec::Kind::translation;
+  lift.velocity = Vec3(0, 0, a.lift_speed);
+  lift.start = a.settle_time;
+  lift.stop = a.settle_time + 1.5 * a.cylinder_height / a.lift_speed;
+  cyl.mesh.motion.push_back(lift);
+  s.walls.push_back(cyl);
+  s.duration = a.settle_time + a.cylinder_height / a.lift_speed + a.rest_time;
+  s.output_interval = s.duration;
+  return s;
+}
+
+std::uint64_t steps_for(const Simulation& sim, double duration) {
+  return static_cast<std::uint64_t>(std::ceil(duration / sim.time_step()));
+}
+
+}  // namespace
+
+Material q235_steel() { return Material{"steel", 7850.0, 0.3, 7.9e10}; }
+
+std::vector<std::string> rig_outputs(const std::string& rig) {
+  if (rig == "bounce") return {"bounce_height_mm", "com_rebound_mm"};
+  if (rig == "incline") return {"critical_angle_deg"};
+  if (rig == "accumulation") return {"repose_angle_deg", "left_angle_deg", "right_angle_deg", "surface_fit_angle_deg", "pile_height_mm"};
+  throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", rig));
+}
+
+BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml) {
+  const Specimen sp = make_specimen(spec.specimen);
+  Scenario s = bounce_scenario(spec, seed, sp);
+  if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
+  Simulation sim(s);
+  const Tracker tr = tracker_for(sim, sp);
+  BounceResult out;
+  bool touched = false, separated = false;
+  double com_at_contact = 0.0, max_gap = 0.0, max_com = -1e300;
+  const std::uint64_t steps = steps_for(sim, s.duration);
+  const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(1e-3 / sim.time_step()));
+  if (trace_csv) *trace_csv = "time_s,lowest_point_gap_mm,centre_of_mass_z_mm\n";
+  for (std::uint64_t n = 0; n < steps; ++n) {
+    sim.step();
+    const double gap = tr.lowest(0);
+    const Vec3 com = tr.centre(0);
+    if (trace_csv && (n % trace_every == 0)) *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g}\n", sim.time(), gap * 1e3, com.z() * 1e3);
+    if (!touched) {
+      if (gap <= 0.0) {
+        touched = true;
+        out.first_contact_time = sim.time();
+        com_at_contact = com.z();
+      }
+      continue;
+    }
+    if (gap > 0.0) separated = true;
+    max_gap = std::max(max_gap, gap);
+    max_com = std::max(max_com, com.z());
+    // Back on the plate after the apex: the first rebound is complete.
+    if (separated && gap <= 0.0 && tr.velocity(0).z() < 0.0 && com.z() < max_com) {
+      out.returned = true;
+      break;
+    }
+  }
+  if (!touched) throw InputError(fmt::format("bounce: the specimen did not reach the plate within {:.3g} s", s.duration));
+  out.lowest_point_rebound = max_gap;
+  out.centre_of_mass_rebound = std::max(0.0, max_com - com_at_contact);
+  return out;
+}
+
+double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle) {
+  const Specimen sp = make_specimen(spec.specimen);
+  const Scenario s = incline_scenario(spec, seed, sp, angle, false);
+  Simulation sim(s);
+  const Tracker tr = tracker_for(sim, sp);
+  const auto n = static_cast<std::size_t>(spec.incline.specimens);
+  const Eigen::Isometry3d to_plate = plate_tilt(spec.incline, angle).inverse();
+  std::vector<Vec3> reference;
+  double largest = 0.0;
+  const std::uint64_t steps = steps_for(sim, s.duration);
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    sim.step();
+    if (sim.time() < spec.incline.settle_time) continue;
+    if (reference.empty())
+      for (std::size_t j = 0; j < n; ++j) reference.push_back(to_plate * tr.centre(j));
+    for (std::size_t j = 0; j < n; ++j) largest = std::max(largest, (to_plate * tr.centre(j) - reference[j]).norm());
+    if (largest > spec.incline.threshold) break;  // moving: no need to watch longer
+  }
+  return largest;
+}
+
+InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml) {
+  const InclineSettings& in = spec.incline;
+  const Specimen sp = make_specimen(spec.specimen);
+  InclineResult out;
+  if (in.mode == "bisection") {
+    if (!(in.bisection_low < in.bisection_high) || !(in.bisection_tolerance > 0.0))
+      throw InputError("incline: the bisection bracket needs low < high and a tolerance > 0");
+    if (scenario_yaml) *scenario_yaml = io::write_scenario(incline_scenario(spec, seed, sp, in.bisection_high, false));
+    if (trace_csv) *trace_csv = "run,angle_deg,displacement_mm,moved\n";
+    int runs = 0;
+    auto moved = [&](double angle) {
+      const double d = incline_displacement_at(spec, seed, angle);
+      ++runs;
+      if (trace_csv) *trace_csv += fmt::format("{},{:.6g},{:.6g},{}\n", runs, angle / deg, d * 1e3, d > in.threshold ? 1 : 0);
+      return d > in.threshold;
+    };
+    double lo = in.bisection_low, hi = in.bisection_high;
+    if (!moved(hi)) {
+      out.critical_angle = nan_value;
+    } else if (moved(lo)) {
+      out.critical_angle = lo;
+    } else {
+      while (hi - lo > in.bisection_tolerance) {
+        const double mid = 0.5 * (lo + hi);
+        (moved(mid) ? hi : lo) = mid;
+      }
+      out.critical_angle = 0.5 * (lo + hi);
+    }
+    out.runs = runs;
+    return out;
+  }
+  if (in.mode != "tilting") throw InputError(fmt::format("incline: mode '{}' is not tilting or bisection", in.mode));
+  const Scenario s = incline_scenario(spec, seed, sp, in.start_angle, true);
+  if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
+  Simulation sim(s);
+  const Tracker tr = tracker_for(sim, sp);
+  const Motion motion(s.walls.back().mesh.motion);
+  const auto n = static_cast<std::size_t>(in.specimens);
+  std::vector<Vec3> reference;
+  std::vector<double> still(n, in.start_angle);  // last angle with the displacement below the onset level
+  const std::uint64_t steps = steps_for(sim, s.duration);
+  const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.01 / sim.time_step()));
+  if (trace_csv) *trace_csv = "time_s,plate_angle_deg,largest_displacement_mm\n";
+  out.critical_angle = nan_value;
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    sim.step();
+    const double t = sim.time();
+    if (t < in.settle_time) continue;
+    const Eigen::Isometry3d to_plate = motion.pose(t).inverse();
+    if (reference.empty())
+      for (std::size_t j = 0; j < n; ++j) reference.push_back(to_plate * tr.centre(j));
+    const double angle = std::min(in.max_angle, in.start_angle + in.tilt_rate * std::max(0.0, t - in.settle_time));
+    double largest = 0.0;
+    int who = -1;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double d = (to_plate * tr.centre(j) - reference[j]).norm();
+      if (d <= in.onset_fraction * in.threshold) still[j] = angle;
+      if (d > largest) largest = d, who = static_cast<int>(j);
+    }
+    if (trace_csv && k % trace_every == 0) *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g}\n", t, angle / deg, largest * 1e3);
+    if (largest > in.threshold) {
+      // The first specimen past the threshold; its movement began when it last was still.
+      out.critical_angle = still[static_cast<std::size_t>(who)];
+      out.first_specimen = who;
+      break;
+    }
+  }
+  return out;
+}
+
+ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml) {
+  const Specimen sp = make_specimen(spec.specimen);
+  const Scenario s = accumulation_scenario(spec, seed, sp);
+  if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
+  Simulation sim(s);
+  const std::uint64_t steps = steps_for(sim, s.duration);
+  const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.02 / sim.time_step()));
+  if (trace_csv) *trace_csv = "time_s,cylinder_lift_mm,highest_top_mm,kinetic_energy_j\n";
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    sim.step();
+    if (trace_csv && k % trace_every == 0) {
+      const auto& p = sim.particles();
+      double top = -1e300;
+      for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
+      const EnergyReport e = sim.energy();
+      const double lift = std::clamp(sim.time() - spec.accumulation.settle_time, 0.0, 1.5 * spec.accumulation.cylinder_height / spec.accumulation.lift_speed) * spec.accumulation.lift_speed;
+      *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", sim.time(), lift * 1e3, top * 1e3, e.kinetic_translational + e.kinetic_rotational);
+    }
+  }
+  const auto& p = sim.particles();
+  std::vector<Vec3> positions(p.position.begin(), p.position.begin() + static_cast<long>(p.size()));
+  std::vector<double> radii(p.radius.begin(), p.radius.begin() + static_cast<long>(p.size()));
+  return measure_repose(positions, radii, spec.accumulation.image);
+}
+
+Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed) {
+  const Specimen sp = make_specimen(spec.specimen);
+  if (spec.rig == "bounce") return bounce_scenario(spec, seed, sp);
+  if (spec.rig == "incline") return incline_scenario(spec, seed, sp, spec.incline.start_angle, spec.incline.mode == "tilting");
+  if (spec.rig == "accumulation") return accumulation_scenario(spec, seed, sp);
+  throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", spec.rig));
+}
+
+RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder) {
+  RigOutcome out;
+  if (spec.rig == "bounce") {
+    const BounceResult b = run_bounce(spec, seed, &out.trace_csv, &out.scenario_yaml);
+    out.values = {{"bounce_height_mm", b.lowest_point_rebound * 1e3}, {"com_rebound_mm", b.centre_of_mass_rebound * 1e3}};
+    if (!b.returned) out.note = "the specimen had not come back to the plate at the end of the run";
+  } else if (spec.rig == "incline") {
+    const InclineResult r = run_incline(spec, seed, &out.trace_csv, &out.scenario_yaml);
+    out.values = {{"critical_angle_deg", r.critical_angle / deg}};
+    if (std::isnan(r.critical_angle)) out.note = "no specimen moved beyond the threshold within the angle range";
+  } else if (spec.rig == "accumulation") {
+    const ReposeMeasurement m = run_accumulation(spec, seed, &out.trace_csv, &out.scenario_yaml);
+    out.values = {{"repose_angle_deg", m.mean_angle / deg},
+                  {"left_angle_deg", m.left.valid() ? m.left.angle / deg : nan_value},
+                  {"right_angle_deg", m.right.valid() ? m.right.angle / deg : nan_value},
+                  {"surface_fit_angle_deg", m.surface_angle / deg},
+                  {"pile_height_mm", m.height * 1e3}};
+    if (!folder.empty()) write_repose_png(m, folder / "pile.png");
+  } else {
+    throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", spec.rig));
+  }
+  return out;
+}
+
+}  // namespace flail::calib

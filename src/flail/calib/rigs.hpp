@@ -1,0 +1,127 @@
+#pragma once
+// The virtual bench experiments of the study's §3 (docs/calibration.md §3): bounce,
+// inclined plate (tilting and bisection modes) and accumulation. Each rig builds its
+// scenario in code from a specimen, the campaign's materials and interactions, and its
+// settings (plain data with documented defaults), steps the Simulation and measures the
+// response as the bench does. SI units inside (angles in rad); outputs are named with
+// their units (mm, deg) for the results table.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "flail/calib/repose.hpp"
+#include "flail/calib/specimen.hpp"
+#include "flail/contact/rolling_friction.hpp"
+#include "flail/sim/scenario.hpp"
+
+namespace flail::calib {
+
+// What every rig takes from the campaign besides its own settings.
+struct RigPhysics {
+  std::vector<Material> materials;            // win over the specimen's and the defaults
+  std::vector<InteractionSpec> interactions;  // win over the specimen's
+  double rayleigh_fraction = 0.1;             // dt = fraction x Rayleigh time
+  double time_step = 0.0;                     // s; > 0 overrides rayleigh_fraction
+  contact::RollingModel rolling_model = contact::RollingModel::standard;
+  Vec3 gravity = Vec3(0, 0, -9.81);
+};
+
+// Q235 steel (physics.md §4): the plates, floor and cylinder unless the campaign says otherwise.
+Material q235_steel();
+
+struct BounceSettings {
+  double drop_height = 0.100;        // m, lowest point above the plate at release (study: 100 mm)
+  std::string plate_material = "steel";
+  bool random_orientation = true;    // a uniformly random orientation per repeat (seeded)
+  double max_time = 0.0;             // s; 0 = 4 x the free-fall time
+};
+
+struct InclineSettings {
+  std::string mode = "tilting";           // tilting | bisection
+  std::string placement = "longitudinal"; // longitudinal (long axis down the slope: sliding) | transverse (rolling)
+  int specimens = 5;                      // side by side across the plate
+  double spacing = 0.0;                   // m, centre to centre across the plate; 0 = 1.5 x the specimen width
+  double plate_length = 0.2, plate_width = 0.2;  // m
+  std::string plate_material = "steel";
+  double start_angle = 0.0;               // rad, plate angle while the specimens settle
+  double tilt_rate = 1.0 * pi / 180.0;    // rad/s about the lower edge
+  double max_angle = 60.0 * pi / 180.0;   // rad, tilting: give up beyond it
+  double settle_time = 0.05;              // s, before the tilt starts
+  double hold_time = 0.5;                 // s, bisection: observation at the fixed angle
+  double threshold = 0.5e-3;              // m, displacement relative to the plate that counts as moving
+  double onset_fraction = 0.1;            // tilting: the movement began when the displacement last
+                                          // was below this fraction of the threshold
+  double drop_gap = 0.05e-3;              // m, lowest point above the plate at release
+  double bisection_low = 0.0;             // rad, bisection bracket
+  double bisection_high = 45.0 * pi / 180.0;
+  double bisection_tolerance = 0.05 * pi / 180.0;  // rad, bracket width at the end
+};
+
+struct AccumulationSettings {
+  std::string method = "cylinder";        // cylinder (lifted); funnel: not implemented
+  int specimens = 300;
+  double cylinder_radius = 0.025, cylinder_height = 0.10;  // m
+  int cylinder_segments = 48;
+  std::string floor_material = "steel", cylinder_material = "steel";
+  double fill_spacing = 0.0;              // m, lattice pitch of the initial fill; 0 = 2.4 x bounding radius
+  double settle_time = 0.3;               // s, before the lift
+  double lift_speed = 0.05;               // m/s
+  double rest_time = 0.5;                 // s, after the cylinder has risen by its height
+  ReposeOptions image;
+};
+
+struct RigSpec {
+  std::string rig = "bounce";  // bounce | incline | accumulation
+  SpecimenSpec specimen;
+  RigPhysics physics;
+  BounceSettings bounce;
+  InclineSettings incline;
+  AccumulationSettings accumulation;
+};
+
+// Names of the values a rig reports, in order (columns of results.csv); the first is the
+// default response.
+std::vector<std::string> rig_outputs(const std::string& rig);
+
+struct RigOutcome {
+  std::vector<std::pair<std::string, double>> values;  // rig_outputs(rig) order
+  std::string trace_csv;       // time series of the tracked quantity
+  std::string scenario_yaml;   // the scenario run (the last one, for bisection)
+  std::string note;            // e.g. "no movement up to 60 deg" (value NaN)
+};
+
+// Runs the rig with `seed` (orientation, fill); writes extra files (pile.png) into
+// `folder` when it is not empty. Throws InputError on bad settings, DivergenceError when
+// the simulation blows up.
+RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder);
+
+// The pieces, for tests.
+struct BounceResult {
+  double lowest_point_rebound = 0.0;  // m: largest gap of the lowest point above the plate after the first impact
+  double centre_of_mass_rebound = 0.0;// m: rise of the centre of mass above its height at the first contact
+  double first_contact_time = 0.0;    // s
+  bool returned = false;              // came back to the plate (else max_time ended it)
+};
+BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr,
+                        std::string* scenario_yaml = nullptr);
+
+struct InclineResult {
+  double critical_angle = 0.0;  // rad (NaN if nothing moved)
+  int first_specimen = -1;
+  int runs = 1;                 // simulations (bisection: all tries)
+};
+InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr,
+                          std::string* scenario_yaml = nullptr);
+// One fixed-angle run (plate tilted from start_angle to `angle`, then held): the largest
+// displacement of any specimen relative to the plate after the settling time (m).
+double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle);
+
+ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr,
+                                   std::string* scenario_yaml = nullptr);
+
+// The scenario a rig runs (tilting mode for the incline), for `flail calibrate rig`.
+Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed);
+
+}  // namespace flail::calib

@@ -1,0 +1,103 @@
+// Verification of the calibration rigs against analytic thresholds (docs/calibration.md §6).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "flail/calib/rigs.hpp"
+
+using namespace flail;
+using namespace flail::calib;
+
+namespace {
+
+constexpr double deg = pi / 180.0;
+
+// A soft, light specimen material on steel: a long Rayleigh time keeps the runs short.
+RigSpec soft_rig(const std::string& rig, const Interaction& contact) {
+  RigSpec spec;
+  spec.rig = rig;
+  spec.physics.materials = {Material{"specimen", 1000.0, 0.3, 1.0e7}, q235_steel()};
+  spec.physics.interactions = {InteractionSpec{"specimen", "steel", contact}, InteractionSpec{"specimen", "specimen", contact}};
+  spec.specimen.material = "specimen";
+  return spec;
+}
+
+}  // namespace
+
+TEST(BounceRig, SingleSphereReboundsToRestitutionSquaredTimesHeight) {
+  // Tolerance 1 %: at 5 % of the Rayleigh time the restitution is within 0.3 % of its input.
+  for (double e : {0.4, 0.6}) {
+    RigSpec spec = soft_rig("bounce", Interaction{e, 0.5, 0.0});
+    spec.specimen.kind = "sphere";
+    spec.specimen.radius = 2e-3;
+    spec.physics.rayleigh_fraction = 0.05;
+    const BounceResult b = run_bounce(spec, 7);
+    const double expected = e * e * spec.bounce.drop_height;
+    std::printf("[measured] sphere e %.2f: e^2 H %.4f mm, lowest point %.4f mm, centre of mass %.4f mm\n", e, expected * 1e3,
+                b.lowest_point_rebound * 1e3, b.centre_of_mass_rebound * 1e3);
+    EXPECT_TRUE(b.returned);
+    EXPECT_NEAR(b.lowest_point_rebound / expected, 1.0, 0.01) << "e = " << e;
+    // For a sphere the lowest point and the centre of mass rise the same.
+    EXPECT_NEAR(b.centre_of_mass_rebound, b.lowest_point_rebound, 1e-3 * expected);
+  }
+}
+
+TEST(InclineRig, FlatBlockSlidesAtArctanStaticFriction) {
+  // Tolerance 0.5 deg on the angle, both modes; they agree within 0.3 deg.
+  const double mu = 0.5;
+  RigSpec spec = soft_rig("incline", Interaction{0.3, mu, 0.0});
+  spec.specimen.kind = "block";
+  spec.specimen.radius = 4e-3;
+  spec.incline.specimens = 1;
+  spec.incline.plate_length = 0.15;
+  spec.incline.plate_width = 0.1;
+  spec.incline.threshold = 0.2e-3;
+  spec.incline.start_angle = 24.0 * deg;
+  spec.incline.tilt_rate = 2.0 * deg;
+  spec.incline.settle_time = 0.05;
+  const double expected = std::atan(mu);
+  const InclineResult tilting = run_incline(spec, 1);
+  EXPECT_NEAR(tilting.critical_angle / deg, expected / deg, 0.5);
+
+  spec.incline.mode = "bisection";
+  spec.incline.bisection_low = 22.0 * deg;
+  spec.incline.bisection_high = 30.0 * deg;
+  spec.incline.bisection_tolerance = 0.1 * deg;
+  spec.incline.hold_time = 0.4;
+  const InclineResult bisection = run_incline(spec, 1);
+  std::printf("[measured] block mu_s %.2f: expected %.3f deg, tilting %.3f deg, bisection %.3f deg (%d runs)\n", mu, expected / deg,
+              tilting.critical_angle / deg, bisection.critical_angle / deg, bisection.runs);
+  EXPECT_NEAR(bisection.critical_angle / deg, expected / deg, 0.5);
+  EXPECT_NEAR(bisection.critical_angle / deg, tilting.critical_angle / deg, 0.3);
+  EXPECT_GT(bisection.runs, 5);
+}
+
+TEST(InclineRig, TransverseCylinderRollsAtArctanRollingFriction) {
+  // Tolerance 5 % on tan(theta) = mu_r, both modes.
+  const double mu_r = 0.05;
+  RigSpec spec = soft_rig("incline", Interaction{0.3, 0.8, mu_r});
+  spec.specimen.kind = "cylinder";
+  spec.specimen.radius = 4e-3;
+  spec.specimen.spheres = 4;
+  spec.incline.placement = "transverse";
+  spec.incline.specimens = 1;
+  spec.incline.plate_length = 0.15;
+  spec.incline.plate_width = 0.1;
+  spec.incline.threshold = 0.2e-3;
+  spec.incline.start_angle = 2.0 * deg;
+  spec.incline.tilt_rate = 0.5 * deg;
+  const InclineResult tilting = run_incline(spec, 1);
+  EXPECT_NEAR(std::tan(tilting.critical_angle) / mu_r, 1.0, 0.05) << tilting.critical_angle / deg << " deg";
+
+  spec.incline.mode = "bisection";
+  spec.incline.bisection_low = 1.0 * deg;
+  spec.incline.bisection_high = 6.0 * deg;
+  spec.incline.bisection_tolerance = 0.04 * deg;
+  spec.incline.hold_time = 0.5;
+  const InclineResult bisection = run_incline(spec, 1);
+  std::printf("[measured] cylinder mu_r %.3f: expected %.3f deg, tilting %.3f deg, bisection %.3f deg (%d runs)\n", mu_r,
+              std::atan(mu_r) / deg, tilting.critical_angle / deg, bisection.critical_angle / deg, bisection.runs);
+  EXPECT_NEAR(std::tan(bisection.critical_angle) / mu_r, 1.0, 0.05) << bisection.critical_angle / deg << " deg";
+  EXPECT_NEAR(bisection.critical_angle / deg, tilting.critical_angle / deg, 0.15);
+}
