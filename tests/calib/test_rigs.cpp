@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 #include "flail/calib/rigs.hpp"
 
@@ -100,4 +102,33 @@ TEST(InclineRig, TransverseCylinderRollsAtArctanRollingFriction) {
               std::atan(mu_r) / deg, tilting.critical_angle / deg, bisection.critical_angle / deg, bisection.runs);
   EXPECT_NEAR(std::tan(bisection.critical_angle) / mu_r, 1.0, 0.05) << bisection.critical_angle / deg << " deg";
   EXPECT_NEAR(bisection.critical_angle / deg, tilting.critical_angle / deg, 0.15);
+}
+
+TEST(AccumulationRig, LiftedCylinderLeavesAPileWithBothFlanksMeasured) {
+  // A pile exists and is measured; the angle grows with rolling friction (no analytic target).
+  auto angle = [](double mu_r, const std::filesystem::path& png_dir) {
+    RigSpec spec = soft_rig("accumulation", Interaction{0.3, 0.6, mu_r});
+    spec.specimen.kind = "sphere";
+    spec.specimen.radius = 2e-3;
+    spec.accumulation.specimens = 150;
+    spec.accumulation.cylinder_radius = 0.02;
+    spec.accumulation.cylinder_height = 0.08;
+    spec.accumulation.settle_time = 0.25;
+    spec.accumulation.lift_speed = 0.15;
+    spec.accumulation.rest_time = 0.3;
+    spec.accumulation.image.pixel_size = 0.25e-3;
+    const RigOutcome out = run_rig(spec, 3, png_dir);
+    return out;
+  };
+  const auto dir = std::filesystem::temp_directory_path() / "flail_calib_accumulation";
+  std::filesystem::create_directories(dir);
+  const RigOutcome low = angle(0.1, "");
+  const RigOutcome high = angle(0.3, dir);
+  std::printf("[measured] pile of 150 spheres: mu_r 0.1 -> %.2f deg, mu_r 0.3 -> %.2f deg (3-D %.2f)\n", low.values[0].second,
+              high.values[0].second, high.values[3].second);
+  EXPECT_GT(high.values[0].second, low.values[0].second + 2.0);
+  EXPECT_GT(high.values[0].second, 10.0);
+  EXPECT_LT(high.values[0].second, 60.0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "pile.png"));
+  if (!std::getenv("FLAIL_KEEP")) std::filesystem::remove_all(dir);
 }

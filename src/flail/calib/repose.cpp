@@ -109,12 +109,9 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
   };
   m.left = flank(-1);
   m.right = flank(+1);
-  if (!m.left.valid() && !m.right.valid())
-    throw InputError(fmt::format("repose: fewer than 3 boundary columns between {:.3g} and {:.3g} mm on both flanks "
-                                 "(pile height {:.3g} mm, pixel {:.3g} mm)",
-                                 lo * 1e3, hi * 1e3, m.height * 1e3, img.pixel * 1e3));
   if (m.left.valid() && m.right.valid()) m.mean_angle = 0.5 * (m.left.angle + m.right.angle);
-  else m.mean_angle = m.left.valid() ? m.left.angle : m.right.angle;
+  else if (m.left.valid() || m.right.valid()) m.mean_angle = m.left.valid() ? m.left.angle : m.right.angle;
+  else m.mean_angle = std::nan("");
 
   // 3-D: axis through the volume centroid (vertical); highest particle top per
   // (sector, radial bin); a line h = a + b rho through the tops within [lo, hi].

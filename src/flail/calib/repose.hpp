@@ -53,7 +53,8 @@ struct ReposeMeasurement {
   std::size_t surface_points = 0;
 };
 
-// Throws InputError when there are no particles or no flank has 3 points to fit.
+// Throws InputError when there are no particles; a flank with fewer than 3 points to fit is
+// not valid (angle NaN in the mean; mean NaN when neither is).
 ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<const double> radii,
                                  const ReposeOptions& options);
 

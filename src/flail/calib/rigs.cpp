@@ -185,31 +185,39 @@ Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Sp
   if (a.specimens < 1 || !(a.cylinder_radius > 0) || !(a.cylinder_height > 0) || !(a.lift_speed > 0))
     throw InputError("accumulation: specimens, cylinder radius, height and lift speed must be > 0");
   Scenario s = base_scenario(spec, seed, "accumulation");
+  // Random sequential insertion of the specimens' bounding spheres into the cylinder
+  // (a lattice fill would stack into columns that stand by friction alone), each turned at
+  // random; the pile packs as it settles.
   const double rb = sp.bounding_radius();
-  const double pitch = a.fill_spacing > 0.0 ? a.fill_spacing : 2.4 * rb;
-  const double reach = a.cylinder_radius - 0.55 * pitch;
-  if (reach < 0.0) throw InputError("accumulation: the cylinder is narrower than one specimen");
-  // Square lattice of sites inside the cylinder, layer by layer, jittered and turned at random.
-  std::vector<Vec3> layer;
-  const int n = static_cast<int>(std::floor(reach / pitch));
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j)
-      if (std::hypot(i * pitch, j * pitch) <= reach) layer.emplace_back(i * pitch, j * pitch, 0.0);
+  const double gap = a.fill_spacing > 0.0 ? std::max(0.0, a.fill_spacing - 2.0 * rb) : 0.1 * rb;
+  const double reach = a.cylinder_radius - rb - 0.5 * gap;
+  if (reach <= 0.0) throw InputError("accumulation: the cylinder is narrower than one specimen");
   Rng rng(seed);
   std::vector<Eigen::Isometry3d> poses;
-  for (int k = 0; static_cast<int>(poses.size()) < a.specimens; ++k) {
-    for (const Vec3& site : layer) {
-      if (static_cast<int>(poses.size()) == a.specimens) break;
-      const double jitter = 0.08 * pitch;
-      const Vec3 at = site + Vec3(rng.uniform(-jitter, jitter), rng.uniform(-jitter, jitter), (k + 0.5) * pitch + 0.02 * pitch);
-      const Eigen::Matrix3d r = sp.spheres.size() > 1 ? random_rotation(seed * 1000003ULL + poses.size()) : Eigen::Matrix3d::Identity();
-      poses.push_back(pose_of(r, at));
-    }
+  std::vector<Vec3> centres;
+  const double z_lo = a.image.floor + rb + 0.5 * gap, z_hi = a.image.floor + a.cylinder_height - rb;
+  std::uint64_t attempts = 0;
+  const std::uint64_t max_attempts = 2000ULL * static_cast<std::uint64_t>(a.specimens);
+  while (static_cast<int>(centres.size()) < a.specimens && attempts++ < max_attempts) {
+    // Fill from the bottom: the height window grows with the number placed.
+    const double rho = reach * std::sqrt(rng.uniform()), phi = 2.0 * pi * rng.uniform();
+    const double fill = std::min(1.0, 0.05 + static_cast<double>(attempts) / static_cast<double>(max_attempts) * 4.0);
+    const Vec3 c(rho * std::cos(phi), rho * std::sin(phi), z_lo + (z_hi - z_lo) * fill * rng.uniform());
+    bool clear = true;
+    for (const Vec3& o : centres)
+      if ((o - c).squaredNorm() < (2.0 * rb + gap) * (2.0 * rb + gap)) {
+        clear = false;
+        break;
+      }
+    if (!clear) continue;
+    centres.push_back(c);
+    const Eigen::Matrix3d r = sp.spheres.size() > 1 ? random_rotation(seed * 1000003ULL + centres.size()) : Eigen::Matrix3d::Identity();
+    poses.push_back(pose_of(r, c));
   }
-  const double top = poses.back().translation().z() + rb;
-  if (top > a.cylinder_height)
-    throw InputError(fmt::format("accumulation: {} specimens stacked at a {:.3g} mm pitch reach {:.3g} mm, above the {:.3g} mm cylinder",
-                                 a.specimens, pitch * 1e3, top * 1e3, a.cylinder_height * 1e3));
+  if (static_cast<int>(poses.size()) < a.specimens)
+    throw InputError(fmt::format("accumulation: only {} of {} specimens (bounding radius {:.3g} mm) fit into the {:.3g} x {:.3g} mm cylinder; "
+                                 "make it taller or wider",
+                                 poses.size(), a.specimens, rb * 1e3, a.cylinder_radius * 1e3, a.cylinder_height * 1e3));
   place(sp, poses, s);
   ensure_steel(s, a.floor_material);
   ensure_steel(s, a.cylinder_material);
@@ -440,6 +448,7 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
                   {"surface_fit_angle_deg", m.surface_angle / deg},
                   {"pile_height_mm", m.height * 1e3}};
     if (!folder.empty()) write_repose_png(m, folder / "pile.png");
+    if (std::isnan(m.mean_angle)) out.note = "no flank had 3 boundary columns between the height fractions (no pile?)";
   } else {
     throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", spec.rig));
   }

@@ -65,7 +65,7 @@ struct AccumulationSettings {
   double cylinder_radius = 0.025, cylinder_height = 0.10;  // m
   int cylinder_segments = 48;
   std::string floor_material = "steel", cylinder_material = "steel";
-  double fill_spacing = 0.0;              // m, lattice pitch of the initial fill; 0 = 2.4 x bounding radius
+  double fill_spacing = 0.0;              // m, least centre distance of the random initial fill; 0 = 2.1 x bounding radius
   double settle_time = 0.3;               // s, before the lift
   double lift_speed = 0.05;               // m/s
   double rest_time = 0.5;                 // s, after the cylinder has risen by its height
