@@ -1,4 +1,4 @@
-// flail command line: `flail run`, `flail scenario`, `flail doe`, `flail plant`.
+// flail command line: `flail run`, `flail scenario`, `flail doe`, `flail plant`, `flail calibrate`.
 #include <cstdio>
 #include <iostream>
 
@@ -11,6 +11,7 @@
 #include "flail/core/error.hpp"
 #include "flail/io/scenario_io.hpp"
 
+#include "cmd_calibrate.hpp"
 #include "cmd_doe.hpp"
 #include "cmd_plant.hpp"
 
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
 
   flail::cli::add_doe_command(app);
   flail::cli::add_plant_command(app);
+  flail::cli::add_calibrate_command(app);
 
   try {
     app.parse(argc, argv);

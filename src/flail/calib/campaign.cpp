@@ -1,0 +1,384 @@
+#include "flail/calib/campaign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "flail/core/error.hpp"
+#include "flail/io/yaml_reader.hpp"
+
+namespace flail::calib {
+
+namespace {
+
+using io::Range;
+using io::YamlMap;
+
+constexpr double deg = pi / 180.0;
+
+const std::vector<std::string> interaction_parameters = {"restitution", "static_friction", "rolling_friction"};
+const std::vector<std::string> material_parameters = {"density_kg_m3", "shear_modulus_pa", "poisson_ratio"};
+
+Range parameter_range(const std::string& p) {
+  if (p == "restitution") return Range::left_open(0.0, 1.0);
+  if (p == "poisson_ratio") return Range::open(-1.0, 0.5);
+  if (p == "density_kg_m3" || p == "shear_modulus_pa") return Range::positive();
+  return Range::non_negative();
+}
+
+SpecimenSpec read_specimen(const YamlMap& m) {
+  SpecimenSpec s;
+  s.kind = m.choice("kind", s.kind, {"glume_with_grain", "half_glume", "grain", "sphere", "block", "cylinder"});
+  s.fidelity = m.choice("fidelity", s.fidelity, {"full", "medium", "coarse"});
+  s.spikelet = static_cast<int>(m.integer("spikelet", 0, 0, 27));
+  s.material = m.text("material", s.material);
+  s.radius = m.number("radius_mm", s.radius * 1e3, Range::positive()) * 1e-3;
+  s.count_x = static_cast<int>(m.integer("count_x", 3, 1, 100));
+  s.count_y = static_cast<int>(m.integer("count_y", 3, 1, 100));
+  s.spheres = static_cast<int>(m.integer("spheres", 5, 1, 1000));
+  m.reject_unknown_keys();
+  return s;
+}
+
+void read_settings(const YamlMap& m, RigSpec& r) {
+  if (r.rig == "bounce") {
+    BounceSettings& b = r.bounce;
+    b.drop_height = m.number("drop_height_mm", b.drop_height * 1e3, Range::positive()) * 1e-3;
+    b.plate_material = m.text("plate_material", b.plate_material);
+    b.random_orientation = m.boolean("random_orientation", b.random_orientation);
+    b.max_time = m.number("max_time_s", b.max_time, Range::non_negative());
+  } else if (r.rig == "incline") {
+    InclineSettings& in = r.incline;
+    in.mode = m.choice("mode", in.mode, {"tilting", "bisection"});
+    in.placement = m.choice("placement", in.placement, {"longitudinal", "transverse"});
+    in.specimens = static_cast<int>(m.integer("specimens", static_cast<std::uint64_t>(in.specimens), 1, 1000));
+    in.spacing = m.number("spacing_mm", in.spacing * 1e3, Range::non_negative()) * 1e-3;
+    in.plate_length = m.number("plate_length_mm", in.plate_length * 1e3, Range::positive()) * 1e-3;
+    in.plate_width = m.number("plate_width_mm", in.plate_width * 1e3, Range::positive()) * 1e-3;
+    in.plate_material = m.text("plate_material", in.plate_material);
+    in.start_angle = m.number("start_angle_deg", in.start_angle / deg, Range::closed(0, 89)) * deg;
+    in.tilt_rate = m.number("tilt_rate_deg_s", in.tilt_rate / deg, Range::positive()) * deg;
+    in.max_angle = m.number("max_angle_deg", in.max_angle / deg, Range::left_open(0, 89)) * deg;
+    in.settle_time = m.number("settle_time_s", in.settle_time, Range::non_negative());
+    in.hold_time = m.number("hold_time_s", in.hold_time, Range::positive());
+    in.threshold = m.number("threshold_mm", in.threshold * 1e3, Range::positive()) * 1e-3;
+    in.onset_fraction = m.number("onset_fraction", in.onset_fraction, Range::left_open(0, 1));
+    in.drop_gap = m.number("drop_gap_mm", in.drop_gap * 1e3, Range::non_negative()) * 1e-3;
+    const YamlMap b = m.map("bisection");
+    in.bisection_low = b.number("low_deg", in.bisection_low / deg, Range::closed(0, 89)) * deg;
+    in.bisection_high = b.number("high_deg", in.bisection_high / deg, Range::left_open(0, 89)) * deg;
+    in.bisection_tolerance = b.number("tolerance_deg", in.bisection_tolerance / deg, Range::positive()) * deg;
+    if (in.bisection_low >= in.bisection_high) b.fail("high_deg", "must be above low_deg");
+    b.reject_unknown_keys();
+    if (in.start_angle >= in.max_angle) m.fail("max_angle_deg", "must be above start_angle_deg");
+  } else {
+    AccumulationSettings& a = r.accumulation;
+    a.method = m.choice("method", a.method, {"cylinder", "funnel"});
+    if (a.method == "funnel") m.fail("method", "'funnel' is not implemented yet (known gap, docs/calibration.md); use 'cylinder'");
+    a.specimens = static_cast<int>(m.integer("specimens", static_cast<std::uint64_t>(a.specimens), 1, 10000000));
+    a.cylinder_radius = m.number("cylinder_radius_mm", a.cylinder_radius * 1e3, Range::positive()) * 1e-3;
+    a.cylinder_height = m.number("cylinder_height_mm", a.cylinder_height * 1e3, Range::positive()) * 1e-3;
+    a.cylinder_segments = static_cast<int>(m.integer("cylinder_segments", static_cast<std::uint64_t>(a.cylinder_segments), 8, 1024));
+    a.floor_material = m.text("floor_material", a.floor_material);
+    a.cylinder_material = m.text("cylinder_material", a.cylinder_material);
+    a.fill_spacing = m.number("fill_spacing_mm", a.fill_spacing * 1e3, Range::non_negative()) * 1e-3;
+    a.settle_time = m.number("settle_time_s", a.settle_time, Range::non_negative());
+    a.lift_speed = m.number("lift_speed_mm_s", a.lift_speed * 1e3, Range::positive()) * 1e-3;
+    a.rest_time = m.number("rest_time_s", a.rest_time, Range::non_negative());
+    const YamlMap im = m.map("image");
+    a.image.pixel_size = im.number("pixel_mm", a.image.pixel_size * 1e3, Range::positive()) * 1e-3;
+    a.image.lower_fraction = im.number("lower_fraction", a.image.lower_fraction, Range::closed(0, 1));
+    a.image.upper_fraction = im.number("upper_fraction", a.image.upper_fraction, Range::closed(0, 1));
+    if (a.image.lower_fraction >= a.image.upper_fraction) im.fail("upper_fraction", "must be above lower_fraction");
+    a.image.sectors = static_cast<int>(im.integer("sectors", static_cast<std::uint64_t>(a.image.sectors), 1, 3600));
+    a.image.radial_bin = im.number("radial_bin_mm", a.image.radial_bin * 1e3, Range::non_negative()) * 1e-3;
+    im.reject_unknown_keys();
+  }
+  m.reject_unknown_keys();
+}
+
+std::string pair_name(const std::string& a, const std::string& b) { return a + "-" + b; }
+
+bool same_pair(const InteractionSpec& i, const std::string& a, const std::string& b) {
+  return (i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a);
+}
+
+void read_design(const YamlMap& m, Campaign& c) {
+  DesignSpec& d = c.design;
+  const std::size_t k = c.factors.size();
+  d.type = m.choice("type", "levels", {"levels", "steepest_ascent", "ccd", "points"});
+  if (d.type == "levels") {
+    if (k != 1) m.fail("type", fmt::format("a single-factor sweep needs exactly one factor (the campaign has {})", k));
+    std::vector<double> levels = m.list_of_numbers("levels", Range{});
+    if (levels.empty()) {
+      if (!m.has("from")) m.fail("levels", "required: a list of levels, or from/to/step");
+      const double from = m.number("from", Range{}), to = m.number("to", Range{}), step = m.number("step", Range::positive());
+      if (to < from) m.fail("to", "must not be below from");
+      const auto n = static_cast<int>(std::floor((to - from) / step + 1e-9));
+      // Each level computed from the start (no accumulated rounding), rounded to 12 digits.
+      for (int i = 0; i <= n; ++i) levels.push_back(std::round((from + i * step) * 1e12) / 1e12);
+    }
+    if (levels.size() < 2) m.fail("levels", "need at least two levels");
+    for (std::size_t i = 0; i < levels.size(); ++i) d.points.push_back({std::to_string(i + 1), {levels[i]}, {}});
+  } else if (d.type == "steepest_ascent") {
+    const std::vector<double> start = m.list_of_numbers("start", Range{}), step = m.list_of_numbers("step", Range{});
+    if (start.size() != k) m.fail("start", fmt::format("expected {} values (one per factor), got {}", k, start.size()));
+    if (step.size() != k) m.fail("step", fmt::format("expected {} values (one per factor), got {}", k, step.size()));
+    const auto n = m.integer("points", 5, 2, 100);
+    const std::vector<std::string> labels = m.list_of_text("labels");
+    if (!labels.empty() && labels.size() != n) m.fail("labels", fmt::format("expected {} labels (one per point)", n));
+    for (std::uint64_t i = 0; i < n; ++i) {
+      DesignPoint p;
+      p.label = labels.empty() ? std::string(1, static_cast<char>('A' + i % 26)) : labels[i];
+      for (std::size_t j = 0; j < k; ++j) p.actual.push_back(std::round((start[j] + static_cast<double>(i) * step[j]) * 1e12) / 1e12);
+      d.points.push_back(p);
+    }
+  } else if (d.type == "ccd") {
+    if (k < 2) m.fail("type", "a central composite design needs at least two factors");
+    d.alpha = m.number("alpha", 1.682, Range::positive());
+    d.coded_levels = m.list_of_numbers("coded_levels", Range{});
+    if (d.coded_levels.empty()) d.coded_levels = {-d.alpha, -1.0, 0.0, 1.0, d.alpha};
+    if (!std::is_sorted(d.coded_levels.begin(), d.coded_levels.end()) || d.coded_levels.size() < 2)
+      m.fail("coded_levels", "expected at least two ascending coded levels");
+    const auto centre = m.integer("centre_points", 9, 1, 100);
+    for (std::size_t j = 0; j < k; ++j) {
+      const FactorSpec& f = c.factors[j];
+      if (f.levels.empty() && std::isnan(f.low))
+        m.fail("type", fmt::format("factor '{}' needs `levels` (actual values at the coded levels) or `low`/`high` for a ccd", f.name));
+      if (!f.levels.empty() && f.levels.size() != d.coded_levels.size())
+        m.fail("coded_levels", fmt::format("factor '{}' has {} levels for {} coded levels", f.name, f.levels.size(), d.coded_levels.size()));
+    }
+    // Table 7's order: the 2^k factorial points from (+1, ..., +1), the last factor
+    // changing fastest; then the axial points (+alpha, -alpha) factor by factor; then the
+    // centre points.
+    std::vector<std::vector<double>> coded;
+    for (std::size_t i = 0; i < (std::size_t{1} << k); ++i) {
+      std::vector<double> x(k);
+      for (std::size_t j = 0; j < k; ++j) x[j] = (i >> (k - 1 - j)) & 1 ? -1.0 : 1.0;
+      coded.push_back(x);
+    }
+    for (std::size_t j = 0; j < k; ++j)
+      for (double s : {1.0, -1.0}) {
+        std::vector<double> x(k, 0.0);
+        x[j] = s * d.alpha;
+        coded.push_back(x);
+      }
+    for (std::uint64_t i = 0; i < centre; ++i) coded.emplace_back(k, 0.0);
+    for (std::size_t i = 0; i < coded.size(); ++i) {
+      DesignPoint p;
+      p.label = std::to_string(i + 1);
+      p.coded = coded[i];
+      for (std::size_t j = 0; j < k; ++j) p.actual.push_back(actual_from_coded(c, j, coded[i][j]));
+      d.points.push_back(p);
+    }
+  } else {
+    const auto rows = m.list_of_number_lists("points", Range{});
+    if (rows.empty()) m.fail("points", "required: a list of points, each a list of one value per factor");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].size() != k) m.fail("points", fmt::format("point {} has {} values; expected {} (one per factor)", i + 1, rows[i].size(), k));
+      d.points.push_back({std::to_string(i + 1), rows[i], {}});
+    }
+  }
+  m.reject_unknown_keys();
+  // Every factor value must be a valid parameter value.
+  for (const auto& p : d.points)
+    for (std::size_t j = 0; j < k; ++j)
+      if (!parameter_range(c.factors[j].parameter).contains(p.actual[j]))
+        m.fail("type", fmt::format("point {}: factor '{}' = {} is not a valid {} ({})", p.label, c.factors[j].name, p.actual[j],
+                                   c.factors[j].parameter, parameter_range(c.factors[j].parameter).describe()));
+}
+
+Campaign read_campaign(const YamlMap& top, const std::string& file, const std::string& text) {
+  Campaign c;
+  c.file = file;
+  c.text = text;
+  c.name = top.text("name");
+  RigSpec& r = c.rig;
+  r.rig = top.choice("rig", "bounce", {"bounce", "incline", "accumulation"});
+  r.specimen = read_specimen(top.map("specimen"));
+  read_settings(top.map("settings"), r);
+  const YamlMap time = top.map("time");
+  r.physics.rayleigh_fraction = time.number("rayleigh_fraction", r.physics.rayleigh_fraction, Range::left_open(0, 1));
+  r.physics.time_step = time.number("time_step_s", 0.0, Range::non_negative());
+  time.reject_unknown_keys();
+  const YamlMap contact = top.map("contact");
+  r.physics.rolling_model = contact.choice("rolling_model", "standard", {"standard", "type_c"}) == "type_c" ? contact::RollingModel::type_c
+                                                                                                          : contact::RollingModel::standard;
+  contact.reject_unknown_keys();
+  r.physics.gravity = top.vector3("gravity_m_s2", r.physics.gravity);
+  for (const YamlMap& m : top.list_of_maps("materials")) {
+    Material mat{m.text("name"), m.number("density_kg_m3", Range::positive()), m.number("poisson_ratio", Range::open(-1, 0.5)),
+                 m.number("shear_modulus_pa", Range::positive())};
+    for (const auto& o : r.physics.materials)
+      if (o.name == mat.name) m.fail("name", fmt::format("material '{}' is defined twice", mat.name));
+    m.reject_unknown_keys();
+    r.physics.materials.push_back(mat);
+  }
+  for (const YamlMap& m : top.list_of_maps("interactions")) {
+    const auto names = m.list_of_text("materials");
+    if (names.size() != 2) m.fail("materials", "expected a list of two material names");
+    InteractionSpec i{names[0], names[1], {}};
+    i.values.restitution = m.number("restitution", Range::left_open(0, 1));
+    i.values.static_friction = m.number("static_friction", Range::non_negative());
+    i.values.rolling_friction = m.number("rolling_friction", 0.0, Range::non_negative());
+    for (const auto& o : r.physics.interactions)
+      if (same_pair(o, i.material_a, i.material_b)) m.fail("materials", fmt::format("interaction {} is defined twice", pair_name(names[0], names[1])));
+    m.reject_unknown_keys();
+    r.physics.interactions.push_back(i);
+  }
+
+  // The specimen's own materials and interactions (plant parts) count as defined.
+  Specimen specimen;
+  try {
+    specimen = make_specimen(r.specimen);
+  } catch (const InputError& e) {
+    top.fail("specimen", e.what());
+  }
+  std::set<std::string> materials = {"steel"};
+  for (const auto& m : r.physics.materials) materials.insert(m.name);
+  for (const auto& m : specimen.materials) materials.insert(m.name);
+  auto interaction_known = [&](const std::string& a, const std::string& b) {
+    auto in = [&](const std::vector<InteractionSpec>& v) { return std::any_of(v.begin(), v.end(), [&](const InteractionSpec& i) { return same_pair(i, a, b); }); };
+    return in(r.physics.interactions) || in(specimen.interactions);
+  };
+
+  for (const YamlMap& m : top.list_of_maps("factors")) {
+    FactorSpec f;
+    f.name = m.text("name");
+    std::vector<std::string> all = interaction_parameters;
+    all.insert(all.end(), material_parameters.begin(), material_parameters.end());
+    f.parameter = m.choice("parameter", "", all);
+    const bool interaction = std::find(interaction_parameters.begin(), interaction_parameters.end(), f.parameter) != interaction_parameters.end();
+    if (interaction) {
+      for (const auto& p : m.list_of_text_lists("pairs")) {
+        if (p.size() != 2) m.fail("pairs", "each pair is a list of two material names, e.g. [glume, steel]");
+        for (const auto& name : p)
+          if (!materials.count(name)) m.fail("pairs", fmt::format("material '{}' is not defined (materials, specimen or steel)", name));
+        if (!interaction_known(p[0], p[1]))
+          m.fail("pairs", fmt::format("interaction {} is not defined (add it to `interactions`)", pair_name(p[0], p[1])));
+        f.pairs.emplace_back(p[0], p[1]);
+      }
+      if (f.pairs.empty()) m.fail("pairs", "required for an interaction parameter: a list of material pairs, e.g. [[glume, steel]]");
+    } else {
+      f.material = m.text("material");
+      if (!materials.count(f.material)) m.fail("material", fmt::format("material '{}' is not defined", f.material));
+    }
+    f.levels = m.list_of_numbers("levels", parameter_range(f.parameter));
+    if (m.has("low") || m.has("high")) {
+      f.low = m.number("low", parameter_range(f.parameter));
+      f.high = m.number("high", parameter_range(f.parameter));
+      if (!(f.low < f.high)) m.fail("high", "must be above low");
+    }
+    for (const auto& o : c.factors)
+      if (o.name == f.name) m.fail("name", fmt::format("factor '{}' is defined twice", f.name));
+    m.reject_unknown_keys();
+    c.factors.push_back(f);
+  }
+  if (c.factors.empty()) top.fail("factors", "required: at least one factor");
+  read_design(top.map("design"), c);
+
+  c.repeats = static_cast<int>(top.integer("repeats", 5, 1, 1000));
+  const std::uint64_t seed = top.integer("seed", 1, 0, ~0ULL >> 1);
+  c.seeds = top.list_of_integers("seeds");
+  if (!c.seeds.empty() && c.seeds.size() != static_cast<std::size_t>(c.repeats))
+    top.fail("seeds", fmt::format("expected {} seeds (one per repeat), got {}", c.repeats, c.seeds.size()));
+  if (c.seeds.empty())
+    for (int i = 0; i < c.repeats; ++i) c.seeds.push_back(seed + static_cast<std::uint64_t>(i));
+  const auto outputs = rig_outputs(r.rig);
+  c.response = top.choice("response", outputs.front(), outputs);
+  const YamlMap target = top.map("target");
+  c.target = target.number("value", Range{});
+  if (c.target == 0.0) target.fail("value", "must not be 0 (relative errors divide by it)");
+  c.target_quantity = target.text("quantity", c.response);
+  target.reject_unknown_keys();
+  const YamlMap an = top.map("analysis");
+  c.analysis.fit_degree = static_cast<int>(an.integer("fit_degree", 2, 1, 5));
+  c.analysis.rsm_response = an.choice("rsm_response", c.analysis.rsm_response, {"relative_error_pct", "mean"});
+  c.analysis.goal = an.choice("goal", c.analysis.goal, {"minimise", "target"});
+  c.analysis.region = an.choice("region", c.analysis.region, {"sphere", "cube"});
+  an.reject_unknown_keys();
+  const YamlMap ver = top.map("verification");
+  c.verify = ver.boolean("enabled", c.design.type != "steepest_ascent" && c.design.type != "points");
+  c.verification_repeats = static_cast<int>(ver.integer("repeats", static_cast<std::uint64_t>(c.repeats), 1, 1000));
+  ver.reject_unknown_keys();
+  const YamlMap st = top.map("study");
+  c.study.source = st.text("source", "");
+  c.study.responses = st.list_of_numbers("responses", Range{});
+  c.study.calibrated = st.list_of_numbers("calibrated", Range{});
+  c.study.verification = st.number("verification", c.study.verification, Range{});
+  c.study.verification_error_pct = st.number("verification_error_pct", c.study.verification_error_pct, Range::non_negative());
+  if (!c.study.responses.empty() && c.study.responses.size() != c.design.points.size())
+    st.fail("responses", fmt::format("expected {} values (one per design point), got {}", c.design.points.size(), c.study.responses.size()));
+  if (!c.study.calibrated.empty() && c.study.calibrated.size() != c.factors.size())
+    st.fail("calibrated", fmt::format("expected {} values (one per factor)", c.factors.size()));
+  st.reject_unknown_keys();
+  top.reject_unknown_keys();
+  return c;
+}
+
+}  // namespace
+
+double actual_from_coded(const Campaign& c, std::size_t j, double coded) {
+  const FactorSpec& f = c.factors[j];
+  if (f.levels.empty()) return 0.5 * (f.low + f.high) + coded * 0.5 * (f.high - f.low);
+  const auto& x = c.design.coded_levels;
+  const auto& y = f.levels;
+  std::size_t i = 0;
+  while (i + 2 < x.size() && coded > x[i + 1]) ++i;
+  const double t = (coded - x[i]) / (x[i + 1] - x[i]);
+  return y[i] + t * (y[i + 1] - y[i]);
+}
+
+Campaign read_campaign_string(const std::string& text, const std::string& name) {
+  return read_campaign(io::load_yaml_string(text, name), name, text);
+}
+
+Campaign read_campaign_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot read the campaign file", path));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return read_campaign(io::load_yaml_string(s.str(), path), path, s.str());
+}
+
+RigSpec rig_at(const Campaign& c, const std::vector<double>& actual) {
+  RigSpec r = c.rig;
+  Specimen specimen;  // for interactions only the specimen defines (plant defaults)
+  bool have_specimen = false;
+  for (std::size_t j = 0; j < c.factors.size(); ++j) {
+    const FactorSpec& f = c.factors[j];
+    if (f.is_interaction()) {
+      for (const auto& [a, b] : f.pairs) {
+        auto it = std::find_if(r.physics.interactions.begin(), r.physics.interactions.end(), [&](const InteractionSpec& i) { return same_pair(i, a, b); });
+        if (it == r.physics.interactions.end()) {
+          if (!have_specimen) specimen = make_specimen(r.specimen), have_specimen = true;
+          auto s = std::find_if(specimen.interactions.begin(), specimen.interactions.end(), [&](const InteractionSpec& i) { return same_pair(i, a, b); });
+          if (s == specimen.interactions.end()) throw InputError(fmt::format("{}: factor '{}': interaction {} is not defined", c.file, f.name, pair_name(a, b)));
+          r.physics.interactions.push_back(*s);
+          it = r.physics.interactions.end() - 1;
+        }
+        if (f.parameter == "restitution") it->values.restitution = actual[j];
+        else if (f.parameter == "static_friction") it->values.static_friction = actual[j];
+        else it->values.rolling_friction = actual[j];
+      }
+    } else {
+      auto it = std::find_if(r.physics.materials.begin(), r.physics.materials.end(), [&](const Material& m) { return m.name == f.material; });
+      if (it == r.physics.materials.end()) {
+        if (!have_specimen) specimen = make_specimen(r.specimen), have_specimen = true;
+        auto s = std::find_if(specimen.materials.begin(), specimen.materials.end(), [&](const Material& m) { return m.name == f.material; });
+        r.physics.materials.push_back(s != specimen.materials.end() ? *s : q235_steel());
+        it = r.physics.materials.end() - 1;
+      }
+      if (f.parameter == "density_kg_m3") it->density = actual[j];
+      else if (f.parameter == "shear_modulus_pa") it->shear_modulus = actual[j];
+      else it->poisson_ratio = actual[j];
+    }
+  }
+  return r;
+}
+
+}  // namespace flail::calib

@@ -1,0 +1,300 @@
+#include "flail/calib/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "flail/calib/runner.hpp"
+#include "flail/core/error.hpp"
+#include "flail/doe/optimise.hpp"
+#include "flail/doe/plot.hpp"
+#include "flail/io/vtk.hpp"
+
+namespace fs = std::filesystem;
+
+namespace flail::calib {
+
+namespace {
+
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+std::string g(double v, int digits = 4) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : "—"; }
+
+std::string join_g(const std::vector<double>& v, int digits = 5) {
+  std::string out;
+  for (double x : v) out += (out.empty() ? "" : ", ") + g(x, digits);
+  return out;
+}
+
+double relative_error_pct(double value, double target) { return 100.0 * std::abs(value - target) / std::abs(target); }
+
+void fit_levels(const Campaign& c, CampaignAnalysis& a) {
+  std::vector<double> x, y;
+  for (const auto& p : a.points)
+    if (p.n > 0) x.push_back(p.actual[0]), y.push_back(p.mean);
+  const int degree = std::min<int>(c.analysis.fit_degree, static_cast<int>(x.size()) - 2);
+  if (degree < 1) {
+    a.note = "too few points with a response to fit";
+    return;
+  }
+  a.fit = doe::fit_polynomial(x, y, degree);
+  a.inverse_solutions = doe::inverse(*a.fit, c.target);
+  if (a.inverse_solutions.empty()) {
+    const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
+    a.note = fmt::format("the target {} is not reached by the fit inside the swept range (responses {} to {}); widen the levels",
+                         g(c.target), g(*lo), g(*hi));
+    return;
+  }
+  // Several roots: the one nearest the middle of the sweep.
+  const double mid = 0.5 * (a.fit->x_min + a.fit->x_max);
+  const double best = *std::min_element(a.inverse_solutions.begin(), a.inverse_solutions.end(),
+                                        [&](double p, double q) { return std::abs(p - mid) < std::abs(q - mid); });
+  a.calibrated = {best};
+}
+
+void fit_surface(const Campaign& c, CampaignAnalysis& a) {
+  std::vector<std::vector<double>> coded;
+  for (const auto& p : a.points) {
+    if (p.n == 0) continue;
+    coded.push_back(p.coded);
+    a.rsm_response.push_back(c.analysis.rsm_response == "mean" ? p.mean : p.relative_error_pct);
+  }
+  a.rsm = doe::fit_response_surface(coded, a.rsm_response, doe::ModelOrder::Quadratic);
+  doe::OptimiseOptions o;
+  const bool target = c.analysis.goal == "target";
+  if (target && c.analysis.rsm_response != "mean")
+    throw InputError(fmt::format("{}: analysis.goal: 'target' needs analysis.rsm_response: mean", c.file));
+  o.goal = target ? doe::Goal::Target : doe::Goal::Minimise;
+  o.target = c.target;
+  o.region = c.analysis.region == "sphere" ? doe::Region::Sphere : doe::Region::Cube;
+  o.radius = c.analysis.region == "sphere" ? c.design.alpha : 1.0;
+  const doe::Optimum opt = doe::optimise(a.rsm->model, o);
+  a.optimum_coded = opt.coded;
+  a.optimum_predicted = opt.predicted;
+  for (std::size_t j = 0; j < c.factors.size(); ++j) a.calibrated.push_back(actual_from_coded(c, j, opt.coded[j]));
+}
+
+}  // namespace
+
+CampaignAnalysis analyse(const Campaign& c, const std::vector<RunRecord>& design) {
+  CampaignAnalysis a;
+  for (std::size_t i = 0; i < c.design.points.size(); ++i) {
+    PointSummary p;
+    p.label = c.design.points[i].label;
+    p.actual = c.design.points[i].actual;
+    p.coded = c.design.points[i].coded;
+    std::vector<double> v;
+    for (const auto& r : design)
+      if (r.point == i && std::isfinite(r.value(c.response))) v.push_back(r.value(c.response));
+    p.n = static_cast<int>(v.size());
+    if (p.n > 0) {
+      for (double x : v) p.mean += x;
+      p.mean /= p.n;
+      for (double x : v) p.sd += (x - p.mean) * (x - p.mean);
+      p.sd = p.n > 1 ? std::sqrt(p.sd / (p.n - 1)) : 0.0;
+      p.relative_error_pct = relative_error_pct(p.mean, c.target);
+    } else {
+      p.mean = p.sd = p.relative_error_pct = std::nan("");
+    }
+    a.points.push_back(p);
+  }
+  const std::string& type = c.design.type;
+  if (type == "levels" || (type == "points" && c.factors.size() == 1 && a.points.size() >= 3)) {
+    a.method = "polynomial_fit";
+    fit_levels(c, a);
+  } else if (type == "ccd") {
+    a.method = "response_surface";
+    fit_surface(c, a);
+  } else {
+    a.method = type == "steepest_ascent" ? "steepest_ascent" : "best_point";
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < a.points.size(); ++i)
+      if (!(a.points[i].relative_error_pct >= a.points[best].relative_error_pct)) best = i;
+    a.best_point = best;
+    a.calibrated = a.points[best].actual;
+  }
+  return a;
+}
+
+void add_verification(CampaignAnalysis& a, const Campaign& c, const std::vector<RunRecord>& verification) {
+  std::vector<double> v;
+  for (const auto& r : verification)
+    if (std::isfinite(r.value(c.response))) v.push_back(r.value(c.response));
+  a.verification_n = static_cast<int>(v.size());
+  if (v.empty()) return;
+  for (double x : v) a.verification_mean += x;
+  a.verification_mean /= static_cast<double>(v.size());
+  for (double x : v) a.verification_sd += (x - a.verification_mean) * (x - a.verification_mean);
+  a.verification_sd = v.size() > 1 ? std::sqrt(a.verification_sd / static_cast<double>(v.size() - 1)) : 0.0;
+  a.verification_error_pct = relative_error_pct(a.verification_mean, c.target);
+}
+
+void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vector<RunRecord>& design,
+                  const std::vector<RunRecord>& verification, const fs::path& dir) {
+  const fs::path figures = dir / "figures";
+  fs::create_directories(figures);
+  std::string md;
+  md += fmt::format("# Calibration campaign `{}`\n\n", c.name);
+  md += fmt::format("Rig **{}**, specimen **{}**, response **{}**, measured target **{}** ({}). ", c.rig.rig, c.rig.specimen.kind,
+                    c.response, g(c.target), c.target_quantity);
+  md += fmt::format("{} design points x {} repeats (seeds {}); design `{}`; campaign file `{}`.\n\n", c.design.points.size(), c.repeats,
+                    fmt::join(c.seeds, ", "), c.design.type, c.file);
+  md += "Factors:\n\n";
+  for (const auto& f : c.factors) {
+    std::vector<std::string> pairs;
+    for (const auto& [x, y] : f.pairs) pairs.push_back(x + "–" + y);
+    md += fmt::format("* `{}`: {} of {}\n", f.name, f.parameter, f.is_interaction() ? fmt::format("{}", fmt::join(pairs, ", ")) : f.material);
+  }
+
+  // Design table.
+  const bool study_rows = c.study.responses.size() == a.points.size();
+  md += "\n## Design and responses\n\n| point |";
+  for (const auto& f : c.factors) md += fmt::format(" {} |", f.name);
+  if (c.design.type == "ccd") md += " coded |";
+  md += fmt::format(" n | mean {} | sd | rel. error to target (%) |", c.response);
+  if (study_rows) md += fmt::format(" study ({}) |", c.study.source.empty() ? "published" : c.study.source);
+  md += "\n|---|";
+  for (std::size_t j = 0; j < c.factors.size() + (c.design.type == "ccd" ? 1 : 0); ++j) md += "---|";
+  md += "---|---|---|---|";
+  if (study_rows) md += "---|";
+  md += "\n";
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    const auto& p = a.points[i];
+    md += fmt::format("| {} |", p.label);
+    for (double x : p.actual) md += fmt::format(" {} |", g(x, 6));
+    if (c.design.type == "ccd") md += fmt::format(" {} |", fmt::join(p.coded, ", "));
+    md += fmt::format(" {} | {} | {} | {} |", p.n, g(p.mean), g(p.sd, 3), g(p.relative_error_pct, 3));
+    if (study_rows) md += fmt::format(" {} |", g(c.study.responses[i]));
+    md += "\n";
+  }
+
+  nlohmann::json j;
+  j["campaign"] = c.name;
+  j["rig"] = c.rig.rig;
+  j["response"] = c.response;
+  j["target"] = c.target;
+  j["method"] = a.method;
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& p : a.points)
+    pts.push_back({{"label", p.label}, {"actual", p.actual}, {"coded", p.coded}, {"n", p.n}, {"mean", num(p.mean)}, {"sd", num(p.sd)},
+                   {"relative_error_pct", num(p.relative_error_pct)}});
+  j["points"] = pts;
+
+  md += "\n## Statistics\n\n";
+  if (a.method == "polynomial_fit" && a.fit) {
+    std::string eq = fmt::format("{} = {:.5g}", c.response, a.fit->coefficients[0]);
+    for (std::size_t k = 1; k < a.fit->coefficients.size(); ++k)
+      eq += fmt::format(" {} {:.5g}·x{}", a.fit->coefficients[k] < 0 ? "−" : "+", std::abs(a.fit->coefficients[k]), k > 1 ? fmt::format("^{}", k) : "");
+    md += fmt::format("Least-squares polynomial of degree {} through the point means (x = `{}`):\n\n    {}\n\nR² = {}, adjusted R² = {}. ",
+                      a.fit->degree, c.factors[0].name, eq, g(a.fit->r2, 5), g(a.fit->adj_r2, 5));
+    md += fmt::format("Solutions of fit = target ({}) in the swept range: {}.\n\n", g(c.target),
+                      a.inverse_solutions.empty() ? std::string("none") : join_g(a.inverse_solutions));
+    j["fit"] = {{"degree", a.fit->degree}, {"coefficients", a.fit->coefficients}, {"r2", a.fit->r2}, {"adj_r2", a.fit->adj_r2},
+                {"inverse_solutions", a.inverse_solutions}};
+    std::vector<double> x, y;
+    for (const auto& p : a.points)
+      if (p.n > 0) x.push_back(p.actual[0]), y.push_back(p.mean);
+    const auto plot = doe::plot_polynomial_fit(*a.fit, x, y, c.target, c.factors[0].name, c.response, figures / "fit.png");
+    md += plot.written ? "![fitted curve, point means and target](figures/fit.png)\n\n" : fmt::format("(figure skipped: {})\n\n", plot.message);
+    if (study_rows) {
+      std::vector<double> sx;
+      for (const auto& p : a.points) sx.push_back(p.actual[0]);
+      const doe::PolynomialFit sf = doe::fit_polynomial(sx, c.study.responses, a.fit->degree);
+      const auto sp = doe::plot_polynomial_fit(sf, sx, c.study.responses, c.target, c.factors[0].name,
+                                               c.response + " (" + (c.study.source.empty() ? "study" : c.study.source) + ")", figures / "study_fit.png");
+      const auto inv = doe::inverse(sf, c.target);
+      md += fmt::format("The study's responses refitted the same way: R² = {}, inverse {}.\n\n", g(sf.r2, 5),
+                        inv.empty() ? std::string("none in range") : join_g(inv));
+      if (sp.written) md += "![the study's table, fitted the same way](figures/study_fit.png)\n\n";
+    }
+  } else if (a.method == "response_surface" && a.rsm) {
+    const auto& m = a.rsm->model;
+    md += fmt::format("Quadratic response surface in coded units, fitted to the point {} ({} points):\n\n    Y = {:.4g}",
+                      c.analysis.rsm_response == "mean" ? "means" : "relative errors (%)", a.rsm_response.size(), m.intercept);
+    for (std::size_t k = 0; k < m.terms.size(); ++k)
+      md += fmt::format(" {} {:.4g}·{}", m.coefficients[k] < 0 ? "−" : "+", std::abs(m.coefficients[k]), m.terms[k].name);
+    const auto& st = a.rsm->stats;
+    md += fmt::format("\n\nR² = {}, adjusted R² = {}, predicted R² = {}, adequate precision = {}.\n\n", g(st.r2), g(st.adj_r2), g(st.pred_r2),
+                      g(st.adeq_precision));
+    md += "| source | SS | df | MS | F | p |\n|---|---|---|---|---|---|\n";
+    auto row = [&](const doe::AnovaRow& r, bool test) {
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", r.source, g(r.ss), r.df, g(r.ms), test ? g(r.f) : "", test ? g(r.p) : "");
+    };
+    const auto& an = a.rsm->anova;
+    row(an.model, true);
+    for (const auto& t : an.terms) row(t, true);
+    row(an.residual, false);
+    if (an.lack_of_fit) row(*an.lack_of_fit, true);
+    if (an.pure_error) row(*an.pure_error, false);
+    row(an.cor_total, false);
+    md += fmt::format("\nOptimum ({} in the {} of radius {}): coded ({}), predicted {}.\n\n", c.analysis.goal, c.analysis.region,
+                      c.analysis.region == "sphere" ? c.design.alpha : 1.0, join_g(a.optimum_coded, 4), g(a.optimum_predicted));
+    nlohmann::json terms = nlohmann::json::object();
+    for (std::size_t k = 0; k < m.terms.size(); ++k) terms[m.terms[k].name] = m.coefficients[k];
+    j["response_surface"] = {{"intercept", m.intercept}, {"coefficients", terms}, {"r2", st.r2}, {"adj_r2", st.adj_r2},
+                             {"model_p", num(an.model.p)}, {"optimum_coded", a.optimum_coded}, {"optimum_predicted", a.optimum_predicted}};
+    std::vector<std::string> names;
+    for (const auto& f : c.factors) names.push_back(f.name);
+    const auto plots = doe::plot_contour_slices(m, names, c.design.alpha, c.analysis.rsm_response, figures);
+    for (const auto& p : plots)
+      if (p.written) md += fmt::format("![contour slice](figures/{})\n", p.file.filename().string());
+    md += "\n";
+  } else {
+    md += fmt::format("{}: the point closest to the target is **{}** (relative error {} %).\n\n",
+                      a.method == "steepest_ascent" ? "Steepest ascent" : "Explicit points", a.points[a.best_point].label,
+                      g(a.points[a.best_point].relative_error_pct, 3));
+    j["best_point"] = a.points[a.best_point].label;
+  }
+  if (!a.note.empty()) md += fmt::format("**Note:** {}\n\n", a.note);
+
+  md += "## Calibrated value and verification\n\n";
+  if (a.calibrated.empty()) {
+    md += "No calibrated value.\n\n";
+  } else {
+    md += "| factor | calibrated | study |\n|---|---|---|\n";
+    for (std::size_t f = 0; f < c.factors.size(); ++f)
+      md += fmt::format("| {} | {} | {} |\n", c.factors[f].name, g(a.calibrated[f], 5),
+                        c.study.calibrated.size() == c.factors.size() ? g(c.study.calibrated[f]) : "—");
+    md += "\n";
+  }
+  j["calibrated"] = a.calibrated;
+  if (a.verification_n > 0) {
+    md += fmt::format("Verification at the calibrated values: {} = {} ± {} over {} repeats; relative error to the target {} = **{} %**.",
+                      c.response, g(a.verification_mean), g(a.verification_sd, 3), a.verification_n, g(c.target), g(a.verification_error_pct, 3));
+    if (std::isfinite(c.study.verification))
+      md += fmt::format(" The study: {} ({} % error).", g(c.study.verification),
+                        std::isfinite(c.study.verification_error_pct) ? g(c.study.verification_error_pct, 3) : g(relative_error_pct(c.study.verification, c.target), 3));
+    md += "\n\n";
+    j["verification"] = {{"n", a.verification_n}, {"mean", a.verification_mean}, {"sd", a.verification_sd},
+                         {"relative_error_pct", a.verification_error_pct}};
+  } else {
+    md += c.verify ? "No verification runs (nothing calibrated).\n\n" : "Verification runs are switched off for this design.\n\n";
+  }
+  if (c.study.any()) {
+    j["study"] = {{"source", c.study.source}, {"responses", c.study.responses}, {"calibrated", c.study.calibrated},
+                  {"verification", num(c.study.verification)}};
+  }
+
+  // The binary side view of one pile (accumulation).
+  for (const auto* list : {&verification, &design}) {
+    bool copied = false;
+    for (const auto& r : *list) {
+      const fs::path png = dir / r.folder / "pile.png";
+      if (fs::exists(png)) {
+        fs::copy_file(png, figures / "pile.png", fs::copy_options::overwrite_existing);
+        md += fmt::format("## Pile side view\n\nBinary side view of `{}` with the fitted flank lines (red):\n\n![pile](figures/pile.png)\n\n", r.folder);
+        copied = true;
+        break;
+      }
+    }
+    if (copied) break;
+  }
+  md += "All runs: `results.csv`; each run's folder under `runs/` holds its scenario, trace and result.\n";
+  io::write_file_atomic((dir / "report.md").string(), md);
+  io::write_file_atomic((dir / "report.json").string(), j.dump(2) + "\n");
+}
+
+}  // namespace flail::calib

@@ -1,0 +1,360 @@
+#include "flail/calib/runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "flail/calib/report.hpp"
+#include "flail/core/error.hpp"
+#include "flail/io/vtk.hpp"
+#include "flail/sim/simulation.hpp"
+
+namespace fs = std::filesystem;
+
+namespace flail::calib {
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// One run to do: a design point x repeat, or a verification repeat.
+struct RunItem {
+  RunRecord record;  // filled in except values, wall time, status
+};
+
+std::string folder_name(const std::string& phase, std::size_t point, int repeat) {
+  return phase == "design" ? fmt::format("runs/p{:03}_r{}", point + 1, repeat + 1) : fmt::format("runs/verify_r{}", repeat + 1);
+}
+
+bool same_run(const RunRecord& a, const RunRecord& b) {
+  return a.phase == b.phase && a.point == b.point && a.repeat == b.repeat && a.seed == b.seed && a.actual == b.actual;
+}
+
+std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "nan"; }
+
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out(1, '"');
+  for (char ch : s) {
+    if (ch == '"') out.push_back('"');
+    out.push_back(ch);
+  }
+  out.push_back('"');
+  return out;
+}
+
+}  // namespace
+
+double RunRecord::value(const std::string& name) const {
+  for (const auto& [k, v] : values)
+    if (k == name) return v;
+  return std::nan("");
+}
+
+std::string record_to_json(const RunRecord& r) {
+  nlohmann::json j;
+  j["phase"] = r.phase;
+  j["point"] = r.point;
+  j["label"] = r.label;
+  j["actual"] = r.actual;
+  j["repeat"] = r.repeat;
+  j["seed"] = r.seed;
+  nlohmann::json values = nlohmann::json::array();
+  for (const auto& [k, v] : r.values) values.push_back({{"name", k}, {"value", number_or_null(v)}});
+  j["values"] = values;
+  j["wall_time_s"] = r.wall_time;
+  j["status"] = r.status;
+  j["note"] = r.note;
+  j["folder"] = r.folder;
+  return j.dump(1) + "\n";
+}
+
+RunRecord record_from_json(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  RunRecord r;
+  r.phase = j.at("phase").get<std::string>();
+  r.point = j.at("point").get<std::size_t>();
+  r.label = j.at("label").get<std::string>();
+  r.actual = j.at("actual").get<std::vector<double>>();
+  r.repeat = j.at("repeat").get<int>();
+  r.seed = j.at("seed").get<std::uint64_t>();
+  for (const auto& v : j.at("values")) r.values.emplace_back(v.at("name").get<std::string>(), v.at("value").is_null() ? std::nan("") : v.at("value").get<double>());
+  r.wall_time = j.at("wall_time_s").get<double>();
+  r.status = j.at("status").get<std::string>();
+  r.note = j.at("note").get<std::string>();
+  r.folder = j.at("folder").get<std::string>();
+  return r;
+}
+
+std::string results_csv(const Campaign& c, const std::vector<RunRecord>& design, const std::vector<RunRecord>& verification) {
+  std::string out = "phase,point,label";
+  for (const auto& f : c.factors) out += "," + csv_text(f.name);
+  out += ",repeat,seed";
+  const auto outputs = rig_outputs(c.rig.rig);
+  for (const auto& o : outputs) out += "," + o;
+  out += ",wall_time_s,status,note\n";
+  for (const auto* list : {&design, &verification}) {
+    for (const RunRecord& r : *list) {
+      out += fmt::format("{},{},{}", r.phase, r.phase == "design" ? std::to_string(r.point + 1) : std::string(), csv_text(r.label));
+      for (double a : r.actual) out += fmt::format(",{}", csv_number(a));
+      out += fmt::format(",{},{}", r.repeat + 1, r.seed);
+      for (const auto& o : outputs) out += fmt::format(",{}", csv_number(r.value(o)));
+      out += fmt::format(",{:.3f},{},{}\n", r.wall_time, r.status, csv_text(r.note));
+    }
+  }
+  return out;
+}
+
+namespace {
+
+class Executor {
+ public:
+  Executor(const Campaign& c, const CampaignOptions& o, Communicator& comm) : c_(c), o_(o), comm_(comm), dir_(o.out_dir) {}
+
+  // Runs what is not done yet of `items` (this rank's share); returns all records in item
+  // order (done ones read back, new ones from every rank). `stopped`: a rank stopped early.
+  std::vector<RunRecord> execute(const std::vector<RunRecord>& items, bool& stopped) {
+    std::vector<RunRecord> done(items.size());
+    std::vector<bool> have(items.size(), false);
+    std::vector<std::size_t> pending;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const fs::path result = dir_ / items[i].folder / "result.json";
+      if (fs::exists(result)) {
+        try {
+          RunRecord r = record_from_json(read_text(result));
+          if (same_run(r, items[i])) {
+            done[i] = std::move(r);
+            have[i] = true;
+            continue;
+          }
+        } catch (const std::exception&) {
+          // damaged or foreign: run it again
+        }
+      }
+      pending.push_back(i);
+    }
+    std::vector<std::size_t> mine;
+    for (std::size_t k = 0; k < pending.size(); ++k)
+      if (static_cast<int>(k % static_cast<std::size_t>(comm_.size())) == comm_.rank()) mine.push_back(pending[k]);
+    if (!o_.quiet && comm_.rank() == 0 && !items.empty())
+      fmt::print("flail calibrate: {} {} runs: {} done before, {} to run on {} process{}\n", items.size(), items.front().phase,
+                 items.size() - pending.size(), pending.size(), comm_.size(), comm_.size() > 1 ? "es" : "");
+
+    const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int jobs = std::max(1, std::min<int>(o_.jobs > 0 ? o_.jobs : hw, static_cast<int>(std::max<std::size_t>(1, mine.size()))));
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::vector<RunRecord> fresh(mine.size());
+    std::vector<bool> ran(mine.size(), false);
+    std::mutex print;
+    auto worker = [&]() {
+      omp_set_num_threads(1);  // one core per run; the runs are the parallelism
+      while (true) {
+        const std::size_t k = next.fetch_add(1);
+        if (k >= mine.size()) return;
+        if (o_.stop_after_runs > 0 && k >= o_.stop_after_runs) {
+          stop = true;  // an interruption, for tests: the rest stays to do
+          return;
+        }
+        fresh[k] = run_one(items[mine[k]]);
+        ran[k] = true;
+        if (!o_.quiet) {
+          std::lock_guard<std::mutex> lock(print);
+          fmt::print("flail calibrate: {} {}: {} = {} ({:.1f} s){}\n", fresh[k].folder, fresh[k].status, c_.response,
+                     csv_number(fresh[k].value(c_.response)), fresh[k].wall_time, fresh[k].note.empty() ? "" : " — " + fresh[k].note);
+          std::fflush(stdout);
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+
+    // Exchange the new records: everyone gets everyone's.
+    nlohmann::json mine_json = nlohmann::json::array();
+    for (std::size_t k = 0; k < mine.size(); ++k)
+      if (ran[k]) mine_json.push_back(nlohmann::json::parse(record_to_json(fresh[k])));
+    for (const std::string& part : comm_.all_gather(mine_json.dump())) {
+      for (const auto& j : nlohmann::json::parse(part)) {
+        RunRecord r = record_from_json(j.dump());
+        for (std::size_t i = 0; i < items.size(); ++i) {
+          if (!have[i] && same_run(r, items[i])) {
+            // Rank 0 keeps every result in its own folder (the ranks may not share a disk).
+            if (comm_.rank() == 0) {
+              const fs::path result = dir_ / r.folder / "result.json";
+              if (!fs::exists(result)) {
+                fs::create_directories(result.parent_path());
+                io::write_file_atomic(result.string(), record_to_json(r));
+              }
+            }
+            done[i] = r;
+            have[i] = true;
+          }
+        }
+      }
+    }
+    stopped = comm_.any(stop.load());
+    std::vector<RunRecord> out;
+    for (std::size_t i = 0; i < items.size(); ++i)
+      if (have[i]) out.push_back(done[i]);
+    return out;
+  }
+
+ private:
+  RunRecord run_one(const RunRecord& item) const {
+    RunRecord r = item;
+    const fs::path folder = dir_ / item.folder;
+    fs::remove_all(folder);  // an unfinished earlier attempt
+    fs::create_directories(folder);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      const RigOutcome out = run_rig(rig_at(c_, item.actual), item.seed, folder);
+      r.values = out.values;
+      r.note = out.note;
+      io::write_file_atomic((folder / "scenario.resolved.yaml").string(), out.scenario_yaml);
+      io::write_file_atomic((folder / "trace.csv").string(), out.trace_csv);
+    } catch (const DivergenceError& e) {
+      r.status = "diverged";
+      r.note = e.what();
+    } catch (const std::exception& e) {
+      r.status = "failed";
+      r.note = e.what();
+    }
+    if (r.values.empty())
+      for (const auto& name : rig_outputs(c_.rig.rig)) r.values.emplace_back(name, std::nan(""));
+    r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    io::write_file_atomic((folder / "result.json").string(), record_to_json(r));  // last: marks the run done
+    return r;
+  }
+
+  const Campaign& c_;
+  const CampaignOptions& o_;
+  Communicator& comm_;
+  fs::path dir_;
+};
+
+std::vector<RunRecord> design_items(const Campaign& c) {
+  std::vector<RunRecord> items;
+  for (std::size_t p = 0; p < c.design.points.size(); ++p)
+    for (int r = 0; r < c.repeats; ++r) {
+      RunRecord x;
+      x.phase = "design";
+      x.point = p;
+      x.label = c.design.points[p].label;
+      x.actual = c.design.points[p].actual;
+      x.repeat = r;
+      x.seed = c.seeds[static_cast<std::size_t>(r)];
+      x.folder = folder_name(x.phase, p, r);
+      items.push_back(x);
+    }
+  return items;
+}
+
+std::vector<RunRecord> verification_items(const Campaign& c, const std::vector<double>& actual) {
+  std::vector<RunRecord> items;
+  for (int r = 0; r < c.verification_repeats; ++r) {
+    RunRecord x;
+    x.phase = "verification";
+    x.label = "calibrated";
+    x.actual = actual;
+    x.repeat = r;
+    // Seeds of the verification repeats follow the design's (fresh orientations).
+    x.seed = c.seeds.back() + 1000 + static_cast<std::uint64_t>(r);
+    x.folder = folder_name(x.phase, 0, r);
+    items.push_back(x);
+  }
+  return items;
+}
+
+// Creates or reopens the campaign folder. A folder holding the same campaign is resumed;
+// anything else needs --overwrite. Rank 0 only.
+void prepare_folder(const Campaign& c, const CampaignOptions& o) {
+  const fs::path dir(o.out_dir);
+  const fs::path copy = dir / "campaign.yaml";
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(fmt::format("--out {}: exists and is not a folder", o.out_dir));
+  if (fs::exists(dir) && !fs::is_empty(dir)) {
+    const bool same = fs::exists(copy) && read_text(copy) == c.text;
+    if (!same) {
+      if (!o.overwrite)
+        throw InputError(fmt::format("--out {}: the folder is not empty and does not hold this campaign ({}); "
+                                     "choose another folder or pass --overwrite to replace its contents",
+                                     o.out_dir, fs::exists(copy) ? "its campaign.yaml differs" : "no campaign.yaml"));
+      for (const auto& e : fs::directory_iterator(dir)) fs::remove_all(e.path());
+    }
+  }
+  fs::create_directories(dir / "runs");
+  if (!fs::exists(copy)) io::write_file_atomic(copy.string(), c.text);
+}
+
+}  // namespace
+
+CampaignOutcome run_campaign(const Campaign& c, const CampaignOptions& o, Communicator& comm) {
+  CampaignOutcome outcome;
+  if (o.out_dir.empty()) throw InputError("--out is required");
+  // Check before writing anything: the first run's scenario must build.
+  {
+    const RigSpec first = rig_at(c, c.design.points.front().actual);
+    Scenario s = rig_scenario(first, c.seeds.front());
+    s.source = c.file;
+    Simulation check(s);
+  }
+  // Rank 0 owns the folder; every rank learns whether it could (a collective, so no rank
+  // waits forever for one that failed).
+  std::string refused;
+  if (comm.rank() == 0) {
+    try {
+      prepare_folder(c, o);
+    } catch (const InputError& e) {
+      refused = e.what();
+    }
+  }
+  if (comm.any(!refused.empty())) throw InputError(comm.rank() == 0 ? refused : "the output folder was refused (see rank 0)");
+  if (comm.rank() != 0) fs::create_directories(fs::path(o.out_dir) / "runs");
+
+  Executor exec(c, o, comm);
+  bool stopped = false;
+  outcome.design = exec.execute(design_items(c), stopped);
+  const fs::path dir(o.out_dir);
+  auto write_results = [&]() {
+    if (comm.rank() == 0) io::write_file_atomic((dir / "results.csv").string(), results_csv(c, outcome.design, outcome.verification));
+  };
+  if (stopped) {
+    write_results();
+    outcome.message = fmt::format("stopped after {} of {} design runs; run the same command again to continue", outcome.design.size(),
+                                  c.design.points.size() * static_cast<std::size_t>(c.repeats));
+    return outcome;
+  }
+  CampaignAnalysis analysis = analyse(c, outcome.design);
+  if (c.verify && !analysis.calibrated.empty()) {
+    outcome.verification = exec.execute(verification_items(c, analysis.calibrated), stopped);
+    if (stopped) {
+      write_results();
+      outcome.message = "stopped during the verification runs; run the same command again to continue";
+      return outcome;
+    }
+    add_verification(analysis, c, outcome.verification);
+  }
+  write_results();
+  if (comm.rank() == 0) write_report(c, analysis, outcome.design, outcome.verification, dir);
+  outcome.complete = true;
+  outcome.message = fmt::format("campaign '{}' complete: {}/results.csv, {}/report.md", c.name, o.out_dir, o.out_dir);
+  return outcome;
+}
+
+}  // namespace flail::calib
