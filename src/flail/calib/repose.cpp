@@ -141,10 +141,19 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
     const double z = positions[i].z() + radii[i];
     if (z > top[k]) top[k] = z, top_rho[k] = rho;
   }
+  // Per sector, the bins from the axis outwards up to the first empty one (strays that
+  // rolled away beyond a gap are not part of the pile).
   std::vector<double> rho, h;
-  for (std::size_t k = 0; k < top.size(); ++k) {
-    const double height = top[k] - o.floor;
-    if (top[k] > -1e299 && height >= lo && height <= hi) rho.push_back(top_rho[k]), h.push_back(top[k]);
+  for (int s = 0; s < sectors; ++s) {
+    for (int b = 0; b < bins; ++b) {
+      const std::size_t k = static_cast<std::size_t>(s) * bins + b;
+      if (top[k] <= -1e299) {
+        if (b > 0) break;
+        continue;
+      }
+      const double height = top[k] - o.floor;
+      if (height >= lo && height <= hi) rho.push_back(top_rho[k]), h.push_back(top[k]);
+    }
   }
   const FlankFit surface = fit_line(rho, h);
   m.surface_points = surface.points;

@@ -1,0 +1,316 @@
+// Campaign files, the runner (resume, MPI sharing) and `flail calibrate` (exit codes, messages).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "flail/calib/campaign.hpp"
+#include "flail/calib/runner.hpp"
+#include "flail/calib/share.hpp"
+#include "flail/core/error.hpp"
+
+namespace fs = std::filesystem;
+using namespace flail;
+using namespace flail::calib;
+
+namespace {
+
+// A block of 2 x 2 spheres dropped in a random orientation: the response depends on the seed,
+// so a run done twice or skipped would show in results.csv.
+const char* block_campaign = R"(name: block-bounce
+rig: bounce
+specimen: {kind: block, material: glume, radius_mm: 2, count_x: 2, count_y: 2}
+settings: {drop_height_mm: 50}
+time: {rayleigh_fraction: 0.1}
+materials:
+  - {name: glume, density_kg_m3: 400, poisson_ratio: 0.3, shear_modulus_pa: 1.0e7}
+interactions:
+  - {materials: [glume, steel], restitution: 0.5, static_friction: 0.5, rolling_friction: 0.0}
+factors:
+  - {name: x1, parameter: restitution, pairs: [[glume, steel]]}
+design: {type: levels, levels: [0.4, 0.6, 0.8]}
+repeats: 2
+seed: 11
+target: {value: 3}
+verification: {repeats: 2}
+)";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+// results.csv without the wall-time column (two separate runs of one run take different times).
+std::string without_wall_time(const std::string& csv) {
+  std::stringstream in(csv), out;
+  std::string line;
+  int column = -1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (column < 0)
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        if (cells[i] == "wall_time_s") column = static_cast<int>(i);
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (static_cast<int>(i) != column) out << cells[i] << ',';
+    out << '\n';
+  }
+  return out.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("flail_calib_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+struct Cli {
+  int code = 0;
+  std::string output;
+};
+
+Cli flail_cli(const std::string& args, const fs::path& log) {
+  const std::string cmd = fmt::format("{} {} > {} 2>&1", FLAIL_BINARY, args, log.string());
+  const int status = std::system(cmd.c_str());
+  return {WEXITSTATUS(status), read(log)};
+}
+
+}  // namespace
+
+TEST(CampaignFile, ReadsTheDesignAndSeeds) {
+  const Campaign c = read_campaign_string(block_campaign, "block.yaml");
+  ASSERT_EQ(c.design.points.size(), 3u);
+  EXPECT_EQ(c.design.points[1].actual[0], 0.6);
+  EXPECT_EQ(c.seeds, (std::vector<std::uint64_t>{11, 12}));
+  EXPECT_EQ(c.response, "bounce_height_mm");
+  EXPECT_DOUBLE_EQ(c.rig.bounce.drop_height, 0.05);
+  const RigSpec r = rig_at(c, {0.6});
+  EXPECT_EQ(r.physics.interactions[0].values.restitution, 0.6);
+}
+
+TEST(CampaignFile, StudyCcdMapsCodedLevelsThroughTable6) {
+  const Campaign c = read_campaign_file(std::string(FLAIL_SOURCE_DIR) + "/scenarios/calibration/accumulation-ccd.yaml");
+  ASSERT_EQ(c.design.points.size(), 23u);
+  // Table 7 run 4: (1, -1, -1) -> 0.28, 0.89, 0.057; run 10: (-1.682, 0, 0) -> 0.20, 0.95, 0.060.
+  EXPECT_NEAR(c.design.points[3].actual[0], 0.28, 1e-12);
+  EXPECT_NEAR(c.design.points[3].actual[1], 0.89, 1e-12);
+  EXPECT_NEAR(c.design.points[3].actual[2], 0.057, 1e-12);
+  EXPECT_NEAR(c.design.points[9].actual[0], 0.20, 1e-12);
+  EXPECT_NEAR(c.design.points[9].actual[2], 0.060, 1e-12);
+  EXPECT_EQ(c.design.points[22].coded, (std::vector<double>{0, 0, 0}));
+}
+
+TEST(CampaignFile, StudyCampaignsAndTheirCiVariantsRead) {
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(FLAIL_SOURCE_DIR) + "/scenarios/calibration")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW((void)read_campaign_file(e.path().string())) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 10);  // five study campaigns, five CI variants
+}
+
+TEST(CampaignFile, ErrorsNameFileLineKeyAndExpectation) {
+  auto message = [](const std::string& text) {
+    try {
+      (void)read_campaign_string(text, "bad.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string bad = block_campaign;
+  bad.replace(bad.find("repeats: 2"), 10, "repeats: 2\nrepeat_count: 3");
+  EXPECT_NE(message(bad).find("bad.yaml:"), std::string::npos) << message(bad);
+  EXPECT_NE(message(bad).find("repeat_count"), std::string::npos) << message(bad);
+
+  bad = block_campaign;
+  bad.replace(bad.find("[[glume, steel]]"), 16, "[[glume, brass]]");
+  EXPECT_NE(message(bad).find("bad.yaml:11:"), std::string::npos) << message(bad);
+  EXPECT_NE(message(bad).find("factors[0].pairs"), std::string::npos) << message(bad);
+  EXPECT_NE(message(bad).find("brass"), std::string::npos) << message(bad);
+
+  bad = block_campaign;
+  bad.replace(bad.find("levels: [0.4, 0.6, 0.8]"), 23, "levels: [0.4, 1.6, 0.8]");
+  EXPECT_NE(message(bad).find("restitution"), std::string::npos) << message(bad);
+
+  bad = block_campaign;
+  bad.replace(bad.find("{value: 3}"), 10, "{value: three}");
+  const std::string m = message(bad);
+  EXPECT_NE(m.find("bad.yaml:15:"), std::string::npos) << m;
+  EXPECT_NE(m.find("target.value"), std::string::npos) << m;
+  EXPECT_NE(m.find("expected a number"), std::string::npos) << m;
+}
+
+TEST(CampaignRunner, InterruptedAndResumedGivesTheSameResults) {
+  const fs::path dir = scratch("resume");
+  const Campaign c = read_campaign_string(block_campaign, "block.yaml");
+  Communicator one;
+  CampaignOptions o;
+  o.quiet = true;
+  o.jobs = 2;
+  o.out_dir = (dir / "straight").string();
+  const CampaignOutcome straight = run_campaign(c, o, one);
+  ASSERT_TRUE(straight.complete) << straight.message;
+
+  o.out_dir = (dir / "resumed").string();
+  o.stop_after_runs = 2;
+  const CampaignOutcome first = run_campaign(c, o, one);
+  EXPECT_FALSE(first.complete);
+  ASSERT_EQ(first.design.size(), 2u);
+  const std::string partial = read(dir / "resumed" / "results.csv");
+  o.stop_after_runs = 3;  // a second interruption
+  EXPECT_FALSE(run_campaign(c, o, one).complete);
+  o.stop_after_runs = 0;
+  const CampaignOutcome resumed = run_campaign(c, o, one);
+  ASSERT_TRUE(resumed.complete) << resumed.message;
+
+  const std::string a = read(dir / "straight" / "results.csv"), b = read(dir / "resumed" / "results.csv");
+  EXPECT_EQ(without_wall_time(a), without_wall_time(b));
+  EXPECT_EQ(std::count(b.begin(), b.end(), '\n'), 1 + 6 + 2);
+  // The runs finished before the interruption were not run again: their rows, wall time
+  // included, are unchanged.
+  std::stringstream p(partial), r(b);
+  std::string lp, lr;
+  for (int i = 0; i < 3; ++i) {
+    std::getline(p, lp);
+    std::getline(r, lr);
+    EXPECT_EQ(lp, lr);
+  }
+  // Distinct seeds give distinct responses (the comparison above can fail).
+  EXPECT_NE(straight.design[0].value("bounce_height_mm"), straight.design[1].value("bounce_height_mm"));
+  EXPECT_TRUE(fs::exists(dir / "resumed" / "report.md"));
+  EXPECT_TRUE(fs::exists(dir / "resumed" / "runs" / "p002_r1" / "trace.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(CalibrateCli, BadCampaignExitsTwoAndTouchesNothing) {
+  const fs::path dir = scratch("cli_bad");
+  std::string bad = block_campaign;
+  bad.replace(bad.find("rig: bounce"), 11, "rig: bounse");
+  write(dir / "bad.yaml", bad);
+  write(dir / "out" / "keep.txt", "earlier results");
+  const Cli r = flail_cli(fmt::format("calibrate {} --out {} --overwrite", (dir / "bad.yaml").string(), (dir / "out").string()), dir / "log.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:2:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rig"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bounse"), std::string::npos) << r.output;
+  EXPECT_EQ(read(dir / "out" / "keep.txt"), "earlier results");
+  fs::remove_all(dir);
+}
+
+TEST(CalibrateCli, ForeignFolderIsRefusedWithoutOverwrite) {
+  const fs::path dir = scratch("cli_foreign");
+  write(dir / "c.yaml", block_campaign);
+  write(dir / "out" / "keep.txt", "earlier results");
+  const Cli r = flail_cli(fmt::format("calibrate {} --out {} -q", (dir / "c.yaml").string(), (dir / "out").string()), dir / "log.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--overwrite"), std::string::npos) << r.output;
+  EXPECT_EQ(read(dir / "out" / "keep.txt"), "earlier results");
+  fs::remove_all(dir);
+}
+
+TEST(CalibrateCli, TwoMpiRanksShareTheRunsAndWriteOneResultsTable) {
+  if (!built_with_mpi()) GTEST_SKIP() << "flail built without MPI";
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const fs::path dir = scratch("mpi");
+  write(dir / "c.yaml", block_campaign);
+  const Cli serial = flail_cli(fmt::format("calibrate {} --out {} -q --jobs 1", (dir / "c.yaml").string(), (dir / "serial").string()), dir / "log1.txt");
+  ASSERT_EQ(serial.code, 0) << serial.output;
+  const std::string mpirun = "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+                             "mpirun --oversubscribe -np 2";
+  const std::string cmd = fmt::format("{} {} calibrate {} --out {} --jobs 1 > {} 2>&1", mpirun, FLAIL_BINARY, (dir / "c.yaml").string(),
+                                      (dir / "mpi").string(), (dir / "log2.txt").string());
+  const int status = std::system(cmd.c_str());
+  const std::string log = read(dir / "log2.txt");
+  ASSERT_EQ(WEXITSTATUS(status), 0) << log;
+  EXPECT_NE(log.find("on 2 processes"), std::string::npos) << log;
+  EXPECT_EQ(without_wall_time(read(dir / "serial" / "results.csv")), without_wall_time(read(dir / "mpi" / "results.csv")));
+  EXPECT_TRUE(fs::exists(dir / "mpi" / "report.md"));
+  fs::remove_all(dir);
+}
+
+namespace {
+
+struct CiCase {
+  const char* file;
+  double expected_calibrated;  // NaN: no analytic value (accumulation)
+  double tolerance;
+};
+
+// Test names in ctest show the file, not the bytes of the struct.
+[[maybe_unused]] void PrintTo(const CiCase& c, std::ostream* os) { *os << c.file; }
+
+}  // namespace
+
+class CiCampaign : public ::testing::TestWithParam<CiCase> {};
+
+TEST_P(CiCampaign, RunsToAReportAndCalibratesTheAnalyticValue) {
+  // The reduced campaigns use stand-in specimens with analytic answers: a sphere's bounce
+  // e = sqrt(h/H) (dt 0.1 Rayleigh: restitution 1-2 % low, tolerance 0.01), a block slides
+  // at mu_s = tan(theta) and a cylinder rolls at mu_r = tan(theta) (tolerance 1.5 %).
+  const CiCase p = GetParam();
+  const Campaign c = read_campaign_file(std::string(FLAIL_SOURCE_DIR) + "/scenarios/calibration/ci/" + p.file);
+  const fs::path dir = scratch(std::string("ci_") + p.file);
+  Communicator one;
+  CampaignOptions o;
+  o.quiet = true;
+  o.jobs = 2;
+  o.out_dir = dir.string();
+  const CampaignOutcome out = run_campaign(c, o, one);
+  ASSERT_TRUE(out.complete) << out.message;
+  EXPECT_EQ(out.design.size(), c.design.points.size() * static_cast<std::size_t>(c.repeats));
+  for (const auto& r : out.design) EXPECT_EQ(r.status, "ok") << r.folder << ": " << r.note;
+  const std::string report = read(dir / "report.md");
+  EXPECT_NE(report.find("## Design and responses"), std::string::npos);
+  if (c.design.type == "ccd") {
+    EXPECT_NE(report.find("| Model |"), std::string::npos) << report;
+  }
+  if (c.rig.rig == "accumulation") {
+    EXPECT_TRUE(fs::exists(dir / "figures" / "pile.png"));
+  }
+  if (c.verify) {
+    ASSERT_EQ(out.verification.size(), static_cast<std::size_t>(c.verification_repeats));
+    EXPECT_NE(report.find("Verification at the calibrated values"), std::string::npos);
+  }
+  if (std::isfinite(p.expected_calibrated)) {
+    ASSERT_EQ(out.verification.size(), static_cast<std::size_t>(c.verification_repeats));
+    const double calibrated = out.verification.front().actual[0];
+    std::printf("[measured] %s: calibrated %.5f (analytic %.5f), verification %s = %.4f (target %.4f)\n", p.file, calibrated,
+                p.expected_calibrated, c.response.c_str(), out.verification.front().value(c.response), c.target);
+    EXPECT_NEAR(calibrated, p.expected_calibrated, p.tolerance);
+    EXPECT_NEAR(out.verification.front().value(c.response) / c.target, 1.0, 0.02);
+  }
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Reduced, CiCampaign,
+    ::testing::Values(CiCase{"bounce-restitution-ci.yaml", std::sqrt(23.04 / 100.0), 0.01},
+                      CiCase{"incline-static-friction-ci.yaml", std::tan(32.48 * flail::pi / 180.0), 0.015 * std::tan(32.48 * flail::pi / 180.0)},
+                      CiCase{"incline-rolling-friction-ci.yaml", std::tan(2.78 * flail::pi / 180.0), 0.015 * std::tan(2.78 * flail::pi / 180.0)},
+                      CiCase{"accumulation-steepest-ascent-ci.yaml", std::nan(""), 0.0},
+                      CiCase{"accumulation-ccd-ci.yaml", std::nan(""), 0.0}),
+    [](const ::testing::TestParamInfo<CiCase>& param_info) {
+      std::string n = param_info.param.file;
+      n = n.substr(0, n.find('.'));
+      std::replace(n.begin(), n.end(), '-', '_');
+      return n;
+    });
