@@ -132,3 +132,22 @@ TEST(AccumulationRig, LiftedCylinderLeavesAPileWithBothFlanksMeasured) {
   EXPECT_TRUE(std::filesystem::exists(dir / "pile.png"));
   if (!std::getenv("FLAIL_KEEP")) std::filesystem::remove_all(dir);
 }
+
+TEST(BounceRig, GlumeWithGrainDropsAsOneRigidBodyAndReboundsBelowRestitutionSquaredHeight) {
+  // The study's specimen (coarse): one rigid body of 128 spheres; dropped in a random
+  // orientation it turns at the impact, so its lowest point rises less than e^2 H.
+  RigSpec spec;
+  spec.rig = "bounce";
+  spec.specimen.kind = "glume_with_grain";
+  spec.specimen.fidelity = "coarse";
+  spec.bounce.drop_height = 0.02;
+  spec.physics.rayleigh_fraction = 0.2;
+  spec.physics.interactions = {InteractionSpec{"glume", "steel", Interaction{0.6, 0.625, 0.048}}};
+  const BounceResult b = run_bounce(spec, 5);
+  std::printf("[measured] glume with grain from 20 mm, e 0.6: lowest point %.3f mm, centre of mass %.3f mm (e^2 H %.1f mm)\n",
+              b.lowest_point_rebound * 1e3, b.centre_of_mass_rebound * 1e3, 0.36 * 20.0);
+  EXPECT_NEAR(b.first_contact_time, std::sqrt(2 * 0.02 / 9.81), 2e-3);
+  EXPECT_GT(b.lowest_point_rebound, 0.0);
+  EXPECT_LT(b.lowest_point_rebound, 0.36 * 0.02);
+  EXPECT_GE(b.centre_of_mass_rebound, 0.0);
+}

@@ -273,8 +273,8 @@ BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* tr
   Simulation sim(s);
   const Tracker tr = tracker_for(sim, sp);
   BounceResult out;
-  bool touched = false, separated = false;
-  double com_at_contact = 0.0, max_gap = 0.0, max_com = -1e300;
+  bool touched = false, rising = false, apex = false;
+  double com_at_contact = 0.0, max_gap = 0.0, max_com = -1e300, resting = 0.0;
   const std::uint64_t steps = steps_for(sim, s.duration);
   const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(1e-3 / sim.time_step()));
   if (trace_csv) *trace_csv = "time_s,lowest_point_gap_mm,centre_of_mass_z_mm\n";
@@ -282,6 +282,7 @@ BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* tr
     sim.step();
     const double gap = tr.lowest(0);
     const Vec3 com = tr.centre(0);
+    const Vec3 v = tr.velocity(0);
     if (trace_csv && (n % trace_every == 0)) *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g}\n", sim.time(), gap * 1e3, com.z() * 1e3);
     if (!touched) {
       if (gap <= 0.0) {
@@ -291,14 +292,17 @@ BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* tr
       }
       continue;
     }
-    if (gap > 0.0) separated = true;
+    // Largest gap over everything after the first contact: a clump may pivot and rattle
+    // on several of its spheres before it leaves the plate, and the highest flight is what
+    // the camera records.
     max_gap = std::max(max_gap, gap);
     max_com = std::max(max_com, com.z());
-    // Back on the plate after the apex: the first rebound is complete.
-    if (separated && gap <= 0.0 && tr.velocity(0).z() < 0.0 && com.z() < max_com) {
-      out.returned = true;
-      break;
-    }
+    if (v.z() > 0.0) rising = true;
+    if (rising && v.z() < 0.0) apex = true;
+    if (apex && gap <= 0.0) out.returned = true;
+    // At rest on the plate for 10 ms: nothing more will happen.
+    resting = (gap <= 1e-6 && v.norm() < 1e-3) ? resting + sim.time_step() : 0.0;
+    if (resting > 0.01) break;
   }
   if (!touched) throw InputError(fmt::format("bounce: the specimen did not reach the plate within {:.3g} s", s.duration));
   out.lowest_point_rebound = max_gap;
@@ -435,7 +439,7 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
   if (spec.rig == "bounce") {
     const BounceResult b = run_bounce(spec, seed, &out.trace_csv, &out.scenario_yaml);
     out.values = {{"bounce_height_mm", b.lowest_point_rebound * 1e3}, {"com_rebound_mm", b.centre_of_mass_rebound * 1e3}};
-    if (!b.returned) out.note = "the specimen had not come back to the plate at the end of the run";
+    if (!b.returned) out.note = "the specimen had not come back to the plate after its first rebound when the run ended";
   } else if (spec.rig == "incline") {
     const InclineResult r = run_incline(spec, seed, &out.trace_csv, &out.scenario_yaml);
     out.values = {{"critical_angle_deg", r.critical_angle / deg}};

@@ -99,10 +99,10 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
 
 // The pieces, for tests.
 struct BounceResult {
-  double lowest_point_rebound = 0.0;  // m: largest gap of the lowest point above the plate after the first impact
+  double lowest_point_rebound = 0.0;  // m: largest gap of the lowest point above the plate after the first contact
   double centre_of_mass_rebound = 0.0;// m: rise of the centre of mass above its height at the first contact
   double first_contact_time = 0.0;    // s
-  bool returned = false;              // came back to the plate (else max_time ended it)
+  bool returned = false;              // came back to the plate after the apex of a rebound
 };
 BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr,
                         std::string* scenario_yaml = nullptr);

@@ -59,7 +59,12 @@ Specimen make_specimen(const SpecimenSpec& spec) {
       m.density = mass / union_volume;
       out.materials.push_back(m);
     }
-    out.interactions = part.interactions;
+    // The template's interactions among the contact material and steel (the plant's
+    // defaults: glume-steel and glume-glume from the study's §3); the campaign's win.
+    for (const auto& i : t.interactions) {
+      auto known = [&](const std::string& m) { return m == contact || m == "steel"; };
+      if (known(i.material_a) && known(i.material_b)) out.interactions.push_back(i);
+    }
     out.mass = mass;
     return out;
   }
