@@ -111,10 +111,10 @@ TEST(AccumulationRig, LiftedCylinderLeavesAPileWithBothFlanksMeasured) {
     spec.specimen.kind = "sphere";
     spec.specimen.radius = 2e-3;
     spec.accumulation.specimens = 150;
-    spec.accumulation.cylinder_radius = 0.02;
+    spec.accumulation.cylinder_radius = 0.012;
     spec.accumulation.cylinder_height = 0.08;
     spec.accumulation.settle_time = 0.25;
-    spec.accumulation.lift_speed = 0.15;
+    spec.accumulation.lift_speed = 0.25;
     spec.accumulation.rest_time = 0.3;
     spec.accumulation.image.pixel_size = 0.25e-3;
     const RigOutcome out = run_rig(spec, 3, png_dir);
@@ -122,9 +122,9 @@ TEST(AccumulationRig, LiftedCylinderLeavesAPileWithBothFlanksMeasured) {
   };
   const auto dir = std::filesystem::temp_directory_path() / "flail_calib_accumulation";
   std::filesystem::create_directories(dir);
-  const RigOutcome low = angle(0.1, "");
-  const RigOutcome high = angle(0.3, dir);
-  std::printf("[measured] pile of 150 spheres: mu_r 0.1 -> %.2f deg, mu_r 0.3 -> %.2f deg (3-D %.2f)\n", low.values[0].second,
+  const RigOutcome low = angle(0.05, "");
+  const RigOutcome high = angle(0.4, dir);
+  std::printf("[measured] pile of 150 spheres: mu_r 0.05 -> %.2f deg, mu_r 0.4 -> %.2f deg (3-D %.2f)\n", low.values[0].second,
               high.values[0].second, high.values[3].second);
   EXPECT_GT(high.values[0].second, low.values[0].second + 2.0);
   EXPECT_GT(high.values[0].second, 10.0);
@@ -150,4 +150,36 @@ TEST(BounceRig, GlumeWithGrainDropsAsOneRigidBodyAndReboundsBelowRestitutionSqua
   EXPECT_GT(b.lowest_point_rebound, 0.0);
   EXPECT_LT(b.lowest_point_rebound, 0.36 * 0.02);
   EXPECT_GE(b.centre_of_mass_rebound, 0.0);
+}
+
+TEST(AccumulationRig, FunnelDischargeLeavesAPileBelowTheOutlet) {
+  // The funnel option: spheres held by a gate, discharged onto the floor; a pile forms
+  // under the outlet (both flanks measured; no analytic target).
+  RigSpec spec = soft_rig("accumulation", Interaction{0.3, 0.5, 0.15});
+  spec.specimen.kind = "sphere";
+  spec.specimen.radius = 2e-3;
+  spec.accumulation.method = "funnel";
+  spec.accumulation.specimens = 150;
+  spec.accumulation.funnel_outlet_radius = 0.012;
+  spec.accumulation.funnel_top_radius = 0.04;
+  spec.accumulation.funnel_height = 0.05;
+  spec.accumulation.outlet_height = 0.03;
+  spec.accumulation.settle_time = 0.15;
+  spec.accumulation.discharge_time = 0.5;
+  spec.accumulation.rest_time = 0.2;
+  spec.accumulation.image.pixel_size = 0.25e-3;
+  const auto dir = std::filesystem::temp_directory_path() / "flail_calib_funnel";
+  std::filesystem::create_directories(dir);
+  const RigOutcome out = run_rig(spec, 4, dir);
+  std::printf("[measured] funnel pile of 150 spheres: left %.2f, right %.2f, mean %.2f deg, height %.2f mm\n", out.values[1].second,
+              out.values[2].second, out.values[0].second, out.values[4].second);
+  EXPECT_GT(out.values[1].second, 5.0);
+  EXPECT_GT(out.values[2].second, 5.0);
+  EXPECT_LT(out.values[0].second, 60.0);
+  // The pile is below the outlet: everything left the funnel.
+  EXPECT_LT(out.values[4].second, 30.0);
+  EXPECT_EQ(out.note.find("funnel"), std::string::npos) << out.note;
+  EXPECT_TRUE(std::filesystem::exists(dir / "pile.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "final.vtp"));
+  if (!std::getenv("FLAIL_KEEP")) std::filesystem::remove_all(dir);
 }

@@ -6,10 +6,10 @@ rig: accumulation
 specimen: {kind: sphere, material: glume, radius_mm: 2}
 settings:
   specimens: 60
-  cylinder_radius_mm: 14
+  cylinder_radius_mm: 9
   cylinder_height_mm: 60
   settle_time_s: 0.15
-  lift_speed_mm_s: 200
+  lift_speed_mm_s: 250
   rest_time_s: 0.2
   image: {pixel_mm: 0.25}
 time: {rayleigh_fraction: 0.2}

@@ -5,10 +5,10 @@ rig: accumulation
 specimen: {kind: sphere, material: glume, radius_mm: 2}
 settings:
   specimens: 120
-  cylinder_radius_mm: 18
-  cylinder_height_mm: 70
+  cylinder_radius_mm: 12
+  cylinder_height_mm: 80
   settle_time_s: 0.2
-  lift_speed_mm_s: 150
+  lift_speed_mm_s: 250
   rest_time_s: 0.25
   image: {pixel_mm: 0.25}
 time: {rayleigh_fraction: 0.2}

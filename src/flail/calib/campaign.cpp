@@ -78,7 +78,6 @@ void read_settings(const YamlMap& m, RigSpec& r) {
   } else {
     AccumulationSettings& a = r.accumulation;
     a.method = m.choice("method", a.method, {"cylinder", "funnel"});
-    if (a.method == "funnel") m.fail("method", "'funnel' is not implemented yet (known gap, docs/calibration.md); use 'cylinder'");
     a.specimens = static_cast<int>(m.integer("specimens", static_cast<std::uint64_t>(a.specimens), 1, 10000000));
     a.cylinder_radius = m.number("cylinder_radius_mm", a.cylinder_radius * 1e3, Range::positive()) * 1e-3;
     a.cylinder_height = m.number("cylinder_height_mm", a.cylinder_height * 1e3, Range::positive()) * 1e-3;
@@ -89,6 +88,12 @@ void read_settings(const YamlMap& m, RigSpec& r) {
     a.settle_time = m.number("settle_time_s", a.settle_time, Range::non_negative());
     a.lift_speed = m.number("lift_speed_mm_s", a.lift_speed * 1e3, Range::positive()) * 1e-3;
     a.rest_time = m.number("rest_time_s", a.rest_time, Range::non_negative());
+    a.funnel_outlet_radius = m.number("funnel_outlet_radius_mm", a.funnel_outlet_radius * 1e3, Range::positive()) * 1e-3;
+    a.funnel_top_radius = m.number("funnel_top_radius_mm", a.funnel_top_radius * 1e3, Range::positive()) * 1e-3;
+    a.funnel_height = m.number("funnel_height_mm", a.funnel_height * 1e3, Range::positive()) * 1e-3;
+    a.outlet_height = m.number("outlet_height_mm", a.outlet_height * 1e3, Range::positive()) * 1e-3;
+    a.discharge_time = m.number("discharge_time_s", a.discharge_time, Range::non_negative());
+    if (a.method == "funnel" && a.funnel_top_radius <= a.funnel_outlet_radius) m.fail("funnel_top_radius_mm", "must be above funnel_outlet_radius_mm");
     const YamlMap im = m.map("image");
     a.image.pixel_size = im.number("pixel_mm", a.image.pixel_size * 1e3, Range::positive()) * 1e-3;
     a.image.lower_fraction = im.number("lower_fraction", a.image.lower_fraction, Range::closed(0, 1));

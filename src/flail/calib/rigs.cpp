@@ -9,6 +9,7 @@
 #include "flail/core/error.hpp"
 #include "flail/core/rng.hpp"
 #include "flail/io/scenario_io.hpp"
+#include "flail/io/vtk.hpp"
 #include "flail/sim/simulation.hpp"
 
 namespace flail::calib {
@@ -180,29 +181,42 @@ Scenario incline_scenario(const RigSpec& spec, std::uint64_t seed, const Specime
 
 Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp) {
   const AccumulationSettings& a = spec.accumulation;
-  if (a.method != "cylinder")
-    throw InputError(fmt::format("accumulation: method '{}' is not implemented (only 'cylinder'; the funnel is a known gap)", a.method));
+  const bool funnel = a.method == "funnel";
+  if (a.method != "cylinder" && !funnel)
+    throw InputError(fmt::format("accumulation: method '{}' is not cylinder or funnel", a.method));
   if (a.specimens < 1 || !(a.cylinder_radius > 0) || !(a.cylinder_height > 0) || !(a.lift_speed > 0))
     throw InputError("accumulation: specimens, cylinder radius, height and lift speed must be > 0");
-  Scenario s = base_scenario(spec, seed, "accumulation");
-  // Random sequential insertion of the specimens' bounding spheres into the cylinder
+  if (funnel && !(a.funnel_outlet_radius > 0 && a.funnel_top_radius > a.funnel_outlet_radius && a.funnel_height > 0 && a.outlet_height > 0))
+    throw InputError("accumulation: the funnel needs 0 < outlet radius < top radius, a height and an outlet height > 0");
+  Scenario s = base_scenario(spec, seed, funnel ? "accumulation_funnel" : "accumulation");
+  // Random sequential insertion of the specimens' bounding spheres into the container
   // (a lattice fill would stack into columns that stand by friction alone), each turned at
   // random; the pile packs as it settles.
   const double rb = sp.bounding_radius();
   const double gap = a.fill_spacing > 0.0 ? std::max(0.0, a.fill_spacing - 2.0 * rb) : 0.1 * rb;
-  const double reach = a.cylinder_radius - rb - 0.5 * gap;
-  if (reach <= 0.0) throw InputError("accumulation: the cylinder is narrower than one specimen");
+  const double floor_z = a.image.floor;
+  const double z_lo = funnel ? floor_z + a.outlet_height + rb + 0.5 * gap : floor_z + rb + 0.5 * gap;
+  const double z_hi = funnel ? floor_z + a.outlet_height + a.funnel_height - rb : floor_z + a.cylinder_height - rb;
+  // Largest distance of a centre from the axis at height z (the funnel's wall is slanted).
+  auto reach = [&](double z) {
+    if (!funnel) return a.cylinder_radius - rb - 0.5 * gap;
+    const double t = (z - floor_z - a.outlet_height) / a.funnel_height;
+    return a.funnel_outlet_radius + t * (a.funnel_top_radius - a.funnel_outlet_radius) - 1.3 * rb - 0.5 * gap;
+  };
+  if (reach(z_hi) <= 0.0 || z_hi <= z_lo) throw InputError("accumulation: the container is smaller than one specimen");
   Rng rng(seed);
   std::vector<Eigen::Isometry3d> poses;
   std::vector<Vec3> centres;
-  const double z_lo = a.image.floor + rb + 0.5 * gap, z_hi = a.image.floor + a.cylinder_height - rb;
   std::uint64_t attempts = 0;
   const std::uint64_t max_attempts = 2000ULL * static_cast<std::uint64_t>(a.specimens);
   while (static_cast<int>(centres.size()) < a.specimens && attempts++ < max_attempts) {
-    // Fill from the bottom: the height window grows with the number placed.
-    const double rho = reach * std::sqrt(rng.uniform()), phi = 2.0 * pi * rng.uniform();
+    // Fill from the bottom: the height window grows with the attempts.
     const double fill = std::min(1.0, 0.05 + static_cast<double>(attempts) / static_cast<double>(max_attempts) * 4.0);
-    const Vec3 c(rho * std::cos(phi), rho * std::sin(phi), z_lo + (z_hi - z_lo) * fill * rng.uniform());
+    const double z = z_lo + (z_hi - z_lo) * fill * rng.uniform();
+    const double rho = std::sqrt(rng.uniform()), phi = 2.0 * pi * rng.uniform();
+    const double limit = reach(z);
+    if (limit <= 0.0) continue;
+    const Vec3 c(limit * rho * std::cos(phi), limit * rho * std::sin(phi), z);
     bool clear = true;
     for (const Vec3& o : centres)
       if ((o - c).squaredNorm() < (2.0 * rb + gap) * (2.0 * rb + gap)) {
@@ -215,40 +229,80 @@ Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Sp
     poses.push_back(pose_of(r, c));
   }
   if (static_cast<int>(poses.size()) < a.specimens)
-    throw InputError(fmt::format("accumulation: only {} of {} specimens (bounding radius {:.3g} mm) fit into the {:.3g} x {:.3g} mm cylinder; "
-                                 "make it taller or wider",
-                                 poses.size(), a.specimens, rb * 1e3, a.cylinder_radius * 1e3, a.cylinder_height * 1e3));
+    throw InputError(fmt::format("accumulation: only {} of {} specimens (bounding radius {:.3g} mm) fit into the {}; make it larger",
+                                 poses.size(), a.specimens, rb * 1e3, funnel ? "funnel" : "cylinder"));
   place(sp, poses, s);
   ensure_steel(s, a.floor_material);
   ensure_steel(s, a.cylinder_material);
   WallSpec floor;
   floor.name = "floor";
   floor.type = "plane";
-  floor.point = Vec3(0, 0, a.image.floor);
+  floor.point = Vec3(0, 0, floor_z);
   floor.material = a.floor_material;
   s.walls.push_back(floor);
-  WallSpec cyl;
-  cyl.name = "cylinder";
-  cyl.type = "mesh";
-  cyl.material = a.cylinder_material;
-  cyl.mesh.primitive = "cylinder";
-  cyl.mesh.base = Vec3(0, 0, a.image.floor);
-  cyl.mesh.axis = Vec3::UnitZ();
-  cyl.mesh.radius = a.cylinder_radius;
-  cyl.mesh.length = a.cylinder_height;
-  cyl.mesh.segments = a.cylinder_segments;
-  cyl.mesh.closed = false;
-  cyl.mesh.inward = true;
-  MotionSpec lift;
-  lift.kind = MotionSpec::Kind::translation;
-  lift.velocity = Vec3(0, 0, a.lift_speed);
-  lift.start = a.settle_time;
-  lift.stop = a.settle_time + 1.5 * a.cylinder_height / a.lift_speed;
-  cyl.mesh.motion.push_back(lift);
-  s.walls.push_back(cyl);
-  s.duration = a.settle_time + a.cylinder_height / a.lift_speed + a.rest_time;
+  if (!funnel) {
+    WallSpec cyl;
+    cyl.name = "cylinder";
+    cyl.type = "mesh";
+    cyl.material = a.cylinder_material;
+    cyl.mesh.primitive = "cylinder";
+    cyl.mesh.base = Vec3(0, 0, floor_z);
+    cyl.mesh.axis = Vec3::UnitZ();
+    cyl.mesh.radius = a.cylinder_radius;
+    cyl.mesh.length = a.cylinder_height;
+    cyl.mesh.segments = a.cylinder_segments;
+    cyl.mesh.closed = false;
+    cyl.mesh.inward = true;
+    MotionSpec lift;
+    lift.kind = MotionSpec::Kind::translation;
+    lift.velocity = Vec3(0, 0, a.lift_speed);
+    lift.start = a.settle_time;
+    lift.stop = a.settle_time + 1.5 * a.cylinder_height / a.lift_speed;
+    cyl.mesh.motion.push_back(lift);
+    s.walls.push_back(cyl);
+    s.duration = a.settle_time + a.cylinder_height / a.lift_speed + a.rest_time;
+  } else {
+    // Open cone, outlet down, held shut by a gate plate that slides away at the settle time.
+    WallSpec cone;
+    cone.name = "funnel";
+    cone.type = "mesh";
+    cone.material = a.cylinder_material;
+    cone.mesh.primitive = "cone";
+    cone.mesh.base = Vec3(0, 0, floor_z + a.outlet_height);
+    cone.mesh.axis = Vec3::UnitZ();
+    cone.mesh.radius = a.funnel_outlet_radius;
+    cone.mesh.top_radius = a.funnel_top_radius;
+    cone.mesh.height = a.funnel_height;
+    cone.mesh.segments = a.cylinder_segments;
+    cone.mesh.closed = false;
+    cone.mesh.inward = true;
+    s.walls.push_back(cone);
+    WallSpec gate;
+    gate.name = "gate";
+    gate.type = "mesh";
+    gate.material = a.cylinder_material;
+    gate.mesh.primitive = "plate";
+    gate.mesh.centre = Vec3(0, 0, floor_z + a.outlet_height);
+    gate.mesh.length = gate.mesh.width = 3.0 * a.funnel_outlet_radius;
+    MotionSpec open;
+    open.kind = MotionSpec::Kind::translation;
+    open.velocity = Vec3(1.0, 0, 0);  // m/s: clear of the outlet in a few ms
+    open.start = a.settle_time;
+    open.stop = a.settle_time + 4.0 * a.funnel_outlet_radius;
+    gate.mesh.motion.push_back(open);
+    s.walls.push_back(gate);
+    s.duration = a.settle_time + a.discharge_time + a.rest_time;
+  }
   s.output_interval = s.duration;
   return s;
+}
+
+void write_final_state(const Simulation& sim, const std::filesystem::path& folder) {
+  if (folder.empty()) return;
+  const auto& p = sim.particles();
+  std::vector<Vec3> v(p.size()), w(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) v[i] = sim.velocity(i), w[i] = sim.angular_velocity(i);
+  io::write_particles_vtp((folder / "final.vtp").string(), p, v, w);
 }
 
 std::uint64_t steps_for(const Simulation& sim, double duration) {
@@ -266,7 +320,8 @@ std::vector<std::string> rig_outputs(const std::string& rig) {
   throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", rig));
 }
 
-BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml) {
+BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
+                        const std::filesystem::path& folder) {
   const Specimen sp = make_specimen(spec.specimen);
   Scenario s = bounce_scenario(spec, seed, sp);
   if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
@@ -304,6 +359,7 @@ BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* tr
     resting = (gap <= 1e-6 && v.norm() < 1e-3) ? resting + sim.time_step() : 0.0;
     if (resting > 0.01) break;
   }
+  write_final_state(sim, folder);
   if (!touched) throw InputError(fmt::format("bounce: the specimen did not reach the plate within {:.3g} s", s.duration));
   out.lowest_point_rebound = max_gap;
   out.centre_of_mass_rebound = std::max(0.0, max_com - com_at_contact);
@@ -331,7 +387,8 @@ double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double a
   return largest;
 }
 
-InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml) {
+InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
+                          const std::filesystem::path& folder) {
   const InclineSettings& in = spec.incline;
   const Specimen sp = make_specimen(spec.specimen);
   InclineResult out;
@@ -398,10 +455,12 @@ InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* 
       break;
     }
   }
+  write_final_state(sim, folder);
   return out;
 }
 
-ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml) {
+ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
+                                   const std::filesystem::path& folder, std::size_t* jammed) {
   const Specimen sp = make_specimen(spec.specimen);
   const Scenario s = accumulation_scenario(spec, seed, sp);
   if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
@@ -420,10 +479,24 @@ ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std:
       *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", sim.time(), lift * 1e3, top * 1e3, e.kinetic_translational + e.kinetic_rotational);
     }
   }
+  write_final_state(sim, folder);
+  // The pile: every sphere (funnel: those below the outlet; the rest jammed in the funnel).
   const auto& p = sim.particles();
-  std::vector<Vec3> positions(p.position.begin(), p.position.begin() + static_cast<long>(p.size()));
-  std::vector<double> radii(p.radius.begin(), p.radius.begin() + static_cast<long>(p.size()));
-  return measure_repose(positions, radii, spec.accumulation.image);
+  const AccumulationSettings& a = spec.accumulation;
+  std::vector<Vec3> positions;
+  std::vector<double> radii;
+  std::size_t held = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (a.method == "funnel" && p.position[i].z() > a.image.floor + a.outlet_height) {
+      ++held;
+      continue;
+    }
+    positions.push_back(p.position[i]);
+    radii.push_back(p.radius[i]);
+  }
+  if (jammed) *jammed = held;
+  if (positions.empty()) throw InputError("accumulation: nothing left the funnel (jammed); widen the outlet");
+  return measure_repose(positions, radii, a.image);
 }
 
 Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed) {
@@ -437,15 +510,16 @@ Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed) {
 RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder) {
   RigOutcome out;
   if (spec.rig == "bounce") {
-    const BounceResult b = run_bounce(spec, seed, &out.trace_csv, &out.scenario_yaml);
+    const BounceResult b = run_bounce(spec, seed, &out.trace_csv, &out.scenario_yaml, folder);
     out.values = {{"bounce_height_mm", b.lowest_point_rebound * 1e3}, {"com_rebound_mm", b.centre_of_mass_rebound * 1e3}};
     if (!b.returned) out.note = "the specimen had not come back to the plate after its first rebound when the run ended";
   } else if (spec.rig == "incline") {
-    const InclineResult r = run_incline(spec, seed, &out.trace_csv, &out.scenario_yaml);
+    const InclineResult r = run_incline(spec, seed, &out.trace_csv, &out.scenario_yaml, folder);
     out.values = {{"critical_angle_deg", r.critical_angle / deg}};
     if (std::isnan(r.critical_angle)) out.note = "no specimen moved beyond the threshold within the angle range";
   } else if (spec.rig == "accumulation") {
-    const ReposeMeasurement m = run_accumulation(spec, seed, &out.trace_csv, &out.scenario_yaml);
+    std::size_t jammed = 0;
+    const ReposeMeasurement m = run_accumulation(spec, seed, &out.trace_csv, &out.scenario_yaml, folder, &jammed);
     out.values = {{"repose_angle_deg", m.mean_angle / deg},
                   {"left_angle_deg", m.left.valid() ? m.left.angle / deg : nan_value},
                   {"right_angle_deg", m.right.valid() ? m.right.angle / deg : nan_value},
@@ -453,6 +527,7 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
                   {"pile_height_mm", m.height * 1e3}};
     if (!folder.empty()) write_repose_png(m, folder / "pile.png");
     if (std::isnan(m.mean_angle)) out.note = "no flank had 3 boundary columns between the height fractions (no pile?)";
+    if (jammed > 0) out.note += fmt::format("{}{} spheres stayed in the funnel (jammed?)", out.note.empty() ? "" : "; ", jammed);
   } else {
     throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", spec.rig));
   }

@@ -60,7 +60,7 @@ struct InclineSettings {
 };
 
 struct AccumulationSettings {
-  std::string method = "cylinder";        // cylinder (lifted); funnel: not implemented
+  std::string method = "cylinder";        // cylinder (lifted) | funnel (discharged onto the floor)
   int specimens = 300;
   double cylinder_radius = 0.025, cylinder_height = 0.10;  // m
   int cylinder_segments = 48;
@@ -68,7 +68,12 @@ struct AccumulationSettings {
   double fill_spacing = 0.0;              // m, least centre distance of the random initial fill; 0 = 2.1 x bounding radius
   double settle_time = 0.3;               // s, before the lift
   double lift_speed = 0.05;               // m/s
-  double rest_time = 0.5;                 // s, after the cylinder has risen by its height
+  double rest_time = 0.5;                 // s, after the cylinder has risen by its height / after the discharge
+  // Funnel: an open cone, outlet down at outlet_height above the floor, shut by a gate
+  // plate that slides away at settle_time; the pile is measured discharge_time + rest_time later.
+  double funnel_outlet_radius = 0.008, funnel_top_radius = 0.04, funnel_height = 0.06;  // m
+  double outlet_height = 0.04;            // m
+  double discharge_time = 1.0;            // s
   ReposeOptions image;
 };
 
@@ -104,8 +109,9 @@ struct BounceResult {
   double first_contact_time = 0.0;    // s
   bool returned = false;              // came back to the plate after the apex of a rebound
 };
+// With `folder`, the final state is written there as final.vtp (ParaView: Glyph by radius).
 BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr,
-                        std::string* scenario_yaml = nullptr);
+                        std::string* scenario_yaml = nullptr, const std::filesystem::path& folder = {});
 
 struct InclineResult {
   double critical_angle = 0.0;  // rad (NaN if nothing moved)
@@ -113,13 +119,15 @@ struct InclineResult {
   int runs = 1;                 // simulations (bisection: all tries)
 };
 InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr,
-                          std::string* scenario_yaml = nullptr);
+                          std::string* scenario_yaml = nullptr, const std::filesystem::path& folder = {});
 // One fixed-angle run (plate tilted from start_angle to `angle`, then held): the largest
 // displacement of any specimen relative to the plate after the settling time (m).
 double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle);
 
+// Funnel: spheres still above the outlet at the end are left out of the pile (`jammed`).
 ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr,
-                                   std::string* scenario_yaml = nullptr);
+                                   std::string* scenario_yaml = nullptr, const std::filesystem::path& folder = {},
+                                   std::size_t* jammed = nullptr);
 
 // The scenario a rig runs (tilting mode for the incline), for `flail calibrate rig`.
 Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed);

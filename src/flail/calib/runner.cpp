@@ -308,11 +308,18 @@ CampaignOutcome run_campaign(const Campaign& c, const CampaignOptions& o, Commun
   CampaignOutcome outcome;
   if (o.out_dir.empty()) throw InputError("--out is required");
   // Check before writing anything: the first run's scenario must build.
-  {
-    const RigSpec first = rig_at(c, c.design.points.front().actual);
+  try {
+    // One specimen is enough to find a missing material or interaction (thousands of rigid
+    // half glumes would take minutes to set up here).
+    RigSpec first = rig_at(c, c.design.points.front().actual);
+    (void)rig_scenario(first, c.seeds.front());  // the placement (do the specimens fit?)
+    first.incline.specimens = 1;
+    first.accumulation.specimens = 1;
     Scenario s = rig_scenario(first, c.seeds.front());
     s.source = c.file;
     Simulation check(s);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: the rig of the first design point cannot be built: {}", c.file, e.what()));
   }
   // Rank 0 owns the folder; every rank learns whether it could (a collective, so no rank
   // waits forever for one that failed).
