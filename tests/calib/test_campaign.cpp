@@ -314,3 +314,18 @@ INSTANTIATE_TEST_SUITE_P(
       std::replace(n.begin(), n.end(), '-', '_');
       return n;
     });
+
+TEST(CalibrateCli, PrintedRigScenarioRunsWithFlailRun) {
+  // The rigs are scenarios: --print-scenario gives YAML that `flail run` accepts.
+  const fs::path dir = scratch("print");
+  fs::create_directories(dir);
+  const std::string campaign = std::string(FLAIL_SOURCE_DIR) + "/scenarios/calibration/ci/incline-static-friction-ci.yaml";
+  const Cli printed = flail_cli(fmt::format("calibrate {} --print-scenario", campaign), dir / "rig.yaml");
+  ASSERT_EQ(printed.code, 0) << printed.output;
+  EXPECT_NE(printed.output.find("shape: plate"), std::string::npos) << printed.output;
+  EXPECT_NE(printed.output.find("body: 0"), std::string::npos) << printed.output;
+  const Cli run = flail_cli(fmt::format("run {} --out {} --quiet", (dir / "rig.yaml").string(), (dir / "run").string()), dir / "log.txt");
+  EXPECT_EQ(run.code, 0) << run.output;
+  EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));
+  fs::remove_all(dir);
+}

@@ -305,6 +305,8 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   c.analysis.rsm_response = an.choice("rsm_response", c.analysis.rsm_response, {"relative_error_pct", "mean"});
   c.analysis.goal = an.choice("goal", c.analysis.goal, {"minimise", "target"});
   c.analysis.region = an.choice("region", c.analysis.region, {"sphere", "cube"});
+  if (c.analysis.goal == "target" && c.analysis.rsm_response != "mean")
+    an.fail("goal", "'target' needs rsm_response: mean (a relative error is minimised)");
   an.reject_unknown_keys();
   const YamlMap ver = top.map("verification");
   c.verify = ver.boolean("enabled", c.design.type != "steepest_ascent" && c.design.type != "points");

@@ -65,8 +65,6 @@ void fit_surface(const Campaign& c, CampaignAnalysis& a) {
   a.rsm = doe::fit_response_surface(coded, a.rsm_response, doe::ModelOrder::Quadratic);
   doe::OptimiseOptions o;
   const bool target = c.analysis.goal == "target";
-  if (target && c.analysis.rsm_response != "mean")
-    throw InputError(fmt::format("{}: analysis.goal: 'target' needs analysis.rsm_response: mean", c.file));
   o.goal = target ? doe::Goal::Target : doe::Goal::Minimise;
   o.target = c.target;
   o.region = c.analysis.region == "sphere" ? doe::Region::Sphere : doe::Region::Cube;
@@ -102,12 +100,26 @@ CampaignAnalysis analyse(const Campaign& c, const std::vector<RunRecord>& design
     a.points.push_back(p);
   }
   const std::string& type = c.design.type;
+  // A fit that cannot be made (too few points with a response, a singular design after
+  // failed runs) is reported, not an error: the runs are done and stay.
   if (type == "levels" || (type == "points" && c.factors.size() == 1 && a.points.size() >= 3)) {
     a.method = "polynomial_fit";
-    fit_levels(c, a);
+    try {
+      fit_levels(c, a);
+    } catch (const InputError& e) {
+      a.fit.reset();
+      a.calibrated.clear();
+      a.note = fmt::format("no fit: {}", e.what());
+    }
   } else if (type == "ccd") {
     a.method = "response_surface";
-    fit_surface(c, a);
+    try {
+      fit_surface(c, a);
+    } catch (const InputError& e) {
+      a.rsm.reset();
+      a.calibrated.clear();
+      a.note = fmt::format("no response surface: {}", e.what());
+    }
   } else {
     a.method = type == "steepest_ascent" ? "steepest_ascent" : "best_point";
     std::size_t best = 0;

@@ -51,6 +51,18 @@ void place(const Specimen& sp, const std::vector<Eigen::Isometry3d>& poses, Scen
   add_specimens(sp, poses, s);
   if (sp.spheres.size() == 1)
     for (auto& x : s.groups.back().spheres) x.body = -1;
+  // One specimen never touches itself (members of a rigid body do not interact), but the
+  // scenario reader asks for the group's self-interaction: give it the specimen-plate
+  // values so that the run folder's scenario.resolved.yaml runs with `flail run`. Two or
+  // more specimens need the real one from the campaign (or the plant template).
+  const std::string& m = s.groups.back().material;
+  const auto self = std::find_if(s.interactions.begin(), s.interactions.end(),
+                                 [&](const InteractionSpec& i) { return i.material_a == m && i.material_b == m; });
+  if (poses.size() == 1 && self == s.interactions.end()) {
+    const auto any = std::find_if(s.interactions.begin(), s.interactions.end(),
+                                  [&](const InteractionSpec& i) { return i.material_a == m || i.material_b == m; });
+    if (any != s.interactions.end()) s.interactions.push_back(InteractionSpec{m, m, any->values});
+  }
 }
 
 // Positions of one specimen's spheres and its centre of mass in a running simulation.

@@ -15,6 +15,7 @@
 
 #include "flail/calib/report.hpp"
 #include "flail/core/error.hpp"
+#include "flail/io/scenario_io.hpp"
 #include "flail/io/vtk.hpp"
 #include "flail/sim/simulation.hpp"
 
@@ -160,19 +161,28 @@ class Executor {
     const int jobs = std::max(1, std::min<int>(o_.jobs > 0 ? o_.jobs : hw, static_cast<int>(std::max<std::size_t>(1, mine.size()))));
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};
+    std::string failure;
     std::vector<RunRecord> fresh(mine.size());
     std::vector<bool> ran(mine.size(), false);
     std::mutex print;
     auto worker = [&]() {
       omp_set_num_threads(1);  // one core per run; the runs are the parallelism
       while (true) {
+        if (stop) return;
         const std::size_t k = next.fetch_add(1);
         if (k >= mine.size()) return;
         if (o_.stop_after_runs > 0 && k >= o_.stop_after_runs) {
           stop = true;  // an interruption, for tests: the rest stays to do
           return;
         }
-        fresh[k] = run_one(items[mine[k]]);
+        try {
+          fresh[k] = run_one(items[mine[k]]);
+        } catch (const std::exception& e) {  // the folder itself (disk full, permissions)
+          std::lock_guard<std::mutex> lock(print);
+          if (failure.empty()) failure = fmt::format("{}: {}", items[mine[k]].folder, e.what());
+          stop = true;
+          return;
+        }
         ran[k] = true;
         if (!o_.quiet) {
           std::lock_guard<std::mutex> lock(print);
@@ -185,6 +195,7 @@ class Executor {
     std::vector<std::thread> pool;
     for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
+    if (!failure.empty()) throw std::runtime_error(fmt::format("cannot write the run folder {}", failure));
 
     // Exchange the new records: everyone gets everyone's.
     nlohmann::json mine_json = nlohmann::json::array();
@@ -312,7 +323,9 @@ CampaignOutcome run_campaign(const Campaign& c, const CampaignOptions& o, Commun
     // One specimen is enough to find a missing material or interaction (thousands of rigid
     // half glumes would take minutes to set up here).
     RigSpec first = rig_at(c, c.design.points.front().actual);
-    (void)rig_scenario(first, c.seeds.front());  // the placement (do the specimens fit?)
+    // The placement (do the specimens fit?) and the scenario reader's checks (every pair of
+    // materials that can touch has an interaction), on the full first scenario.
+    (void)io::read_scenario_string(io::write_scenario(rig_scenario(first, c.seeds.front())), c.file + " (first rig scenario)");
     first.incline.specimens = 1;
     first.accumulation.specimens = 1;
     Scenario s = rig_scenario(first, c.seeds.front());
