@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -157,13 +158,17 @@ class Executor {
       fmt::print("flail calibrate: {} {} runs: {} done before, {} to run on {} process{}\n", items.size(), items.front().phase,
                  items.size() - pending.size(), pending.size(), comm_.size(), comm_.size() > 1 ? "es" : "");
 
-    const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // Default: the hardware threads, shared by the ranks on this machine.
+    int local_ranks = 1;
+    for (const char* v : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS"})
+      if (const char* n = std::getenv(v)) local_ranks = std::max(1, std::atoi(n));
+    const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / local_ranks);
     const int jobs = std::max(1, std::min<int>(o_.jobs > 0 ? o_.jobs : hw, static_cast<int>(std::max<std::size_t>(1, mine.size()))));
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};
     std::string failure;
     std::vector<RunRecord> fresh(mine.size());
-    std::vector<bool> ran(mine.size(), false);
+    std::vector<char> ran(mine.size(), 0);  // not vector<bool>: threads write neighbouring elements
     std::mutex print;
     auto worker = [&]() {
       omp_set_num_threads(1);  // one core per run; the runs are the parallelism
@@ -183,7 +188,7 @@ class Executor {
           stop = true;
           return;
         }
-        ran[k] = true;
+        ran[k] = 1;
         if (!o_.quiet) {
           std::lock_guard<std::mutex> lock(print);
           fmt::print("flail calibrate: {} {}: {} = {} ({:.1f} s){}\n", fresh[k].folder, fresh[k].status, c_.response,
