@@ -198,6 +198,19 @@ TEST(CampaignRunner, InterruptedAndResumedGivesTheSameResults) {
   EXPECT_NE(straight.design[0].value("bounce_height_mm"), straight.design[1].value("bounce_height_mm"));
   EXPECT_TRUE(fs::exists(dir / "resumed" / "report.md"));
   EXPECT_TRUE(fs::exists(dir / "resumed" / "runs" / "p002_r1" / "trace.csv"));
+
+  // A run killed half way leaves a folder without result.json: only that run is done again.
+  fs::remove(dir / "resumed" / "runs" / "p003_r2" / "result.json");
+  write(dir / "resumed" / "runs" / "p003_r2" / "trace.csv", "half written");
+  const CampaignOutcome again = run_campaign(c, o, one);
+  ASSERT_TRUE(again.complete);
+  const std::string after = read(dir / "resumed" / "results.csv");
+  EXPECT_EQ(without_wall_time(after), without_wall_time(a));
+  std::stringstream x(b), y(after);
+  int differing = 0;
+  for (std::string lx, ly; std::getline(x, lx) && std::getline(y, ly);) differing += lx != ly;
+  EXPECT_LE(differing, 1);  // at most the rerun's wall time
+  EXPECT_NE(read(dir / "resumed" / "runs" / "p003_r2" / "trace.csv"), "half written");
   fs::remove_all(dir);
 }
 
