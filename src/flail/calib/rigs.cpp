@@ -1,0 +1,549 @@
+#include "flail/calib/rigs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "flail/core/error.hpp"
+#include "flail/core/rng.hpp"
+#include "flail/io/scenario_io.hpp"
+#include "flail/io/vtk.hpp"
+#include "flail/sim/simulation.hpp"
+
+namespace flail::calib {
+
+namespace {
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+constexpr double deg = pi / 180.0;
+
+bool has_material(const Scenario& s, const std::string& name) {
+  return std::any_of(s.materials.begin(), s.materials.end(), [&](const Material& m) { return m.name == name; });
+}
+
+// Scenario skeleton: time step, gravity, materials and interactions of the campaign.
+Scenario base_scenario(const RigSpec& spec, std::uint64_t seed, const std::string& name) {
+  Scenario s;
+  s.name = name;
+  s.source = "<calibration rig " + spec.rig + ">";
+  s.seed = seed;
+  s.time_step = spec.physics.time_step;
+  s.rayleigh_fraction = spec.physics.rayleigh_fraction;
+  s.rolling_model = spec.physics.rolling_model;
+  s.gravity = spec.physics.gravity;
+  s.materials = spec.physics.materials;
+  s.interactions = spec.physics.interactions;
+  s.write_vtk = false;
+  s.checkpoint_every = 0;
+  return s;
+}
+
+void ensure_steel(Scenario& s, const std::string& name) {
+  if (has_material(s, name)) return;
+  if (name != "steel") throw InputError(fmt::format("rig: material '{}' is not defined (add it to the campaign's materials)", name));
+  s.materials.push_back(q235_steel());
+}
+
+// Place specimens; a single-sphere specimen is a plain sphere (no rigid body).
+void place(const Specimen& sp, const std::vector<Eigen::Isometry3d>& poses, Scenario& s) {
+  add_specimens(sp, poses, s);
+  if (sp.spheres.size() == 1)
+    for (auto& x : s.groups.back().spheres) x.body = -1;
+  // One specimen never touches itself (members of a rigid body do not interact), but the
+  // scenario reader asks for the group's self-interaction: give it the specimen-plate
+  // values so that the run folder's scenario.resolved.yaml runs with `flail run`. Two or
+  // more specimens need the real one from the campaign (or the plant template).
+  const std::string& m = s.groups.back().material;
+  const auto self = std::find_if(s.interactions.begin(), s.interactions.end(),
+                                 [&](const InteractionSpec& i) { return i.material_a == m && i.material_b == m; });
+  if (poses.size() == 1 && self == s.interactions.end()) {
+    const auto any = std::find_if(s.interactions.begin(), s.interactions.end(),
+                                  [&](const InteractionSpec& i) { return i.material_a == m || i.material_b == m; });
+    if (any != s.interactions.end()) s.interactions.push_back(InteractionSpec{m, m, any->values});
+  }
+}
+
+// Positions of one specimen's spheres and its centre of mass in a running simulation.
+struct Tracker {
+  const Simulation& sim;
+  std::size_t per = 1;     // spheres per specimen (ids k*per .. k*per + per - 1)
+  std::size_t base = 0;    // id of the first specimen sphere
+  bool rigid = false;
+  Vec3 centre(std::size_t k) const {
+    if (rigid) return sim.rigid_bodies()[k].state.position;
+    return sim.particles().position[static_cast<std::size_t>(sim.index_of(base + k * per))];
+  }
+  Vec3 velocity(std::size_t k) const {
+    if (rigid) return sim.rigid_bodies()[k].state.velocity;
+    return sim.velocity(static_cast<std::size_t>(sim.index_of(base + k * per)));
+  }
+  double lowest(std::size_t k) const {
+    double z = 1e300;
+    const auto& p = sim.particles();
+    for (std::size_t j = 0; j < per; ++j) {
+      const auto i = static_cast<std::size_t>(sim.index_of(base + k * per + j));
+      z = std::min(z, p.position[i].z() - p.radius[i]);
+    }
+    return z;
+  }
+};
+
+Tracker tracker_for(const Simulation& sim, const Specimen& sp) {
+  return Tracker{sim, sp.spheres.size(), 0, sp.spheres.size() > 1};
+}
+
+Eigen::Isometry3d pose_of(const Eigen::Matrix3d& rotation, const Vec3& translation) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.linear() = rotation;
+  p.translation() = translation;
+  return p;
+}
+
+// --- bounce -------------------------------------------------------------------------
+
+Scenario bounce_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp) {
+  const BounceSettings& b = spec.bounce;
+  if (!(b.drop_height > 0.0)) throw InputError("bounce: drop height must be > 0");
+  Scenario s = base_scenario(spec, seed, "bounce");
+  const Eigen::Matrix3d r = b.random_orientation ? random_rotation(seed) : Eigen::Matrix3d::Identity();
+  place(sp, {pose_of(r, Vec3(0, 0, b.drop_height - sp.lowest_point(r)))}, s);
+  ensure_steel(s, b.plate_material);
+  WallSpec plate;
+  plate.name = "plate";
+  plate.type = "plane";
+  plate.material = b.plate_material;
+  s.walls.push_back(plate);
+  const double fall = std::sqrt(2.0 * b.drop_height / spec.physics.gravity.norm());
+  s.duration = b.max_time > 0.0 ? b.max_time : 4.0 * fall;
+  s.output_interval = s.duration;
+  return s;
+}
+
+// --- incline ------------------------------------------------------------------------
+
+// Plate frame: downhill +x, across y, the plate's upper surface z = 0, centred at the
+// origin; the lower edge (the hinge) at x = L/2. Lab = rotation about +y through the hinge.
+Eigen::Isometry3d plate_tilt(const InclineSettings& in, double angle) {
+  const Vec3 hinge(0.5 * in.plate_length, 0, 0);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(hinge);
+  t.rotate(Eigen::AngleAxisd(angle, Vec3::UnitY()));
+  t.translate(-hinge);
+  return t;
+}
+
+Eigen::Matrix3d placement_rotation(const InclineSettings& in) {
+  if (in.placement == "longitudinal") return Eigen::Matrix3d::Identity();
+  if (in.placement == "transverse") return Eigen::AngleAxisd(0.5 * pi, Vec3::UnitZ()).toRotationMatrix();
+  throw InputError(fmt::format("incline: placement '{}' is not longitudinal or transverse", in.placement));
+}
+
+// Plate at `angle` while the specimens settle; with `tilting`, it then turns at the tilt
+// rate up to the maximum angle.
+Scenario incline_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp, double angle, bool tilting) {
+  const InclineSettings& in = spec.incline;
+  if (in.specimens < 1) throw InputError("incline: specimens must be >= 1");
+  if (!(in.tilt_rate > 0.0)) throw InputError("incline: tilt rate must be > 0");
+  Scenario s = base_scenario(spec, seed, tilting ? "incline_tilting" : fmt::format("incline_fixed_{:.4f}deg", angle / deg));
+  const Eigen::Matrix3d r = placement_rotation(in);
+  const Vec3 extent = sp.half_extent(r);
+  const double spacing = in.spacing > 0.0 ? in.spacing : 3.0 * extent.y();
+  if ((in.specimens - 1) * spacing + 2 * extent.y() > in.plate_width || 2 * extent.x() > 0.5 * in.plate_length)
+    throw InputError(fmt::format("incline: {} specimens {:.3g} mm apart do not fit on the {:.3g} x {:.3g} mm plate", in.specimens,
+                                 spacing * 1e3, in.plate_length * 1e3, in.plate_width * 1e3));
+  const Eigen::Isometry3d tilt = plate_tilt(in, angle);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 0; k < in.specimens; ++k) {
+    const Vec3 at(0.0, (k - 0.5 * (in.specimens - 1)) * spacing, in.drop_gap - sp.lowest_point(r));
+    poses.push_back(tilt * pose_of(r, at));
+  }
+  place(sp, poses, s);
+  ensure_steel(s, in.plate_material);
+  WallSpec plate;
+  plate.name = "plate";
+  plate.type = "mesh";
+  plate.material = in.plate_material;
+  plate.mesh.primitive = "plate";
+  plate.mesh.centre = tilt * Vec3::Zero();
+  plate.mesh.normal = tilt.linear() * Vec3::UnitZ();
+  plate.mesh.length_direction = tilt.linear() * Vec3::UnitX();
+  plate.mesh.length = in.plate_length;
+  plate.mesh.width = in.plate_width;
+  if (tilting) {
+    MotionSpec m;
+    m.kind = MotionSpec::Kind::rotation;
+    m.point = Vec3(0.5 * in.plate_length, 0, 0);
+    m.axis = Vec3::UnitY();
+    m.angular_velocity = in.tilt_rate;
+    m.start = in.settle_time;
+    m.stop = in.settle_time + std::max(0.0, in.max_angle - angle) / in.tilt_rate;
+    plate.mesh.motion.push_back(m);
+    s.duration = m.stop;
+  } else {
+    s.duration = in.settle_time + in.hold_time;
+  }
+  s.walls.push_back(plate);
+  s.output_interval = s.duration;
+  return s;
+}
+
+// --- accumulation -------------------------------------------------------------------
+
+Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp) {
+  const AccumulationSettings& a = spec.accumulation;
+  const bool funnel = a.method == "funnel";
+  if (a.method != "cylinder" && !funnel)
+    throw InputError(fmt::format("accumulation: method '{}' is not cylinder or funnel", a.method));
+  if (a.specimens < 1 || !(a.cylinder_radius > 0) || !(a.cylinder_height > 0) || !(a.lift_speed > 0))
+    throw InputError("accumulation: specimens, cylinder radius, height and lift speed must be > 0");
+  if (funnel && !(a.funnel_outlet_radius > 0 && a.funnel_top_radius > a.funnel_outlet_radius && a.funnel_height > 0 && a.outlet_height > 0))
+    throw InputError("accumulation: the funnel needs 0 < outlet radius < top radius, a height and an outlet height > 0");
+  Scenario s = base_scenario(spec, seed, funnel ? "accumulation_funnel" : "accumulation");
+  // Random sequential insertion of the specimens' bounding spheres into the container
+  // (a lattice fill would stack into columns that stand by friction alone), each turned at
+  // random; the pile packs as it settles.
+  const double rb = sp.bounding_radius();
+  const double gap = a.fill_spacing > 0.0 ? std::max(0.0, a.fill_spacing - 2.0 * rb) : 0.1 * rb;
+  const double floor_z = a.image.floor;
+  const double z_lo = funnel ? floor_z + a.outlet_height + rb + 0.5 * gap : floor_z + rb + 0.5 * gap;
+  const double z_hi = funnel ? floor_z + a.outlet_height + a.funnel_height - rb : floor_z + a.cylinder_height - rb;
+  // Largest distance of a centre from the axis at height z (the funnel's wall is slanted).
+  auto reach = [&](double z) {
+    if (!funnel) return a.cylinder_radius - rb - 0.5 * gap;
+    const double t = (z - floor_z - a.outlet_height) / a.funnel_height;
+    return a.funnel_outlet_radius + t * (a.funnel_top_radius - a.funnel_outlet_radius) - 1.3 * rb - 0.5 * gap;
+  };
+  if (reach(z_hi) <= 0.0 || z_hi <= z_lo) throw InputError("accumulation: the container is smaller than one specimen");
+  Rng rng(seed);
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<Vec3> centres;
+  std::uint64_t attempts = 0;
+  const std::uint64_t max_attempts = 2000ULL * static_cast<std::uint64_t>(a.specimens);
+  while (static_cast<int>(centres.size()) < a.specimens && attempts++ < max_attempts) {
+    // Fill from the bottom: the height window grows with the attempts.
+    const double fill = std::min(1.0, 0.05 + static_cast<double>(attempts) / static_cast<double>(max_attempts) * 4.0);
+    const double z = z_lo + (z_hi - z_lo) * fill * rng.uniform();
+    const double rho = std::sqrt(rng.uniform()), phi = 2.0 * pi * rng.uniform();
+    const double limit = reach(z);
+    if (limit <= 0.0) continue;
+    const Vec3 c(limit * rho * std::cos(phi), limit * rho * std::sin(phi), z);
+    bool clear = true;
+    for (const Vec3& o : centres)
+      if ((o - c).squaredNorm() < (2.0 * rb + gap) * (2.0 * rb + gap)) {
+        clear = false;
+        break;
+      }
+    if (!clear) continue;
+    centres.push_back(c);
+    const Eigen::Matrix3d r = sp.spheres.size() > 1 ? random_rotation(seed * 1000003ULL + centres.size()) : Eigen::Matrix3d::Identity();
+    poses.push_back(pose_of(r, c));
+  }
+  if (static_cast<int>(poses.size()) < a.specimens)
+    throw InputError(fmt::format("accumulation: only {} of {} specimens (bounding radius {:.3g} mm) fit into the {}; make it larger",
+                                 poses.size(), a.specimens, rb * 1e3, funnel ? "funnel" : "cylinder"));
+  place(sp, poses, s);
+  ensure_steel(s, a.floor_material);
+  ensure_steel(s, a.cylinder_material);
+  WallSpec floor;
+  floor.name = "floor";
+  floor.type = "plane";
+  floor.point = Vec3(0, 0, floor_z);
+  floor.material = a.floor_material;
+  s.walls.push_back(floor);
+  if (!funnel) {
+    WallSpec cyl;
+    cyl.name = "cylinder";
+    cyl.type = "mesh";
+    cyl.material = a.cylinder_material;
+    cyl.mesh.primitive = "cylinder";
+    cyl.mesh.base = Vec3(0, 0, floor_z);
+    cyl.mesh.axis = Vec3::UnitZ();
+    cyl.mesh.radius = a.cylinder_radius;
+    cyl.mesh.length = a.cylinder_height;
+    cyl.mesh.segments = a.cylinder_segments;
+    cyl.mesh.closed = false;
+    cyl.mesh.inward = true;
+    MotionSpec lift;
+    lift.kind = MotionSpec::Kind::translation;
+    lift.velocity = Vec3(0, 0, a.lift_speed);
+    lift.start = a.settle_time;
+    lift.stop = a.settle_time + 1.5 * a.cylinder_height / a.lift_speed;
+    cyl.mesh.motion.push_back(lift);
+    s.walls.push_back(cyl);
+    s.duration = a.settle_time + a.cylinder_height / a.lift_speed + a.rest_time;
+  } else {
+    // Open cone, outlet down, held shut by a gate plate that slides away at the settle time.
+    WallSpec cone;
+    cone.name = "funnel";
+    cone.type = "mesh";
+    cone.material = a.cylinder_material;
+    cone.mesh.primitive = "cone";
+    cone.mesh.base = Vec3(0, 0, floor_z + a.outlet_height);
+    cone.mesh.axis = Vec3::UnitZ();
+    cone.mesh.radius = a.funnel_outlet_radius;
+    cone.mesh.top_radius = a.funnel_top_radius;
+    cone.mesh.height = a.funnel_height;
+    cone.mesh.segments = a.cylinder_segments;
+    cone.mesh.closed = false;
+    cone.mesh.inward = true;
+    s.walls.push_back(cone);
+    WallSpec gate;
+    gate.name = "gate";
+    gate.type = "mesh";
+    gate.material = a.cylinder_material;
+    gate.mesh.primitive = "plate";
+    gate.mesh.centre = Vec3(0, 0, floor_z + a.outlet_height);
+    gate.mesh.length = gate.mesh.width = 3.0 * a.funnel_outlet_radius;
+    MotionSpec open;
+    open.kind = MotionSpec::Kind::translation;
+    open.velocity = Vec3(1.0, 0, 0);  // m/s: clear of the outlet in a few ms
+    open.start = a.settle_time;
+    open.stop = a.settle_time + 4.0 * a.funnel_outlet_radius;
+    gate.mesh.motion.push_back(open);
+    s.walls.push_back(gate);
+    s.duration = a.settle_time + a.discharge_time + a.rest_time;
+  }
+  s.output_interval = s.duration;
+  return s;
+}
+
+void write_final_state(const Simulation& sim, const std::filesystem::path& folder) {
+  if (folder.empty()) return;
+  const auto& p = sim.particles();
+  std::vector<Vec3> v(p.size()), w(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) v[i] = sim.velocity(i), w[i] = sim.angular_velocity(i);
+  io::write_particles_vtp((folder / "final.vtp").string(), p, v, w);
+}
+
+std::uint64_t steps_for(const Simulation& sim, double duration) {
+  return static_cast<std::uint64_t>(std::ceil(duration / sim.time_step()));
+}
+
+}  // namespace
+
+Material q235_steel() { return Material{"steel", 7850.0, 0.3, 7.9e10}; }
+
+std::vector<std::string> rig_outputs(const std::string& rig) {
+  if (rig == "bounce") return {"bounce_height_mm", "com_rebound_mm"};
+  if (rig == "incline") return {"critical_angle_deg"};
+  if (rig == "accumulation") return {"repose_angle_deg", "left_angle_deg", "right_angle_deg", "surface_fit_angle_deg", "pile_height_mm"};
+  throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", rig));
+}
+
+BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
+                        const std::filesystem::path& folder) {
+  const Specimen sp = make_specimen(spec.specimen);
+  Scenario s = bounce_scenario(spec, seed, sp);
+  if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
+  Simulation sim(s);
+  const Tracker tr = tracker_for(sim, sp);
+  BounceResult out;
+  bool touched = false, rising = false, apex = false;
+  double com_at_contact = 0.0, max_gap = 0.0, max_com = -1e300, resting = 0.0;
+  const std::uint64_t steps = steps_for(sim, s.duration);
+  const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(1e-3 / sim.time_step()));
+  if (trace_csv) *trace_csv = "time_s,lowest_point_gap_mm,centre_of_mass_z_mm\n";
+  for (std::uint64_t n = 0; n < steps; ++n) {
+    sim.step();
+    const double gap = tr.lowest(0);
+    const Vec3 com = tr.centre(0);
+    const Vec3 v = tr.velocity(0);
+    if (trace_csv && (n % trace_every == 0)) *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g}\n", sim.time(), gap * 1e3, com.z() * 1e3);
+    if (!touched) {
+      if (gap <= 0.0) {
+        touched = true;
+        out.first_contact_time = sim.time();
+        com_at_contact = com.z();
+      }
+      continue;
+    }
+    // Largest gap over everything after the first contact: a clump may pivot and rattle
+    // on several of its spheres before it leaves the plate, and the highest flight is what
+    // the camera records.
+    max_gap = std::max(max_gap, gap);
+    max_com = std::max(max_com, com.z());
+    if (v.z() > 0.0) rising = true;
+    if (rising && v.z() < 0.0) apex = true;
+    if (apex && gap <= 0.0) out.returned = true;
+    // At rest on the plate for 10 ms: nothing more will happen.
+    resting = (gap <= 1e-6 && v.norm() < 1e-3) ? resting + sim.time_step() : 0.0;
+    if (resting > 0.01) break;
+  }
+  write_final_state(sim, folder);
+  if (!touched) throw InputError(fmt::format("bounce: the specimen did not reach the plate within {:.3g} s", s.duration));
+  out.lowest_point_rebound = max_gap;
+  out.centre_of_mass_rebound = std::max(0.0, max_com - com_at_contact);
+  return out;
+}
+
+double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle) {
+  const Specimen sp = make_specimen(spec.specimen);
+  const Scenario s = incline_scenario(spec, seed, sp, angle, false);
+  Simulation sim(s);
+  const Tracker tr = tracker_for(sim, sp);
+  const auto n = static_cast<std::size_t>(spec.incline.specimens);
+  const Eigen::Isometry3d to_plate = plate_tilt(spec.incline, angle).inverse();
+  std::vector<Vec3> reference;
+  double largest = 0.0;
+  const std::uint64_t steps = steps_for(sim, s.duration);
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    sim.step();
+    if (sim.time() < spec.incline.settle_time) continue;
+    if (reference.empty())
+      for (std::size_t j = 0; j < n; ++j) reference.push_back(to_plate * tr.centre(j));
+    for (std::size_t j = 0; j < n; ++j) largest = std::max(largest, (to_plate * tr.centre(j) - reference[j]).norm());
+    if (largest > spec.incline.threshold) break;  // moving: no need to watch longer
+  }
+  return largest;
+}
+
+InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
+                          const std::filesystem::path& folder) {
+  const InclineSettings& in = spec.incline;
+  const Specimen sp = make_specimen(spec.specimen);
+  InclineResult out;
+  if (in.mode == "bisection") {
+    if (!(in.bisection_low < in.bisection_high) || !(in.bisection_tolerance > 0.0))
+      throw InputError("incline: the bisection bracket needs low < high and a tolerance > 0");
+    if (scenario_yaml) *scenario_yaml = io::write_scenario(incline_scenario(spec, seed, sp, in.bisection_high, false));
+    if (trace_csv) *trace_csv = "run,angle_deg,displacement_mm,moved\n";
+    int runs = 0;
+    auto moved = [&](double angle) {
+      const double d = incline_displacement_at(spec, seed, angle);
+      ++runs;
+      if (trace_csv) *trace_csv += fmt::format("{},{:.6g},{:.6g},{}\n", runs, angle / deg, d * 1e3, d > in.threshold ? 1 : 0);
+      return d > in.threshold;
+    };
+    double lo = in.bisection_low, hi = in.bisection_high;
+    if (!moved(hi)) {
+      out.critical_angle = nan_value;
+    } else if (moved(lo)) {
+      out.critical_angle = lo;
+    } else {
+      while (hi - lo > in.bisection_tolerance) {
+        const double mid = 0.5 * (lo + hi);
+        (moved(mid) ? hi : lo) = mid;
+      }
+      out.critical_angle = 0.5 * (lo + hi);
+    }
+    out.runs = runs;
+    return out;
+  }
+  if (in.mode != "tilting") throw InputError(fmt::format("incline: mode '{}' is not tilting or bisection", in.mode));
+  const Scenario s = incline_scenario(spec, seed, sp, in.start_angle, true);
+  if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
+  Simulation sim(s);
+  const Tracker tr = tracker_for(sim, sp);
+  const Motion motion(s.walls.back().mesh.motion);
+  const auto n = static_cast<std::size_t>(in.specimens);
+  std::vector<Vec3> reference;
+  std::vector<double> still(n, in.start_angle);  // last angle with the displacement below the onset level
+  const std::uint64_t steps = steps_for(sim, s.duration);
+  const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.01 / sim.time_step()));
+  if (trace_csv) *trace_csv = "time_s,plate_angle_deg,largest_displacement_mm\n";
+  out.critical_angle = nan_value;
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    sim.step();
+    const double t = sim.time();
+    if (t < in.settle_time) continue;
+    const Eigen::Isometry3d to_plate = motion.pose(t).inverse();
+    if (reference.empty())
+      for (std::size_t j = 0; j < n; ++j) reference.push_back(to_plate * tr.centre(j));
+    const double angle = std::min(in.max_angle, in.start_angle + in.tilt_rate * std::max(0.0, t - in.settle_time));
+    double largest = 0.0;
+    int who = -1;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double d = (to_plate * tr.centre(j) - reference[j]).norm();
+      if (d <= in.onset_fraction * in.threshold) still[j] = angle;
+      if (d > largest) largest = d, who = static_cast<int>(j);
+    }
+    if (trace_csv && k % trace_every == 0) *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g}\n", t, angle / deg, largest * 1e3);
+    if (largest > in.threshold) {
+      // The first specimen past the threshold; its movement began when it last was still.
+      out.critical_angle = still[static_cast<std::size_t>(who)];
+      out.first_specimen = who;
+      break;
+    }
+  }
+  write_final_state(sim, folder);
+  return out;
+}
+
+ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
+                                   const std::filesystem::path& folder, std::size_t* jammed) {
+  const Specimen sp = make_specimen(spec.specimen);
+  const Scenario s = accumulation_scenario(spec, seed, sp);
+  if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
+  Simulation sim(s);
+  const std::uint64_t steps = steps_for(sim, s.duration);
+  const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.02 / sim.time_step()));
+  if (trace_csv) *trace_csv = "time_s,cylinder_lift_mm,highest_top_mm,kinetic_energy_j\n";
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    sim.step();
+    if (trace_csv && k % trace_every == 0) {
+      const auto& p = sim.particles();
+      double top = -1e300;
+      for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
+      const EnergyReport e = sim.energy();
+      const double lift = std::clamp(sim.time() - spec.accumulation.settle_time, 0.0, 1.5 * spec.accumulation.cylinder_height / spec.accumulation.lift_speed) * spec.accumulation.lift_speed;
+      *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", sim.time(), lift * 1e3, top * 1e3, e.kinetic_translational + e.kinetic_rotational);
+    }
+  }
+  write_final_state(sim, folder);
+  // The pile: every sphere (funnel: those below the outlet; the rest jammed in the funnel).
+  const auto& p = sim.particles();
+  const AccumulationSettings& a = spec.accumulation;
+  std::vector<Vec3> positions;
+  std::vector<double> radii;
+  std::size_t held = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (a.method == "funnel" && p.position[i].z() > a.image.floor + a.outlet_height) {
+      ++held;
+      continue;
+    }
+    positions.push_back(p.position[i]);
+    radii.push_back(p.radius[i]);
+  }
+  if (jammed) *jammed = held;
+  if (positions.empty()) throw InputError("accumulation: nothing left the funnel (jammed); widen the outlet");
+  return measure_repose(positions, radii, a.image);
+}
+
+Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed) {
+  const Specimen sp = make_specimen(spec.specimen);
+  if (spec.rig == "bounce") return bounce_scenario(spec, seed, sp);
+  if (spec.rig == "incline") return incline_scenario(spec, seed, sp, spec.incline.start_angle, spec.incline.mode == "tilting");
+  if (spec.rig == "accumulation") return accumulation_scenario(spec, seed, sp);
+  throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", spec.rig));
+}
+
+RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder) {
+  RigOutcome out;
+  if (spec.rig == "bounce") {
+    const BounceResult b = run_bounce(spec, seed, &out.trace_csv, &out.scenario_yaml, folder);
+    out.values = {{"bounce_height_mm", b.lowest_point_rebound * 1e3}, {"com_rebound_mm", b.centre_of_mass_rebound * 1e3}};
+    if (!b.returned) out.note = "the specimen had not come back to the plate after its first rebound when the run ended";
+  } else if (spec.rig == "incline") {
+    const InclineResult r = run_incline(spec, seed, &out.trace_csv, &out.scenario_yaml, folder);
+    out.values = {{"critical_angle_deg", r.critical_angle / deg}};
+    if (std::isnan(r.critical_angle)) out.note = "no specimen moved beyond the threshold within the angle range";
+  } else if (spec.rig == "accumulation") {
+    std::size_t jammed = 0;
+    const ReposeMeasurement m = run_accumulation(spec, seed, &out.trace_csv, &out.scenario_yaml, folder, &jammed);
+    out.values = {{"repose_angle_deg", m.mean_angle / deg},
+                  {"left_angle_deg", m.left.valid() ? m.left.angle / deg : nan_value},
+                  {"right_angle_deg", m.right.valid() ? m.right.angle / deg : nan_value},
+                  {"surface_fit_angle_deg", m.surface_angle / deg},
+                  {"pile_height_mm", m.height * 1e3}};
+    if (!folder.empty()) write_repose_png(m, folder / "pile.png");
+    if (std::isnan(m.mean_angle)) out.note = "no flank had 3 boundary columns between the height fractions (no pile?)";
+    if (jammed > 0) out.note += fmt::format("{}{} spheres stayed in the funnel (jammed?)", out.note.empty() ? "" : "; ", jammed);
+  } else {
+    throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", spec.rig));
+  }
+  return out;
+}
+
+}  // namespace flail::calib
