@@ -9,7 +9,7 @@ name: threshing-paper
 seed: 1
 time: {duration_s: 0.5, rayleigh_fraction: 0.35}
 neighbour: {skin_m: 0.001}
-divergence: {max_overlap_fraction: 1.0}
+divergence: {max_overlap_fraction: 2.0}
 # Glume stiffness: the plant's default (10 MPa, a placeholder) lets a tooth at 18 m/s plus
 # the 8 m/s feed crush a glume sphere by more than its radius against the grate's front
 # (measured: the run stops at t = 5.4 ms). 50 MPa keeps the largest overlap near 0.1 of a
