@@ -5,7 +5,7 @@
 add_executable(flail_plant_cli plant_cli_main.cpp)
 target_link_libraries(flail_plant_cli PRIVATE flail_plant_cmd)
 
-add_executable(plant_tests test_plant.cpp test_template.cpp test_plant_cli.cpp test_plant_sim.cpp test_factory.cpp
+add_executable(plant_tests test_plant.cpp test_template.cpp test_plant_cli.cpp test_plant_sim.cpp test_factory.cpp test_plant_drop.cpp
   test_cad_organs.cpp test_fill_cli.cpp)
 target_link_libraries(plant_tests PRIVATE flail_core GTest::gtest_main flail_warnings)
 target_compile_definitions(plant_tests PRIVATE FLAIL_PLANT_CLI="$<TARGET_FILE:flail_plant_cli>")
