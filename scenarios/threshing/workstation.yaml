@@ -2,6 +2,8 @@
 # 12 kg/s and 8 m/s into the tangential threshing device of the study at 600 r/min, for
 # 0.08 s (the plants reach the drum after about 15 ms and make a first pass over the
 # concave). About 22 000 spheres; docs/threshing.md gives the measured wall time.
+# Known problem: with these settings the run stops at t = 32 ms with a runaway overlap while
+# the plants are pressed through the teeth-grate gap (docs/threshing.md, "Measured runs").
 name: threshing-workstation
 seed: 1
 time: {duration_s: 0.08, rayleigh_fraction: 0.35}
