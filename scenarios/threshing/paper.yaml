@@ -13,8 +13,8 @@ divergence: {max_overlap_fraction: 2.0}
 # Organ stiffness: at the plant's defaults (glume 10 MPa, a placeholder; grain 20 MPa) a tooth
 # at 18 m/s meeting the 8 m/s feed crushes glume spheres between grain and tooth by more than
 # their radius (measured: stopped at t = 5.4 ms); at glume 50 MPa six plants jammed in a 20 mm
-# teeth-grate gap (stopped at 32 ms). Glume and grain at 100 MPa with a 30 mm clearance pass
-# (docs/threshing.md, "Measured runs"). The densities stay the plant's (they keep the masses).
+# teeth-grate gap (stopped at 32 ms). Glume and grain at 100 MPa with a 30 mm clearance get
+# further (to 48 ms; docs/threshing.md, "Measured runs"). The densities stay the plant's.
 materials:
   - {name: glume, poisson_ratio: 0.3, shear_modulus_pa: 1.0e8}
   - {name: grain, poisson_ratio: 0.3, shear_modulus_pa: 1.0e8}
