@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "flail/core/error.hpp"
+#include "flail/doe/csv.hpp"
 #include "flail/doe/plot.hpp"
 #include "flail/io/vtk.hpp"
 
@@ -20,34 +21,6 @@ long find_index(const std::vector<std::string>& names, const std::string& name) 
   const auto it = std::find(names.begin(), names.end(), name);
   return it == names.end() ? -1 : static_cast<long>(it - names.begin());
 }
-
-// A CSV file of numbers (and text columns) as rows of cells, with its header.
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  long column(const std::string& name) const { return find_index(header, name); }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
-
-Table read_table(const std::filesystem::path& file) {
-  Table t;
-  std::ifstream in(file);
-  std::string line;
-  if (std::getline(in, line)) t.header = split(line);
-  while (std::getline(in, line)) {
-    if (!line.empty()) t.rows.push_back(split(line));
-  }
-  return t;
-}
-
-double num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
 
 std::string percent(double x) { return fmt::format("{:.2f} %", 100.0 * x); }
 
@@ -64,6 +37,7 @@ ThreshingMonitor::ThreshingMonitor(const Scenario& s) : scenario_(&s), geometry_
   if (!found) throw InputError("threshing: the scenario has no feed factory");
   const InsertTemplate& t = s.factories[factory_].resolved;
   const long grain = find_index(t.kind_names, "grain"), glume = find_index(t.kind_names, "glume");
+  glume_kind_ = glume;
   const long stem = find_index(t.kind_names, "stem"), rachis = find_index(t.kind_names, "rachis");
   for (const auto& sp : t.spheres) {
     if (sp.kind == grain) spikelets_ = std::max(spikelets_, sp.instance + 1);
@@ -157,23 +131,24 @@ Vec3 ThreshingMonitor::centre(const Simulation& sim, ParticleId first, const std
   return x / n;
 }
 
+int ThreshingMonitor::spikelet_of_bond(std::size_t ia, std::size_t ib) const {
+  const InsertTemplate& t = scenario_->factories[factory_].resolved;
+  return t.spheres[ia].kind == glume_kind_ ? t.spheres[ia].instance : t.spheres[ib].instance;
+}
+
 void ThreshingMonitor::bond_counts(const Simulation& sim, const std::vector<Copy>& copies, std::vector<int>& seam, std::vector<int>& rachis,
                                    std::vector<int>& grain) const {
   const std::size_t cells = copies.size() * static_cast<std::size_t>(spikelets_);
   seam.assign(cells, 0);
   rachis.assign(cells, 0);
   grain.assign(cells, 0);
-  const InsertTemplate& t = scenario_->factories[factory_].resolved;
-  const long glume = find_index(t.kind_names, "glume");
   const BondStore& b = sim.bonds();
   for (std::size_t k = 0; k < b.size(); ++k) {
     const auto type = static_cast<long>(b.type[k]);
     if (type != seam_type_ && type != rachis_type_ && type != grain_type_) continue;
     std::size_t copy = 0, ia = 0, ib = 0, slot = 0, slot_b = 0;
     if (!locate(copies, b.id_a[k], copy, ia, slot) || !locate(copies, b.id_b[k], copy, ib, slot_b)) continue;
-    const TemplateSphere& a = t.spheres[ia];
-    const TemplateSphere& c = t.spheres[ib];
-    const int instance = a.kind == glume ? a.instance : c.instance;
+    const int instance = spikelet_of_bond(ia, ib);
     if (instance < 0 || instance >= spikelets_) continue;
     const std::size_t cell = slot * static_cast<std::size_t>(spikelets_) + static_cast<std::size_t>(instance);
     if (type == seam_type_) ++seam[cell];
@@ -321,7 +296,7 @@ nlohmann::ordered_json ThreshingMonitor::summary(const Simulation& sim) const {
   j["drum_power_w"] = st.drum_power;
   // Breaks per bond type, and when each tracked grain came free of its glume.
   std::map<std::string, std::size_t> breaks;
-  for (const auto& b : sim.bond_types().size() ? sim.bond_breaks() : std::vector<BondBreak>{}) ++breaks[sim.bond_types()[b.type].name];
+  for (const auto& b : sim.bond_breaks()) ++breaks[sim.bond_types()[b.type].name];
   nlohmann::ordered_json per_type = nlohmann::ordered_json::object();
   for (std::size_t k = 0; k < sim.bond_types().size(); ++k) per_type[sim.bond_types()[k].name] = breaks[sim.bond_types()[k].name];
   j["bond_breaks_by_type"] = per_type;
@@ -356,10 +331,7 @@ nlohmann::ordered_json ThreshingMonitor::summary(const Simulation& sim) const {
         if (!locate(cs, b.id_a, copy, ia, s2) || s2 != slot) continue;
         std::size_t ib = 0;
         locate(cs, b.id_b, copy, ib, s2);
-        const InsertTemplate& tp = scenario_->factories[factory_].resolved;
-        const int inst = tp.spheres[ia].kind == tp.spheres[ib].kind ? tp.spheres[ia].instance
-                                                                      : std::max(tp.spheres[ia].instance, tp.spheres[ib].instance);
-        if (inst == t.spec.spikelet) when = std::max(when, b.time);
+        if (spikelet_of_bond(ia, ib) == t.spec.spikelet) when = std::max(when, b.time);
       }
     }
     o["separated"] = separated;
@@ -372,41 +344,30 @@ nlohmann::ordered_json ThreshingMonitor::summary(const Simulation& sim) const {
 
 void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simulation& sim, const nlohmann::ordered_json& run) const {
   const nlohmann::ordered_json s = run.contains("threshing") ? run["threshing"] : summary(sim);
-  const Table series = read_table(dir / "threshing.csv");
-  const Table traces = read_table(dir / "tracked.csv");
+  const doe::CsvTable series = doe::read_csv(dir / "threshing.csv");
+  const doe::CsvTable traces = doe::read_csv(dir / "tracked.csv");
   std::vector<std::string> notes;
   auto plot = [&](const std::string& script, const std::string& data, const std::string& png) {
     const auto r = doe::plot_with_gnuplot(script, data, dir / png);
     if (!r.written) notes.push_back(r.message);
     return r.written;
   };
-  // Series data as whitespace-separated columns.
-  auto columns = [&](const Table& t, const std::vector<std::string>& names) {
-    std::string data;
-    std::vector<long> idx;
-    for (const auto& n : names) idx.push_back(t.column(n));
-    for (const auto& row : t.rows) {
-      for (std::size_t k = 0; k < idx.size(); ++k) data += (k ? " " : "") + (idx[k] >= 0 && static_cast<std::size_t>(idx[k]) < row.size() ? row[static_cast<std::size_t>(idx[k])] : "0");
-      data += "\n";
+  const std::vector<double> time = series.numeric_column("time_s");
+  const std::vector<double> torque = series.numeric_column("drum_torque_nm");
+  const std::vector<double> power = series.numeric_column("drum_power_w");
+  std::string shares, drum_data;
+  {
+    const std::vector<double> fed = series.numeric_column("grains_fed"), un = series.numeric_column("unthreshed_grains"),
+                              ra = series.numeric_column("attached_to_rachis"), fr = series.numeric_column("free_grains");
+    for (std::size_t k = 0; k < time.size(); ++k) {
+      drum_data += fmt::format("{} {} {}\n", time[k], torque[k], power[k]);
+      if (fed[k] > 0) shares += fmt::format("{} {} {} {}\n", time[k], un[k] / fed[k], ra[k] / fed[k], fr[k] / fed[k]);
     }
-    return data;
-  };
+  }
   const bool nt_png = plot("set xlabel 'time (s)'\nset ylabel 'share of the grains fed (%)'\nset key top right\nset grid\n"
                            "plot 'data.dat' using 1:(100*$2) with lines lw 2 title 'not threshed (glume halves bonded)', "
                            "'' using 1:(100*$3) with lines lw 2 title 'attached to the rachis', '' using 1:(100*$4) with lines lw 2 title 'free of the glume'\n",
-                           [&] {
-                             std::string d;
-                             const long t = series.column("time_s"), fed = series.column("grains_fed"), un = series.column("unthreshed_grains"),
-                                        ra = series.column("attached_to_rachis"), fr = series.column("free_grains");
-                             for (const auto& row : series.rows) {
-                               const double n = num(row[static_cast<std::size_t>(fed)]);
-                               if (n <= 0) continue;
-                               d += fmt::format("{} {} {} {}\n", row[static_cast<std::size_t>(t)], num(row[static_cast<std::size_t>(un)]) / n,
-                                                num(row[static_cast<std::size_t>(ra)]) / n, num(row[static_cast<std::size_t>(fr)]) / n);
-                             }
-                             return d.empty() ? std::string("0 0 0 0\n") : d;
-                           }(),
-                           "non_threshing.png");
+                           shares.empty() ? std::string("0 0 0 0\n") : shares, "non_threshing.png");
   std::string bins_data;
   const auto& bins = s["grains"]["through_concave_by_bin"];
   for (std::size_t b = 0; b < bins.size(); ++b) bins_data += fmt::format("{} {}\n", b, bins[b].get<std::size_t>());
@@ -415,15 +376,15 @@ void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simu
                              bins_data, "grain_bins.png");
   const bool drum_png = plot("set xlabel 'time (s)'\nset ylabel 'drum torque (N m)'\nset y2label 'drum power (W)'\nset ytics nomirror\nset y2tics\nset grid\n"
                              "plot 'data.dat' using 1:2 with lines lw 2 title 'torque', '' using 1:3 axes x1y2 with lines lw 2 title 'power'\n",
-                             columns(series, {"time_s", "drum_torque_nm", "drum_power_w"}), "drum_torque_power.png");
+                             drum_data, "drum_torque_power.png");
   // Velocity traces: one block per label, separation times marked.
   std::map<std::string, std::string> blocks;
   std::vector<std::string> order;
-  const long tl = traces.column("label"), tt = traces.column("time_s"), ts = traces.column("speed_m_s");
+  const std::size_t tl = traces.column_index("label"), tt = traces.column_index("time_s"), ts = traces.column_index("speed_m_s");
   for (const auto& row : traces.rows) {
-    const std::string& label = row[static_cast<std::size_t>(tl)];
+    const std::string& label = row[tl];
     if (!blocks.count(label)) order.push_back(label);
-    blocks[label] += row[static_cast<std::size_t>(tt)] + " " + row[static_cast<std::size_t>(ts)] + "\n";
+    blocks[label] += row[tt] + " " + row[ts] + "\n";
   }
   std::string trace_data, trace_plot = "plot ";
   for (std::size_t k = 0; k < order.size(); ++k) {
@@ -480,17 +441,15 @@ void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simu
   md += "## Glumes and straw\n\n" + fate_table("half glumes", s["half_glumes"]) + fate_table("straw spheres (stem, rachis)", s["straw"]);
   md += "## Drum torque and power\n\n";
   {
-    double torque = 0.0, power = 0.0;
-    std::size_t n = 0;
-    const long ct = series.column("drum_torque_nm"), cp = series.column("drum_power_w");
-    for (const auto& row : series.rows) {
-      torque += num(row[static_cast<std::size_t>(ct)]);
-      power += num(row[static_cast<std::size_t>(cp)]);
-      ++n;
+    double torque_sum = 0.0, power_sum = 0.0;
+    for (std::size_t k = 0; k < time.size(); ++k) {
+      torque_sum += torque[k];
+      power_sum += power[k];
     }
+    const double n = static_cast<double>(std::max<std::size_t>(1, time.size()));
     md += fmt::format("Mean over the outputs: torque {:.4g} N m, power {:.4g} W (positive power: the drum works on the crop). Series: `threshing.csv`, "
                       "all parts: `mesh_forces.csv`.\n\n",
-                      n ? torque / static_cast<double>(n) : 0.0, n ? power / static_cast<double>(n) : 0.0);
+                      torque_sum / n, power_sum / n);
   }
   if (drum_png) md += "![drum torque and power](drum_torque_power.png)\n\n";
   md += "## Velocity traces\n\n| tracked | first particle id | separated | separation time (s) |\n|---|---|---|---|\n";

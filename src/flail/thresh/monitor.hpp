@@ -69,6 +69,9 @@ class ThreshingMonitor {
   // (plant copy, template index) of a particle id of the feed; false if not one.
   bool locate(const std::vector<Copy>& copies, ParticleId id, std::size_t& copy, std::size_t& index, std::size_t& slot) const;
   Vec3 centre(const Simulation& sim, ParticleId first, const std::vector<std::uint32_t>& members, Vec3* velocity) const;
+  // The spikelet a glume bond belongs to (template indices of its two spheres): that of its
+  // glume end (seam, glume-rachis, glume-grain).
+  int spikelet_of_bond(std::size_t ia, std::size_t ib) const;
   // Per fed copy slot and spikelet: intact seam, glume-rachis and glume-grain bonds.
   void bond_counts(const Simulation& sim, const std::vector<Copy>& copies, std::vector<int>& seam, std::vector<int>& rachis,
                    std::vector<int>& grain) const;
@@ -81,6 +84,7 @@ class ThreshingMonitor {
   std::vector<std::array<std::vector<std::uint32_t>, 2>> glume_spheres_;  // per spikelet, half
   std::vector<std::uint32_t> straw_spheres_;
   std::vector<double> sphere_mass_;                            // kg, per template index
+  long glume_kind_ = -1;                                       // `kind` label of glume spheres
   long seam_type_ = -1, rachis_type_ = -1, grain_type_ = -1;   // bond type indices
   std::size_t drum_mesh_ = 0;
   std::vector<Track> tracks_;
