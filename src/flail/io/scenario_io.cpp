@@ -286,12 +286,16 @@ std::vector<plant::PlantTemplate> load_plant_templates_of(const std::vector<Plan
 
 std::vector<plant::PlantTemplate> load_plant_templates(const Scenario& s) { return load_plant_templates_of(s.plants); }
 
+// A file named in the scenario: relative paths are relative to the scenario file's folder
+// (a scenario read from a string, "<...>", leaves them as they are).
+std::string relative_to_scenario(const std::string& path, const std::string& scenario_file) {
+  if (path.empty() || !std::filesystem::path(path).is_relative() || scenario_file.find('<') == 0) return path;
+  return (std::filesystem::path(scenario_file).parent_path() / path).string();
+}
+
 // The `plant` block of a plants or factories entry: a template file or a fidelity.
 void read_plant_source(const YamlMap& m, const std::string& file, PlantSpec& p) {
-  p.template_file = m.text("template", "");
-  if (!p.template_file.empty() && std::filesystem::path(p.template_file).is_relative() && file.find('<') != 0) {
-    p.template_file = (std::filesystem::path(file).parent_path() / p.template_file).string();
-  }
+  p.template_file = relative_to_scenario(m.text("template", ""), file);
   p.fidelity = m.choice("fidelity", "coarse", {"full", "medium", "coarse"});
   p.grain_model = m.choice("grain_model", "bonded", {"bonded", "rigid"});
   if (!p.template_file.empty() && m.has("grain_model")) m.fail("grain_model", "a template file has its own grain model; give it when building the template (flail plant build --grain-model)");
@@ -339,12 +343,7 @@ ThreshingSpec read_threshing(const YamlMap& root) {
   const YamlMap m = root.map("threshing");
   t.enabled = true;
   t.material = m.text("material", "steel");
-  auto stl_path = [&](const YamlMap& part) {
-    std::string f = part.text("stl", "");
-    if (!f.empty() && std::filesystem::path(f).is_relative() && root.file().find('<') != 0)
-      f = (std::filesystem::path(root.file()).parent_path() / f).string();
-    return f;
-  };
+  auto stl_path = [&](const YamlMap& part) { return relative_to_scenario(part.text("stl", ""), root.file()); };
   const YamlMap drum = m.map("drum");
   t.tip_diameter = drum.number("tip_diameter_m", t.tip_diameter, Range::positive());
   t.length = drum.number("length_m", t.length, Range::positive());
@@ -416,6 +415,17 @@ ThreshingSpec read_threshing(const YamlMap& root) {
   return t;
 }
 
+// The keys read_plant_source reads: a template file (absolute) or fidelity, grain model and
+// thousand-grain mass.
+void emit_plant_source(YAML::Emitter& e, const PlantSpec& p) {
+  if (!p.template_file.empty()) {
+    e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(p.template_file).string();
+  } else {
+    e << YAML::Key << "fidelity" << YAML::Value << p.fidelity << YAML::Key << "grain_model" << YAML::Value << p.grain_model
+      << YAML::Key << "thousand_grain_mass_g" << YAML::Value << p.thousand_grain_mass_g;
+  }
+}
+
 void emit_threshing(YAML::Emitter& e, const ThreshingSpec& t) {
   auto stl = [&](const std::string& f) {
     if (!f.empty()) e << YAML::Key << "stl" << YAML::Value << std::filesystem::absolute(f).string();
@@ -443,12 +453,7 @@ void emit_threshing(YAML::Emitter& e, const ThreshingSpec& t) {
     << YAML::EndMap << YAML::Key << "receiver" << YAML::Value << YAML::BeginMap << YAML::Key << "bins" << YAML::Value << t.bins
     << YAML::Key << "depth_m" << YAML::Value << t.receiver_depth << YAML::EndMap << YAML::Key << "stl_scale" << YAML::Value << t.stl_scale;
   e << YAML::Key << "feed" << YAML::Value << YAML::BeginMap << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
-  if (!t.plant.template_file.empty()) {
-    e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(t.plant.template_file).string();
-  } else {
-    e << YAML::Key << "fidelity" << YAML::Value << t.plant.fidelity << YAML::Key << "grain_model" << YAML::Value << t.plant.grain_model << YAML::Key << "thousand_grain_mass_g" << YAML::Value
-      << t.plant.thousand_grain_mass_g;
-  }
+  emit_plant_source(e, t.plant);
   e << YAML::EndMap << YAML::Key << "plants" << YAML::Value << t.plants << YAML::Key << "feed_rate_kg_s" << YAML::Value << t.feed_rate
     << YAML::Key << "speed_m_s" << YAML::Value << t.feed_speed << YAML::Key << "start_s" << YAML::Value << t.feed_start << YAML::Key
     << "orientation" << YAML::Value << t.orientation << YAML::Key << "cone_angle_deg" << YAML::Value << t.cone_angle_deg << YAML::EndMap;
@@ -615,9 +620,7 @@ Scenario read(const YamlMap& root) {
     check_material(m, "material", w.material);
     if (w.type == "mesh") {
       w.mesh = read_mesh(m);
-      if (!w.mesh.stl.empty() && std::filesystem::path(w.mesh.stl).is_relative() && root.file().find('<') != 0) {
-        w.mesh.stl = (std::filesystem::path(root.file()).parent_path() / w.mesh.stl).string();
-      }
+      w.mesh.stl = relative_to_scenario(w.mesh.stl, root.file());
     } else if (w.type == "plane") {
       w.point = m.vector3("point_m", Vec3::Zero());
       w.normal = m.vector3("normal", Vec3::UnitZ());
@@ -929,12 +932,7 @@ std::string write_scenario(const Scenario& s) {
   e << YAML::Key << "plants" << YAML::Value << YAML::BeginSeq;
   for (const auto& p : s.plants) {
     e << YAML::BeginMap;
-    if (!p.template_file.empty()) {
-      e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(p.template_file).string();
-    } else {
-      e << YAML::Key << "fidelity" << YAML::Value << p.fidelity << YAML::Key << "grain_model" << YAML::Value << p.grain_model << YAML::Key << "thousand_grain_mass_g" << YAML::Value
-        << p.thousand_grain_mass_g;
-    }
+    emit_plant_source(e, p);
     e << YAML::Key << "count" << YAML::Value << p.count << YAML::Key << "origin_m" << YAML::Value;
     emit_vec(e, p.origin);
     e << YAML::Key << "spacing_m" << YAML::Value;
@@ -948,12 +946,7 @@ std::string write_scenario(const Scenario& s) {
   for (const auto& f : s.factories) {
     if (f.generated) continue;  // written as its `threshing` block
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << f.name << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
-    if (!f.plant.template_file.empty()) {
-      e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(f.plant.template_file).string();
-    } else {
-      e << YAML::Key << "fidelity" << YAML::Value << f.plant.fidelity << YAML::Key << "grain_model" << YAML::Value << f.plant.grain_model << YAML::Key << "thousand_grain_mass_g" << YAML::Value
-        << f.plant.thousand_grain_mass_g;
-    }
+    emit_plant_source(e, f.plant);
     e << YAML::EndMap << YAML::Key << "part" << YAML::Value << f.part;
     if (f.count > 0) {
       e << YAML::Key << "count" << YAML::Value << f.count;
