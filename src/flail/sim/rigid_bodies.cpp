@@ -38,24 +38,33 @@ std::vector<RigidBody> make_rigid_bodies(const Scenario& s, const std::vector<st
   return bodies;
 }
 
-RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& p, double density, const Vec3& velocity,
-                          const Vec3& angular_velocity, std::int32_t index) {
-  RigidBody b;
-  std::vector<rigid::MemberSphere> spheres;
-  for (std::size_t i : ids) spheres.push_back({p.position[i], p.radius[i]});
+RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::vector<rigid::MemberSphere>& spheres, double density) {
   const rigid::MassProperties mp = rigid::multi_sphere_mass_properties(spheres, density);
+  RigidBody b;
+  b.members = members;
   b.mass = mp.mass;
   b.principal_moments = mp.principal_moments;
   b.member_offsets = mp.member_positions_body;
   b.state.position = mp.centre_of_mass;
   b.state.orientation = mp.orientation;
-  b.state.velocity = velocity;
-  b.state.angular_momentum = rigid::angular_momentum_from(mp.orientation, angular_velocity, mp.principal_moments);
+  return b;
+}
+
+RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& p, double density, const Vec3& velocity,
+                          const Vec3& angular_velocity, std::int32_t index) {
+  std::vector<ParticleId> members;
+  std::vector<rigid::MemberSphere> spheres;
   for (std::size_t i : ids) {
-    b.members.push_back(p.id[i]);
+    members.push_back(p.id[i]);
+    spheres.push_back({p.position[i], p.radius[i]});
+  }
+  RigidBody b = rigid_body_shape(members, spheres, density);
+  b.state.velocity = velocity;
+  b.state.angular_momentum = rigid::angular_momentum_from(b.state.orientation, angular_velocity, b.principal_moments);
+  for (std::size_t i : ids) {
     p.body[i] = index;
-    p.inv_mass[i] = 1.0 / mp.mass;
-    p.inv_inertia[i] = 1.0 / mp.principal_moments.minCoeff();
+    p.inv_mass[i] = 1.0 / b.mass;
+    p.inv_inertia[i] = 1.0 / b.principal_moments.minCoeff();
     // Members move with the body from the start.
     p.velocity[i] = velocity + angular_velocity.cross(p.position[i] - b.state.position);
     p.angular_velocity[i] = angular_velocity;

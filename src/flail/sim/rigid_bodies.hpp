@@ -11,6 +11,7 @@
 
 #include "flail/material/material.hpp"
 #include "flail/particles/particle_store.hpp"
+#include "flail/rigid/mass_properties.hpp"
 #include "flail/rigid/rigid_body.hpp"
 #include "flail/sim/scenario.hpp"
 
@@ -28,6 +29,10 @@ struct RigidBody {
 // inverse mass set to the body's (m* of their contacts). group_ends: from create_particles.
 std::vector<RigidBody> make_rigid_bodies(const Scenario& scenario, const std::vector<std::size_t>& group_ends,
                                          const MaterialTable& materials, ParticleStore& particles);
+
+// The shape of a body (members, mass, principal moments, member offsets, centre of mass and
+// orientation at the spheres' current positions); velocity and angular momentum left zero.
+RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::vector<rigid::MemberSphere>& spheres, double density);
 
 // One body of the member spheres at store indices `ids` (mass properties of their union at
 // `density`), moving at `velocity` and `angular_velocity`; the members get the body's index,

@@ -18,7 +18,6 @@
 #include "flail/geometry/stl.hpp"
 #include "flail/geometry/triangle_contact.hpp"
 #include "flail/io/binary_stream.hpp"
-#include "flail/rigid/mass_properties.hpp"
 #include "flail/sim/factory.hpp"
 
 namespace flail {
@@ -462,15 +461,13 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
       for (std::size_t k : members) ids.push_back(old_n + k);
       bodies_.push_back(make_rigid_body(ids, p, density, v_store, Vec3::Zero(), static_cast<std::int32_t>(bodies_.size())));
     } else {
+      std::vector<ParticleId> ids;
       std::vector<rigid::MemberSphere> spheres;
-      for (std::size_t k : members) spheres.push_back({lab[k], t.spheres[k].radius});
-      const rigid::MassProperties mp = rigid::multi_sphere_mass_properties(spheres, density);
-      RigidBody b;
-      for (std::size_t k : members) b.members.push_back(rec.first_id + static_cast<ParticleId>(k));
-      b.member_offsets = mp.member_positions_body;
-      b.mass = mp.mass;
-      b.principal_moments = mp.principal_moments;
-      bodies_.push_back(std::move(b));
+      for (std::size_t k : members) {
+        ids.push_back(rec.first_id + static_cast<ParticleId>(k));
+        spheres.push_back({lab[k], t.spheres[k].radius});
+      }
+      bodies_.push_back(rigid_body_shape(ids, spheres, density));  // its state comes from the checkpoint
     }
   }
   inserted_.push_back(rec);
