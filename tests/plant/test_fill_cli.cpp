@@ -1,6 +1,8 @@
 // `flail plant fill` through the stand-alone driver: files, the coverage report, exit codes.
 #include <gtest/gtest.h>
 
+#include "plant_cli_support.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,18 +20,7 @@ using namespace flail;
 
 namespace {
 
-int run(const std::string& args, std::string* output = nullptr) {
-  const fs::path log = fs::temp_directory_path() / ("flail_fill_cli_" + std::to_string(::getpid()) + ".log");
-  const std::string command = std::string(FLAIL_PLANT_CLI) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  if (output) {
-    std::ifstream in(log);
-    std::stringstream s;
-    s << in.rdbuf();
-    *output = s.str();
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args, std::string* output = nullptr) { return flail::test::run_plant_cli(args, output); }
 
 fs::path workspace() {
   const fs::path dir = fs::temp_directory_path() / ("flail_fill_cli_" + std::to_string(::getpid()));

@@ -1,6 +1,8 @@
 // `flail plant build|info` through the stand-alone driver: exit codes and files.
 #include <gtest/gtest.h>
 
+#include "plant_cli_support.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,19 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int run(const std::string& args, std::string* output = nullptr) {
-  // One log per process: ctest runs the tests of this file in parallel processes.
-  const fs::path log = fs::temp_directory_path() / ("flail_plant_cli_" + std::to_string(::getpid()) + ".log");
-  const std::string command = std::string(FLAIL_PLANT_CLI) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  if (output) {
-    std::ifstream in(log);
-    std::stringstream s;
-    s << in.rdbuf();
-    *output = s.str();
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args, std::string* output = nullptr) { return flail::test::run_plant_cli(args, output); }
 
 fs::path fresh(const char* name) {
   const fs::path dir = fs::temp_directory_path() / name;
