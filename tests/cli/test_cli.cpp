@@ -192,6 +192,7 @@ TEST(Cli, DivergedRunIsExitThreeAndKeepsLastGoodSnapshot) {
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("diverged at t ="), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("overlap by"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("is stable only for a step below"), std::string::npos) << r.output;  // the contact's own limit
   const auto summary = nlohmann::json::parse(read(dir / "out" / "summary.json"));
   EXPECT_EQ(summary["status"], "diverged");
   const std::string last = summary["last_snapshot"];

@@ -789,9 +789,48 @@ void Simulation::check_health() {
                                            : fmt::format("particles {} and {}", worst_a_, worst_b_);
     throw DivergenceError(fmt::format(
         "diverged at t = {:.6g} s (step {}): {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
-        "the time step {:.3g} s is probably too large for the impact speeds (Rayleigh time {:.3g} s)",
-        time_, steps_, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction, dt_, rayleigh_));
+        "the time step {:.3g} s is probably too large for the impact speeds (Rayleigh time {:.3g} s){}",
+        time_, steps_, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction, dt_, rayleigh_, contact_step_hint()));
   }
+}
+
+// The stable step of the worst contact on its own: a mass m on the tangent Hertz stiffness
+// Sn = 2 E* sqrt(R* dn) at the overlap reached, with its viscous damping (ratio zeta), is
+// stable under central differences for dt < 2 / omega (sqrt(1 + zeta^2) - zeta),
+// omega = sqrt(Sn / m). Sn grows with the overlap, so a light particle pressed deep into a
+// hard part (or between two) needs a smaller step than the Rayleigh estimate, which assumes
+// small overlaps. Empty when the contact cannot be found any more.
+std::string Simulation::contact_step_hint() const {
+  const ParticleStore& p = particles_;
+  const long ia = index_of(worst_a_);
+  if (ia < 0) return {};
+  const auto a = static_cast<std::size_t>(ia);
+  double r_eff = p.radius[a], r_small = p.radius[a], m_light = p.mass(a);
+  MaterialIndex other = p.material[a];
+  if (worst_is_wall_) {
+    const auto spec = std::find_if(scenario_.walls.begin(), scenario_.walls.end(),
+                                   [&](const WallSpec& w) { return w.name == worst_wall_name_; });
+    if (spec == scenario_.walls.end() || !materials_.contains(spec->material)) return {};
+    other = materials_.index_of(spec->material);
+  } else {
+    const long ib = index_of(worst_b_);
+    if (ib < 0) return {};
+    const auto b = static_cast<std::size_t>(ib);
+    r_eff = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
+    r_small = std::min(p.radius[a], p.radius[b]);
+    m_light = std::min(m_light, p.mass(b));
+    other = p.material[b];
+  }
+  const PairParameters& pp = materials_.pair(p.material[a], other);
+  const double overlap = stats_.max_overlap_fraction * r_small;
+  const double stiffness = 2.0 * pp.effective_youngs * std::sqrt(r_eff * overlap);
+  const double zeta = 0.5 * pp.damping_factor;
+  const double limit = 2.0 / std::sqrt(stiffness / m_light) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+  return fmt::format(
+      ". At that overlap the contact alone (Sn = {:.3g} N/m on {:.3g} kg, damping ratio {:.2f}) is stable only for a step "
+      "below {:.3g} s ({:.0f} % of the Rayleigh time), less when the particle is pressed between several parts: "
+      "lower time.rayleigh_fraction (0.2 or below for light, soft particles struck by hard parts)",
+      stiffness, m_light, zeta, limit, 100.0 * limit / rayleigh_);
 }
 
 void Simulation::initialise() {

@@ -221,6 +221,7 @@ class Simulation {
   void wall_contacts(std::size_t i, ForceTally& tally);
   Vec3 rolling_torque(std::size_t i, double span) const;
   void check_health();
+  std::string contact_step_hint() const;  // for an overlap divergence: the worst contact's own step limit
 
   Scenario scenario_;
   MaterialTable materials_;
