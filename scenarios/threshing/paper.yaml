@@ -3,18 +3,20 @@
 # in CI or on a 2-core machine in reasonable time: `flail run` prints its size and, after
 # the first steps, the estimated wall time. Time step: the study's 2.5e-6 s exceeds the
 # Rayleigh step of the full-fidelity glume spheres at the glume stiffness needed to keep
-# tooth impacts from crushing them (1.3e-6 s at 100 MPa), so the step is 35 % of Rayleigh
+# tooth impacts from crushing them (1.3e-6 s at 100 MPa), so the step is 20 % of Rayleigh
 # (docs/threshing.md, "Time step").
 name: threshing-paper
 seed: 1
-time: {duration_s: 0.5, rayleigh_fraction: 0.35}
+time: {duration_s: 0.5, rayleigh_fraction: 0.2}
 neighbour: {skin_m: 0.001}
 divergence: {max_overlap_fraction: 2.0}
 # Organ stiffness: at the plant's defaults (glume 10 MPa, a placeholder; grain 20 MPa) a tooth
 # at 18 m/s meeting the 8 m/s feed crushes glume spheres between grain and tooth by more than
-# their radius (measured: stopped at t = 5.4 ms); at glume 50 MPa six plants jammed in a 20 mm
-# teeth-grate gap (stopped at 32 ms). Glume and grain at 100 MPa with a 30 mm clearance get
-# further (to 48 ms; docs/threshing.md, "Measured runs"). The densities stay the plant's.
+# their radius (measured: stopped at t = 5.4 ms). Glume and grain at 100 MPa keep overlaps
+# below a radius. Time step 20 % of the Rayleigh step: a light glume sphere pressed between a
+# tooth and a grain at overlaps of half its radius is unstable above about 30 % (the
+# contact's own stable step, docs/threshing.md "Time step"); at 35 % runs stopped at 32 and
+# 48 ms with a runaway overlap. The densities stay the plant's.
 materials:
   - {name: glume, poisson_ratio: 0.3, shear_modulus_pa: 1.0e8}
   - {name: grain, poisson_ratio: 0.3, shear_modulus_pa: 1.0e8}
@@ -23,7 +25,7 @@ threshing:
   drum: {tip_diameter_m: 0.576, length_m: 1.28, speed_rpm: 600, tooth_columns: 6, teeth_per_column: 10,
          tooth_height_m: 0.05, tooth_width_m: 0.04, tooth_thickness_m: 0.006, tooth_axial_spacing_m: 0.12,
          tooth_column_stagger_m: 0.06}
-  concave: {clearance_m: 0.03, start_deg: 210, wrap_deg: 120, bar_width_m: 0.008, bar_depth_m: 0.012,
+  concave: {clearance_m: 0.02, start_deg: 210, wrap_deg: 120, bar_width_m: 0.008, bar_depth_m: 0.012,
             bar_gap_m: 0.012, wire_thickness_m: 0.004, wire_pitch_m: 0.04}
   cover: {clearance_m: 0.02, start_deg: 15, end_deg: 180}
   receiver: {bins: 8, depth_m: 0.3}

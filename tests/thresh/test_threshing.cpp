@@ -66,7 +66,7 @@ TEST(ThreshingDevice, GeometryMatchesItsParameters) {
   const Scenario s = still_device("");
   const thresh::DeviceGeometry g = thresh::device_geometry(s.threshing);
   EXPECT_DOUBLE_EQ(g.tip_radius, 0.288);  // the study's 576 mm drum
-  EXPECT_NEAR(g.concave_radius - g.tip_radius, 0.03, 1e-12);
+  EXPECT_NEAR(g.concave_radius - g.tip_radius, 0.02, 1e-12);  // the scenarios' clearance (the default)
   const thresh::DeviceGeometry turning = thresh::device_geometry(still_device("", 600.0).threshing);
   EXPECT_NEAR(turning.omega * turning.tip_radius, 18.1, 0.05);  // ~18 m/s at 600 r/min (study §4)
   // Bars: the largest count whose gap is at least the requested opening.

@@ -154,9 +154,8 @@ inline Vec3 rotate_between(const Vec3& u, const Vec3& a, const Vec3& b) {
   return u * cos_t + axis.cross(u) + axis * (axis.dot(u) / (1.0 + cos_t));
 }
 
-// Rotation of u about unit axis k by angle phi.
-inline Vec3 rotate_about(const Vec3& u, const Vec3& k, double phi) {
-  const double c = std::cos(phi), s = std::sin(phi);
+// Rotation of u about unit axis k by the angle whose cosine and sine are c and s.
+inline Vec3 rotate_about(const Vec3& u, const Vec3& k, double c, double s) {
   return u * c + k.cross(u) * s + k * (k.dot(u) * (1.0 - c));
 }
 
@@ -193,17 +192,18 @@ inline BondResult parallel_bond(const BondParameters& p, const BondPair& k, doub
   // 1. Turn the stored vectors with the bond frame, keep them in their subspaces.
   {
     const double spin_angle = spin_mean.dot(n) * dt;
+    const double c = std::cos(spin_angle), s = std::sin(spin_angle);  // once for the three vectors
     auto turn = [&](const Vec3& u) {
-      return detail::rotate_about(detail::rotate_between(u, state.axis, n), n, spin_angle);
+      return detail::rotate_about(detail::rotate_between(u, state.axis, n), n, c, s);
     };
     Vec3 fs = turn(state.shear_force);
     Vec3 mb = turn(state.bending_moment);
-    const Vec3 mn = turn(state.twisting_moment);
     fs -= fs.dot(n) * n;
     mb -= mb.dot(n) * n;
     state.shear_force = fs;
     state.bending_moment = mb;
-    state.twisting_moment = mn.dot(n) * n;
+    // The twisting moment lies along the axis, which the spin about n leaves in place.
+    state.twisting_moment = detail::rotate_between(state.twisting_moment, state.axis, n).dot(n) * n;
     state.axis = n;
   }
 

@@ -1034,6 +1034,9 @@ void Simulation::mesh_contacts() {
     ParticleId worst_id = 0;
     std::size_t worst_mesh = 0;
   };
+  // Lab-to-body transforms of this step, once per mesh rather than once per particle.
+  std::vector<Eigen::Isometry3d> to_body(meshes_.size());
+  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) to_body[mi] = meshes_[mi].pose.inverse();
   auto run_block = [&](std::size_t begin, std::size_t end, Block& b) {
     std::vector<std::uint32_t> candidates;
     std::vector<geometry::TriangleContact> found;
@@ -1042,7 +1045,7 @@ void Simulation::mesh_contacts() {
       const double r = p.radius[i];
       for (std::size_t mi = 0; mi < meshes_.size(); ++mi) {
         const MeshWall& m = meshes_[mi];
-        const Vec3 x_body = m.pose.inverse() * p.position[i];
+        const Vec3 x_body = to_body[mi] * p.position[i];
         if (((x_body.array() < m.box.lower.array() - r) || (x_body.array() > m.box.upper.array() + r)).any()) continue;
         m.grid.candidates(x_body, r, candidates);
         if (candidates.empty()) continue;
