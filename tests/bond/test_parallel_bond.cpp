@@ -353,3 +353,71 @@ TEST(ParallelBond, ZeroStrengthBreaksAtTheFirstPassEvenUnloaded) {
   st = form_bond(k.position_i, k.position_j);
   EXPECT_EQ(parallel_bond(p, k, 1e-6, st).failure, BondFailure::none);
 }
+
+// Elastic energy of each channel after a prescribed motion, against the work of a linear
+// spring over the known displacement: 1/2 k x^2 with x the stretch, slide, twist or bend
+// angle integrated here from the prescribed velocities (not read from the bond state).
+TEST(ParallelBond, ElasticEnergyOfEachChannel) {
+  const BondParameters p = params();
+  const BondSection sec = bond_section(p.bonded_disk_radius);
+  const double k_n = p.normal_stiffness_per_area * sec.area, k_s = p.shear_stiffness_per_area * sec.area;
+  const double k_t = p.shear_stiffness_per_area * sec.polar_moment, k_b = p.normal_stiffness_per_area * sec.second_moment;
+  const double dt = 1e-6;
+  {  // axial: stretched by delta (total form)
+    const Vec3 n = Vec3(1, -2, 0.5).normalized();
+    BondPair k = pair_along(n, 2 * radius);
+    BondState st = form_bond(k.position_i, k.position_j);
+    const double delta = 3e-7;
+    k.position_i += delta * n;
+    parallel_bond(p, k, dt, st);
+    const BondEnergy e = bond_elastic_energy(p, st, (k.position_i - k.position_j).norm());
+    EXPECT_NEAR(e.axial / (0.5 * k_n * delta * delta), 1.0, 1e-8);
+    EXPECT_EQ(e.shear + e.twisting + e.bending, 0.0);
+  }
+  {  // shear: sphere i slides across the axis by s = v dt steps
+    BondPair k = pair_along(Vec3::UnitX(), 2 * radius);
+    BondState st = form_bond(k.position_i, k.position_j);
+    const double speed = 1e-3;
+    const int steps = 100;
+    k.velocity_i = Vec3(0, speed, 0);
+    for (int s = 0; s < steps; ++s) {
+      k.position_i += dt * k.velocity_i;
+      parallel_bond(p, k, dt, st);
+    }
+    const double slide = speed * dt * steps;
+    const BondEnergy e = bond_elastic_energy(p, st, (k.position_i - k.position_j).norm());
+    EXPECT_NEAR(e.shear / (0.5 * k_s * slide * slide), 1.0, 2e-6);  // the slide tilts the axis by 5e-5 rad
+    // The slide also lengthens the bond a little: d = sqrt(d0^2 + slide^2) (round-off of d
+    // relative to the elongation of 2.5e-12 m: 1e-7).
+    const double stretch = std::sqrt(4 * radius * radius + slide * slide) - 2 * radius;
+    EXPECT_NEAR(e.axial / (0.5 * k_n * stretch * stretch), 1.0, 1e-6);
+  }
+  {  // twisting: sphere i turns about the axis by phi
+    const Vec3 n = Vec3(0.3, 0.4, -1).normalized();
+    BondPair k = pair_along(n, 2 * radius);
+    BondState st = form_bond(k.position_i, k.position_j);
+    const double spin = 2.0;
+    const int steps = 50;
+    k.angular_velocity_i = spin * n;
+    for (int s = 0; s < steps; ++s) parallel_bond(p, k, dt, st);
+    const double phi = spin * dt * steps;
+    const BondEnergy e = bond_elastic_energy(p, st, (k.position_i - k.position_j).norm());
+    EXPECT_NEAR(e.twisting / (0.5 * k_t * phi * phi), 1.0, 1e-12);
+    EXPECT_LT(e.shear + e.bending, 1e-20 * e.twisting);
+  }
+  {  // bent pair: sphere i alone turns by theta about z, perpendicular to the axis: the bond
+     // bends by theta and its face on i slides by l_i theta (l_i = R for equal spheres at 2R)
+    BondPair k = pair_along(Vec3::UnitX(), 2 * radius);
+    BondState st = form_bond(k.position_i, k.position_j);
+    const double spin = 1.5;
+    const int steps = 40;
+    k.angular_velocity_i = Vec3(0, 0, spin);
+    for (int s = 0; s < steps; ++s) parallel_bond(p, k, dt, st);
+    const double theta = spin * dt * steps;
+    const BondEnergy e = bond_elastic_energy(p, st, (k.position_i - k.position_j).norm());
+    EXPECT_NEAR(e.bending / (0.5 * k_b * theta * theta), 1.0, 1e-12);
+    EXPECT_NEAR(e.shear / (0.5 * k_s * std::pow(radius * theta, 2)), 1.0, 1e-12);
+    EXPECT_NEAR(e.total() / (0.5 * k_b * theta * theta + 0.5 * k_s * std::pow(radius * theta, 2)), 1.0, 1e-12);
+    EXPECT_EQ(e.twisting, 0.0);
+  }
+}

@@ -307,6 +307,16 @@ TEST(Restart, BondedRunWritesBondOutputsAndResumesBitwise) {
   EXPECT_NE(breaks.find(",stem,"), std::string::npos) << breaks;  // some bonds broke
   const std::string series = read(dir / "full" / "bonds.csv");
   EXPECT_EQ(series.rfind("time_s,step,intact_bonds,intact_stem\n", 0), 0u) << series;
+  // timeseries.csv ends each row with the bonds' elastic energy; the loaded block stores some.
+  {
+    std::istringstream energy(read(dir / "full" / "timeseries.csv"));
+    std::string line;
+    std::getline(energy, line);
+    EXPECT_EQ(line.substr(line.rfind(',') + 1), "bond_elastic_energy_j") << line;
+    double largest = 0.0;
+    while (std::getline(energy, line)) largest = std::max(largest, std::stod(line.substr(line.rfind(',') + 1)));
+    EXPECT_GT(largest, 0.0);
+  }
   const std::string pvd = read(dir / "full" / "particles.pvd");
   EXPECT_NE(pvd.find("file=\"vtk/bonds_000000.vtp\""), std::string::npos) << pvd;
   const std::string vtp = read(dir / "full" / "vtk" / "bonds_000000.vtp");

@@ -359,3 +359,91 @@ particles:
   Simulation pushing(test::scenario_from(with_contact));
   EXPECT_THROW(pushing.run_steps(1), InputError);  // 0.33 r initial overlap beyond the 0.3 limit
 }
+
+namespace {
+
+// The bonded pair of pair_yaml (gap 0.2 mm, no gravity): sphere 0 at -x moving at v_a with
+// spin w_a, sphere 1 at +x with v_b, w_b; explicit time step.
+std::string moving_pair_yaml(const Vec3& v_a, const Vec3& v_b, const Vec3& w_a, const Vec3& w_b, double dt) {
+  test::Materials m;
+  m.friction = 0.0;
+  const double x = radius + 1e-4;
+  auto vec = [](const Vec3& u) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", u.x(), u.y(), u.z()); };
+  return test::materials_yaml(m) + fmt::format(R"(
+time: {{duration_s: 1.0, time_step_s: {}}}
+gravity_m_s2: [0, 0, 0]
+particles:
+  - material: ball
+    fill: list
+    spheres:
+      - {{position_m: [{}, 0, 0], radius_m: {}, velocity_m_s: {}, angular_velocity_rad_s: {}}}
+      - {{position_m: [{}, 0, 0], radius_m: {}, velocity_m_s: {}, angular_velocity_rad_s: {}}}
+bond_types:
+{}bonds:
+  list: [{{ids: [0, 1], type: glue}}]
+)",
+                                               dt, -x, radius, vec(v_a), vec(w_a), x, radius, vec(v_b), vec(w_b),
+                                               bond_type_yaml("glue", sn, 1e9, 1e9));
+}
+
+}  // namespace
+
+// Simulation::energy() reports the bond's elastic energy: a pair stretched by delta holds
+// 1/2 Sn A delta^2 (tolerance 1e-6: delta is 5e-4 of the centre distance, so the distance
+// from positions carries round-off of 1e-16 / 5e-4 relative).
+TEST(BondsInLoop, EnergyReportHoldsTheStretchedBondsEnergy) {
+  omp_set_num_threads(1);
+  Simulation sim(test::scenario_from(pair_yaml(0.0, 1e9)));
+  sim.initialise();
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  EXPECT_EQ(sim.energy().bond_elastic, 0.0);  // formed stress-free
+  const double delta = 1e-6;
+  sim.particles().position[static_cast<std::size_t>(sim.index_of(1))].x() += delta;
+  const EnergyReport e = sim.energy();
+  EXPECT_NEAR(e.bond_elastic / (0.5 * axial_stiffness() * delta * delta), 1.0, 1e-6);
+  EXPECT_EQ(e.elastic, 0.0);  // no contact
+  EXPECT_DOUBLE_EQ(e.total(), e.kinetic_translational + e.kinetic_rotational + e.gravitational + e.elastic + e.bond_elastic);
+}
+
+// Kinetic plus bond energy is conserved by an undamped bonded pair oscillating in one mode,
+// and at the turning points all of it sits in the bond: axial (pulled apart), bending
+// (counter-rotating about z, perpendicular to the axis: the disk faces do not slide) and
+// twisting (counter-rotating about the axis). dt = T / 400 of the mode; velocity Verlet's
+// energy error is of order (w dt)^2 / 8 = 3e-5, the tolerance 1e-3.
+TEST(BondsInLoop, KineticPlusBondEnergyIsConservedInEachMode) {
+  omp_set_num_threads(1);
+  const double m = sphere_mass(), inertia = 0.4 * m * radius * radius;
+  const bond::BondSection sec = bond::bond_section(disk_scale * radius);
+  struct Mode {
+    const char* name;
+    Vec3 v_a, v_b, w_a, w_b;  // sphere 0 (at -x), sphere 1 (at +x)
+    double omega;  // rad/s, angular frequency of the mode
+  };
+  const double k_b = sn * sec.second_moment, k_t = 0.5 * sn * sec.polar_moment;
+  const std::vector<Mode> modes = {
+      {"axial", Vec3(-0.01, 0, 0), Vec3(0.01, 0, 0), Vec3::Zero(), Vec3::Zero(), std::sqrt(axial_stiffness() / (0.5 * m))},
+      {"bending", Vec3::Zero(), Vec3::Zero(), Vec3(0, 0, 5), Vec3(0, 0, -5), std::sqrt(2 * k_b / inertia)},
+      {"twisting", Vec3::Zero(), Vec3::Zero(), Vec3(5, 0, 0), Vec3(-5, 0, 0), std::sqrt(2 * k_t / inertia)},
+  };
+  for (const Mode& mode : modes) {
+    const double period = 2 * pi / mode.omega;
+    Simulation sim(test::scenario_from(moving_pair_yaml(mode.v_a, mode.v_b, mode.w_a, mode.w_b, period / 400)));
+    sim.initialise();
+    const EnergyReport e0 = sim.energy();
+    const double total0 = e0.total();
+    ASSERT_GT(total0, 0.0) << mode.name;
+    EXPECT_EQ(e0.bond_elastic, 0.0) << mode.name;
+    double worst = 0.0, peak = 0.0;
+    while (sim.time() < 2 * period) {
+      sim.step();
+      const EnergyReport e = sim.energy();
+      worst = std::max(worst, std::abs(e.total() / total0 - 1.0));
+      peak = std::max(peak, e.bond_elastic);
+    }
+    std::printf("%s: energy drift %.2e, peak bond energy / initial kinetic %.6f\n", mode.name, worst, peak / total0);
+    EXPECT_LT(worst, 1e-3) << mode.name;
+    EXPECT_NEAR(peak / total0, 1.0, 1e-3) << mode.name;
+    EXPECT_EQ(sim.statistics().contacts, 0u) << mode.name;
+    EXPECT_EQ(sim.bonds().size(), 1u) << mode.name;
+  }
+}

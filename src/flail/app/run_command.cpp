@@ -56,7 +56,7 @@ class RunWriter {
     io::write_file_atomic(path("scenario.resolved.yaml"), io::write_scenario(sim.scenario()));
     series_.open(path("timeseries.csv"));
     series_ << "time_s,step,kinetic_energy_j,kinetic_translational_j,kinetic_rotational_j,"
-               "contacts,wall_contacts,max_overlap_fraction,neighbour_rebuilds\n";
+               "contacts,wall_contacts,max_overlap_fraction,neighbour_rebuilds,bond_elastic_energy_j\n";
     probes_.open(path("probes.csv"));
     probes_ << "time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s\n";
     loads_.open(path("mesh_forces.csv"));
@@ -112,10 +112,10 @@ class RunWriter {
   void record(const Simulation& sim) {
     const EnergyReport e = sim.energy();
     const StepStatistics& st = sim.statistics();
-    series_ << fmt::format("{:.9g},{},{:.9g},{:.9g},{:.9g},{},{},{:.6g},{}\n", sim.time(), sim.step_count(),
+    series_ << fmt::format("{:.9g},{},{:.9g},{:.9g},{:.9g},{},{},{:.6g},{},{:.9g}\n", sim.time(), sim.step_count(),
                            e.kinetic_translational + e.kinetic_rotational, e.kinetic_translational,
                            e.kinetic_rotational, st.contacts, st.wall_contacts, st.max_overlap_fraction,
-                           sim.neighbours().rebuild_count());
+                           sim.neighbours().rebuild_count(), e.bond_elastic);
     series_.flush();
     const ParticleStore& p = sim.particles();
     for (ParticleId id : sim.scenario().probes) {

@@ -175,6 +175,36 @@ inline void bond_stresses(const BondParameters& p, const BondSection& s, double 
                  std::abs(twisting_moment) * p.bonded_disk_radius / s.polar_moment;
 }
 
+// Elastic energy stored in an intact bond, J: the four linear springs of the bond law,
+//   axial     1/2 k_n (d - d0)^2      (= 1/2 F_a^2 / k_n; k_n = Sn A)
+//   shear     1/2 |F_s|^2 / k_s       (k_s = St A)
+//   twisting  1/2 |M_n|^2 / k_t       (k_t = St J)
+//   bending   1/2 |M_b|^2 / k_b       (k_b = Sn I)
+// For the incremental channels F = -k (integral of the relative motion), so 1/2 F^2 / k is
+// the work stored in the spring; the frame rotation keeps |F| and so the energy. The damping
+// terms store nothing. `distance` is the current centre distance d.
+struct BondEnergy {
+  double axial = 0.0, shear = 0.0, twisting = 0.0, bending = 0.0;  // J
+  double total() const { return axial + shear + twisting + bending; }
+};
+
+inline BondEnergy bond_elastic_energy(const BondParameters& p, const BondState& state, double distance) {
+  const BondSection sec = bond_section(p.bonded_disk_radius);
+  const double k_axial = p.normal_stiffness_per_area * sec.area;
+  const double k_shear = p.shear_stiffness_per_area * sec.area;
+  const double k_twist = p.shear_stiffness_per_area * sec.polar_moment;
+  const double k_bend = p.normal_stiffness_per_area * sec.second_moment;
+  // A channel without stiffness carries no load and stores nothing.
+  auto stored = [](double squared, double k) { return k > 0.0 ? 0.5 * squared / k : 0.0; };
+  const double elongation = distance - state.reference_length;
+  BondEnergy e;
+  e.axial = 0.5 * k_axial * elongation * elongation;
+  e.shear = stored(state.shear_force.squaredNorm(), k_shear);
+  e.twisting = stored(state.twisting_moment.squaredNorm(), k_twist);
+  e.bending = stored(state.bending_moment.squaredNorm(), k_bend);
+  return e;
+}
+
 // One step of an intact bond. `dt` is the time step over which the incremental parts are
 // integrated; the velocities are those the integrator pairs with the current positions
 // (half-step velocities in flail's velocity Verlet). Updates `state`; when the result says

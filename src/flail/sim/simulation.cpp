@@ -956,6 +956,12 @@ EnergyReport Simulation::energy() const {
       if (overlap > 0.0) e.elastic += contact::hertz_elastic_energy(materials_.pair(p.material[i], w.material), p.radius[i], overlap);
     }
   }
+  // Intact bonds: axial, shear, twisting and bending springs (indices refreshed after every
+  // rebuild and break, so valid between steps).
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    const double d = (p.position[static_cast<std::size_t>(bonds_.index_a[k])] - p.position[static_cast<std::size_t>(bonds_.index_b[k])]).norm();
+    e.bond_elastic += bond::bond_elastic_energy(bonds_.parameters[k], bonds_.state[k], d).total();
+  }
   return e;
 }
 

@@ -78,7 +78,8 @@ struct EnergyReport {
   double kinetic_rotational = 0.0;     // J
   double gravitational = 0.0;          // J, -m g.x relative to the origin
   double elastic = 0.0;                // J, Hertz normal energy stored in contacts
-  double total() const { return kinetic_translational + kinetic_rotational + gravitational + elastic; }
+  double bond_elastic = 0.0;           // J, stored in the intact bonds (bond::bond_elastic_energy)
+  double total() const { return kinetic_translational + kinetic_rotational + gravitational + elastic + bond_elastic; }
 };
 
 // One copy of a template that a factory inserted (docs/factory.md).
