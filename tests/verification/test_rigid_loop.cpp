@@ -1,6 +1,8 @@
 // Rigid multi-sphere bodies in the time loop.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "flail/rigid/rigid_body.hpp"
@@ -112,4 +114,108 @@ particles:
   EXPECT_LT((p1 - p0).norm() / scale_p, 1e-9);
   EXPECT_LT((l1 - l0).norm() / scale_l, 1e-9);
   EXPECT_GT(sim.rigid_bodies()[0].state.angular_momentum.norm(), 1e-3 * scale_l);  // it spins
+}
+
+namespace {
+
+// A rigid body of two touching spheres (ids 0, 1; radius 1 mm) on the x axis and a free
+// sphere (id 2) 0.2 mm beyond the body's second member, bonded to it (bond 1-2 along the line
+// of the three centres). The body moves at -v, the free sphere at +v. Gravity off.
+std::string body_bonded_to_sphere_yaml(double v, double sigma_c, double rayleigh_fraction) {
+  test::Materials m;
+  m.friction = 0.0;
+  const double r = 1e-3, x0 = r + 1e-4;
+  return test::materials_yaml(m) + fmt::format(R"(
+gravity_m_s2: [0, 0, 0]
+time: {{duration_s: 1.0, rayleigh_fraction: {}}}
+particles:
+  - material: ball
+    fill: list
+    spheres:
+      - {{position_m: [{}, 0, 0], radius_m: {}, body: 0, velocity_m_s: [{}, 0, 0]}}
+      - {{position_m: [{}, 0, 0], radius_m: {}, body: 0, velocity_m_s: [{}, 0, 0]}}
+      - {{position_m: [{}, 0, 0], radius_m: {}, velocity_m_s: [{}, 0, 0]}}
+bond_types:
+  - {{name: glue, normal_stiffness_per_area_n_m3: 1e10, shear_stiffness_per_area_n_m3: 5e9, critical_normal_stress_pa: {},
+     critical_shear_stress_pa: 1e9, bonded_disk_scale: 0.5}}
+bonds:
+  list: [{{ids: [1, 2], type: glue}}]
+)",
+                                                    rayleigh_fraction, -x0 - 2 * r, r, -v, -x0, r, -v, x0, r, v, sigma_c);
+}
+
+constexpr double body_sphere_mass = 2500.0 * 4.0 / 3.0 * pi * 1e-9;  // kg, one 1 mm sphere
+constexpr double body_bond_stiffness = 1e10 * pi * 0.25e-6;           // Sn A, N/m (R_B = 0.5 mm)
+
+}  // namespace
+
+// Bond between a rigid-body member and a free sphere: the axial mode is the two-body
+// oscillator of the body's mass M = 2m and the sphere's m, T = 2 pi sqrt(m* / (Sn A)) with
+// m* = M m / (M + m) = 2m/3. With the member's own mass in m* (m/2) the period would be 13 %
+// shorter. Tolerance 1 % (as BondsInLoop.BondedPairOscillatesWithTheAxialPeriod). The axial
+// force passes through the body's centre of mass: the body must not turn.
+TEST(RigidBodyLoop, BodyBondedToAFreeSphereOscillatesWithTheBodyMass) {
+  omp_set_num_threads(1);
+  Simulation sim(test::scenario_from(body_bonded_to_sphere_yaml(0.01, 1e9, 0.2)));
+  sim.initialise();
+  ASSERT_EQ(sim.rigid_bodies().size(), 1u);
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  const double body_mass = sim.rigid_bodies()[0].mass;
+  EXPECT_NEAR(body_mass / (2 * body_sphere_mass), 1.0, 1e-3);  // octree volume of the union
+  const double m_eff = 2.0 * body_sphere_mass / 3.0;
+  const double period = 2.0 * pi * std::sqrt(m_eff / body_bond_stiffness);
+  const double d0 = sim.bonds().state[0].reference_length;
+  const auto& p = sim.particles();
+  std::vector<double> crossings;
+  double previous = 0.0;
+  while (crossings.size() < 6 && sim.time() < 20 * period) {
+    sim.step();
+    const double elongation = (p.position[static_cast<std::size_t>(sim.index_of(1))] - p.position[static_cast<std::size_t>(sim.index_of(2))]).norm() - d0;
+    if (previous < 0.0 && elongation >= 0.0) crossings.push_back(sim.time() - sim.time_step() * elongation / (elongation - previous));
+    previous = elongation;
+  }
+  ASSERT_EQ(crossings.size(), 6u);
+  const double measured = (crossings.back() - crossings.front()) / 5.0;
+  std::printf("period measured %.6e s, analytic (body mass) %.6e s, ratio %.6f; with the member's own mass %.6e s\n", measured,
+              period, measured / period, 2.0 * pi * std::sqrt(0.5 * body_sphere_mass / body_bond_stiffness));
+  EXPECT_NEAR(measured / period, 1.0, 0.01);
+  const double spin_scale = body_sphere_mass * 0.01 * 1e-3;  // m v R
+  std::printf("body angular momentum %.2e of m v R\n", sim.rigid_bodies()[0].state.angular_momentum.norm() / spin_scale);
+  EXPECT_LT(sim.rigid_bodies()[0].state.angular_momentum.norm(), 1e-9 * spin_scale);
+  EXPECT_EQ(sim.statistics().contacts, 0u);
+  EXPECT_TRUE(sim.bond_breaks().empty());
+}
+
+// Pulled apart, the bond between the member and the free sphere breaks in tension with
+// sigma_c <= sigma <= sigma_c + Sn v_rel dt (one step's increment), and the momentum of body
+// plus sphere is the same before and after (1e-9 relative): the bond's force on the member
+// reaches the whole body.
+TEST(RigidBodyLoop, BondToAFreeSphereBreaksAtTheCriticalStress) {
+  omp_set_num_threads(1);
+  const double sigma_c = 1e5, v = 0.5;
+  Simulation sim(test::scenario_from(body_bonded_to_sphere_yaml(v, sigma_c, 0.02)));
+  sim.initialise();
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  auto momentum = [&]() {
+    const auto free_index = static_cast<std::size_t>(sim.index_of(2));
+    return Vec3(sim.rigid_bodies()[0].mass * sim.rigid_bodies()[0].state.velocity +
+                sim.particles().mass(free_index) * sim.velocity(free_index));
+  };
+  const Vec3 p0 = momentum();
+  for (int s = 0; s < 5000 && sim.bond_breaks().empty(); ++s) sim.step();
+  ASSERT_EQ(sim.bond_breaks().size(), 1u);
+  const BondBreak& b = sim.bond_breaks()[0];
+  EXPECT_EQ(b.criterion, bond::BondFailure::normal);
+  EXPECT_EQ(b.id_a, 1u);
+  EXPECT_EQ(b.id_b, 2u);
+  EXPECT_GE(b.normal_stress, sigma_c);
+  EXPECT_LE(b.normal_stress, sigma_c + 1e10 * 2.0 * v * sim.time_step());
+  EXPECT_TRUE(sim.bonds().empty());
+  sim.run_steps(10);  // apart: no load, the pair drifts
+  const Vec3 p1 = momentum();
+  const double scale = body_sphere_mass * v;
+  std::printf("break at t = %.6g s, sigma/sigma_c = %.4f; momentum change %.2e of m v\n", b.time, b.normal_stress / sigma_c,
+              (p1 - p0).norm() / scale);
+  EXPECT_LT((p1 - p0).norm() / scale, 1e-9);
+  EXPECT_GT(sim.velocity(static_cast<std::size_t>(sim.index_of(2))).x(), 0.0);  // still moving away
 }
