@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages flail needs. Idempotent: skips what is already there.
 # Run as root (or with sudo available). Set FLAIL_WITH_LIGGGHTS=1 to also install the
-# LIGGGHTS peer used by bench/ for side-by-side comparisons.
+# LIGGGHTS peer used by bench/ for side-by-side comparisons, FLAIL_WITH_LAMMPS=1 for the
+# LAMMPS peer of the bonded benchmark (bench/run_bond_bench.sh).
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,9 @@ packages=(
 )
 if [[ "${FLAIL_WITH_LIGGGHTS:-0}" == "1" ]]; then
   packages+=(liggghts time)
+fi
+if [[ "${FLAIL_WITH_LAMMPS:-0}" == "1" ]]; then
+  packages+=(lammps time)
 fi
 
 missing=()
