@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "flail/contact/hertz_mindlin.hpp"
 #include "flail/core/error.hpp"
 #include "scenario_builder.hpp"
 
@@ -446,4 +447,36 @@ TEST(BondsInLoop, KineticPlusBondEnergyIsConservedInEachMode) {
     EXPECT_EQ(sim.statistics().contacts, 0u) << mode.name;
     EXPECT_EQ(sim.bonds().size(), 1u) << mode.name;
   }
+}
+
+// Hertz energy is reported only for pairs that exert a contact force: two overlapping spheres
+// (overlap 0.1 R) store it when free, not when bonded (no contact while bonded) nor when they
+// are members of one rigid body (members do not collide).
+TEST(BondsInLoop, EnergyReportHasNoContactEnergyForBondedOrSameBodyPairs) {
+  omp_set_num_threads(1);
+  test::Materials m;
+  auto yaml = [&](const std::string& body, const std::string& bonds) {
+    return test::materials_yaml(m) + fmt::format(R"(
+gravity_m_s2: [0, 0, 0]
+time: {{duration_s: 1, rayleigh_fraction: 0.2}}
+particles:
+  - material: ball
+    fill: list
+    spheres:
+      - {{position_m: [0, 0, 0], radius_m: 0.001{}}}
+      - {{position_m: [0.0019, 0, 0], radius_m: 0.001{}}}
+{})",
+                                                 body, body, bonds);
+  };
+  const std::string bonded = "bond_types:\n" + bond_type_yaml("glue", sn, 1e9, 1e9) + "bonds:\n  list: [{ids: [0, 1], type: glue}]\n";
+  Simulation free_pair(test::scenario_from(yaml("", "")));
+  Simulation bonded_pair(test::scenario_from(yaml("", bonded)));
+  Simulation body(test::scenario_from(yaml(", body: 0", "")));
+  for (Simulation* s : {&free_pair, &bonded_pair, &body}) s->initialise();
+  const double r_eff = 0.5e-3, overlap = 1e-4;
+  const PairParameters pp = free_pair.materials().pair(0, 0);
+  EXPECT_NEAR(free_pair.energy().elastic / contact::hertz_elastic_energy(pp, r_eff, overlap), 1.0, 1e-9);
+  EXPECT_EQ(bonded_pair.energy().elastic, 0.0);
+  EXPECT_EQ(bonded_pair.energy().bond_elastic, 0.0);  // formed stress-free at the overlap
+  EXPECT_EQ(body.energy().elastic, 0.0);
 }

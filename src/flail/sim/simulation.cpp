@@ -938,12 +938,24 @@ EnergyReport Simulation::energy() const {
     e.gravitational -= p.mass(i) * scenario_.gravity.dot(p.position[i]);
   }
   const NeighbourList& list = search_.list();
+  // Only pairs that exert a contact force store Hertz energy: not two members of one rigid
+  // body, nor an intact bonded pair unless bonds.contact_while_bonded (as in pair_rows).
+  const bool skip_bonded = !bonds_.empty() && !scenario_.bonds.contact_while_bonded;
+  auto bonded = [&](std::size_t a, Index b) {
+    for (std::uint32_t q = bonds_.row_offset[a]; q < bonds_.row_offset[a + 1]; ++q) {
+      const std::uint32_t k = bonds_.entry[q] >> 1;
+      if (((bonds_.entry[q] & 1u) == 0 ? bonds_.index_b[k] : bonds_.index_a[k]) == b) return true;
+    }
+    return false;
+  };
   for (std::size_t i = 0; i + 1 < list.row_offset.size(); ++i) {
     for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k) {
       const Index j = list.partner[k];
       const double reach = p.radius[i] + p.radius[j];
       const double dist = (p.position[i] - p.position[j]).norm();
       if (dist >= reach) continue;
+      if (p.body[i] >= 0 && p.body[j] == p.body[i]) continue;
+      if (skip_bonded && bonded(i, j)) continue;
       const double r_eff = p.radius[i] * p.radius[j] / reach;
       e.elastic += contact::hertz_elastic_energy(materials_.pair(p.material[i], p.material[j]), r_eff, reach - dist);
     }
