@@ -11,11 +11,10 @@
 // offset of up to 0.04 mm per axis. All spheres start moving down at 1 m/s onto the floor
 // of a box just below the lowest layer, under gravity. Glass-like spheres as in the settling
 // benchmark (2500 kg/m^3, G = 1e8 Pa, nu = 0.25, e = 0.5, mu_s = 0.5) without rolling
-// friction; bonds Sn = 1e10 N/m^3, St = 5e9 N/m^3, bonded disk 0.5 R, unbreakable,
-// undamped; dt = 4 us; skin 0.2 mm.
+// friction; bonds Sn = 1e10 N/m^3, St = 5e9 N/m^3, bonded disk 0.5 R, unbreakable
+// (strengths 1e30 Pa), undamped; dt = 4 us; skin 0.2 mm.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -104,8 +103,10 @@ struct FibreProblem {
     t.name = "fibre";
     t.normal_stiffness_per_area = normal_stiffness_per_area;
     t.shear_stiffness_per_area = shear_stiffness_per_area;
-    t.critical_normal_stress = std::numeric_limits<double>::infinity();
-    t.critical_shear_stress = std::numeric_limits<double>::infinity();
+    // Unbreakable in practice (LAMMPS' harmonic bonds cannot break). Finite, because the
+    // scenario reader refuses non-finite numbers and --write-scenario must give a readable file.
+    t.critical_normal_stress = 1e30;
+    t.critical_shear_stress = 1e30;
     t.bonded_disk_scale = disk_scale;
     t.damping_ratio = 0.0;
     return t;
