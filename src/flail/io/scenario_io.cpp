@@ -159,6 +159,7 @@ BondsSpec read_bonds(const YamlMap& root, const std::vector<bond::BondType>& typ
   if (!b.type.empty()) check_type(m, "type", b.type);
   b.time_step_fraction = m.number("time_step_fraction", 0.2, Range::left_open(0.0, 1.0));
   b.contact_while_bonded = m.boolean("contact_while_bonded", false);
+  b.breakable = m.boolean("breakable", true);
   for (const auto& e : m.list_of_maps("list")) {
     BondListEntry entry;
     const auto ids = e.list_of_integers("ids");
@@ -915,12 +916,13 @@ std::string write_scenario(const Scenario& s) {
     }
     e << YAML::EndSeq;
   }
-  if (s.bonds.any() || s.bonds.formation_time != 0.0) {
+  if (s.bonds.any() || s.bonds.formation_time != 0.0 || !s.bonds.breakable) {
     e << YAML::Key << "bonds" << YAML::Value << YAML::BeginMap
       << YAML::Key << "formation_time_s" << YAML::Value << s.bonds.formation_time;
     if (!s.bonds.type.empty()) e << YAML::Key << "type" << YAML::Value << s.bonds.type;
     e << YAML::Key << "time_step_fraction" << YAML::Value << s.bonds.time_step_fraction;
     e << YAML::Key << "contact_while_bonded" << YAML::Value << s.bonds.contact_while_bonded;
+    e << YAML::Key << "breakable" << YAML::Value << s.bonds.breakable;
     e << YAML::Key << "list" << YAML::Value << YAML::BeginSeq;
     for (const auto& b : s.bonds.list) {
       if (b.generated) continue;

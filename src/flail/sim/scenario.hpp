@@ -239,6 +239,9 @@ struct BondsSpec {
   // overlapping spheres (a rachis of 3 mm spheres every 2 mm) start stress-free. After a
   // break the pair always meets through Hertz-Mindlin.
   bool contact_while_bonded = false;
+  // false: no bond breaks, whatever the types' strengths (stresses are still computed and
+  // written); for checks that a structure holds together.
+  bool breakable = true;
   bool any() const { return !type.empty() || !list.empty(); }
 };
 

@@ -211,7 +211,13 @@ Simulation::Simulation(Scenario scenario)
 
   // Bonds: types, contact radii (by id, from each particle's group), explicit list checks,
   // and the critical time step of the bonds the initial state would form.
-  for (const auto& t : s.bond_types) bond_types_.add(t);
+  for (auto t : s.bond_types) {
+    if (!s.bonds.breakable) {  // breakage off: every type unbreakable, stiffness and damping kept
+      t.critical_normal_stress = std::numeric_limits<double>::infinity();
+      t.critical_shear_stress = std::numeric_limits<double>::infinity();
+    }
+    bond_types_.add(t);
+  }
   contact_radius_by_id_ = particles_.radius;  // ids are 0..n-1 in creation order here
   {
     bool scaled = false;
