@@ -76,7 +76,7 @@ TEST(BondsInLoop, BondedPairOscillatesWithTheAxialPeriod) {
   while (crossings.size() < 6 && sim.time() < 20 * period) {
     sim.step();
     const double elongation = (p.position[0] - p.position[1]).norm() - d0;
-    const double force = sim.bonds().result[0].axial_force;
+    const double force = sim.bonds().stresses(0, sim.particles()).axial_force;
     if (std::abs(elongation) > 1e-9) worst_force_error = std::max(worst_force_error, std::abs(force / (k * elongation) - 1.0));
     if (previous < 0.0 && elongation >= 0.0) {
       crossings.push_back(sim.time() - sim.time_step() * elongation / (elongation - previous));

@@ -209,9 +209,10 @@ class RunWriter {
       ends[2 * k] = p.position[b.index_a[k]];
       ends[2 * k + 1] = p.position[b.index_b[k]];
       type[k] = static_cast<std::int32_t>(b.type[k]);
-      axial[k] = b.result[k].axial_force;
-      normal[k] = b.result[k].normal_stress / b.parameters[k].critical_normal_stress;
-      shear[k] = b.result[k].shear_stress / b.parameters[k].critical_shear_stress;
+      const bond::BondStresses st = b.stresses(k, p);
+      axial[k] = st.axial_force;
+      normal[k] = st.normal_stress / b.parameters[k].critical_normal_stress;
+      shear[k] = st.shear_stress / b.parameters[k].critical_shear_stress;
     }
     io::write_bond_lines_vtp(fmt::format("{}/vtk/bonds_{:06d}.vtp", dir_, frame), ends, type, axial, normal, shear);
   }

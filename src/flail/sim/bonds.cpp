@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <omp.h>
+
 #include "flail/core/parallel.hpp"
 
 namespace flail {
@@ -15,7 +17,17 @@ void BondStore::add(ParticleId a, ParticleId b, std::uint32_t type_index, const 
   id_b.push_back(b);
   type.push_back(type_index);
   parameters.push_back(p);
+  constants.push_back(bond::bond_constants(p));
   state.push_back(s);
+}
+
+void BondStore::rebuild_constants() {
+  constants.resize(parameters.size());
+  for (std::size_t k = 0; k < parameters.size(); ++k) constants[k] = bond::bond_constants(parameters[k]);
+}
+
+bond::BondStresses BondStore::stresses(std::size_t k, const ParticleStore& p) const {
+  return bond::bond_stresses(constants[k], state[k], bond::bond_distance(p.position[index_a[k]], p.position[index_b[k]]));
 }
 
 void BondStore::sort_by_ids() {
@@ -32,6 +44,7 @@ void BondStore::sort_by_ids() {
   apply(id_b);
   apply(type);
   apply(parameters);
+  apply(constants);
   apply(state);
 }
 
@@ -39,7 +52,9 @@ void BondStore::refresh(const std::vector<Index>& index_by_id, std::size_t parti
   const std::size_t m = size();
   index_a.resize(m);
   index_b.resize(m);
-  result.resize(m);
+  if (constants.size() != m) rebuild_constants();
+  load.resize(m);
+  failure.resize(m, bond::BondFailure::none);
   row_offset.assign(particle_count + 1, 0);
   for (std::size_t k = 0; k < m; ++k) {
     index_a[k] = index_by_id[id_a[k]];
@@ -57,13 +72,13 @@ void BondStore::refresh(const std::vector<Index>& index_by_id, std::size_t parti
   }
 }
 
-std::size_t BondStore::remove_broken(double time, std::vector<BondBreak>& log) {
+std::size_t BondStore::remove_broken(double time, const ParticleStore& p, std::vector<BondBreak>& log) {
   std::size_t kept = 0;
   const std::size_t m = size();
   for (std::size_t k = 0; k < m; ++k) {
-    const bond::BondResult& r = result[k];
-    if (r.failure != bond::BondFailure::none) {
-      log.push_back(BondBreak{time, id_a[k], id_b[k], type[k], r.failure, r.normal_stress, r.shear_stress});
+    if (failure[k] != bond::BondFailure::none) {
+      const bond::BondStresses st = stresses(k, p);
+      log.push_back(BondBreak{time, id_a[k], id_b[k], type[k], failure[k], st.normal_stress, st.shear_stress});
       continue;
     }
     if (kept != k) {
@@ -71,8 +86,10 @@ std::size_t BondStore::remove_broken(double time, std::vector<BondBreak>& log) {
       id_b[kept] = id_b[k];
       type[kept] = type[k];
       parameters[kept] = parameters[k];
+      constants[kept] = constants[k];
       state[kept] = state[k];
-      result[kept] = result[k];
+      index_a[kept] = index_a[k];
+      index_b[kept] = index_b[k];
     }
     ++kept;
   }
@@ -80,16 +97,21 @@ std::size_t BondStore::remove_broken(double time, std::vector<BondBreak>& log) {
   id_b.resize(kept);
   type.resize(kept);
   parameters.resize(kept);
+  constants.resize(kept);
   state.resize(kept);
-  result.resize(kept);
+  index_a.resize(kept);
+  index_b.resize(kept);
+  failure.assign(kept, bond::BondFailure::none);
+  load.resize(kept);
   return m - kept;
 }
 
 std::size_t BondStore::bytes() const {
   return id_a.capacity() * sizeof(ParticleId) * 2 + type.capacity() * 4 +
-         parameters.capacity() * sizeof(bond::BondParameters) + state.capacity() * sizeof(bond::BondState) +
+         parameters.capacity() * sizeof(bond::BondParameters) + constants.capacity() * sizeof(bond::BondConstants) +
+         state.capacity() * sizeof(bond::BondState) +
          (index_a.capacity() + index_b.capacity()) * sizeof(Index) + (row_offset.capacity() + entry.capacity()) * 4 +
-         result.capacity() * sizeof(bond::BondResult);
+         load.capacity() * sizeof(bond::BondLoad) + failure.capacity();
 }
 
 std::vector<std::pair<ParticleId, ParticleId>> overlapping_contact_spheres(
@@ -139,46 +161,113 @@ std::vector<std::pair<ParticleId, ParticleId>> overlapping_contact_spheres(
   return pairs;
 }
 
-std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt) {
-  const std::size_t m = b.size();
-  if (m == 0) return 0;
-  // 1. Per bond (writes only result[k] and state[k]).
-  parallel_for(m, [&](std::size_t k) {
-    const Index i = b.index_a[k], j = b.index_b[k];
-    bond::BondPair pair;
-    pair.position_i = p.position[i];
-    pair.position_j = p.position[j];
-    pair.velocity_i = p.velocity[i];
-    pair.velocity_j = p.velocity[j];
-    pair.angular_velocity_i = p.angular_velocity[i];
-    pair.angular_velocity_j = p.angular_velocity[j];
-    pair.radius_i = p.radius[i];
-    pair.radius_j = p.radius[j];
+namespace {
+
+inline bond::BondPair pair_of(const ParticleStore& p, Index i, Index j) {
+  bond::BondPair pair;
+  pair.position_i = p.position[i];
+  pair.position_j = p.position[j];
+  pair.velocity_i = p.velocity[i];
+  pair.velocity_j = p.velocity[j];
+  pair.angular_velocity_i = p.angular_velocity[i];
+  pair.angular_velocity_j = p.angular_velocity[j];
+  pair.radius_i = p.radius[i];
+  pair.radius_j = p.radius[j];
+  return pair;
+}
+
+// Bond k's step: its pair's kinematics from the store (m*, I* only for a damped bond).
+inline bond::BondFailure bond_step(BondStore& b, const ParticleStore& p, std::size_t k, double dt,
+                                   bond::BondLoad& load) {
+  const Index i = b.index_a[k], j = b.index_b[k];
+  const bond::BondConstants& c = b.constants[k];
+  bond::BondPair pair = pair_of(p, i, j);
+  if (c.damping_ratio > 0.0) {
     // Two-body reduced mass and inertia for the damping terms: m* = 1/(1/m_i + 1/m_j).
     pair.effective_mass = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
     pair.effective_inertia = 1.0 / (p.inv_inertia[i] + p.inv_inertia[j]);
-    b.result[k] = bond::parallel_bond(b.parameters[k], pair, dt, b.state[k]);
+  }
+  bond::BondStresses stresses;
+  return bond::parallel_bond_step(c, pair, dt, b.state[k], load, stresses);
+}
+
+// Bonds k and k + 1 (k + 1 < size): both in the two lanes when neither is damped nor breaks,
+// else one after the other (bitwise the same loads either way).
+inline void bond_step2(BondStore& b, const ParticleStore& p, std::size_t k, double dt, bond::BondLoad& l0,
+                       bond::BondLoad& l1) {
+  const bond::BondConstants& c0 = b.constants[k];
+  const bond::BondConstants& c1 = b.constants[k + 1];
+  if (!(c0.damping_ratio > 0.0) && !(c1.damping_ratio > 0.0) &&
+      bond::parallel_bond_step2(c0, c1, pair_of(p, b.index_a[k], b.index_b[k]),
+                                pair_of(p, b.index_a[k + 1], b.index_b[k + 1]), dt, b.state[k], b.state[k + 1], l0,
+                                l1)) {
+    b.failure[k] = bond::BondFailure::none;
+    b.failure[k + 1] = bond::BondFailure::none;
+    return;
+  }
+  b.failure[k] = bond_step(b, p, k, dt, l0);
+  b.failure[k + 1] = bond_step(b, p, k + 1, dt, l1);
+}
+
+}  // namespace
+
+std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt) {
+  const std::size_t m = b.size();
+  if (m == 0) return 0;
+  const std::size_t n = p.size();
+  std::size_t broken = 0;
+  if (omp_get_max_threads() == 1 || (m < parallel_threshold && n < parallel_threshold)) {
+    // One thread: each bond's loads straight onto its two particles, bonds in store order,
+    // so each particle sums its bonds in the order of its CSR row (the gather's order).
+    auto add = [&](std::size_t k, const bond::BondLoad& load) {
+      const Index i = b.index_a[k], j = b.index_b[k];
+      p.force[i] += load.force_i;
+      p.torque[i] += load.torque_i;
+      p.force[j] += Vec3(-load.force_i);
+      p.torque[j] += load.torque_j;
+    };
+    std::size_t k = 0;
+    for (; k + 1 < m; k += 2) {
+      bond::BondLoad l0, l1;
+      bond_step2(b, p, k, dt, l0, l1);
+      add(k, l0);
+      add(k + 1, l1);
+    }
+    if (k < m) {
+      bond::BondLoad l0;
+      b.failure[k] = bond_step(b, p, k, dt, l0);
+      add(k, l0);
+    }
+    for (std::size_t q = 0; q < m; ++q) broken += b.failure[q] != bond::BondFailure::none ? 1 : 0;
+    return broken;
+  }
+  // 1. Per pair of bonds (writes only load, failure and state of bonds 2q and 2q + 1).
+  parallel_for((m + 1) / 2, [&](std::size_t q) {
+    const std::size_t k = 2 * q;
+    if (k + 1 < m) {
+      bond_step2(b, p, k, dt, b.load[k], b.load[k + 1]);
+    } else {
+      b.failure[k] = bond_step(b, p, k, dt, b.load[k]);
+    }
   });
   // 2. Per particle, its bonds in store order (writes only particle i).
-  const std::size_t n = p.size();
   const std::uint32_t* row = b.row_offset.data();
   const std::uint32_t* entry = b.entry.data();
-  const bond::BondResult* result = b.result.data();
+  const bond::BondLoad* load = b.load.data();
   parallel_for(n, [&](std::size_t i) {
     for (std::uint32_t q = row[i]; q < row[i + 1]; ++q) {
       const std::uint32_t e = entry[q];
-      const bond::BondResult& r = result[e >> 1];
+      const bond::BondLoad& r = load[e >> 1];
       if ((e & 1u) == 0) {
         p.force[i] += r.force_i;
         p.torque[i] += r.torque_i;
       } else {
-        p.force[i] += r.force_j;
+        p.force[i] += Vec3(-r.force_i);
         p.torque[i] += r.torque_j;
       }
     }
   });
-  std::size_t broken = 0;
-  for (std::size_t k = 0; k < m; ++k) broken += b.result[k].failure != bond::BondFailure::none ? 1 : 0;
+  for (std::size_t k = 0; k < m; ++k) broken += b.failure[k] != bond::BondFailure::none ? 1 : 0;
   return broken;
 }
 

@@ -4,11 +4,14 @@
 // pure function); this file only holds bonds, finds their particles and sums their loads.
 // See docs/bonds.md §4.
 //
-// Determinism. The pass computes every bond's BondResult into a per-bond buffer (parallel
-// over bonds; each iteration writes only its own bond), then each particle sums the loads of
-// its bonds in a fixed order (a CSR of bond entries per particle, in bond order; parallel
-// over particles, each writing only its own particle). The order of every floating-point
-// sum is therefore independent of the thread count, without atomics.
+// Determinism. On several threads the pass computes every bond's loads into a per-bond
+// buffer (parallel over bonds; each iteration writes only its own bond), then each particle
+// sums the loads of its bonds in a fixed order (a CSR of bond entries per particle, in bond
+// order; parallel over particles, each writing only its own particle). On one thread it
+// walks the bonds in store order and adds each bond's loads to its two particles at once:
+// every particle then receives its bonds' loads in bond order too, the order of the CSR rows.
+// The order of every floating-point sum is therefore independent of the thread count,
+// without atomics.
 #include <cstdint>
 #include <vector>
 
@@ -41,13 +44,19 @@ struct BondStore {
   std::vector<bond::BondParameters> parameters;    // resolved for the pair at formation
   std::vector<bond::BondState> state;
 
+  // Derived from `parameters` (kept in step by add/sort/remove; rebuild_constants() after
+  // the parameters are replaced wholesale, as when a checkpoint is read).
+  std::vector<bond::BondConstants> constants;
+
   // Derived (rebuilt by refresh()).
   std::vector<Index> index_a, index_b;             // particle indices of id_a, id_b
   std::vector<std::uint32_t> row_offset;           // CSR by particle index, size n + 1
   std::vector<std::uint32_t> entry;                // 2 k + side (side 0: sphere i, 1: sphere j)
 
-  // Results of the last pass (one per bond): loads and the stresses for output.
-  std::vector<bond::BondResult> result;
+  // Scratch of the multi-thread pass (one per bond): the loads between compute and gather,
+  // and the failure verdicts.
+  std::vector<bond::BondLoad> load;
+  std::vector<bond::BondFailure> failure;
 
   std::size_t size() const { return id_a.size(); }
   bool empty() const { return id_a.empty(); }
@@ -62,9 +71,15 @@ struct BondStore {
   // Particle indices and the per-particle CSR for the current particle order.
   void refresh(const std::vector<Index>& index_by_id, std::size_t particle_count);
 
-  // Removes the bonds whose result failed; appends them to `log` in bond order. Returns the
-  // number removed. Call refresh() afterwards.
-  std::size_t remove_broken(double time, std::vector<BondBreak>& log);
+  void rebuild_constants();
+
+  // Axial force and rim stresses of bond k as of the last pass (from its state and the
+  // current positions, which the pass saw: the same numbers the break test used).
+  bond::BondStresses stresses(std::size_t k, const ParticleStore& particles) const;
+
+  // Removes the bonds that failed in the last pass; appends them to `log` in bond order,
+  // with their stresses at failure. Returns the number removed. Call refresh() afterwards.
+  std::size_t remove_broken(double time, const ParticleStore& particles, std::vector<BondBreak>& log);
 
   std::size_t bytes() const;
 };

@@ -378,7 +378,7 @@ void Simulation::form_bonds() {
 void Simulation::bond_forces(double span) {
   if (bonds_.empty()) return;
   if (bond_pass(bonds_, particles_, span) > 0) {
-    bonds_.remove_broken(time_, bond_breaks_);
+    bonds_.remove_broken(time_, particles_, bond_breaks_);
     bonds_.refresh(index_by_id_, particles_.size());
   }
 }
@@ -1340,6 +1340,7 @@ void Simulation::read_state(std::istream& in) {
   if (bonds_.id_b.size() != bond_count || bonds_.type.size() != bond_count || bonds_.parameters.size() != bond_count) {
     throw std::runtime_error("checkpoint is damaged (bond arrays)");
   }
+  bonds_.rebuild_constants();
   bonds_.state.resize(bond_count);
   for (auto& st : bonds_.state) {
     io::read_pod(in, st.reference_length);
