@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "flail/core/error.hpp"
+#include "flail/io/scenario_io.hpp"
 #include "flail/io/yaml_reader.hpp"
 
 namespace flail::calib {
@@ -22,6 +25,12 @@ constexpr double deg = pi / 180.0;
 
 const std::vector<std::string> interaction_parameters = {"restitution", "static_friction", "rolling_friction"};
 const std::vector<std::string> material_parameters = {"density_kg_m3", "shear_modulus_pa", "poisson_ratio"};
+const std::vector<std::string> threshing_parameters = {"bond_critical_stress_pa", "drum_speed_rpm"};
+
+bool contains(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+// Shortest decimal with 12 significant digits (levels computed from a range).
+double round12(double v) { return std::stod(fmt::format("{:.12g}", v)); }
 
 Range parameter_range(const std::string& p) {
   if (p == "restitution") return Range::left_open(0.0, 1.0);
@@ -44,8 +53,27 @@ SpecimenSpec read_specimen(const YamlMap& m) {
   return s;
 }
 
-void read_settings(const YamlMap& m, RigSpec& r) {
-  if (r.rig == "bounce") {
+// `base`: the threshing rig's scenario as read (materials, bond types, drum speed).
+void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) {
+  if (r.rig == "threshing") {
+    ThreshingSettings& t = r.threshing;
+    std::filesystem::path path(m.text("scenario"));
+    if (path.is_relative()) path = std::filesystem::path(m.file()).parent_path() / path;  // relative to the campaign file
+    t.scenario = std::filesystem::absolute(path).lexically_normal().string();
+    if (!std::filesystem::is_regular_file(t.scenario)) m.fail("scenario", fmt::format("cannot read the threshing scenario {}", t.scenario));
+    t.duration = m.number("duration_s", t.duration, Range::non_negative());
+    t.plants = m.integer("plants", t.plants, 0, 1000000);
+    if (m.has("drum_speed_rpm")) t.drum_speed_rpm = m.number("drum_speed_rpm", Range::non_negative());
+    t.output_interval = m.number("output_interval_s", t.output_interval, Range::non_negative());
+    t.vtk = m.boolean("vtk", t.vtk);
+    t.threads = static_cast<int>(m.integer("threads", static_cast<std::uint64_t>(t.threads), 0, 1024));
+    try {
+      base = io::read_scenario_file(t.scenario);
+    } catch (const InputError& e) {
+      m.fail("scenario", e.what());
+    }
+    if (!base->threshing.enabled) m.fail("scenario", fmt::format("{} has no `threshing` block (docs/threshing.md)", t.scenario));
+  } else if (r.rig == "bounce") {
     BounceSettings& b = r.bounce;
     b.drop_height = m.number("drop_height_mm", b.drop_height * 1e3, Range::positive()) * 1e-3;
     b.plate_material = m.text("plate_material", b.plate_material);
@@ -75,7 +103,7 @@ void read_settings(const YamlMap& m, RigSpec& r) {
     if (in.bisection_low >= in.bisection_high) b.fail("high_deg", "must be above low_deg");
     b.reject_unknown_keys();
     if (in.start_angle >= in.max_angle) m.fail("max_angle_deg", "must be above start_angle_deg");
-  } else {
+  } else {  // accumulation
     AccumulationSettings& a = r.accumulation;
     a.method = m.choice("method", a.method, {"cylinder", "funnel"});
     a.specimens = static_cast<int>(m.integer("specimens", static_cast<std::uint64_t>(a.specimens), 1, 10000000));
@@ -120,12 +148,24 @@ void read_design(const YamlMap& m, Campaign& c) {
     if (k != 1) m.fail("type", fmt::format("a single-factor sweep needs exactly one factor (the campaign has {})", k));
     std::vector<double> levels = m.list_of_numbers("levels", Range{});
     if (levels.empty()) {
-      if (!m.has("from")) m.fail("levels", "required: a list of levels, or from/to/step");
-      const double from = m.number("from", Range{}), to = m.number("to", Range{}), step = m.number("step", Range::positive());
+      if (!m.has("from")) m.fail("levels", "required: a list of levels, or from/to with step or points");
+      const double from = m.number("from", Range{}), to = m.number("to", Range{});
       if (to < from) m.fail("to", "must not be below from");
-      const auto n = static_cast<int>(std::floor((to - from) / step + 1e-9));
-      // Each level computed from the start (no accumulated rounding), rounded to 12 digits.
-      for (int i = 0; i <= n; ++i) levels.push_back(std::round((from + i * step) * 1e12) / 1e12);
+      if (m.has("step") == m.has("points")) m.fail("step", "give exactly one of step (linear) and points (with spacing: linear | log)");
+      if (m.has("step")) {
+        const double step = m.number("step", Range::positive());
+        const auto n = static_cast<int>(std::floor((to - from) / step + 1e-9));
+        // Each level computed from the start (no accumulated rounding), rounded to 12 digits.
+        for (int i = 0; i <= n; ++i) levels.push_back(std::round((from + i * step) * 1e12) / 1e12);
+      } else {
+        const auto n = static_cast<int>(m.integer("points", 5, 2, 1000));
+        const bool log = m.choice("spacing", "linear", {"linear", "log"}) == "log";
+        if (log && !(from > 0.0)) m.fail("from", "must be > 0 for spacing: log");
+        for (int i = 0; i < n; ++i) {
+          const double t = static_cast<double>(i) / (n - 1);
+          levels.push_back(round12(log ? from * std::pow(to / from, t) : from + t * (to - from)));
+        }
+      }
     }
     if (levels.size() < 2) m.fail("levels", "need at least two levels");
     for (std::size_t i = 0; i < levels.size(); ++i) d.points.push_back({std::to_string(i + 1), {levels[i]}, {}});
@@ -203,9 +243,17 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   c.text = text;
   c.name = top.text("name");
   RigSpec& r = c.rig;
-  r.rig = top.choice("rig", "bounce", {"bounce", "incline", "accumulation"});
-  r.specimen = read_specimen(top.map("specimen"));
-  read_settings(top.map("settings"), r);
+  r.rig = top.choice("rig", "bounce", {"bounce", "incline", "accumulation", "threshing"});
+  const bool threshing = r.rig == "threshing";
+  std::optional<Scenario> base;  // threshing: the scenario file as read
+  if (threshing) {
+    // The scenario holds the plants, the device, the time step and the contact model.
+    for (const char* key : {"specimen", "time", "contact", "gravity_m_s2"})
+      if (top.has(key))
+        top.fail(key, "the threshing rig runs its scenario's plants, time step, contact model and gravity; set them in the scenario file (settings.scenario)");
+  }
+  if (!threshing) r.specimen = read_specimen(top.map("specimen"));
+  read_settings(top.map("settings"), r, base);
   const YamlMap time = top.map("time");
   r.physics.rayleigh_fraction = time.number("rayleigh_fraction", r.physics.rayleigh_fraction, Range::left_open(0, 1));
   r.physics.time_step = time.number("time_step_s", 0.0, Range::non_negative());
@@ -236,14 +284,21 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
     r.physics.interactions.push_back(i);
   }
 
-  // The specimen's own materials and interactions (plant parts) count as defined.
+  // The specimen's own materials and interactions (plant parts) count as defined; for the
+  // threshing rig, the scenario's.
   Specimen specimen;
-  try {
-    specimen = make_specimen(r.specimen);
-  } catch (const InputError& e) {
-    top.fail("specimen", e.what());
+  if (threshing) {
+    specimen.materials = base->materials;
+    specimen.interactions = base->interactions;
+  } else {
+    try {
+      specimen = make_specimen(r.specimen);
+    } catch (const InputError& e) {
+      top.fail("specimen", e.what());
+    }
   }
-  std::set<std::string> materials = {"steel"};
+  std::set<std::string> materials;
+  if (!threshing) materials.insert("steel");
   for (const auto& m : r.physics.materials) materials.insert(m.name);
   for (const auto& m : specimen.materials) materials.insert(m.name);
   auto interaction_known = [&](const std::string& a, const std::string& b) {
@@ -256,9 +311,20 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
     f.name = m.text("name");
     std::vector<std::string> all = interaction_parameters;
     all.insert(all.end(), material_parameters.begin(), material_parameters.end());
+    all.insert(all.end(), threshing_parameters.begin(), threshing_parameters.end());
     f.parameter = m.choice("parameter", "", all);
-    const bool interaction = std::find(interaction_parameters.begin(), interaction_parameters.end(), f.parameter) != interaction_parameters.end();
-    if (interaction) {
+    if (contains(threshing_parameters, f.parameter) && !threshing)
+      m.fail("parameter", fmt::format("'{}' is a parameter of the threshing rig (this campaign's rig is {})", f.parameter, r.rig));
+    if (f.parameter == "bond_critical_stress_pa") {
+      std::vector<std::string> names;
+      for (const auto& b : base->bond_types) names.push_back(b.name);
+      f.bond_types = m.list_of_text("bond_types");
+      if (f.bond_types.empty()) m.fail("bond_types", "required: the bond types whose critical normal and shear stress the factor sets, e.g. [half_glume_half_glume]");
+      for (const auto& b : f.bond_types)
+        if (!contains(names, b)) m.fail("bond_types", fmt::format("bond type '{}' is not in the scenario; it has {}", b, fmt::join(names, ", ")));
+    } else if (f.parameter == "drum_speed_rpm") {
+      // the drum of the scenario's device: nothing more to name
+    } else if (contains(interaction_parameters, f.parameter)) {
       for (const auto& p : m.list_of_text_lists("pairs")) {
         if (p.size() != 2) m.fail("pairs", "each pair is a list of two material names, e.g. [glume, steel]");
         for (const auto& name : p)
@@ -302,6 +368,12 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   target.reject_unknown_keys();
   const YamlMap an = top.map("analysis");
   c.analysis.fit_degree = static_cast<int>(an.integer("fit_degree", 2, 1, 5));
+  c.analysis.fit_scale = an.choice("fit_scale", c.analysis.fit_scale, {"linear", "log"});
+  if (c.analysis.fit_scale == "log") {
+    if (c.factors.size() != 1) an.fail("fit_scale", "log applies to a single-factor sweep (levels or points)");
+    for (const auto& p : c.design.points)
+      if (!(p.actual[0] > 0.0)) an.fail("fit_scale", fmt::format("log needs levels > 0; point {} is {}", p.label, p.actual[0]));
+  }
   c.analysis.rsm_response = an.choice("rsm_response", c.analysis.rsm_response, {"relative_error_pct", "mean"});
   c.analysis.goal = an.choice("goal", c.analysis.goal, {"minimise", "target"});
   c.analysis.region = an.choice("region", c.analysis.region, {"sphere", "cube"});
@@ -311,6 +383,16 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   const YamlMap ver = top.map("verification");
   c.verify = ver.boolean("enabled", c.design.type != "steepest_ascent" && c.design.type != "points");
   c.verification_repeats = static_cast<int>(ver.integer("repeats", static_cast<std::uint64_t>(c.repeats), 1, 1000));
+  if (ver.has("drum_speed_rpm")) {
+    if (!threshing) ver.fail("drum_speed_rpm", fmt::format("a drum-speed sweep needs the threshing rig (this campaign's rig is {})", r.rig));
+    if (!c.verify) ver.fail("drum_speed_rpm", "the sweep is run as verification runs; it needs enabled: true");
+    for (const auto& f : c.factors)
+      if (f.parameter == "drum_speed_rpm") ver.fail("drum_speed_rpm", fmt::format("the drum speed is already factor '{}'", f.name));
+    c.sweep.name = "drum_speed_rpm";
+    c.sweep.values = ver.list_of_numbers("drum_speed_rpm", Range::non_negative());
+    if (c.sweep.values.empty()) ver.fail("drum_speed_rpm", "expected a list of drum speeds (r/min), e.g. [500, 600, 700]");
+    c.sweep.base = std::isfinite(r.threshing.drum_speed_rpm) ? r.threshing.drum_speed_rpm : base->threshing.speed_rpm;
+  }
   ver.reject_unknown_keys();
   const YamlMap st = top.map("study");
   c.study.source = st.text("source", "");
@@ -352,17 +434,46 @@ Campaign read_campaign_file(const std::string& path) {
   return read_campaign(io::load_yaml_string(s.str(), path), path, s.str());
 }
 
-RigSpec rig_at(const Campaign& c, const std::vector<double>& actual) {
+std::vector<double> verification_conditions(const Campaign& c) {
+  if (!c.sweep.any()) return {std::nan("")};
+  std::vector<double> v = c.sweep.values;
+  if (std::find(v.begin(), v.end(), c.sweep.base) == v.end()) v.insert(v.begin(), c.sweep.base);
+  return v;
+}
+
+RigSpec rig_at(const Campaign& c, const std::vector<double>& actual, double condition) {
   RigSpec r = c.rig;
-  Specimen specimen;  // for interactions only the specimen defines (plant defaults)
+  if (std::isfinite(condition) && c.sweep.name == "drum_speed_rpm") r.threshing.drum_speed_rpm = condition;
+  // For interactions and materials only the specimen defines (plant defaults), or the
+  // threshing rig's scenario.
+  Specimen specimen;
   bool have_specimen = false;
+  auto load_defaults = [&]() {
+    if (have_specimen) return;
+    if (r.rig == "threshing") {
+      const Scenario s = io::read_scenario_file(r.threshing.scenario);
+      specimen.materials = s.materials;
+      specimen.interactions = s.interactions;
+    } else {
+      specimen = make_specimen(r.specimen);
+    }
+    have_specimen = true;
+  };
   for (std::size_t j = 0; j < c.factors.size(); ++j) {
     const FactorSpec& f = c.factors[j];
-    if (f.is_interaction()) {
+    if (f.parameter == "bond_critical_stress_pa") {
+      for (const auto& name : f.bond_types) {
+        auto it = std::find_if(r.physics.bond_strengths.begin(), r.physics.bond_strengths.end(), [&](const auto& b) { return b.first == name; });
+        if (it == r.physics.bond_strengths.end()) r.physics.bond_strengths.emplace_back(name, actual[j]);
+        else it->second = actual[j];
+      }
+    } else if (f.parameter == "drum_speed_rpm") {
+      r.threshing.drum_speed_rpm = actual[j];
+    } else if (f.is_interaction()) {
       for (const auto& [a, b] : f.pairs) {
         auto it = std::find_if(r.physics.interactions.begin(), r.physics.interactions.end(), [&](const InteractionSpec& i) { return same_pair(i, a, b); });
         if (it == r.physics.interactions.end()) {
-          if (!have_specimen) specimen = make_specimen(r.specimen), have_specimen = true;
+          load_defaults();
           auto s = std::find_if(specimen.interactions.begin(), specimen.interactions.end(), [&](const InteractionSpec& i) { return same_pair(i, a, b); });
           if (s == specimen.interactions.end()) throw InputError(fmt::format("{}: factor '{}': interaction {} is not defined", c.file, f.name, pair_name(a, b)));
           r.physics.interactions.push_back(*s);
@@ -375,7 +486,7 @@ RigSpec rig_at(const Campaign& c, const std::vector<double>& actual) {
     } else {
       auto it = std::find_if(r.physics.materials.begin(), r.physics.materials.end(), [&](const Material& m) { return m.name == f.material; });
       if (it == r.physics.materials.end()) {
-        if (!have_specimen) specimen = make_specimen(r.specimen), have_specimen = true;
+        load_defaults();
         auto s = std::find_if(specimen.materials.begin(), specimen.materials.end(), [&](const Material& m) { return m.name == f.material; });
         r.physics.materials.push_back(s != specimen.materials.end() ? *s : q235_steel());
         it = r.physics.materials.end() - 1;

@@ -17,8 +17,11 @@ struct FactorSpec {
   std::string name;       // column name in results.csv
   std::string parameter;  // restitution | static_friction | rolling_friction (interaction pairs)
                           // density_kg_m3 | shear_modulus_pa | poisson_ratio (a material)
+                          // bond_critical_stress_pa (bond types; threshing rig)
+                          // drum_speed_rpm (threshing rig)
   std::vector<std::pair<std::string, std::string>> pairs;  // interaction parameters: material pairs
   std::string material;                                     // material parameters
+  std::vector<std::string> bond_types;                      // bond_critical_stress_pa: normal and shear set together
   // Central composite designs: actual values at the coded levels (the design's
   // coded_levels, e.g. Table 6), or the actual values at coded -1 and +1 (linear coding).
   std::vector<double> levels;
@@ -41,6 +44,7 @@ struct DesignSpec {
 
 struct AnalysisSpec {
   int fit_degree = 2;                  // levels: polynomial degree of the mean response
+  std::string fit_scale = "linear";    // levels: linear | log (the polynomial in log10 of the factor)
   std::string rsm_response = "relative_error_pct";  // ccd: relative_error_pct | mean
   std::string goal = "minimise";       // ccd: minimise | target
   std::string region = "sphere";       // ccd optimum: sphere (radius alpha) | cube (radius 1)
@@ -53,6 +57,16 @@ struct StudySpec {  // the published numbers the campaign reproduces (report sid
   double verification = std::numeric_limits<double>::quiet_NaN();
   double verification_error_pct = std::numeric_limits<double>::quiet_NaN();
   bool any() const { return !source.empty() || !responses.empty() || !calibrated.empty(); }
+};
+
+// Verification runs repeated at further values of one run condition (the threshing rig's
+// drum speed): the calibrated values checked against the target at the design's condition
+// (`base`), and reported at every value.
+struct ConditionSweep {
+  std::string name;            // drum_speed_rpm
+  std::vector<double> values;  // in the order given; `base` is run too
+  double base = 0.0;           // the condition of the design runs
+  bool any() const { return !name.empty(); }
 };
 
 struct Campaign {
@@ -70,14 +84,20 @@ struct Campaign {
   AnalysisSpec analysis;
   bool verify = true;
   int verification_repeats = 5;
+  ConditionSweep sweep;              // empty: verification at the design's conditions only
   StudySpec study;
 };
 
 Campaign read_campaign_file(const std::string& path);
 Campaign read_campaign_string(const std::string& text, const std::string& name);
 
-// The rig with the factors set to `actual` (one value per factor).
-RigSpec rig_at(const Campaign& c, const std::vector<double>& actual);
+// The rig with the factors set to `actual` (one value per factor) and, when `condition` is
+// finite, the sweep's condition set to it.
+RigSpec rig_at(const Campaign& c, const std::vector<double>& actual, double condition = std::numeric_limits<double>::quiet_NaN());
+
+// The verification runs' condition values: the sweep's, with its base first when the list
+// lacks it; {NaN} without a sweep.
+std::vector<double> verification_conditions(const Campaign& c);
 
 // ccd: actual value of factor f at a coded value (piecewise linear through the levels).
 double actual_from_coded(const Campaign& c, std::size_t f, double coded);

@@ -31,17 +31,22 @@ std::string join_g(const std::vector<double>& v, int digits = 5) {
 
 double relative_error_pct(double value, double target) { return 100.0 * std::abs(value - target) / std::abs(target); }
 
+// The fit's abscissa: the factor, or its log10 (analysis.fit_scale: log).
+double fit_x(const Campaign& c, double actual) { return c.analysis.fit_scale == "log" ? std::log10(actual) : actual; }
+double from_fit_x(const Campaign& c, double x) { return c.analysis.fit_scale == "log" ? std::pow(10.0, x) : x; }
+
 void fit_levels(const Campaign& c, CampaignAnalysis& a) {
   std::vector<double> x, y;
   for (const auto& p : a.points)
-    if (p.n > 0) x.push_back(p.actual[0]), y.push_back(p.mean);
+    if (p.n > 0) x.push_back(fit_x(c, p.actual[0])), y.push_back(p.mean);
   const int degree = std::min<int>(c.analysis.fit_degree, static_cast<int>(x.size()) - 2);
   if (degree < 1) {
     a.note = "too few points with a response to fit";
     return;
   }
   a.fit = doe::fit_polynomial(x, y, degree);
-  a.inverse_solutions = doe::inverse(*a.fit, c.target);
+  const std::vector<double> roots = doe::inverse(*a.fit, c.target);  // in the fit's abscissa
+  for (double u : roots) a.inverse_solutions.push_back(from_fit_x(c, u));
   if (a.inverse_solutions.empty()) {
     const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
     a.note = fmt::format("the target {} is not reached by the fit inside the swept range (responses {} to {}); widen the levels",
@@ -50,9 +55,8 @@ void fit_levels(const Campaign& c, CampaignAnalysis& a) {
   }
   // Several roots: the one nearest the middle of the sweep.
   const double mid = 0.5 * (a.fit->x_min + a.fit->x_max);
-  const double best = *std::min_element(a.inverse_solutions.begin(), a.inverse_solutions.end(),
-                                        [&](double p, double q) { return std::abs(p - mid) < std::abs(q - mid); });
-  a.calibrated = {best};
+  const double best = *std::min_element(roots.begin(), roots.end(), [&](double p, double q) { return std::abs(p - mid) < std::abs(q - mid); });
+  a.calibrated = {from_fit_x(c, best)};
 }
 
 void fit_surface(const Campaign& c, CampaignAnalysis& a) {
@@ -131,10 +135,53 @@ CampaignAnalysis analyse(const Campaign& c, const std::vector<RunRecord>& design
   return a;
 }
 
+namespace {
+
+void mean_sd(const std::vector<double>& v, double& mean, double& sd) {
+  mean = sd = 0.0;
+  if (v.empty()) {
+    mean = sd = std::nan("");
+    return;
+  }
+  for (double x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  for (double x : v) sd += (x - mean) * (x - mean);
+  sd = v.size() > 1 ? std::sqrt(sd / static_cast<double>(v.size() - 1)) : 0.0;
+}
+
+bool at_condition(const RunRecord& r, double condition) { return (std::isnan(condition) && std::isnan(r.condition)) || r.condition == condition; }
+
+}  // namespace
+
 void add_verification(CampaignAnalysis& a, const Campaign& c, const std::vector<RunRecord>& verification) {
+  // A sweep: per condition value; the verification proper is at the design's condition.
+  if (c.sweep.any()) {
+    const auto outputs = rig_outputs(c.rig.rig);
+    a.sweep.clear();
+    for (double condition : verification_conditions(c)) {
+      SweepPoint p;
+      p.condition = condition;
+      std::vector<double> v;
+      for (const auto& r : verification)
+        if (at_condition(r, condition) && std::isfinite(r.value(c.response))) v.push_back(r.value(c.response));
+      p.n = static_cast<int>(v.size());
+      mean_sd(v, p.mean, p.sd);
+      p.relative_error_pct = p.n > 0 ? relative_error_pct(p.mean, c.target) : std::nan("");
+      for (const auto& o : outputs) {
+        std::vector<double> w;
+        for (const auto& r : verification)
+          if (at_condition(r, condition) && std::isfinite(r.value(o))) w.push_back(r.value(o));
+        double m = 0.0, sd = 0.0;
+        mean_sd(w, m, sd);
+        p.output_means.push_back(m);
+      }
+      a.sweep.push_back(p);
+    }
+  }
+  const double base = c.sweep.any() ? c.sweep.base : std::nan("");
   std::vector<double> v;
   for (const auto& r : verification)
-    if (std::isfinite(r.value(c.response))) v.push_back(r.value(c.response));
+    if (at_condition(r, base) && std::isfinite(r.value(c.response))) v.push_back(r.value(c.response));
   a.verification_n = static_cast<int>(v.size());
   if (v.empty()) return;
   for (double x : v) a.verification_mean += x;
@@ -150,7 +197,8 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
   fs::create_directories(figures);
   std::string md;
   md += fmt::format("# Calibration campaign `{}`\n\n", c.name);
-  md += fmt::format("Rig **{}**, specimen **{}**, response **{}**, measured target **{}** ({}). ", c.rig.rig, c.rig.specimen.kind,
+  md += fmt::format("Rig **{}**, {} **{}**, response **{}**, measured target **{}** ({}). ", c.rig.rig,
+                    c.rig.rig == "threshing" ? "scenario" : "specimen", c.rig.rig == "threshing" ? c.rig.threshing.scenario : c.rig.specimen.kind,
                     c.response, g(c.target), c.target_quantity);
   md += fmt::format("{} design points x {} repeats (seeds {}); design `{}`; campaign file `{}`.\n\n", c.design.points.size(), c.repeats,
                     fmt::join(c.seeds, ", "), c.design.type, c.file);
@@ -158,7 +206,10 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
   for (const auto& f : c.factors) {
     std::vector<std::string> pairs;
     for (const auto& [x, y] : f.pairs) pairs.push_back(x + "–" + y);
-    md += fmt::format("* `{}`: {} of {}\n", f.name, f.parameter, f.is_interaction() ? fmt::format("{}", fmt::join(pairs, ", ")) : f.material);
+    std::string of = f.is_interaction() ? fmt::format("{}", fmt::join(pairs, ", ")) : f.material;
+    if (f.parameter == "bond_critical_stress_pa") of = fmt::format("bond type {} (critical normal and shear stress together)", fmt::join(f.bond_types, ", "));
+    if (f.parameter == "drum_speed_rpm") of = "the threshing drum";
+    md += fmt::format("* `{}`: {} of {}\n", f.name, f.parameter, of);
   }
 
   // Design table.
@@ -200,24 +251,27 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
     std::string eq = fmt::format("{} = {:.5g}", c.response, a.fit->coefficients[0]);
     for (std::size_t k = 1; k < a.fit->coefficients.size(); ++k)
       eq += fmt::format(" {} {:.5g}·x{}", a.fit->coefficients[k] < 0 ? "−" : "+", std::abs(a.fit->coefficients[k]), k > 1 ? fmt::format("^{}", k) : "");
+    const bool log = c.analysis.fit_scale == "log";
+    const std::string x_name = log ? fmt::format("log10({})", c.factors[0].name) : c.factors[0].name;
     md += fmt::format("Least-squares polynomial of degree {} through the point means (x = `{}`):\n\n    {}\n\nR² = {}, adjusted R² = {}. ",
-                      a.fit->degree, c.factors[0].name, eq, g(a.fit->r2, 5), g(a.fit->adj_r2, 5));
+                      a.fit->degree, x_name, eq, g(a.fit->r2, 5), g(a.fit->adj_r2, 5));
     md += fmt::format("Solutions of fit = target ({}) in the swept range: {}.\n\n", g(c.target),
                       a.inverse_solutions.empty() ? std::string("none") : join_g(a.inverse_solutions));
-    j["fit"] = {{"degree", a.fit->degree}, {"coefficients", a.fit->coefficients}, {"r2", a.fit->r2}, {"adj_r2", a.fit->adj_r2},
-                {"inverse_solutions", a.inverse_solutions}};
+    j["fit"] = {{"degree", a.fit->degree}, {"scale", c.analysis.fit_scale}, {"coefficients", a.fit->coefficients}, {"r2", a.fit->r2},
+                {"adj_r2", a.fit->adj_r2}, {"inverse_solutions", a.inverse_solutions}};
     std::vector<double> x, y;
     for (const auto& p : a.points)
-      if (p.n > 0) x.push_back(p.actual[0]), y.push_back(p.mean);
-    const auto plot = doe::plot_polynomial_fit(*a.fit, x, y, c.target, c.factors[0].name, c.response, figures / "fit.png");
+      if (p.n > 0) x.push_back(fit_x(c, p.actual[0])), y.push_back(p.mean);
+    const auto plot = doe::plot_polynomial_fit(*a.fit, x, y, c.target, x_name, c.response, figures / "fit.png");
     md += plot.written ? "![fitted curve, point means and target](figures/fit.png)\n\n" : fmt::format("(figure skipped: {})\n\n", plot.message);
     if (study_rows) {
       std::vector<double> sx;
-      for (const auto& p : a.points) sx.push_back(p.actual[0]);
+      for (const auto& p : a.points) sx.push_back(fit_x(c, p.actual[0]));
       const doe::PolynomialFit sf = doe::fit_polynomial(sx, c.study.responses, a.fit->degree);
-      const auto sp = doe::plot_polynomial_fit(sf, sx, c.study.responses, c.target, c.factors[0].name,
+      std::vector<double> inv;
+      for (double u : doe::inverse(sf, c.target)) inv.push_back(from_fit_x(c, u));
+      const auto sp = doe::plot_polynomial_fit(sf, sx, c.study.responses, c.target, x_name,
                                                c.response + " (" + (c.study.source.empty() ? "study" : c.study.source) + ")", figures / "study_fit.png");
-      const auto inv = doe::inverse(sf, c.target);
       md += fmt::format("The study's responses refitted the same way: R² = {}, inverse {}.\n\n", g(sf.r2, 5),
                         inv.empty() ? std::string("none in range") : join_g(inv));
       if (sp.written) md += "![the study's table, fitted the same way](figures/study_fit.png)\n\n";
@@ -274,8 +328,9 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
   }
   j["calibrated"] = a.calibrated;
   if (a.verification_n > 0) {
-    md += fmt::format("Verification at the calibrated values: {} = {} ± {} over {} repeats; relative error to the target {} = **{} %**.",
-                      c.response, g(a.verification_mean), g(a.verification_sd, 3), a.verification_n, g(c.target), g(a.verification_error_pct, 3));
+    md += fmt::format("Verification at the calibrated values{}: {} = {} ± {} over {} repeats; relative error to the target {} = **{} %**.",
+                      c.sweep.any() ? fmt::format(" and {} = {}", c.sweep.name, g(c.sweep.base, 6)) : "", c.response, g(a.verification_mean),
+                      g(a.verification_sd, 3), a.verification_n, g(c.target), g(a.verification_error_pct, 3));
     if (std::isfinite(c.study.verification))
       md += fmt::format(" The study: {} ({} % error).", g(c.study.verification),
                         std::isfinite(c.study.verification_error_pct) ? g(c.study.verification_error_pct, 3) : g(relative_error_pct(c.study.verification, c.target), 3));
@@ -284,6 +339,60 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
                          {"relative_error_pct", a.verification_error_pct}};
   } else {
     md += c.verify ? "No verification runs (nothing calibrated).\n\n" : "Verification runs are switched off for this design.\n\n";
+  }
+  if (!a.sweep.empty()) {
+    // The verification runs at every value of the condition (the threshing rig's drum speed).
+    const auto outputs = rig_outputs(c.rig.rig);
+    md += fmt::format("## Sweep over {}\n\n", c.sweep.name);
+    md += fmt::format("Verification runs at the calibrated values ({}) at each {} ({} repeat{} each, the same seeds at every value); "
+                      "the target {} was measured at {} = {}.\n\n",
+                      join_g(a.calibrated, 5), c.sweep.name, c.verification_repeats, c.verification_repeats > 1 ? "s" : "", g(c.target),
+                      c.sweep.name, g(c.sweep.base, 6));
+    md += fmt::format("| {} | n | mean {} | sd | rel. error to target (%) |", c.sweep.name, c.response);
+    for (const auto& o : outputs)
+      if (o != c.response) md += fmt::format(" {} |", o);
+    md += "\n|---|---|---|---|---|";
+    for (const auto& o : outputs)
+      if (o != c.response) md += "---|";
+    md += "\n";
+    nlohmann::json sweep = nlohmann::json::array();
+    std::string data;
+    for (const auto& p : a.sweep) {
+      md += fmt::format("| {} | {} | {} | {} | {} |", g(p.condition, 6), p.n, g(p.mean), g(p.sd, 3),
+                        p.condition == c.sweep.base ? g(p.relative_error_pct, 3) : "—");
+      nlohmann::json means = nlohmann::json::object();
+      for (std::size_t k = 0; k < outputs.size(); ++k) {
+        if (outputs[k] != c.response) md += fmt::format(" {} |", g(p.output_means[k]));
+        means[outputs[k]] = num(p.output_means[k]);
+      }
+      md += "\n";
+      sweep.push_back({{c.sweep.name, p.condition}, {"n", p.n}, {"mean", num(p.mean)}, {"sd", num(p.sd)},
+                       {"relative_error_pct", num(p.relative_error_pct)}, {"output_means", means}});
+      if (p.n > 0) data += fmt::format("{} {} {}\n", p.condition, p.mean, p.sd);
+    }
+    j["sweep"] = {{"condition", c.sweep.name}, {"base", c.sweep.base}, {"points", sweep}};
+    md += fmt::format("\nAt {} = {}: {} = {} against the measured {}, relative error **{} %**", c.sweep.name, g(c.sweep.base, 6), c.response,
+                      g(a.verification_mean), g(c.target), g(a.verification_error_pct, 3));
+    if (std::isfinite(c.study.verification))
+      md += fmt::format("; the study's simulation: {} ({} %)", g(c.study.verification),
+                        std::isfinite(c.study.verification_error_pct) ? g(c.study.verification_error_pct, 3) : g(relative_error_pct(c.study.verification, c.target), 3));
+    md += ".\n\n";
+    // Figure: the mean response (± sd) against the condition, the measured target and the
+    // study's simulation at the design's condition.
+    std::string script = fmt::format("set termoption noenhanced\nset xlabel '{}'\nset ylabel '{}'\nset grid\nset key outside right top vertical\n"
+                                     "set offsets graph 0.08, graph 0.08, graph 0.15, graph 0.15\n"
+                                     "plot 'data.dat' index 0 using 1:2:3 with yerrorlines lw 2 pt 7 title 'simulation, calibrated (mean ± sd)', "
+                                     "'' index 1 using 1:2 with points pt 5 ps 2 title 'measured target'",
+                                     c.sweep.name, c.response);
+    data += fmt::format("\n\n{} {}\n", c.sweep.base, c.target);
+    if (std::isfinite(c.study.verification)) {
+      script += ", '' index 2 using 1:2 with points pt 9 ps 2 title \"the study's simulation\"";
+      data += fmt::format("\n\n{} {}\n", c.sweep.base, c.study.verification);
+    }
+    const bool any = std::any_of(a.sweep.begin(), a.sweep.end(), [](const SweepPoint& p) { return p.n > 0; });
+    const auto plot = any ? doe::plot_with_gnuplot(script + "\n", data, figures / "sweep.png") : doe::PlotOutcome{};
+    md += plot.written ? fmt::format("![{} against {}](figures/sweep.png)\n\n", c.response, c.sweep.name)
+                       : fmt::format("(figure skipped: {})\n\n", plot.message.empty() ? "no run with a response" : plot.message);
   }
   if (c.study.any()) {
     j["study"] = {{"source", c.study.source}, {"responses", c.study.responses}, {"calibrated", c.study.calibrated},

@@ -3,7 +3,8 @@
 // §5.4): per-point means, then by design type a polynomial fit inverted for the target
 // (single-factor levels), the best point of a steepest-ascent path, or a quadratic response
 // surface with ANOVA and its optimum (central composite design); the verification runs at
-// the calibrated values and their relative error to the measured target.
+// the calibrated values and their relative error to the measured target, and the
+// verification runs of a condition sweep (drum speeds of the threshing rig).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,6 +26,14 @@ struct PointSummary {
   double relative_error_pct = 0.0;  // |mean - target| / |target| x 100
 };
 
+// The verification runs at one value of the campaign's sweep condition (drum speed).
+struct SweepPoint {
+  double condition = 0.0;
+  int n = 0;
+  double mean = 0.0, sd = 0.0, relative_error_pct = 0.0;  // of the response
+  std::vector<double> output_means;                        // every rig output, rig_outputs order
+};
+
 struct CampaignAnalysis {
   std::string method;  // polynomial_fit | steepest_ascent | response_surface | best_point
   std::vector<PointSummary> points;
@@ -37,8 +46,10 @@ struct CampaignAnalysis {
   std::size_t best_point = 0;        // steepest ascent / best point
   std::vector<double> calibrated;    // actual per factor; empty: none
   std::string note;                  // why nothing was calibrated, etc.
+  // Verification at the design's conditions (the sweep's base value).
   int verification_n = 0;
   double verification_mean = 0.0, verification_sd = 0.0, verification_error_pct = 0.0;
+  std::vector<SweepPoint> sweep;     // a sweep: per condition value, in verification order
 };
 
 CampaignAnalysis analyse(const Campaign& c, const std::vector<RunRecord>& design);

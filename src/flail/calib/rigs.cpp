@@ -329,7 +329,10 @@ std::vector<std::string> rig_outputs(const std::string& rig) {
   if (rig == "bounce") return {"bounce_height_mm", "com_rebound_mm"};
   if (rig == "incline") return {"critical_angle_deg"};
   if (rig == "accumulation") return {"repose_angle_deg", "left_angle_deg", "right_angle_deg", "surface_fit_angle_deg", "pile_height_mm"};
-  throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", rig));
+  if (rig == "threshing")
+    return {"non_threshing_rate_pct", "attached_to_rachis_pct", "free_grains_pct", "through_concave_pct", "straw_outlet_pct",
+            "in_drum_pct",           "seam_breaks",            "grains_fed",      "mean_drum_power_w",   "simulated_time_s"};
+  throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", rig));
 }
 
 BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
@@ -512,14 +515,16 @@ ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std:
 }
 
 Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed) {
+  if (spec.rig == "threshing") return threshing_scenario(spec, seed);
   const Specimen sp = make_specimen(spec.specimen);
   if (spec.rig == "bounce") return bounce_scenario(spec, seed, sp);
   if (spec.rig == "incline") return incline_scenario(spec, seed, sp, spec.incline.start_angle, spec.incline.mode == "tilting");
   if (spec.rig == "accumulation") return accumulation_scenario(spec, seed, sp);
-  throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", spec.rig));
+  throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", spec.rig));
 }
 
 RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder) {
+  if (spec.rig == "threshing") return run_threshing(spec, seed, folder);
   RigOutcome out;
   if (spec.rig == "bounce") {
     const BounceResult b = run_bounce(spec, seed, &out.trace_csv, &out.scenario_yaml, folder);
@@ -541,7 +546,7 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
     if (std::isnan(m.mean_angle)) out.note = "no flank had 3 boundary columns between the height fractions (no pile?)";
     if (jammed > 0) out.note += fmt::format("{}{} spheres stayed in the funnel (jammed?)", out.note.empty() ? "" : "; ", jammed);
   } else {
-    throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline or accumulation", spec.rig));
+    throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", spec.rig));
   }
   return out;
 }

@@ -1,12 +1,14 @@
 #pragma once
 // The virtual bench experiments of the study's §3 (docs/calibration.md §3): bounce,
-// inclined plate (tilting and bisection modes) and accumulation. Each rig builds its
+// inclined plate (tilting and bisection modes) and accumulation; and the threshing bench of
+// its §4 (docs/calibration.md §8), which runs a threshing scenario as `flail run` does. Each rig builds its
 // scenario in code from a specimen, the campaign's materials and interactions, and its
 // settings (plain data with documented defaults), steps the Simulation and measures the
 // response as the bench does. SI units inside (angles in rad); outputs are named with
 // their units (mm, deg) for the results table.
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +28,8 @@ struct RigPhysics {
   double time_step = 0.0;                     // s; > 0 overrides rayleigh_fraction
   contact::RollingModel rolling_model = contact::RollingModel::standard;
   Vec3 gravity = Vec3(0, 0, -9.81);
+  // Threshing: bond type name -> its critical normal and shear stress (Pa), set together.
+  std::vector<std::pair<std::string, double>> bond_strengths;
 };
 
 // Q235 steel (physics.md §4): the plates, floor and cylinder unless the campaign says otherwise.
@@ -77,13 +81,27 @@ struct AccumulationSettings {
   ReposeOptions image;
 };
 
+// The threshing bench (study §4): a threshing scenario (docs/threshing.md) run as `flail run`
+// runs it, with these overrides; the campaign's materials, interactions and bond strengths
+// win over the scenario's.
+struct ThreshingSettings {
+  std::string scenario;         // path of the threshing scenario (absolute once the campaign is read)
+  double duration = 0.0;        // s; > 0 overrides time.duration_s
+  std::uint64_t plants = 0;     // > 0 overrides threshing.feed.plants
+  double drum_speed_rpm = std::numeric_limits<double>::quiet_NaN();  // finite: overrides threshing.drum.speed_rpm
+  double output_interval = 0.0; // s; > 0 overrides output.interval_s
+  bool vtk = false;             // VTK snapshots in each run folder (large; off by default)
+  int threads = 0;              // OpenMP threads per run; 0 = the campaign's (one per run)
+};
+
 struct RigSpec {
-  std::string rig = "bounce";  // bounce | incline | accumulation
+  std::string rig = "bounce";  // bounce | incline | accumulation | threshing
   SpecimenSpec specimen;
   RigPhysics physics;
   BounceSettings bounce;
   InclineSettings incline;
   AccumulationSettings accumulation;
+  ThreshingSettings threshing;
 };
 
 // Names of the values a rig reports, in order (columns of results.csv); the first is the
@@ -131,5 +149,13 @@ ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std:
 
 // The scenario a rig runs (tilting mode for the incline), for `flail calibrate rig`.
 Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed);
+
+// Threshing: the scenario file read with the project's reader, the overrides, the campaign's
+// materials, interactions and bond strengths applied, VTK as set, no checkpoints.
+Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed);
+// Runs it with app::run_scenario into `folder` (the threshing run's summary.json,
+// threshing.csv, report.md, ... stay there; a temporary folder when empty) and reads the
+// outputs from its summary.json and threshing.csv. DivergenceError when the run diverged.
+RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder);
 
 }  // namespace flail::calib

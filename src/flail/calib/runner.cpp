@@ -40,12 +40,17 @@ struct RunItem {
   RunRecord record;  // filled in except values, wall time, status
 };
 
-std::string folder_name(const std::string& phase, std::size_t point, int repeat) {
-  return phase == "design" ? fmt::format("runs/p{:03}_r{}", point + 1, repeat + 1) : fmt::format("runs/verify_r{}", repeat + 1);
+std::string folder_name(const Campaign& c, const std::string& phase, std::size_t point, int repeat, double condition) {
+  if (phase == "design") return fmt::format("runs/p{:03}_r{}", point + 1, repeat + 1);
+  if (!c.sweep.any()) return fmt::format("runs/verify_r{}", repeat + 1);
+  return fmt::format("runs/verify_{}_{}_r{}", c.sweep.name, condition, repeat + 1);
 }
 
+bool same_condition(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
 bool same_run(const RunRecord& a, const RunRecord& b) {
-  return a.phase == b.phase && a.point == b.point && a.repeat == b.repeat && a.seed == b.seed && a.actual == b.actual;
+  return a.phase == b.phase && a.point == b.point && a.repeat == b.repeat && a.seed == b.seed && a.actual == b.actual &&
+         same_condition(a.condition, b.condition);
 }
 
 std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "nan"; }
@@ -75,6 +80,7 @@ std::string record_to_json(const RunRecord& r) {
   j["point"] = r.point;
   j["label"] = r.label;
   j["actual"] = r.actual;
+  if (!std::isnan(r.condition)) j["condition"] = r.condition;
   j["repeat"] = r.repeat;
   j["seed"] = r.seed;
   nlohmann::json values = nlohmann::json::array();
@@ -94,6 +100,7 @@ RunRecord record_from_json(const std::string& text) {
   r.point = j.at("point").get<std::size_t>();
   r.label = j.at("label").get<std::string>();
   r.actual = j.at("actual").get<std::vector<double>>();
+  if (j.contains("condition") && !j["condition"].is_null()) r.condition = j["condition"].get<double>();
   r.repeat = j.at("repeat").get<int>();
   r.seed = j.at("seed").get<std::uint64_t>();
   for (const auto& v : j.at("values")) r.values.emplace_back(v.at("name").get<std::string>(), v.at("value").is_null() ? std::nan("") : v.at("value").get<double>());
@@ -107,6 +114,7 @@ RunRecord record_from_json(const std::string& text) {
 std::string results_csv(const Campaign& c, const std::vector<RunRecord>& design, const std::vector<RunRecord>& verification) {
   std::string out = "phase,point,label";
   for (const auto& f : c.factors) out += "," + csv_text(f.name);
+  if (c.sweep.any()) out += "," + c.sweep.name;
   out += ",repeat,seed";
   const auto outputs = rig_outputs(c.rig.rig);
   for (const auto& o : outputs) out += "," + o;
@@ -115,6 +123,7 @@ std::string results_csv(const Campaign& c, const std::vector<RunRecord>& design,
     for (const RunRecord& r : *list) {
       out += fmt::format("{},{},{}", r.phase, r.phase == "design" ? std::to_string(r.point + 1) : std::string(), csv_text(r.label));
       for (double a : r.actual) out += fmt::format(",{}", csv_number(a));
+      if (c.sweep.any()) out += fmt::format(",{}", csv_number(r.condition));
       out += fmt::format(",{},{}", r.repeat + 1, r.seed);
       for (const auto& o : outputs) out += fmt::format(",{}", csv_number(r.value(o)));
       out += fmt::format(",{:.3f},{},{}\n", r.wall_time, r.status, csv_text(r.note));
@@ -240,7 +249,7 @@ class Executor {
     fs::create_directories(folder);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      const RigOutcome out = run_rig(rig_at(c_, item.actual), item.seed, folder);
+      const RigOutcome out = run_rig(rig_at(c_, item.actual, item.condition), item.seed, folder);
       r.values = out.values;
       r.note = out.note;
       io::write_file_atomic((folder / "scenario.resolved.yaml").string(), out.scenario_yaml);
@@ -276,24 +285,30 @@ std::vector<RunRecord> design_items(const Campaign& c) {
       x.actual = c.design.points[p].actual;
       x.repeat = r;
       x.seed = c.seeds[static_cast<std::size_t>(r)];
-      x.folder = folder_name(x.phase, p, r);
+      if (c.sweep.any()) x.condition = c.sweep.base;
+      x.folder = folder_name(c, x.phase, p, r, x.condition);
       items.push_back(x);
     }
   return items;
 }
 
+// At the calibrated values: the repeats at the design's conditions, then (a sweep) at each
+// further condition value, the same seeds at every value.
 std::vector<RunRecord> verification_items(const Campaign& c, const std::vector<double>& actual) {
   std::vector<RunRecord> items;
-  for (int r = 0; r < c.verification_repeats; ++r) {
-    RunRecord x;
-    x.phase = "verification";
-    x.label = "calibrated";
-    x.actual = actual;
-    x.repeat = r;
-    // Seeds of the verification repeats follow the design's (fresh orientations).
-    x.seed = c.seeds.back() + 1000 + static_cast<std::uint64_t>(r);
-    x.folder = folder_name(x.phase, 0, r);
-    items.push_back(x);
+  for (double condition : verification_conditions(c)) {
+    for (int r = 0; r < c.verification_repeats; ++r) {
+      RunRecord x;
+      x.phase = "verification";
+      x.label = "calibrated";
+      x.actual = actual;
+      x.condition = condition;
+      x.repeat = r;
+      // Seeds of the verification repeats follow the design's (fresh orientations).
+      x.seed = c.seeds.back() + 1000 + static_cast<std::uint64_t>(r);
+      x.folder = folder_name(c, x.phase, 0, r, condition);
+      items.push_back(x);
+    }
   }
   return items;
 }

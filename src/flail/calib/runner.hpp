@@ -4,6 +4,7 @@
 // single-threaded), are shared between MPI ranks, and are resumable: a run whose
 // result.json is there (written last, atomically) is never run again, so an interrupted
 // campaign continues where it stopped and its results.csv equals that of a straight run.
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -20,6 +21,7 @@ struct RunRecord {
   std::size_t point = 0;         // design point index (verification: 0)
   std::string label;             // design point label
   std::vector<double> actual;    // factor values
+  double condition = std::nan("");  // the campaign's sweep condition (drum speed); NaN: no sweep
   int repeat = 0;
   std::uint64_t seed = 0;
   std::vector<std::pair<std::string, double>> values;  // rig outputs (NaN: not measured)

@@ -1,5 +1,6 @@
 #include "flail/thresh/device.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -235,6 +236,15 @@ void expand_threshing(Scenario& s, const InsertTemplate& feed, const std::string
   f.seed = 0;
   f.attempts = 500;
   s.factories.push_back(std::move(f));
+}
+
+void regenerate_threshing(Scenario& s, const std::string& source) {
+  const auto feed = std::find_if(s.factories.begin(), s.factories.end(), [](const FactorySpec& f) { return f.generated && f.name == "feed"; });
+  if (!s.threshing.enabled || feed == s.factories.end()) throw InputError(fmt::format("{}: the scenario has no threshing block", source));
+  const InsertTemplate plant = feed->resolved;
+  std::erase_if(s.walls, [](const WallSpec& w) { return w.generated; });
+  std::erase_if(s.factories, [](const FactorySpec& f) { return f.generated; });
+  expand_threshing(s, plant, source);
 }
 
 }  // namespace flail::thresh

@@ -48,4 +48,9 @@ Location classify(const DeviceGeometry& g, const Vec3& x);
 // the plant template `feed` (a factory template of part "plant"). `source` names the file.
 void expand_threshing(Scenario& scenario, const InsertTemplate& feed, const std::string& source);
 
+// After `scenario.threshing` was changed in code (drum speed, plants fed, ...): replaces the
+// generated walls and feed factory by ones generated from the changed block, with the same
+// feed template. Used by the calibration rig `threshing` (docs/calibration.md §8).
+void regenerate_threshing(Scenario& scenario, const std::string& source);
+
 }  // namespace flail::thresh
