@@ -51,6 +51,9 @@ void fit_levels(const Campaign& c, CampaignAnalysis& a) {
     const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
     a.note = fmt::format("the target {} is not reached by the fit inside the swept range (responses {} to {}); widen the levels",
                          g(c.target), g(*lo), g(*hi));
+    if (c.rig.rig == "threshing" && *lo >= 100.0)
+      a.note += " (a non-threshing rate of 100 % at every level can also mean that no seam was loaded: the plants may not have "
+                "reached the drum's teeth in the simulated time, settings.duration_s; see the runs' own report.md)";
     return;
   }
   // Several roots: the one nearest the middle of the sweep.
