@@ -49,8 +49,22 @@ void fit_levels(const Campaign& c, CampaignAnalysis& a) {
   for (double u : roots) a.inverse_solutions.push_back(from_fit_x(c, u));
   if (a.inverse_solutions.empty()) {
     const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
-    a.note = fmt::format("the target {} is not reached by the fit inside the swept range (responses {} to {}); widen the levels",
-                         g(c.target), g(*lo), g(*hi));
+    // The point means may still cross the target between two neighbouring levels: the
+    // polynomial does not follow the curve there; sweep between them rather than wider.
+    std::vector<std::pair<double, double>> sorted;
+    for (const auto& p : a.points)
+      if (p.n > 0) sorted.emplace_back(p.actual[0], p.mean);
+    std::sort(sorted.begin(), sorted.end());
+    std::string between;
+    for (std::size_t i = 0; i + 1 < sorted.size() && between.empty(); ++i)
+      if ((sorted[i].second - c.target) * (sorted[i + 1].second - c.target) <= 0.0)
+        between = fmt::format("{} and {}", g(sorted[i].first, 5), g(sorted[i + 1].first, 5));
+    a.note = between.empty()
+                 ? fmt::format("the target {} is not reached by the fit inside the swept range (responses {} to {}); widen the levels",
+                               g(c.target), g(*lo), g(*hi))
+                 : fmt::format("the target {} is not reached by the fit of degree {} inside the swept range, although the point means "
+                               "cross it between {} = {}: the polynomial does not follow the curve; put the levels there (or add levels)",
+                               g(c.target), degree, c.factors[0].name, between);
     if (c.rig.rig == "threshing" && *lo >= 100.0)
       a.note += " (a non-threshing rate of 100 % at every level can also mean that no seam was loaded: the plants may not have "
                 "reached the drum's teeth in the simulated time, settings.duration_s; see the runs' own report.md)";
