@@ -277,6 +277,16 @@ TEST(ThreshingAnalysis, LogFitInvertsARateLinearInLogStrengthAndTheSweepKeepsIts
   EXPECT_DOUBLE_EQ(a.sweep[0].mean, 12.0);
   EXPECT_DOUBLE_EQ(a.sweep[2].mean, 4.0);
   EXPECT_DOUBLE_EQ(a.sweep[2].output_means[1], 8.0);  // attached_to_rachis_pct of the 700 r/min run
+  // Listed out of order and without the design's speed: run 600 first, report ascending.
+  const Campaign unordered = read_here(campaign_text({{"drum_speed_rpm: [500, 600, 700]", "drum_speed_rpm: [700, 500]"}}));
+  EXPECT_EQ(verification_conditions(unordered), (std::vector<double>{600, 700, 500}));
+  CampaignAnalysis u;
+  add_verification(u, unordered, {verification[2], verification[0], verification[1]});
+  ASSERT_EQ(u.sweep.size(), 3u);
+  EXPECT_EQ(u.sweep[0].condition, 500.0);
+  EXPECT_EQ(u.sweep[1].condition, 600.0);
+  EXPECT_DOUBLE_EQ(u.sweep[1].mean, 8.0);
+  EXPECT_DOUBLE_EQ(u.verification_mean, 8.0);
   // Not reached: the report says so and nothing is calibrated.
   for (auto& r : design) r.values[0].second += 50.0;
   const CampaignAnalysis none = analyse(c, design);

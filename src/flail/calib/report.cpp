@@ -194,6 +194,7 @@ void add_verification(CampaignAnalysis& a, const Campaign& c, const std::vector<
       }
       a.sweep.push_back(p);
     }
+    std::sort(a.sweep.begin(), a.sweep.end(), [](const SweepPoint& p, const SweepPoint& q) { return p.condition < q.condition; });
   }
   const double base = c.sweep.any() ? c.sweep.base : std::nan("");
   std::vector<double> v;

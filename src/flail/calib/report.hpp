@@ -49,7 +49,7 @@ struct CampaignAnalysis {
   // Verification at the design's conditions (the sweep's base value).
   int verification_n = 0;
   double verification_mean = 0.0, verification_sd = 0.0, verification_error_pct = 0.0;
-  std::vector<SweepPoint> sweep;     // a sweep: per condition value, in verification order
+  std::vector<SweepPoint> sweep;     // a sweep: per condition value, ascending
 };
 
 CampaignAnalysis analyse(const Campaign& c, const std::vector<RunRecord>& design);
