@@ -4,17 +4,18 @@
 # calibrated strength at 500, 600 and 700 r/min and reports the relative error at 600 r/min
 # beside the study's 4.36 % (docs/calibration.md §8).
 #
-#   flail calibrate scenarios/threshing/calibrate-glume-bond.yaml --out runs/cal/glume-bond --jobs 4
+#   flail calibrate scenarios/threshing/calibrate-glume-bond.yaml --out runs/cal/glume-bond --jobs 6
 #
 # The bench: workstation.yaml as shipped (6 coarse plants with rigid grains, 21 942 spheres,
 # 0.08 s at 600 r/min: the plants reach the drum after about 15 ms and make a first pass over
-# the concave); the non-threshing rate is measured at the end of each run. 5 strengths + 3
-# drum speeds at the calibrated strength = 8 runs. One run is about 2.7e9 particle-steps: about 20 min on
-# 2 cores at the measured 2.4e6 particle-steps/s, 40 min on one; with `threads: 2` and
-# --jobs 4 on a 16-core workstation the 5 design runs go in parallel, then the 3 speeds:
-# about 1 h in all. Known problem (docs/threshing.md, "Measured runs"): workstation.yaml
-# stops with a runaway overlap at 48 ms; such a run is reported `diverged` and left out of
-# the fit, so the campaign needs the scenario's stability fix to calibrate anything.
+# the concave); the non-threshing rate is measured at the end of each run. 6 strengths + 3
+# drum speeds at the calibrated strength = 9 runs. One run is about 2.7e9 particle-steps:
+# about 20 min on 2 cores at the measured 2.4e6 particle-steps/s, 40 min on one; with
+# `threads: 2` and --jobs 6 on a 16-core workstation the 6 design runs go in parallel, then
+# the 3 speeds: about 1 h in all. Known problem (docs/threshing.md, "Measured runs"):
+# workstation.yaml stops with a runaway overlap at 48 ms; such a run is reported `diverged`
+# and left out of the fit, so the campaign needs the scenario's stability fix to calibrate
+# anything.
 # More plants or a longer run (settings: plants, duration_s) bring the rate closer to the
 # bench's 100 plants threshed to the end; more repeats (the study: 5) give its spread.
 name: calibrate-glume-bond
@@ -25,9 +26,11 @@ settings:
   threads: 2                  # OpenMP threads per run; --jobs runs at once
 factors:
   - {name: seam_strength_pa, parameter: bond_critical_stress_pa, bond_types: [half_glume_half_glume]}
-# Log-spaced around the plant's placeholder 1 MPa: 0.1, 0.32, 1, 3.2, 10 MPa. The rate rises
-# from few unthreshed grains (weak seams) towards 100 % (seams that no tooth breaks).
-design: {type: levels, from: 1.0e5, to: 1.0e7, points: 5, spacing: log}
+# Half decades from 10 kPa to 3.2 MPa. The rate rises from few unthreshed grains (weak seams)
+# towards 100 % (seams no tooth breaks); one plant over 30 ms steps from 0 % at 30 kPa to
+# 79 % at 100 kPa at the first tooth contacts (docs/calibration.md §8.6), a longer run breaks
+# more seams, so the range reaches above the plant's placeholder 1 MPa.
+design: {type: levels, levels: [1.0e4, 3.16e4, 1.0e5, 3.16e5, 1.0e6, 3.16e6]}
 repeats: 1
 seed: 1
 response: non_threshing_rate_pct

@@ -292,7 +292,7 @@ TEST(ThreshingAnalysis, LogFitInvertsARateLinearInLogStrengthAndTheSweepKeepsIts
   const CampaignAnalysis none = analyse(c, design);
   EXPECT_TRUE(none.calibrated.empty());
   EXPECT_NE(none.note.find("not reached"), std::string::npos) << none.note;
-  // The measured 1-plant sweep (docs/calibration.md §8.7): 0, 78.6, 100 % at 1e3, 1e5, 1e7 Pa.
+  // The measured 1-plant sweep (docs/calibration.md §8.6): 0, 78.6, 100 % at 1e3, 1e5, 1e7 Pa.
   // A line in log10 misses 8.25 % inside the range, but the means cross it: the note says where.
   const Campaign three = read_here(campaign_text({{"levels: [0, 1.0e6, 2.0e6, 3.0e6]", "levels: [1.0e3, 1.0e5, 1.0e7]"},
                                                   {"fit_degree: 2, fit_scale: linear", "fit_degree: 1, fit_scale: log"}}));
