@@ -6,7 +6,9 @@ function(flail_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE FLAIL_BINARY="$<TARGET_FILE:flail>"
                              FLAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Passive waiting: ctest runs tests side by side, and spinning OpenMP threads of one test
+  # would take the cores from the others (README "Threads on a busy machine").
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
 flail_test(unit_tests unit/test_material.cpp unit/test_hertz_mindlin.cpp unit/test_rolling.cpp

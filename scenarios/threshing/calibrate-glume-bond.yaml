@@ -9,13 +9,12 @@
 # The bench: workstation.yaml as shipped (6 coarse plants with rigid grains, 21 942 spheres,
 # 0.08 s at 600 r/min: the plants reach the drum after about 15 ms and make a first pass over
 # the concave); the non-threshing rate is measured at the end of each run. 6 strengths + 3
-# drum speeds at the calibrated strength = 9 runs. One run is about 2.7e9 particle-steps:
-# about 20 min on 2 cores at the measured 2.4e6 particle-steps/s, 40 min on one; with
+# drum speeds at the calibrated strength = 9 runs. One run is about 4.7e9 particle-steps
+# (212 759 steps at 20 % of the Rayleigh step): about half an hour on 2 idle cores; with
 # `threads: 2` and --jobs 6 on a 16-core workstation the 6 design runs go in parallel, then
-# the 3 speeds: about 1 h in all. Known problem (docs/threshing.md, "Measured runs"):
-# workstation.yaml stops with a runaway overlap at 48 ms; such a run is reported `diverged`
-# and left out of the fit, so the campaign needs the scenario's stability fix to calibrate
-# anything.
+# the 3 speeds: about 1.5 h in all. The workstation scenario runs to its end since the time
+# step fix (docs/threshing.md, "Measured runs"); a run that diverges anyway is reported
+# `diverged` and left out of the fit.
 # More plants or a longer run (settings: plants, duration_s) bring the rate closer to the
 # bench's 100 plants threshed to the end; more repeats (the study: 5) give its spread.
 name: calibrate-glume-bond

@@ -1,7 +1,8 @@
 # Threshing on a workstation: 6 coarse plants (3 657 spheres each, rigid grains) fed at
 # 12 kg/s and 8 m/s into the tangential threshing device of the study at 600 r/min, for
 # 0.08 s (the plants reach the drum after about 15 ms and make a first pass over the
-# concave). About 22 000 spheres; docs/threshing.md gives the measured wall time.
+# concave). About 22 000 spheres, 212 759 steps: about half an hour on 2 idle cores
+# (docs/threshing.md, "Measured runs").
 name: threshing-workstation
 seed: 1
 time: {duration_s: 0.08, rayleigh_fraction: 0.2}
@@ -10,10 +11,10 @@ divergence: {max_overlap_fraction: 2.0}
 # Organ stiffness: at the plant's defaults (glume 10 MPa, a placeholder; grain 20 MPa) a tooth
 # at 18 m/s meeting the 8 m/s feed crushes glume spheres between grain and tooth by more than
 # their radius (measured: stopped at t = 5.4 ms). Glume and grain at 100 MPa keep overlaps
-# below a radius. Time step 20 % of the Rayleigh step: a light glume sphere pressed between a
-# tooth and a grain at overlaps of half its radius is unstable above about 30 % (the
-# contact's own stable step, docs/threshing.md "Time step"); at 35 % runs stopped at 32 and
-# 48 ms with a runaway overlap. The densities stay the plant's.
+# below a radius. Time step 20 % of the Rayleigh step: a light glume sphere pressed between
+# two hard parts at overlaps of half to one radius is unstable above 29-35 % (the
+# contact's own stable step, docs/threshing.md "Time step"); at 35 % the workstation run
+# stopped at 32 and 48 ms with a runaway overlap, at 20 % it runs to the end. The densities stay the plant's.
 materials:
   - {name: glume, poisson_ratio: 0.3, shear_modulus_pa: 1.0e8}
   - {name: grain, poisson_ratio: 0.3, shear_modulus_pa: 1.0e8}

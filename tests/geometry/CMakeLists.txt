@@ -7,4 +7,4 @@ add_executable(geometry_tests
   test_mesh_grid.cpp
   test_sphere_fill.cpp)
 target_link_libraries(geometry_tests PRIVATE flail_core GTest::gtest_main flail_warnings)
-gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
