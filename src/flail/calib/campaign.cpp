@@ -1,4 +1,5 @@
 #include "flail/calib/campaign.hpp"
+#include "flail/calib/text_util.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -135,10 +136,6 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
 }
 
 std::string pair_name(const std::string& a, const std::string& b) { return a + "-" + b; }
-
-bool same_pair(const InteractionSpec& i, const std::string& a, const std::string& b) {
-  return (i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a);
-}
 
 void read_design(const YamlMap& m, Campaign& c) {
   DesignSpec& d = c.design;

@@ -1,4 +1,5 @@
 #include "flail/calib/runner.hpp"
+#include "flail/calib/text_util.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -25,13 +26,6 @@ namespace fs = std::filesystem;
 namespace flail::calib {
 
 namespace {
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 

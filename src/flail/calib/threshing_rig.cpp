@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "flail/calib/text_util.hpp"
 #include "flail/app/run_command.hpp"
 #include "flail/calib/rigs.hpp"
 #include "flail/core/error.hpp"
@@ -25,17 +26,6 @@ namespace fs = std::filesystem;
 namespace flail::calib {
 
 namespace {
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool same_pair(const InteractionSpec& i, const std::string& a, const std::string& b) {
-  return (i.material_a == a && i.material_b == b) || (i.material_a == b && i.material_b == a);
-}
 
 double percent(double part, double whole) { return whole > 0 ? 100.0 * part / whole : std::nan(""); }
 
