@@ -301,6 +301,66 @@ TEST(ThreshingAnalysis, LogFitInvertsARateLinearInLogStrengthAndTheSweepKeepsIts
   EXPECT_NE(bracket.note.find("between seam_strength_pa = 1000 and 1e+05"), std::string::npos) << bracket.note;
 }
 
+TEST(ThreshingAnalysis, LogisticFitInvertsARateLogisticInLogStrengthAndReportsIt) {
+  // rate = 100 / (1 + exp(-(log10 s - 4.9) / 0.12)): the fraction of grains whose peak seam
+  // stress stays below s when log10 of that stress is logistic. The logistic fit in log10 s
+  // recovers it and inverts 8.25 % exactly: s = 10^(4.9 + 0.12 ln(8.25 / 91.75)); a quadratic
+  // in log10 s over the same points is off.
+  const Campaign c = read_here(campaign_text({{"levels: [0, 1.0e6, 2.0e6, 3.0e6]", "levels: [3.0e4, 4.5e4, 6.5e4, 1.0e5, 1.5e5, 2.2e5]"},
+                                              {"fit_degree: 2, fit_scale: linear", "fit_model: logistic, fit_scale: log"}}));
+  EXPECT_EQ(c.analysis.fit_model, "logistic");
+  EXPECT_EQ(c.analysis.fit_lower, 0.0);
+  EXPECT_EQ(c.analysis.fit_upper, 100.0);
+  std::vector<RunRecord> design;
+  for (std::size_t i = 0; i < c.design.points.size(); ++i) {
+    const double s = c.design.points[i].actual[0];
+    design.push_back(record(i, s, 100.0 / (1.0 + std::exp(-(std::log10(s) - 4.9) / 0.12))));
+  }
+  const CampaignAnalysis a = analyse(c, design);
+  EXPECT_EQ(a.method, "logistic_fit");
+  ASSERT_TRUE(a.logistic);
+  ASSERT_EQ(a.calibrated.size(), 1u) << a.note;
+  const double expected = 4.9 + 0.12 * std::log(8.25 / 91.75);
+  EXPECT_NEAR(std::log10(a.calibrated[0]), expected, 1e-7);
+  EXPECT_NEAR(a.logistic->midpoint, 4.9, 1e-7);
+  Campaign quadratic = c;
+  quadratic.analysis.fit_model = "polynomial";
+  quadratic.analysis.fit_degree = 2;
+  const CampaignAnalysis q = analyse(quadratic, design);
+  ASSERT_EQ(q.calibrated.size(), 1u) << q.note;
+  EXPECT_GT(std::abs(std::log10(q.calibrated[0]) - expected), 0.01);
+
+  // The report states the curve, its midpoint in Pa and the inverse; report.json holds them.
+  const fs::path dir = scratch("logistic-report");
+  fs::create_directories(dir);
+  write_report(c, a, design, {}, dir);
+  std::ifstream md(dir / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("logistic curve"), std::string::npos) << text;
+  EXPECT_NE(text.find(fmt::format("{:.5g}", a.calibrated[0])), std::string::npos) << text;
+  std::ifstream js(dir / "report.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  EXPECT_EQ(j["fit"]["model"], "logistic");
+  EXPECT_NEAR(j["fit"]["width"].get<double>(), 0.12, 1e-7);
+  EXPECT_NEAR(std::log10(j["calibrated"][0].get<double>()), expected, 1e-7);
+
+  // A step between two levels determines no curve: nothing calibrated, the note says where.
+  const CampaignAnalysis step = analyse(c, {record(0, 3.0e4, 0.0), record(1, 4.5e4, 0.0), record(2, 6.5e4, 100.0), record(3, 1.0e5, 100.0),
+                                            record(4, 1.5e5, 100.0), record(5, 2.2e5, 100.0)});
+  EXPECT_TRUE(step.calibrated.empty());
+  EXPECT_FALSE(step.logistic);
+  EXPECT_NE(step.note.find("steps between seam_strength_pa = 45000 and 65000"), std::string::npos) << step.note;
+  EXPECT_NE(step.note.find("put levels between them"), std::string::npos) << step.note;
+
+  // Wrong use is refused where it is written.
+  std::string m = error_of(campaign_text({{"fit_degree: 2, fit_scale: linear", "fit_model: logistic, fit_bounds: [100, 0]"}}));
+  EXPECT_NE(m.find("analysis.fit_bounds"), std::string::npos) << m;
+  m = error_of(campaign_text({{"fit_degree: 2, fit_scale: linear", "fit_bounds: [0, 100]"}}));
+  EXPECT_NE(m.find("fit_model: logistic"), std::string::npos) << m;
+  m = error_of(campaign_text({{"fit_degree: 2, fit_scale: linear", "fit_model: sigmoid"}}));
+  EXPECT_NE(m.find("analysis.fit_model"), std::string::npos) << m;
+}
+
 TEST(CiThreshingCampaign, CalibratesWhereTheFitCrossesTheTargetAndSweepsTheDrumSpeed) {
   const Campaign c = read_campaign_file(ci_campaign);
   const fs::path dir = scratch("ci");

@@ -4,6 +4,7 @@ add_executable(flail_doe_tests
   test_support.hpp
   test_csv.cpp
   test_regression.cpp
+  test_logistic.cpp
   test_rsm.cpp
   test_design.cpp
   test_optimise.cpp

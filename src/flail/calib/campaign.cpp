@@ -371,6 +371,16 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
     for (const auto& p : c.design.points)
       if (!(p.actual[0] > 0.0)) an.fail("fit_scale", fmt::format("log needs levels > 0; point {} is {}", p.label, p.actual[0]));
   }
+  c.analysis.fit_model = an.choice("fit_model", c.analysis.fit_model, {"polynomial", "logistic"});
+  if (an.has("fit_bounds")) {
+    const std::vector<double> b = an.list_of_numbers("fit_bounds", Range{});
+    if (b.size() != 2 || !(b[1] > b[0])) an.fail("fit_bounds", "expected [lower, upper] with upper > lower (the logistic's asymptotes)");
+    if (c.analysis.fit_model != "logistic") an.fail("fit_bounds", "applies to fit_model: logistic");
+    c.analysis.fit_lower = b[0];
+    c.analysis.fit_upper = b[1];
+  }
+  if (c.analysis.fit_model == "logistic" && (c.design.type != "levels" || c.factors.size() != 1))
+    an.fail("fit_model", "logistic applies to a single-factor levels sweep");
   c.analysis.rsm_response = an.choice("rsm_response", c.analysis.rsm_response, {"relative_error_pct", "mean"});
   c.analysis.goal = an.choice("goal", c.analysis.goal, {"minimise", "target"});
   c.analysis.region = an.choice("region", c.analysis.region, {"sphere", "cube"});

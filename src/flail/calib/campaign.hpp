@@ -44,7 +44,9 @@ struct DesignSpec {
 
 struct AnalysisSpec {
   int fit_degree = 2;                  // levels: polynomial degree of the mean response
-  std::string fit_scale = "linear";    // levels: linear | log (the polynomial in log10 of the factor)
+  std::string fit_scale = "linear";    // levels: linear | log (the fit in log10 of the factor)
+  std::string fit_model = "polynomial";  // levels: polynomial (degree fit_degree) | logistic (between fit_bounds)
+  double fit_lower = 0.0, fit_upper = 100.0;  // logistic: the asymptotes (a rate in %: 0 and 100)
   std::string rsm_response = "relative_error_pct";  // ccd: relative_error_pct | mean
   std::string goal = "minimise";       // ccd: minimise | target
   std::string region = "sphere";       // ccd optimum: sphere (radius alpha) | cube (radius 1)

@@ -34,23 +34,52 @@ double relative_error_pct(double value, double target) { return 100.0 * std::abs
 // The fit's abscissa: the factor, or its log10 (analysis.fit_scale: log).
 double fit_x(const Campaign& c, double actual) { return c.analysis.fit_scale == "log" ? std::log10(actual) : actual; }
 double from_fit_x(const Campaign& c, double x) { return c.analysis.fit_scale == "log" ? std::pow(10.0, x) : x; }
+double x_range_min(const std::vector<double>& x) { return *std::min_element(x.begin(), x.end()); }
+double x_range_max(const std::vector<double>& x) { return *std::max_element(x.begin(), x.end()); }
 
 void fit_levels(const Campaign& c, CampaignAnalysis& a) {
   std::vector<double> x, y;
   for (const auto& p : a.points)
     if (p.n > 0) x.push_back(fit_x(c, p.actual[0])), y.push_back(p.mean);
-  const int degree = std::min<int>(c.analysis.fit_degree, static_cast<int>(x.size()) - 2);
-  if (degree < 1) {
-    a.note = "too few points with a response to fit";
-    return;
+  const bool logistic = c.analysis.fit_model == "logistic";
+  std::vector<double> roots;  // in the fit's abscissa
+  std::string model;
+  if (logistic) {
+    // A step between two levels (every mean on an asymptote) fixes no curve: say where it is,
+    // in the factor's units.
+    const double lo = c.analysis.fit_lower, hi = c.analysis.fit_upper, eps = 1e-9 * (hi - lo);
+    if (!x.empty() && std::none_of(y.begin(), y.end(), [&](double v) { return v > lo + eps && v < hi - eps; })) {
+      std::vector<std::pair<double, double>> sorted;
+      for (const auto& p : a.points)
+        if (p.n > 0) sorted.emplace_back(p.actual[0], p.mean);
+      std::sort(sorted.begin(), sorted.end());
+      std::string between;
+      for (std::size_t i = 0; i + 1 < sorted.size() && between.empty(); ++i)
+        if (sorted[i].second != sorted[i + 1].second)
+          between = fmt::format(" between {} = {} and {}", c.factors[0].name, g(sorted[i].first, 5), g(sorted[i + 1].first, 5));
+      a.note = fmt::format("no point mean lies strictly between the logistic's asymptotes {} and {}: the response steps{} and "
+                           "the curve's midpoint and width are not determined; put levels between them",
+                           g(lo), g(hi), between);
+      return;
+    }
+    a.logistic = doe::fit_logistic(x, y, c.analysis.fit_lower, c.analysis.fit_upper);
+    roots = doe::inverse(*a.logistic, c.target);
+    model = "logistic";
+  } else {
+    const int degree = std::min<int>(c.analysis.fit_degree, static_cast<int>(x.size()) - 2);
+    if (degree < 1) {
+      a.note = "too few points with a response to fit";
+      return;
+    }
+    a.fit = doe::fit_polynomial(x, y, degree);
+    roots = doe::inverse(*a.fit, c.target);
+    model = fmt::format("fit of degree {}", degree);
   }
-  a.fit = doe::fit_polynomial(x, y, degree);
-  const std::vector<double> roots = doe::inverse(*a.fit, c.target);  // in the fit's abscissa
   for (double u : roots) a.inverse_solutions.push_back(from_fit_x(c, u));
   if (a.inverse_solutions.empty()) {
     const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
     // The point means may still cross the target between two neighbouring levels: the
-    // polynomial does not follow the curve there; sweep between them rather than wider.
+    // fit does not follow the curve there; sweep between them rather than wider.
     std::vector<std::pair<double, double>> sorted;
     for (const auto& p : a.points)
       if (p.n > 0) sorted.emplace_back(p.actual[0], p.mean);
@@ -62,16 +91,16 @@ void fit_levels(const Campaign& c, CampaignAnalysis& a) {
     a.note = between.empty()
                  ? fmt::format("the target {} is not reached by the fit inside the swept range (responses {} to {}); widen the levels",
                                g(c.target), g(*lo), g(*hi))
-                 : fmt::format("the target {} is not reached by the fit of degree {} inside the swept range, although the point means "
-                               "cross it between {} = {}: the polynomial does not follow the curve; put the levels there (or add levels)",
-                               g(c.target), degree, c.factors[0].name, between);
+                 : fmt::format("the target {} is not reached by the {} inside the swept range, although the point means "
+                               "cross it between {} = {}: the curve does not follow the points; put the levels there (or add levels)",
+                               g(c.target), model, c.factors[0].name, between);
     if (c.rig.rig == "threshing" && *lo >= 100.0)
       a.note += " (a non-threshing rate of 100 % at every level can also mean that no seam was loaded: the plants may not have "
                 "reached the drum's teeth in the simulated time, settings.duration_s; see the runs' own report.md)";
     return;
   }
-  // Several roots: the one nearest the middle of the sweep.
-  const double mid = 0.5 * (a.fit->x_min + a.fit->x_max);
+  // Several roots (a polynomial): the one nearest the middle of the sweep.
+  const double mid = 0.5 * (x_range_min(x) + x_range_max(x));
   const double best = *std::min_element(roots.begin(), roots.end(), [&](double p, double q) { return std::abs(p - mid) < std::abs(q - mid); });
   a.calibrated = {from_fit_x(c, best)};
 }
@@ -124,11 +153,12 @@ CampaignAnalysis analyse(const Campaign& c, const std::vector<RunRecord>& design
   // A fit that cannot be made (too few points with a response, a singular design after
   // failed runs) is reported, not an error: the runs are done and stay.
   if (type == "levels" || (type == "points" && c.factors.size() == 1 && a.points.size() >= 3)) {
-    a.method = "polynomial_fit";
+    a.method = c.analysis.fit_model == "logistic" ? "logistic_fit" : "polynomial_fit";
     try {
       fit_levels(c, a);
-    } catch (const InputError& e) {
+    } catch (const std::runtime_error& e) {  // InputError, doe::InputError: too few or singular points
       a.fit.reset();
+      a.logistic.reset();
       a.calibrated.clear();
       a.note = fmt::format("no fit: {}", e.what());
     }
@@ -136,7 +166,7 @@ CampaignAnalysis analyse(const Campaign& c, const std::vector<RunRecord>& design
     a.method = "response_surface";
     try {
       fit_surface(c, a);
-    } catch (const InputError& e) {
+    } catch (const std::runtime_error& e) {  // InputError, doe::InputError
       a.rsm.reset();
       a.calibrated.clear();
       a.note = fmt::format("no response surface: {}", e.what());
@@ -275,7 +305,7 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
                       a.fit->degree, x_name, eq, g(a.fit->r2, 5), g(a.fit->adj_r2, 5));
     md += fmt::format("Solutions of fit = target ({}) in the swept range: {}.\n\n", g(c.target),
                       a.inverse_solutions.empty() ? std::string("none") : join_g(a.inverse_solutions));
-    j["fit"] = {{"degree", a.fit->degree}, {"scale", c.analysis.fit_scale}, {"coefficients", a.fit->coefficients}, {"r2", a.fit->r2},
+    j["fit"] = {{"model", "polynomial"}, {"degree", a.fit->degree}, {"scale", c.analysis.fit_scale}, {"coefficients", a.fit->coefficients}, {"r2", a.fit->r2},
                 {"adj_r2", a.fit->adj_r2}, {"inverse_solutions", a.inverse_solutions}};
     std::vector<double> x, y;
     for (const auto& p : a.points)
@@ -294,6 +324,24 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
                         inv.empty() ? std::string("none in range") : join_g(inv));
       if (sp.written) md += "![the study's table, fitted the same way](figures/study_fit.png)\n\n";
     }
+  } else if (a.method == "logistic_fit" && a.logistic) {
+    const auto& f = *a.logistic;
+    const bool log = c.analysis.fit_scale == "log";
+    const std::string x_name = log ? fmt::format("log10({})", c.factors[0].name) : c.factors[0].name;
+    md += fmt::format("Least-squares logistic curve through the point means (x = `{}`), between the fixed asymptotes {} and {}:\n\n"
+                      "    {} = {} + {} / (1 + exp(−(x − {:.6g}) / {:.5g}))\n\n"
+                      "R² = {} over {} points; the curve is halfway ({}) at {} = {}. ",
+                      x_name, g(f.lower), g(f.upper), c.response, g(f.lower), g(f.upper - f.lower), f.midpoint, f.width, g(f.r2, 5), f.n,
+                      g(0.5 * (f.lower + f.upper)), c.factors[0].name, g(from_fit_x(c, f.midpoint), 5));
+    md += fmt::format("Solution of fit = target ({}) in the swept range: {}.\n\n", g(c.target),
+                      a.inverse_solutions.empty() ? std::string("none") : join_g(a.inverse_solutions));
+    j["fit"] = {{"model", "logistic"}, {"scale", c.analysis.fit_scale}, {"lower", f.lower}, {"upper", f.upper}, {"midpoint", f.midpoint},
+                {"width", f.width}, {"r2", f.r2}, {"residual_ss", f.residual_ss}, {"inverse_solutions", a.inverse_solutions}};
+    std::vector<double> x, y;
+    for (const auto& p : a.points)
+      if (p.n > 0) x.push_back(fit_x(c, p.actual[0])), y.push_back(p.mean);
+    const auto plot = doe::plot_logistic_fit(f, x, y, c.target, x_name, c.response, figures / "fit.png");
+    md += plot.written ? "![fitted curve, point means and target](figures/fit.png)\n\n" : fmt::format("(figure skipped: {})\n\n", plot.message);
   } else if (a.method == "response_surface" && a.rsm) {
     const auto& m = a.rsm->model;
     md += fmt::format("Quadratic response surface in coded units, fitted to the point {} ({} points):\n\n    Y = {:.4g}",

@@ -35,9 +35,10 @@ struct SweepPoint {
 };
 
 struct CampaignAnalysis {
-  std::string method;  // polynomial_fit | steepest_ascent | response_surface | best_point
+  std::string method;  // polynomial_fit | logistic_fit | steepest_ascent | response_surface | best_point
   std::vector<PointSummary> points;
   std::optional<doe::PolynomialFit> fit;
+  std::optional<doe::LogisticFit> logistic;  // analysis.fit_model: logistic
   std::vector<double> inverse_solutions;
   std::optional<doe::RsmFit> rsm;
   std::vector<double> rsm_response;  // per point: what the surface was fitted to

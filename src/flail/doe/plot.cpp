@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 
@@ -82,29 +83,25 @@ PlotOutcome plot_with_gnuplot(const std::string& script, const std::string& data
   return run_gnuplot(script, data, png);
 }
 
-PlotOutcome plot_polynomial_fit(const PolynomialFit& fit, std::span<const double> x,
-                                std::span<const double> y, std::optional<double> target,
-                                const std::string& x_label, const std::string& y_label,
-                                const std::filesystem::path& png) {
+namespace {
+
+// Points, a fitted curve over [x_min, x_max], the target line and the inverse solutions.
+PlotOutcome plot_fitted_curve(const std::function<double(double)>& curve, double x_min, double x_max,
+                              std::span<const double> x, std::span<const double> y, std::optional<double> target,
+                              const std::vector<double>& roots, const std::string& title, const std::string& x_label,
+                              const std::string& y_label, const std::filesystem::path& png) {
   std::ostringstream data;
   data.precision(17);
   for (std::size_t i = 0; i < x.size(); ++i) data << x[i] << ' ' << y[i] << '\n';
   data << "\n\n";  // index 1: the curve
   for (int i = 0; i <= 200; ++i) {
-    const double xi = fit.x_min + (fit.x_max - fit.x_min) * i / 200.0;
-    data << xi << ' ' << fit(xi) << '\n';
-  }
-  std::string eq;
-  for (std::size_t j = fit.coefficients.size(); j-- > 0;) {
-    const double c = fit.coefficients[j];
-    eq += fmt::format("{}{:.5g}", eq.empty() ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + "), std::abs(c));
-    if (j >= 1) eq += "x";
-    if (j >= 2) eq += fmt::format("^{}", j);
+    const double xi = x_min + (x_max - x_min) * i / 200.0;
+    data << xi << ' ' << curve(xi) << '\n';
   }
   std::ostringstream s;
   s.precision(17);
   s << "set xlabel " << gp_quote(x_label) << " noenhanced\nset ylabel " << gp_quote(y_label) << " noenhanced\n"
-    << "set title " << gp_quote(fmt::format("y = {}   (R^2 = {:.4f})", eq, fit.r2)) << " noenhanced\n"
+    << "set title " << gp_quote(title) << " noenhanced\n"
     << "set key top left\nset grid\n";
   std::string plots = "plot 'data.dat' index 0 with points pt 7 ps 1.5 title 'data', "
                       "'data.dat' index 1 with lines lw 2 title 'fit'";
@@ -112,12 +109,41 @@ PlotOutcome plot_polynomial_fit(const PolynomialFit& fit, std::span<const double
     s << "target = " << *target << "\n";
     plots += ", target with lines dt 2 lw 1.5 title " +
              gp_quote(fmt::format("target {:.6g}", *target));
-    for (const double r : inverse(fit, *target))
+    for (const double r : roots)
       s << "set arrow from " << r << ", graph 0 to " << r << ", target nohead dt 3\n"
         << "set label " << gp_quote(fmt::format("{:.4g}", r)) << " at " << r << ", graph 0.04 offset 0.5,0\n";
   }
   s << plots << "\n";
   return run_gnuplot(s.str(), data.str(), png);
+}
+
+}  // namespace
+
+PlotOutcome plot_polynomial_fit(const PolynomialFit& fit, std::span<const double> x,
+                                std::span<const double> y, std::optional<double> target,
+                                const std::string& x_label, const std::string& y_label,
+                                const std::filesystem::path& png) {
+  std::string eq;
+  for (std::size_t j = fit.coefficients.size(); j-- > 0;) {
+    const double c = fit.coefficients[j];
+    eq += fmt::format("{}{:.5g}", eq.empty() ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + "), std::abs(c));
+    if (j >= 1) eq += "x";
+    if (j >= 2) eq += fmt::format("^{}", j);
+  }
+  return plot_fitted_curve([&](double v) { return fit(v); }, fit.x_min, fit.x_max, x, y, target,
+                           target ? inverse(fit, *target) : std::vector<double>{},
+                           fmt::format("y = {}   (R^2 = {:.4f})", eq, fit.r2), x_label, y_label, png);
+}
+
+PlotOutcome plot_logistic_fit(const LogisticFit& fit, std::span<const double> x,
+                              std::span<const double> y, std::optional<double> target,
+                              const std::string& x_label, const std::string& y_label,
+                              const std::filesystem::path& png) {
+  return plot_fitted_curve([&](double v) { return fit(v); }, fit.x_min, fit.x_max, x, y, target,
+                           target ? inverse(fit, *target) : std::vector<double>{},
+                           fmt::format("y = {:.4g} + {:.4g} / (1 + exp(-(x - {:.5g}) / {:.4g}))   (R^2 = {:.4f})", fit.lower,
+                                       fit.upper - fit.lower, fit.midpoint, fit.width, fit.r2),
+                           x_label, y_label, png);
 }
 
 std::vector<PlotOutcome> plot_contour_slices(const ResponseSurface& model,

@@ -34,6 +34,12 @@ struct PlotOutcome {
                                               const std::string& x_label, const std::string& y_label,
                                               const std::filesystem::path& png);
 
+/// The same for a logistic fit (the curve between its asymptotes over the swept range).
+[[nodiscard]] PlotOutcome plot_logistic_fit(const LogisticFit& fit, std::span<const double> x,
+                                            std::span<const double> y, std::optional<double> target,
+                                            const std::string& x_label, const std::string& y_label,
+                                            const std::filesystem::path& png);
+
 /// One contour map per pair of factors (the other factors held at coded 0), over
 /// [-radius, radius]^2 in coded units; files <dir>/contour_<A><B>.png.
 [[nodiscard]] std::vector<PlotOutcome> plot_contour_slices(

@@ -155,3 +155,137 @@ double relative_error(double value, double reference) {
 }
 
 }  // namespace flail::doe
+
+namespace flail::doe {
+
+double LogisticFit::operator()(double x) const {
+  return lower + (upper - lower) / (1.0 + std::exp(-(x - midpoint) / width));
+}
+
+namespace {
+
+double logistic_ss(std::span<const double> x, std::span<const double> y, const LogisticFit& f) {
+  double ss = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) ss += (y[i] - f(x[i])) * (y[i] - f(x[i]));
+  return ss;
+}
+
+// Levenberg-Marquardt over (midpoint, width) from a start; returns the fit it ends at.
+LogisticFit levenberg_marquardt(std::span<const double> x, std::span<const double> y, LogisticFit f) {
+  double ss = logistic_ss(x, y, f), lambda = 1e-3;
+  const double span = f.x_max - f.x_min;
+  for (int it = 0; it < 500; ++it) {
+    Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d jtr = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double z = (x[i] - f.midpoint) / f.width;
+      const double s = 1.0 / (1.0 + std::exp(-z));
+      const double ds = (f.upper - f.lower) * s * (1.0 - s);
+      const Eigen::Vector2d jac(-ds / f.width, -ds * z / f.width);  // d y / d(midpoint, width)
+      jtj += jac * jac.transpose();
+      jtr += jac * (y[i] - f(x[i]));
+    }
+    bool improved = false;
+    while (lambda < 1e12) {
+      Eigen::Matrix2d a = jtj;
+      a.diagonal() *= 1.0 + lambda;
+      a.diagonal().array() += 1e-300;
+      const Eigen::Vector2d step = a.ldlt().solve(jtr);
+      LogisticFit g = f;
+      g.midpoint += step[0];
+      g.width += step[1];
+      // Keep the sign of the width (the direction of the curve) and a width above 1e-9 spans.
+      if (g.width * f.width > 0.0 && std::abs(g.width) > 1e-9 * span && std::isfinite(g.midpoint)) {
+        const double gs = logistic_ss(x, y, g);
+        if (gs < ss) {
+          const double gain = ss - gs;
+          f = g;
+          ss = gs;
+          lambda = std::max(lambda / 10.0, 1e-12);
+          improved = gain > 1e-15 * (ss + 1e-300);
+          break;
+        }
+      }
+      lambda *= 10.0;
+    }
+    if (!improved) break;
+  }
+  f.residual_ss = ss;
+  return f;
+}
+
+}  // namespace
+
+LogisticFit fit_logistic(std::span<const double> x, std::span<const double> y, double lower, double upper) {
+  if (x.size() != y.size()) throw InputError("x and y have different lengths");
+  if (!(upper > lower)) throw InputError("logistic fit: the upper asymptote must be above the lower one");
+  if (x.size() < 3) throw InputError("too few points for a logistic fit: " + std::to_string(x.size()) + " (at least 3)");
+  std::vector<std::pair<double, double>> pts;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw InputError("logistic fit: a point is not finite");
+    if (y[i] < lower || y[i] > upper)
+      throw InputError("logistic fit: y = " + std::to_string(y[i]) + " lies outside the asymptotes [" + std::to_string(lower) + ", " +
+                       std::to_string(upper) + "]");
+    pts.emplace_back(x[i], y[i]);
+  }
+  std::sort(pts.begin(), pts.end());
+  LogisticFit f;
+  f.lower = lower;
+  f.upper = upper;
+  f.n = x.size();
+  f.x_min = pts.front().first;
+  f.x_max = pts.back().first;
+  const double eps = 1e-9 * (upper - lower);
+  const bool inside = std::any_of(pts.begin(), pts.end(), [&](const auto& p) { return p.second > lower + eps && p.second < upper - eps; });
+  if (!inside) {
+    std::string between;
+    for (std::size_t i = 0; i + 1 < pts.size() && between.empty(); ++i)
+      if (pts[i].second != pts[i + 1].second)
+        between = " (it steps between x = " + std::to_string(pts[i].first) + " and x = " + std::to_string(pts[i + 1].first) +
+                  ": put levels between them)";
+    throw InputError("logistic fit: no point lies strictly between the asymptotes, the curve's midpoint and width are not "
+                     "determined" + between);
+  }
+  if (!(f.x_max > f.x_min)) throw InputError("logistic fit: all points have the same x");
+  // Direction from the ends; the midpoint where the sorted points cross halfway.
+  const double half = 0.5 * (lower + upper);
+  const double sign = pts.back().second >= pts.front().second ? 1.0 : -1.0;
+  double mid = 0.5 * (f.x_min + f.x_max);
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double a = pts[i].second - half, b = pts[i + 1].second - half;
+    if (a == 0.0) {
+      mid = pts[i].first;
+      break;
+    }
+    if (a * b < 0.0) {
+      mid = pts[i].first + (pts[i + 1].first - pts[i].first) * a / (a - b);
+      break;
+    }
+  }
+  const double span = f.x_max - f.x_min;
+  LogisticFit best;
+  best.residual_ss = std::numeric_limits<double>::infinity();
+  for (double w : {0.01, 0.03, 0.1, 0.3, 1.0}) {
+    LogisticFit start = f;
+    start.midpoint = mid;
+    start.width = sign * w * span;
+    const LogisticFit r = levenberg_marquardt(x, y, start);
+    if (r.residual_ss < best.residual_ss) best = r;
+  }
+  double mean = 0.0;
+  for (double v : y) mean += v;
+  mean /= static_cast<double>(y.size());
+  best.total_ss = 0.0;
+  for (double v : y) best.total_ss += (v - mean) * (v - mean);
+  best.r2 = best.total_ss > 0.0 ? 1.0 - best.residual_ss / best.total_ss : 1.0;
+  return best;
+}
+
+std::vector<double> inverse(const LogisticFit& fit, double target) {
+  if (!(target > fit.lower && target < fit.upper)) return {};
+  const double x = fit.midpoint + fit.width * std::log((target - fit.lower) / (fit.upper - target));
+  if (x < fit.x_min || x > fit.x_max) return {};
+  return {x};
+}
+
+}  // namespace flail::doe

@@ -42,3 +42,33 @@ struct PolynomialFit {
 [[nodiscard]] double relative_error(double value, double reference);
 
 }  // namespace flail::doe
+
+namespace flail::doe {
+
+/// A dose-response curve between two fixed asymptotes:
+///   y = lower + (upper - lower) / (1 + exp(-(x - midpoint) / width)),
+/// rising for width > 0, falling for width < 0. Fitted to a rate that goes from one bound to
+/// the other over the factor (e.g. a non-threshing rate in % over log10 of a bond strength:
+/// the fraction of grains whose peak seam stress stays below the strength).
+struct LogisticFit {
+  double lower = 0.0, upper = 100.0;  ///< asymptotes (fixed, not fitted)
+  double midpoint = 0.0;              ///< x where y is halfway between the asymptotes
+  double width = 1.0;                 ///< x span from the midpoint to 73 % of the way (e-fold of the odds)
+  std::size_t n = 0;
+  double residual_ss = 0.0, total_ss = 0.0, r2 = 0.0;
+  double x_min = 0.0, x_max = 0.0;    ///< swept range of the factor
+  [[nodiscard]] double operator()(double x) const;
+};
+
+/// Least squares over midpoint and width (Levenberg-Marquardt from several starting widths,
+/// the best kept). Throws InputError with fewer than 3 points, y outside [lower, upper], or
+/// no point strictly between the asymptotes (a step between two levels: the midpoint is then
+/// anywhere between them and the width 0; the message names the two levels).
+[[nodiscard]] LogisticFit fit_logistic(std::span<const double> x, std::span<const double> y,
+                                       double lower, double upper);
+
+/// x in [x_min, x_max] where the curve equals target (none outside the range or when the
+/// target is not strictly between the asymptotes).
+[[nodiscard]] std::vector<double> inverse(const LogisticFit& fit, double target);
+
+}  // namespace flail::doe
