@@ -20,6 +20,7 @@ materials:
   - {name: grain, poisson_ratio: 0.3, shear_modulus_pa: 1.0e8}
 threshing:
   material: steel                     # Q235 (the plant's steel)
+  track_interval_s: 0.0002            # velocity traces (tracked.csv) 10 times per output
   drum: {tip_diameter_m: 0.576, length_m: 1.28, speed_rpm: 600, tooth_columns: 6, teeth_per_column: 10,
          tooth_height_m: 0.05, tooth_width_m: 0.04, tooth_thickness_m: 0.006, tooth_axial_spacing_m: 0.12,
          tooth_column_stagger_m: 0.06}

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -253,10 +254,27 @@ TEST(ThreshingRun, CiScenarioEndToEndWithEveryReportSection) {
   if (std::system("gnuplot --version > /dev/null 2>&1") == 0) {
     for (const char* f : {"non_threshing.png", "drum_torque_power.png", "velocity_traces.png", "grain_bins.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
-  // Traces: one row per tracked object per output.
+  // Traces: one row per tracked object every threshing.track_interval_s (0.25 ms, a quarter of
+  // the output interval): 4 samples per output interval over 4 ms, and at t = 0 and at the end
+  // (the last step, a little after the last whole interval: 6 outputs), the outputs among them.
   const std::string traces = read_text(dir / "tracked.csv");
   EXPECT_NE(traces.find("grain 5 of plant 0"), std::string::npos);
   EXPECT_NE(traces.find("glume 5 half 1 of plant 0"), std::string::npos);
+  auto times_of = [&](const std::string& file) {
+    std::set<std::string> times;
+    std::istringstream in(read_text(dir / file));
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) times.insert(line.substr(0, line.find(',')));
+    return times;
+  };
+  const std::set<std::string> trace_times = times_of("tracked.csv"), output_times = times_of("threshing.csv");
+  EXPECT_EQ(trace_times.size(), 18u);
+  EXPECT_EQ(output_times.size(), 6u);
+  for (const auto& when : output_times) EXPECT_TRUE(trace_times.count(when)) << when;
+  std::size_t rows = 0;
+  for (char ch : traces) rows += ch == '\n' ? 1 : 0;
+  EXPECT_EQ(rows, 1 + 18 * 7u);  // header, 7 tracked objects at each sample
   fs::remove_all(dir);
 }
 

@@ -1,5 +1,6 @@
 #include "flail/app/run_command.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <chrono>
@@ -145,8 +146,7 @@ class RunWriter {
     if (monitor_) {
       threshing_ << monitor_->series_row(monitor_->measure(sim));
       threshing_.flush();
-      traces_ << monitor_->traces_rows(sim);
-      traces_.flush();
+      record_tracks(sim);
     }
     if (sim.scenario().write_vtk && sim.uses_bonds()) write_bond_vtk(sim, frames_.size());
     if (sim.scenario().write_vtk) {
@@ -167,6 +167,14 @@ class RunWriter {
       io::write_pvd(path("particles.pvd"), frames_, parts_);
     }
     ++records_;
+  }
+
+  // A row of tracked.csv per tracked object (at every output, and every
+  // threshing.track_interval_s between them).
+  void record_tracks(const Simulation& sim) {
+    if (!monitor_) return;
+    traces_ << monitor_->traces_rows(sim);
+    traces_.flush();
   }
 
   // Atomic checkpoint: state and the output positions it corresponds to.
@@ -316,6 +324,21 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   const double dt = sim.time_step();
   const auto total_steps = static_cast<std::uint64_t>(std::ceil(scenario.duration / dt - 1e-9));
   const auto steps_per_output = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(scenario.output_interval / dt)));
+  // Velocity traces may be sampled finer than the outputs (threshing.track_interval_s): a
+  // whole number k of samples per output interval, at steps floor(j S / k) into each interval
+  // of S steps, so the outputs are samples too. next_sample: the first sample after a step.
+  const double track_interval = scenario.threshing.enabled ? scenario.threshing.track_interval : 0.0;
+  const std::uint64_t samples_per_output =
+      track_interval > 0.0 && track_interval < scenario.output_interval
+          ? std::min<std::uint64_t>(steps_per_output, std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(scenario.output_interval / track_interval))))
+          : 1;
+  auto next_sample = [&](std::uint64_t step) {
+    const std::uint64_t base = step - step % steps_per_output, r = step % steps_per_output;
+    for (std::uint64_t j = r * samples_per_output / steps_per_output + 1;; ++j) {
+      const std::uint64_t offset = j * steps_per_output / samples_per_output;
+      if (offset > r) return base + offset;
+    }
+  };
   const std::uint64_t first_step = sim.step_count();
   const std::uint64_t stop_at = options.stop_after_steps > 0 ? std::min(total_steps, options.stop_after_steps) : total_steps;
   if (!options.quiet) {
@@ -337,7 +360,8 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
                                     : fmt::format("bonds form at t = {:.4g} s", scenario.bonds.formation_time),
                  100.0 * dt / sim.bond_time_step());
     }
-    fmt::print("  steps                {} to t = {:.4g} s, output every {} steps\n", total_steps, scenario.duration, steps_per_output);
+    fmt::print("  steps                {} to t = {:.4g} s, output every {} steps{}\n", total_steps, scenario.duration, steps_per_output,
+               samples_per_output > 1 ? fmt::format(", velocity traces {} times per output", samples_per_output) : "");
     for (const auto& m : sim.meshes()) {
       const auto& r = m.report;
       fmt::print("  mesh '{}'{} {} triangles, {}, area {:.4g} m^2{}\n", m.name, std::string(m.name.size() < 12 ? 12 - m.name.size() : 0, ' '),
@@ -370,7 +394,7 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   try {
     if (!setup.resumed) writer.record(sim);
     while (sim.step_count() < stop_at) {
-      const std::uint64_t chunk = std::min(steps_per_output - sim.step_count() % steps_per_output, stop_at - sim.step_count());
+      const std::uint64_t chunk = std::min(next_sample(sim.step_count()), stop_at) - sim.step_count();
       for (std::uint64_t s = 0; s < chunk; ++s) {
         sim.step();
         if (!options.quiet && (s & 63) == 0) progress.update(sim.time(), sim.statistics().contacts);
@@ -393,7 +417,11 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
         }
       }
       const bool at_output = sim.step_count() % steps_per_output == 0 || sim.step_count() == total_steps;
-      if (at_output) writer.record(sim);
+      if (at_output) {
+        writer.record(sim);
+      } else if (next_sample(sim.step_count() - 1) == sim.step_count()) {
+        writer.record_tracks(sim);
+      }
       const bool due = scenario.checkpoint_every > 0 && at_output && writer.records() % scenario.checkpoint_every == 0;
       if (due || sim.step_count() == stop_at) writer.checkpoint(sim);
     }

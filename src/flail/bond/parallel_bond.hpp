@@ -142,25 +142,6 @@ struct BondResult {
   BondFailure failure = BondFailure::none;
 };
 
-namespace detail {
-
-// Rotation of u by the smallest rotation taking unit a onto unit b (Rodrigues). For
-// a = -b (axis flipped in one step, physically impossible for a bond) u is returned as is.
-inline Vec3 rotate_between(const Vec3& u, const Vec3& a, const Vec3& b) {
-  const Vec3 axis = a.cross(b);     // |axis| = sin(theta)
-  const double cos_t = a.dot(b);
-  if (cos_t <= -1.0 + 1e-12) return u;
-  // u' = u cos + (k x u) sin + k (k.u)(1 - cos) with k = axis/sin; written without dividing.
-  return u * cos_t + axis.cross(u) + axis * (axis.dot(u) / (1.0 + cos_t));
-}
-
-// Rotation of u about unit axis k by the angle whose cosine and sine are c and s.
-inline Vec3 rotate_about(const Vec3& u, const Vec3& k, double c, double s) {
-  return u * c + k.cross(u) * s + k * (k.dot(u) * (1.0 - c));
-}
-
-}  // namespace detail
-
 // Rim stresses of a bond carrying axial force F_a (tensile positive), shear force F_s,
 // twisting moment M_n and bending moment M_b (physics.md §3.5).
 inline void bond_stresses(const BondParameters& p, const BondSection& s, double axial_force,

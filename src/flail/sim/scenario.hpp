@@ -225,6 +225,7 @@ struct ThreshingSpec {
   std::string orientation = "aligned";  // aligned (ear first along +x) | cone
   double cone_angle_deg = 10.0;
   std::vector<ThreshingTrack> track;  // empty: defaults (docs/threshing.md)
+  double track_interval = 0.0;        // s between rows of tracked.csv; 0: the output interval
 };
 
 // Parallel bonds (docs/bonds.md): when and how they form.
