@@ -189,6 +189,21 @@ TEST(ThreshingCampaignFile, FactorsAndOverridesReachTheBondsAndTheDrum) {
   EXPECT_EQ(s3.walls.size(), s.walls.size());
 }
 
+TEST(ThreshingCampaignFile, RunsUseTheScenarioAsReadWithTheCampaign) {
+  // A campaign runs for an hour or more; an edit of its scenario file meanwhile (or a newer
+  // flail that rejects a key) must not change, or fail, the runs still to come.
+  const fs::path dir = scratch("snapshot");
+  const fs::path scenario = dir / "bench.yaml";
+  write(scenario, read(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "threshing" / "ci.yaml"));
+  const Campaign c = read_campaign_string(campaign_text({{"scenario: ci.yaml", "scenario: " + scenario.string()}}), (dir / "c.yaml").string());
+  write(scenario, "name: [not a scenario\n");  // the file now is broken
+  const Scenario s = threshing_scenario(rig_at(c, {2.5e6}, 600.0), 3);
+  EXPECT_TRUE(s.threshing.enabled);
+  EXPECT_EQ(s.threshing.plants, 1u);
+  EXPECT_DOUBLE_EQ(s.duration, 0.0002);
+  fs::remove_all(dir);
+}
+
 TEST(ThreshingCampaignFile, ErrorsNameFileLineKeyAndExpectation) {
   std::string m = error_of(campaign_text({{"bond_types: [half_glume_half_glume]", "bond_types: [half_glume_half_glum]"}}));
   EXPECT_NE(m.find("bad.yaml:18:"), std::string::npos) << m;

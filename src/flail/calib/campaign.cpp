@@ -69,7 +69,8 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     t.vtk = m.boolean("vtk", t.vtk);
     t.threads = static_cast<int>(m.integer("threads", static_cast<std::uint64_t>(t.threads), 0, 1024));
     try {
-      base = io::read_scenario_file(t.scenario);
+      t.scenario_text = read_text(t.scenario);
+      base = io::read_scenario_string(t.scenario_text, t.scenario);
     } catch (const InputError& e) {
       m.fail("scenario", e.what());
     }
@@ -458,7 +459,7 @@ RigSpec rig_at(const Campaign& c, const std::vector<double>& actual, double cond
   auto load_defaults = [&]() {
     if (have_specimen) return;
     if (r.rig == "threshing") {
-      const Scenario s = io::read_scenario_file(r.threshing.scenario);
+      const Scenario s = io::read_scenario_string(r.threshing.scenario_text, r.threshing.scenario);
       specimen.materials = s.materials;
       specimen.interactions = s.interactions;
     } else {

@@ -86,6 +86,8 @@ struct AccumulationSettings {
 // win over the scenario's.
 struct ThreshingSettings {
   std::string scenario;         // path of the threshing scenario (absolute once the campaign is read)
+  std::string scenario_text;    // its text as read with the campaign: every run uses this, so an edit of
+                                // the file during a campaign changes none of its runs
   double duration = 0.0;        // s; > 0 overrides time.duration_s
   std::uint64_t plants = 0;     // > 0 overrides threshing.feed.plants
   double drum_speed_rpm = std::numeric_limits<double>::quiet_NaN();  // finite: overrides threshing.drum.speed_rpm

@@ -50,7 +50,7 @@ struct TemporaryFolder {
 Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed) {
   const ThreshingSettings& t = spec.threshing;
   if (t.scenario.empty()) throw InputError("threshing rig: settings.scenario (a threshing scenario file) is required");
-  Scenario s = io::read_scenario_file(t.scenario);
+  Scenario s = t.scenario_text.empty() ? io::read_scenario_file(t.scenario) : io::read_scenario_string(t.scenario_text, t.scenario);
   if (!s.threshing.enabled)
     throw InputError(fmt::format("{}: the scenario has no `threshing` block; the threshing rig runs a threshing scenario (docs/threshing.md)", t.scenario));
   s.seed = seed;  // the feed's placement and turn about the stem
