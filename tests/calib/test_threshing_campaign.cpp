@@ -204,6 +204,37 @@ TEST(ThreshingCampaignFile, RunsUseTheScenarioAsReadWithTheCampaign) {
   fs::remove_all(dir);
 }
 
+TEST(ThreshingCampaignFile, AResumeWithAnEditedScenarioIsRefused) {
+  // The campaign folder keeps the scenario it ran (scenario.yaml); resuming after the scenario
+  // file was edited would mix two benches, so it is refused (and --overwrite starts afresh).
+  const fs::path dir = scratch("resume-edited");
+  const fs::path scenario = dir / "bench.yaml";
+  const std::string original = read(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "threshing" / "ci.yaml");
+  write(scenario, original);
+  const std::string text = campaign_text({{"scenario: ci.yaml", "scenario: " + scenario.string()},
+                                          {"levels: [0, 1.0e6, 2.0e6, 3.0e6]", "levels: [0, 1.0e6]"},
+                                          {"verification: {repeats: 1, drum_speed_rpm: [500, 600, 700]}", "verification: {enabled: false}"}});
+  Communicator one;
+  CampaignOptions o;
+  o.quiet = true;
+  o.jobs = 2;
+  o.out_dir = (dir / "out").string();
+  ASSERT_TRUE(run_campaign(read_campaign_string(text, (dir / "c.yaml").string()), o, one).complete);
+  EXPECT_EQ(read(dir / "out" / "scenario.yaml"), original);
+  EXPECT_TRUE(run_campaign(read_campaign_string(text, (dir / "c.yaml").string()), o, one).complete);  // unchanged: resumes
+  write(scenario, original + "# edited\n");
+  const Campaign edited = read_campaign_string(text, (dir / "c.yaml").string());
+  try {
+    (void)run_campaign(edited, o, one);
+    FAIL() << "resumed with an edited scenario";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the scenario was edited"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read(dir / "out" / "scenario.yaml"), original);  // nothing lost
+  EXPECT_TRUE(fs::exists(dir / "out" / "results.csv"));
+  fs::remove_all(dir);
+}
+
 TEST(ThreshingCampaignFile, ErrorsNameFileLineKeyAndExpectation) {
   std::string m = error_of(campaign_text({{"bond_types: [half_glume_half_glume]", "bond_types: [half_glume_half_glum]"}}));
   EXPECT_NE(m.find("bad.yaml:18:"), std::string::npos) << m;

@@ -313,18 +313,30 @@ void prepare_folder(const Campaign& c, const CampaignOptions& o) {
   const fs::path dir(o.out_dir);
   const fs::path copy = dir / "campaign.yaml";
   if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(fmt::format("--out {}: exists and is not a folder", o.out_dir));
+  // A threshing campaign also keeps the scenario it runs: resumed with an edited scenario, the
+  // runs done before would belong to another bench.
+  const bool threshing = c.rig.rig == "threshing";
+  const fs::path scenario_copy = dir / "scenario.yaml";
   if (fs::exists(dir) && !fs::is_empty(dir)) {
-    const bool same = fs::exists(copy) && read_text(copy) == c.text;
-    if (!same) {
+    std::string why;
+    if (!fs::exists(copy)) {
+      why = "no campaign.yaml";
+    } else if (read_text(copy) != c.text) {
+      why = "its campaign.yaml differs";
+    } else if (threshing && fs::exists(scenario_copy) && read_text(scenario_copy) != c.rig.threshing.scenario_text) {
+      why = fmt::format("its scenario.yaml differs from {}: the scenario was edited since the campaign started", c.rig.threshing.scenario);
+    }
+    if (!why.empty()) {
       if (!o.overwrite)
         throw InputError(fmt::format("--out {}: the folder is not empty and does not hold this campaign ({}); "
                                      "choose another folder or pass --overwrite to replace its contents",
-                                     o.out_dir, fs::exists(copy) ? "its campaign.yaml differs" : "no campaign.yaml"));
+                                     o.out_dir, why));
       for (const auto& e : fs::directory_iterator(dir)) fs::remove_all(e.path());
     }
   }
   fs::create_directories(dir / "runs");
   if (!fs::exists(copy)) io::write_file_atomic(copy.string(), c.text);
+  if (threshing && !fs::exists(scenario_copy)) io::write_file_atomic(scenario_copy.string(), c.rig.threshing.scenario_text);
 }
 
 }  // namespace
