@@ -731,9 +731,17 @@ void Simulation::compute_forces() {
     {
       ForceTally mine;
       // Even slabs, then odd slabs: within each phase no two slabs write to one particle.
+      // Each thread takes the slabs that start in its own share of the particles, the share
+      // the particle sweep gives it too: a particle's data then stays in one core's cache
+      // from step to step (measured: dynamic slabs made the bonded benchmark's 2-thread run
+      // only 1.1 times faster than 1 thread). Sums are the same for any assignment.
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t lo = n * me / team, hi = n * (me + 1) / team;
       for (std::size_t parity = 0; parity < 2; ++parity) {
-#pragma omp for schedule(dynamic, 1)
-        for (std::size_t s = parity; s < slabs; s += 2) pair_rows(slab_start[s], slab_start[s + 1], mine);
+        for (std::size_t s = parity; s < slabs; s += 2)
+          if (slab_start[s] >= lo && slab_start[s] < hi) pair_rows(slab_start[s], slab_start[s + 1], mine);
+#pragma omp barrier
       }
 #pragma omp critical(flail_force_tally)
       total.merge(mine);
