@@ -397,6 +397,15 @@ TEST(ThreshingAnalysis, LogisticFitInvertsARateLogisticInLogStrengthAndReportsIt
   EXPECT_FALSE(step.logistic);
   EXPECT_NE(step.note.find("steps between seam_strength_pa = 45000 and 65000"), std::string::npos) << step.note;
   EXPECT_NE(step.note.find("put levels between them"), std::string::npos) << step.note;
+  const fs::path none_dir = scratch("logistic-step-report");
+  fs::create_directories(none_dir);
+  write_report(c, step, design, {}, none_dir);
+  std::ifstream none_md(none_dir / "report.md");
+  const std::string none_text((std::istreambuf_iterator<char>(none_md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(none_text.find("**Note:** no point mean lies strictly between"), std::string::npos) << none_text;
+  EXPECT_EQ(none_text.find("closest to the target"), std::string::npos) << none_text;  // not a best-point campaign
+  EXPECT_NE(none_text.find("No calibrated value."), std::string::npos) << none_text;
+  fs::remove_all(none_dir);
 
   // Wrong use is refused where it is written.
   std::string m = error_of(campaign_text({{"fit_degree: 2, fit_scale: linear", "fit_model: logistic, fit_bounds: [100, 0]"}}));

@@ -374,10 +374,12 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
     // Threads that wait at a barrier spin (OpenMP's default policy). On a machine already
     // busy with other jobs they then take the cores from the threads doing the work: measured
     // here, a 2-thread run next to two other jobs on 2 cores spent 85 % of its time spinning in
-    // libgomp, ten times slower than with --threads 1.
+    // libgomp, ten times slower than with --threads 1. "Busy": at least one whole core of
+    // other work beyond the free cores (the 1-minute average also remembers the last minute's
+    // own builds and runs, so a fraction of a core is not enough to warn).
     double load[1] = {0.0};
     const int cores = omp_get_num_procs();
-    if (threads > 1 && getloadavg(load, 1) == 1 && load[0] > cores - threads + 0.75 && std::getenv("OMP_WAIT_POLICY") == nullptr) {
+    if (threads > 1 && getloadavg(load, 1) == 1 && load[0] >= cores - threads + 1.0 && std::getenv("OMP_WAIT_POLICY") == nullptr) {
       fmt::print("  note                 the machine is busy (load average {:.1f} on {} cores): with {} threads flail may run far slower "
                  "than with --threads 1 (waiting threads spin); or set OMP_WAIT_POLICY=passive\n",
                  load[0], cores, threads);

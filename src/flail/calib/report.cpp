@@ -374,7 +374,7 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
     for (const auto& p : plots)
       if (p.written) md += fmt::format("![contour slice](figures/{})\n", p.file.filename().string());
     md += "\n";
-  } else {
+  } else if (a.method == "steepest_ascent" || a.method == "best_point") {
     md += fmt::format("{}: the point closest to the target is **{}** (relative error {} %).\n\n",
                       a.method == "steepest_ascent" ? "Steepest ascent" : "Explicit points", a.points[a.best_point].label,
                       g(a.points[a.best_point].relative_error_pct, 3));
