@@ -8,9 +8,9 @@
 #
 #   flail calibrate scenarios/threshing/calibrate-glume-bond-reduced.yaml --out runs/cal/glume-bond-reduced --jobs 2
 #
-# 6 strengths + 3 speeds = 9 runs of about 12 min each on one core (10 971 spheres,
-# 132 975 steps of 3.76e-7 s: 1.46e9 particle-steps at 2.05e6 per second, measured); with
-# --jobs 2 on 2 cores about an hour in all.
+# 6 strengths + 3 speeds x 2 repeats = 12 runs of about 10-12 min each on one core
+# (10 971 spheres, 132 975 steps of 3.76e-7 s: 1.46e9 particle-steps at 2.0-2.4e6 per second,
+# measured); with --jobs 2 on 2 cores about 1 h 40 min in all.
 # The calibrated strength belongs to this bench: the rate is read at 0.05 s, after the
 # plants' first pass along the concave, with 84 grains (one grain is 1.2 %). The full
 # workstation bench (calibrate-glume-bond.yaml) and the paper's 100 plants for 0.5 s break
@@ -36,5 +36,5 @@ target: {value: 8.25, quantity: bench non-threshing rate at 12 kg/s and 600 r/mi
 # logistic curve from 0 to 100 % over log10 of the strength (a quadratic cannot follow its
 # foot and its plateau at once).
 analysis: {fit_model: logistic, fit_scale: log}
-verification: {repeats: 1, drum_speed_rpm: [500, 600, 700]}
+verification: {repeats: 2, drum_speed_rpm: [500, 600, 700]}
 study: {source: seed paper §4, verification: 7.89, verification_error_pct: 4.36}
