@@ -15,6 +15,7 @@
 #include "flail/calib/campaign.hpp"
 #include "flail/calib/runner.hpp"
 #include "flail/calib/share.hpp"
+#include "test_files.hpp"
 #include "flail/core/error.hpp"
 
 namespace fs = std::filesystem;
@@ -43,17 +44,7 @@ target: {value: 3}
 verification: {repeats: 2}
 )";
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
+using flail::calib::test::write;
 
 // results.csv without the wall-time column (two separate runs of one run take different times).
 std::string without_wall_time(const std::string& csv) {
@@ -89,7 +80,7 @@ struct Cli {
 Cli flail_cli(const std::string& args, const fs::path& log) {
   const std::string cmd = fmt::format("{} {} > {} 2>&1", FLAIL_BINARY, args, log.string());
   const int status = std::system(cmd.c_str());
-  return {WEXITSTATUS(status), read(log)};
+  return {WEXITSTATUS(status), read_text(log)};
 }
 
 }  // namespace
@@ -175,14 +166,14 @@ TEST(CampaignRunner, InterruptedAndResumedGivesTheSameResults) {
   const CampaignOutcome first = run_campaign(c, o, one);
   EXPECT_FALSE(first.complete);
   ASSERT_EQ(first.design.size(), 2u);
-  const std::string partial = read(dir / "resumed" / "results.csv");
+  const std::string partial = read_text(dir / "resumed" / "results.csv");
   o.stop_after_runs = 3;  // a second interruption
   EXPECT_FALSE(run_campaign(c, o, one).complete);
   o.stop_after_runs = 0;
   const CampaignOutcome resumed = run_campaign(c, o, one);
   ASSERT_TRUE(resumed.complete) << resumed.message;
 
-  const std::string a = read(dir / "straight" / "results.csv"), b = read(dir / "resumed" / "results.csv");
+  const std::string a = read_text(dir / "straight" / "results.csv"), b = read_text(dir / "resumed" / "results.csv");
   EXPECT_EQ(without_wall_time(a), without_wall_time(b));
   EXPECT_EQ(std::count(b.begin(), b.end(), '\n'), 1 + 6 + 2);
   // The runs finished before the interruption were not run again: their rows, wall time
@@ -204,13 +195,13 @@ TEST(CampaignRunner, InterruptedAndResumedGivesTheSameResults) {
   write(dir / "resumed" / "runs" / "p003_r2" / "trace.csv", "half written");
   const CampaignOutcome again = run_campaign(c, o, one);
   ASSERT_TRUE(again.complete);
-  const std::string after = read(dir / "resumed" / "results.csv");
+  const std::string after = read_text(dir / "resumed" / "results.csv");
   EXPECT_EQ(without_wall_time(after), without_wall_time(a));
   std::stringstream x(b), y(after);
   int differing = 0;
   for (std::string lx, ly; std::getline(x, lx) && std::getline(y, ly);) differing += lx != ly;
   EXPECT_LE(differing, 1);  // at most the rerun's wall time
-  EXPECT_NE(read(dir / "resumed" / "runs" / "p003_r2" / "trace.csv"), "half written");
+  EXPECT_NE(read_text(dir / "resumed" / "runs" / "p003_r2" / "trace.csv"), "half written");
   fs::remove_all(dir);
 }
 
@@ -225,7 +216,7 @@ TEST(CalibrateCli, BadCampaignExitsTwoAndTouchesNothing) {
   EXPECT_NE(r.output.find("bad.yaml:2:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("rig"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("bounse"), std::string::npos) << r.output;
-  EXPECT_EQ(read(dir / "out" / "keep.txt"), "earlier results");
+  EXPECT_EQ(read_text(dir / "out" / "keep.txt"), "earlier results");
   fs::remove_all(dir);
 }
 
@@ -236,7 +227,7 @@ TEST(CalibrateCli, ForeignFolderIsRefusedWithoutOverwrite) {
   const Cli r = flail_cli(fmt::format("calibrate {} --out {} -q", (dir / "c.yaml").string(), (dir / "out").string()), dir / "log.txt");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--overwrite"), std::string::npos) << r.output;
-  EXPECT_EQ(read(dir / "out" / "keep.txt"), "earlier results");
+  EXPECT_EQ(read_text(dir / "out" / "keep.txt"), "earlier results");
   fs::remove_all(dir);
 }
 
@@ -252,10 +243,10 @@ TEST(CalibrateCli, TwoMpiRanksShareTheRunsAndWriteOneResultsTable) {
   const std::string cmd = fmt::format("{} {} calibrate {} --out {} --jobs 1 > {} 2>&1", mpirun, FLAIL_BINARY, (dir / "c.yaml").string(),
                                       (dir / "mpi").string(), (dir / "log2.txt").string());
   const int status = std::system(cmd.c_str());
-  const std::string log = read(dir / "log2.txt");
+  const std::string log = read_text(dir / "log2.txt");
   ASSERT_EQ(WEXITSTATUS(status), 0) << log;
   EXPECT_NE(log.find("on 2 processes"), std::string::npos) << log;
-  EXPECT_EQ(without_wall_time(read(dir / "serial" / "results.csv")), without_wall_time(read(dir / "mpi" / "results.csv")));
+  EXPECT_EQ(without_wall_time(read_text(dir / "serial" / "results.csv")), without_wall_time(read_text(dir / "mpi" / "results.csv")));
   EXPECT_TRUE(fs::exists(dir / "mpi" / "report.md"));
   fs::remove_all(dir);
 }
@@ -291,7 +282,7 @@ TEST_P(CiCampaign, RunsToAReportAndCalibratesTheAnalyticValue) {
   ASSERT_TRUE(out.complete) << out.message;
   EXPECT_EQ(out.design.size(), c.design.points.size() * static_cast<std::size_t>(c.repeats));
   for (const auto& r : out.design) EXPECT_EQ(r.status, "ok") << r.folder << ": " << r.note;
-  const std::string report = read(dir / "report.md");
+  const std::string report = read_text(dir / "report.md");
   EXPECT_NE(report.find("## Design and responses"), std::string::npos);
   if (c.design.type == "ccd") {
     EXPECT_NE(report.find("| Model |"), std::string::npos) << report;

@@ -20,6 +20,7 @@
 #include "flail/calib/report.hpp"
 #include "flail/calib/runner.hpp"
 #include "flail/calib/share.hpp"
+#include "test_files.hpp"
 #include "flail/core/error.hpp"
 #include "flail/doe/csv.hpp"
 
@@ -32,17 +33,7 @@ namespace {
 const std::string ci_campaign = std::string(FLAIL_SOURCE_DIR) + "/scenarios/threshing/calibrate-glume-bond-ci.yaml";
 const std::string study_campaign = std::string(FLAIL_SOURCE_DIR) + "/scenarios/threshing/calibrate-glume-bond.yaml";
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
+using flail::calib::test::write;
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / fmt::format("flail_tcal_{}_{}", name, ::getpid());
@@ -52,7 +43,7 @@ fs::path scratch(const std::string& name) {
 
 // A campaign text in the scenarios/threshing folder (its scenario path is relative to it).
 std::string campaign_text(const std::vector<std::pair<std::string, std::string>>& edits = {}) {
-  std::string s = read(ci_campaign);
+  std::string s = read_text(ci_campaign);
   for (const auto& [from, to] : edits) {
     const auto at = s.find(from);
     EXPECT_NE(at, std::string::npos) << from;
@@ -194,7 +185,7 @@ TEST(ThreshingCampaignFile, RunsUseTheScenarioAsReadWithTheCampaign) {
   // flail that rejects a key) must not change, or fail, the runs still to come.
   const fs::path dir = scratch("snapshot");
   const fs::path scenario = dir / "bench.yaml";
-  write(scenario, read(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "threshing" / "ci.yaml"));
+  write(scenario, read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "threshing" / "ci.yaml"));
   const Campaign c = read_campaign_string(campaign_text({{"scenario: ci.yaml", "scenario: " + scenario.string()}}), (dir / "c.yaml").string());
   write(scenario, "name: [not a scenario\n");  // the file now is broken
   const Scenario s = threshing_scenario(rig_at(c, {2.5e6}, 600.0), 3);
@@ -209,7 +200,7 @@ TEST(ThreshingCampaignFile, AResumeWithAnEditedScenarioIsRefused) {
   // file was edited would mix two benches, so it is refused (and --overwrite starts afresh).
   const fs::path dir = scratch("resume-edited");
   const fs::path scenario = dir / "bench.yaml";
-  const std::string original = read(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "threshing" / "ci.yaml");
+  const std::string original = read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "threshing" / "ci.yaml");
   write(scenario, original);
   const std::string text = campaign_text({{"scenario: ci.yaml", "scenario: " + scenario.string()},
                                           {"levels: [0, 1.0e6, 2.0e6, 3.0e6]", "levels: [0, 1.0e6]"},
@@ -220,7 +211,7 @@ TEST(ThreshingCampaignFile, AResumeWithAnEditedScenarioIsRefused) {
   o.jobs = 2;
   o.out_dir = (dir / "out").string();
   ASSERT_TRUE(run_campaign(read_campaign_string(text, (dir / "c.yaml").string()), o, one).complete);
-  EXPECT_EQ(read(dir / "out" / "scenario.yaml"), original);
+  EXPECT_EQ(read_text(dir / "out" / "scenario.yaml"), original);
   EXPECT_TRUE(run_campaign(read_campaign_string(text, (dir / "c.yaml").string()), o, one).complete);  // unchanged: resumes
   write(scenario, original + "# edited\n");
   const Campaign edited = read_campaign_string(text, (dir / "c.yaml").string());
@@ -230,7 +221,7 @@ TEST(ThreshingCampaignFile, AResumeWithAnEditedScenarioIsRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("the scenario was edited"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(read(dir / "out" / "scenario.yaml"), original);  // nothing lost
+  EXPECT_EQ(read_text(dir / "out" / "scenario.yaml"), original);  // nothing lost
   EXPECT_TRUE(fs::exists(dir / "out" / "results.csv"));
   fs::remove_all(dir);
 }
@@ -380,12 +371,10 @@ TEST(ThreshingAnalysis, LogisticFitInvertsARateLogisticInLogStrengthAndReportsIt
   const fs::path dir = scratch("logistic-report");
   fs::create_directories(dir);
   write_report(c, a, design, {}, dir);
-  std::ifstream md(dir / "report.md");
-  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  const std::string text = read_text(dir / "report.md");
   EXPECT_NE(text.find("logistic curve"), std::string::npos) << text;
   EXPECT_NE(text.find(fmt::format("{:.5g}", a.calibrated[0])), std::string::npos) << text;
-  std::ifstream js(dir / "report.json");
-  const nlohmann::json j = nlohmann::json::parse(js);
+  const nlohmann::json j = nlohmann::json::parse(read_text(dir / "report.json"));
   EXPECT_EQ(j["fit"]["model"], "logistic");
   EXPECT_NEAR(j["fit"]["width"].get<double>(), 0.12, 1e-7);
   EXPECT_NEAR(std::log10(j["calibrated"][0].get<double>()), expected, 1e-7);
@@ -400,8 +389,7 @@ TEST(ThreshingAnalysis, LogisticFitInvertsARateLogisticInLogStrengthAndReportsIt
   const fs::path none_dir = scratch("logistic-step-report");
   fs::create_directories(none_dir);
   write_report(c, step, design, {}, none_dir);
-  std::ifstream none_md(none_dir / "report.md");
-  const std::string none_text((std::istreambuf_iterator<char>(none_md)), std::istreambuf_iterator<char>());
+  const std::string none_text = read_text(none_dir / "report.md");
   EXPECT_NE(none_text.find("**Note:** no point mean lies strictly between"), std::string::npos) << none_text;
   EXPECT_EQ(none_text.find("closest to the target"), std::string::npos) << none_text;  // not a best-point campaign
   EXPECT_NE(none_text.find("No calibrated value."), std::string::npos) << none_text;
@@ -459,7 +447,7 @@ TEST(CiThreshingCampaign, CalibratesWhereTheFitCrossesTheTargetAndSweepsTheDrumS
   EXPECT_LT(calibrated, x.back());
   EXPECT_NEAR(evaluate(coefficients, calibrated, 3e6), 8.25, 1e-6);
   EXPECT_GT(evaluate(coefficients, calibrated * 1.01, 3e6), 8.25);
-  const auto report_json = nlohmann::json::parse(read(dir / "report.json"));
+  const auto report_json = nlohmann::json::parse(read_text(dir / "report.json"));
   EXPECT_NEAR(report_json["calibrated"][0].get<double>(), calibrated, 1e-9 * calibrated);
 
   // The speed sweep: three runs at the calibrated strength, each run at its own speed.
@@ -469,7 +457,7 @@ TEST(CiThreshingCampaign, CalibratesWhereTheFitCrossesTheTargetAndSweepsTheDrumS
   ASSERT_EQ(out.verification.size(), 3u);
   for (const auto& r : out.verification) {
     const fs::path run = dir / r.folder;
-    const auto summary = nlohmann::json::parse(read(run / "summary.json"));
+    const auto summary = nlohmann::json::parse(read_text(run / "summary.json"));
     EXPECT_EQ(summary["threshing"]["device"]["speed_rpm"].get<double>(), r.condition) << r.folder;
     EXPECT_NEAR(100.0 * summary["threshing"]["non_threshing_rate"].get<double>(), r.value("non_threshing_rate_pct"), 1e-9);
     for (const char* f : {"threshing.csv", "report.md", "scenario.resolved.yaml", "trace.csv", "result.json"}) EXPECT_TRUE(fs::exists(run / f)) << run / f;
@@ -481,7 +469,7 @@ TEST(CiThreshingCampaign, CalibratesWhereTheFitCrossesTheTargetAndSweepsTheDrumS
   EXPECT_NEAR(report_json["verification"]["relative_error_pct"].get<double>(), error600, 1e-9);
   ASSERT_EQ(report_json["sweep"]["points"].size(), 3u);
 
-  const std::string report = read(dir / "report.md");
+  const std::string report = read_text(dir / "report.md");
   for (const char* section : {"## Design and responses", "## Statistics", "## Calibrated value and verification", "## Sweep over drum_speed_rpm"})
     EXPECT_NE(report.find(section), std::string::npos) << section;
   for (const char* row : {"\n| 500 | 1 |", "\n| 600 | 1 |", "\n| 700 | 1 |"}) EXPECT_NE(report.find(row), std::string::npos) << row << report;
@@ -491,10 +479,10 @@ TEST(CiThreshingCampaign, CalibratesWhereTheFitCrossesTheTargetAndSweepsTheDrumS
   }
 
   // Resumed: nothing is run again, the table is the same.
-  const std::string before = read(dir / "results.csv");
+  const std::string before = read_text(dir / "results.csv");
   const CampaignOutcome again = run_campaign(c, o, one);
   ASSERT_TRUE(again.complete);
-  EXPECT_EQ(read(dir / "results.csv"), before);
+  EXPECT_EQ(read_text(dir / "results.csv"), before);
   fs::remove_all(dir);
 }
 
@@ -502,20 +490,20 @@ TEST(CalibrateCli, ThreshingCampaignBadInputAndPrintedScenario) {
   const fs::path dir = scratch("cli");
   const std::string bad = campaign_text({{"bond_types: [half_glume_half_glume]", "bond_types: [seam]"}});
   // The campaign's scenario path is relative to the campaign file: write it beside ci.yaml's copy.
-  write(dir / "ci.yaml", read(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "threshing" / "ci.yaml"));
+  write(dir / "ci.yaml", read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "threshing" / "ci.yaml"));
   write(dir / "bad.yaml", bad);
   write(dir / "out" / "keep.txt", "earlier results");
   const std::string cmd = fmt::format("{} calibrate {} --out {} > {} 2>&1", FLAIL_BINARY, (dir / "bad.yaml").string(), (dir / "out").string(),
                                       (dir / "log.txt").string());
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
-  const std::string log = read(dir / "log.txt");
+  const std::string log = read_text(dir / "log.txt");
   EXPECT_NE(log.find("bad.yaml:18:"), std::string::npos) << log;
   EXPECT_NE(log.find("'seam'"), std::string::npos) << log;
-  EXPECT_EQ(read(dir / "out" / "keep.txt"), "earlier results");
+  EXPECT_EQ(read_text(dir / "out" / "keep.txt"), "earlier results");
 
   const std::string print = fmt::format("{} calibrate {} --print-scenario > {} 2>&1", FLAIL_BINARY, ci_campaign, (dir / "rig.yaml").string());
-  ASSERT_EQ(WEXITSTATUS(std::system(print.c_str())), 0) << read(dir / "rig.yaml");
-  const std::string yaml = read(dir / "rig.yaml");
+  ASSERT_EQ(WEXITSTATUS(std::system(print.c_str())), 0) << read_text(dir / "rig.yaml");
+  const std::string yaml = read_text(dir / "rig.yaml");
   EXPECT_NE(yaml.find("threshing:"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("speed_rpm: 600"), std::string::npos) << yaml;
   fs::remove_all(dir);

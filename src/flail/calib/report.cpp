@@ -34,13 +34,29 @@ double relative_error_pct(double value, double target) { return 100.0 * std::abs
 // The fit's abscissa: the factor, or its log10 (analysis.fit_scale: log).
 double fit_x(const Campaign& c, double actual) { return c.analysis.fit_scale == "log" ? std::log10(actual) : actual; }
 double from_fit_x(const Campaign& c, double x) { return c.analysis.fit_scale == "log" ? std::pow(10.0, x) : x; }
-double x_range_min(const std::vector<double>& x) { return *std::min_element(x.begin(), x.end()); }
-double x_range_max(const std::vector<double>& x) { return *std::max_element(x.begin(), x.end()); }
+// The points with a response, in the fit's abscissa (x) and as point means (y).
+void fit_points(const Campaign& c, const CampaignAnalysis& a, std::vector<double>& x, std::vector<double>& y) {
+  for (const auto& p : a.points)
+    if (p.n > 0) x.push_back(fit_x(c, p.actual[0])), y.push_back(p.mean);
+}
+
+// "A and B": the first two neighbouring levels (sorted by the factor) whose means satisfy
+// `between(mean_a, mean_b)`; empty if none do.
+template <class Between>
+std::string neighbouring_levels(const std::vector<std::pair<double, double>>& sorted, Between between) {
+  for (std::size_t i = 0; i + 1 < sorted.size(); ++i)
+    if (between(sorted[i].second, sorted[i + 1].second)) return fmt::format("{} and {}", g(sorted[i].first, 5), g(sorted[i + 1].first, 5));
+  return "";
+}
 
 void fit_levels(const Campaign& c, CampaignAnalysis& a) {
   std::vector<double> x, y;
+  fit_points(c, a, x, y);
+  // (level, mean) of the points with a response, ascending: where the notes look for a bracket.
+  std::vector<std::pair<double, double>> sorted;
   for (const auto& p : a.points)
-    if (p.n > 0) x.push_back(fit_x(c, p.actual[0])), y.push_back(p.mean);
+    if (p.n > 0) sorted.emplace_back(p.actual[0], p.mean);
+  std::sort(sorted.begin(), sorted.end());
   const bool logistic = c.analysis.fit_model == "logistic";
   std::vector<double> roots;  // in the fit's abscissa
   std::string model;
@@ -49,17 +65,10 @@ void fit_levels(const Campaign& c, CampaignAnalysis& a) {
     // in the factor's units.
     const double lo = c.analysis.fit_lower, hi = c.analysis.fit_upper, eps = 1e-9 * (hi - lo);
     if (!x.empty() && std::none_of(y.begin(), y.end(), [&](double v) { return v > lo + eps && v < hi - eps; })) {
-      std::vector<std::pair<double, double>> sorted;
-      for (const auto& p : a.points)
-        if (p.n > 0) sorted.emplace_back(p.actual[0], p.mean);
-      std::sort(sorted.begin(), sorted.end());
-      std::string between;
-      for (std::size_t i = 0; i + 1 < sorted.size() && between.empty(); ++i)
-        if (sorted[i].second != sorted[i + 1].second)
-          between = fmt::format(" between {} = {} and {}", c.factors[0].name, g(sorted[i].first, 5), g(sorted[i + 1].first, 5));
+      const std::string step = neighbouring_levels(sorted, [](double m0, double m1) { return m0 != m1; });
       a.note = fmt::format("no point mean lies strictly between the logistic's asymptotes {} and {}: the response steps{} and "
                            "the curve's midpoint and width are not determined; put levels between them",
-                           g(lo), g(hi), between);
+                           g(lo), g(hi), step.empty() ? "" : fmt::format(" between {} = {}", c.factors[0].name, step));
       return;
     }
     a.logistic = doe::fit_logistic(x, y, c.analysis.fit_lower, c.analysis.fit_upper);
@@ -80,14 +89,8 @@ void fit_levels(const Campaign& c, CampaignAnalysis& a) {
     const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
     // The point means may still cross the target between two neighbouring levels: the
     // fit does not follow the curve there; sweep between them rather than wider.
-    std::vector<std::pair<double, double>> sorted;
-    for (const auto& p : a.points)
-      if (p.n > 0) sorted.emplace_back(p.actual[0], p.mean);
-    std::sort(sorted.begin(), sorted.end());
-    std::string between;
-    for (std::size_t i = 0; i + 1 < sorted.size() && between.empty(); ++i)
-      if ((sorted[i].second - c.target) * (sorted[i + 1].second - c.target) <= 0.0)
-        between = fmt::format("{} and {}", g(sorted[i].first, 5), g(sorted[i + 1].first, 5));
+    const std::string between =
+        neighbouring_levels(sorted, [&](double m0, double m1) { return (m0 - c.target) * (m1 - c.target) <= 0.0; });
     a.note = between.empty()
                  ? fmt::format("the target {} is not reached by the fit inside the swept range (responses {} to {}); widen the levels",
                                g(c.target), g(*lo), g(*hi))
@@ -100,7 +103,8 @@ void fit_levels(const Campaign& c, CampaignAnalysis& a) {
     return;
   }
   // Several roots (a polynomial): the one nearest the middle of the sweep.
-  const double mid = 0.5 * (x_range_min(x) + x_range_max(x));
+  const auto [x_lo, x_hi] = std::minmax_element(x.begin(), x.end());
+  const double mid = 0.5 * (*x_lo + *x_hi);
   const double best = *std::min_element(roots.begin(), roots.end(), [&](double p, double q) { return std::abs(p - mid) < std::abs(q - mid); });
   a.calibrated = {from_fit_x(c, best)};
 }
@@ -308,8 +312,7 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
     j["fit"] = {{"model", "polynomial"}, {"degree", a.fit->degree}, {"scale", c.analysis.fit_scale}, {"coefficients", a.fit->coefficients}, {"r2", a.fit->r2},
                 {"adj_r2", a.fit->adj_r2}, {"inverse_solutions", a.inverse_solutions}};
     std::vector<double> x, y;
-    for (const auto& p : a.points)
-      if (p.n > 0) x.push_back(fit_x(c, p.actual[0])), y.push_back(p.mean);
+    fit_points(c, a, x, y);
     const auto plot = doe::plot_polynomial_fit(*a.fit, x, y, c.target, x_name, c.response, figures / "fit.png");
     md += plot.written ? "![fitted curve, point means and target](figures/fit.png)\n\n" : fmt::format("(figure skipped: {})\n\n", plot.message);
     if (study_rows) {
@@ -338,8 +341,7 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
     j["fit"] = {{"model", "logistic"}, {"scale", c.analysis.fit_scale}, {"lower", f.lower}, {"upper", f.upper}, {"midpoint", f.midpoint},
                 {"width", f.width}, {"r2", f.r2}, {"residual_ss", f.residual_ss}, {"inverse_solutions", a.inverse_solutions}};
     std::vector<double> x, y;
-    for (const auto& p : a.points)
-      if (p.n > 0) x.push_back(fit_x(c, p.actual[0])), y.push_back(p.mean);
+    fit_points(c, a, x, y);
     const auto plot = doe::plot_logistic_fit(f, x, y, c.target, x_name, c.response, figures / "fit.png");
     md += plot.written ? "![fitted curve, point means and target](figures/fit.png)\n\n" : fmt::format("(figure skipped: {})\n\n", plot.message);
   } else if (a.method == "response_surface" && a.rsm) {
