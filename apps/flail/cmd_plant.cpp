@@ -37,6 +37,7 @@ void guarded(F&& body) {
 struct BuildOptions {
   std::string fidelity = "full";
   std::string grain_model = "bonded";
+  std::string glume_model = "bonded";
   double thousand_grain_mass_g = 48.5;
   double grain_density = 0.0;
   std::string out;
@@ -113,6 +114,9 @@ void add_plant_command(CLI::App& app) {
   build->add_option("--grain-model", options->grain_model,
                     "bonded (grain_internal bonds) or rigid (one rigid body of 8 spheres per grain)")
       ->capture_default_str();
+  build->add_option("--glume-model", options->glume_model,
+                    "bonded (glume_internal bonds) or rigid (each half glume one rigid body, no glume_internal bonds)")
+      ->capture_default_str();
   build->add_option("--grain-density-kg-m3", options->grain_density, "grain density of the ellipsoid (overrides the TGM)");
   build->add_option("--out", options->out, "output folder")->required();
   build->add_flag("--overwrite", options->overwrite, "replace the contents of a non-empty output folder");
@@ -122,6 +126,7 @@ void add_plant_command(CLI::App& app) {
       plant::PlantParameters p;
       p.fidelity = plant::fidelity_from_name(options->fidelity);
       p.grain_model = plant::grain_model_from_name(options->grain_model);
+      p.glume_model = plant::glume_model_from_name(options->glume_model);
       if (!(options->thousand_grain_mass_g > 0.0))
         throw InputError(fmt::format("--thousand-grain-mass-g: expected a number > 0 (got {:g})", options->thousand_grain_mass_g));
       if (options->grain_density < 0.0) throw InputError("--grain-density-kg-m3: expected a number > 0");

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include <omp.h>
+
 #include "flail/core/rng.hpp"
 #include "flail/neighbour/neighbour_list.hpp"
 
@@ -94,4 +96,68 @@ TEST(Neighbour, RebuildCriterionAndHistorySurvive) {
     }
   EXPECT_GT(carried, 100u);
   EXPECT_EQ(list_pairs(p, search.list()), brute_force_pairs(p, skin));
+}
+
+TEST(Neighbour, MembersOfOneRigidBodyAreNeverListed) {
+  // Bodies of 5 consecutive particles (the last 500 particles free): the list holds every
+  // close pair except those inside one body, and the reference search agrees.
+  ParticleStore p = random_set(1500, 0.02, 0.5e-3, 1.0e-3, 31);
+  for (std::size_t i = 0; i < 1000; ++i) p.body[i] = static_cast<std::int32_t>(i / 5);
+  const double skin = 0.4e-3;
+  NeighbourSearch search(NeighbourSettings{skin, false});
+  search.rebuild(p);
+  const auto fast = list_pairs(p, search.list());
+  std::size_t inside = 0, total = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      const double reach = p.radius[i] + p.radius[j] + skin;
+      if ((p.position[i] - p.position[j]).squaredNorm() >= reach * reach) continue;
+      ++total;
+      const bool same_body = p.body[i] >= 0 && p.body[i] == p.body[j];
+      const std::pair<ParticleId, ParticleId> pair(std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]));
+      EXPECT_EQ(std::binary_search(fast.begin(), fast.end(), pair), !same_body) << pair.first << "," << pair.second;
+      inside += same_body ? 1 : 0;
+    }
+  EXPECT_GT(inside, 0u);  // the case is exercised
+  EXPECT_EQ(fast.size(), total - inside);
+  EXPECT_EQ(fast, brute_force_pairs(p, skin));
+}
+
+TEST(Neighbour, MixedSizesGiveTheSameAscendingRows) {
+  // Many small spheres and a few large ones (a plant: glume spheres beside stem spheres)
+  // take the two-level search; rows must be the reference pairs, each row ascending, and
+  // the same on 1 and 2 threads.
+  ParticleStore p;
+  Rng rng(41);
+  for (std::size_t i = 0; i < 4000; ++i) {
+    const bool large = i % 25 == 0;
+    const Vec3 x(rng.uniform(0, 0.03), rng.uniform(0, 0.03), rng.uniform(0, 0.03));
+    p.add_sphere(i, 0, large ? rng.uniform(2.0e-3, 2.5e-3) : rng.uniform(0.4e-3, 0.5e-3), 1000.0, x, Vec3::Zero(), Vec3::Zero());
+  }
+  for (std::size_t i = 1000; i < 1600; ++i) p.body[i] = static_cast<std::int32_t>(i / 6);  // some rigid bodies too
+  const double skin = 0.3e-3;
+  auto build = [&](int threads) {
+    ParticleStore q = p;
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    NeighbourSearch search(NeighbourSettings{skin, false});
+    search.rebuild(q);
+    omp_set_num_threads(before);
+    return std::make_pair(q, search.list());
+  };
+  const auto [q1, l1] = build(1);
+  const auto [q2, l2] = build(2);
+  EXPECT_EQ(l1.row_offset, l2.row_offset);
+  EXPECT_EQ(l1.partner, l2.partner);
+  for (std::size_t i = 0; i + 1 < l1.row_offset.size(); ++i)
+    for (std::uint32_t k = l1.row_offset[i]; k < l1.row_offset[i + 1]; ++k) {
+      ASSERT_GT(l1.partner[k], i);
+      if (k > l1.row_offset[i]) ASSERT_LT(l1.partner[k - 1], l1.partner[k]);
+    }
+  const auto reference = brute_force_pairs(q1, skin);
+  ASSERT_GT(reference.size(), 1000u);
+  std::size_t large_pairs = 0;
+  for (const auto& [a, b] : reference) large_pairs += (a % 25 == 0 || b % 25 == 0) ? 1 : 0;
+  EXPECT_GT(large_pairs, 100u);  // pairs with a large sphere are exercised
+  EXPECT_EQ(list_pairs(q1, l1), reference);
 }

@@ -278,6 +278,7 @@ std::vector<plant::PlantTemplate> load_plant_templates_of(const std::vector<Plan
       plant::PlantParameters parameters;
       parameters.fidelity = plant::fidelity_from_name(spec.fidelity);
       parameters.grain_model = plant::grain_model_from_name(spec.grain_model);
+      parameters.glume_model = plant::glume_model_from_name(spec.glume_model);
       parameters.thousand_grain_mass = spec.thousand_grain_mass_g * 1e-3;
       out.push_back(plant::build_plant(parameters));
     }
@@ -300,6 +301,8 @@ void read_plant_source(const YamlMap& m, const std::string& file, PlantSpec& p) 
   p.fidelity = m.choice("fidelity", "coarse", {"full", "medium", "coarse"});
   p.grain_model = m.choice("grain_model", "bonded", {"bonded", "rigid"});
   if (!p.template_file.empty() && m.has("grain_model")) m.fail("grain_model", "a template file has its own grain model; give it when building the template (flail plant build --grain-model)");
+  p.glume_model = m.choice("glume_model", "bonded", {"bonded", "rigid"});
+  if (!p.template_file.empty() && m.has("glume_model")) m.fail("glume_model", "a template file has its own glume model; give it when building the template (flail plant build --glume-model)");
   p.thousand_grain_mass_g = m.number("thousand_grain_mass_g", 48.5, Range::positive());
 }
 
@@ -417,14 +420,14 @@ ThreshingSpec read_threshing(const YamlMap& root) {
   return t;
 }
 
-// The keys read_plant_source reads: a template file (absolute) or fidelity, grain model and
-// thousand-grain mass.
+// The keys read_plant_source reads: a template file (absolute) or fidelity, grain and glume
+// models and thousand-grain mass.
 void emit_plant_source(YAML::Emitter& e, const PlantSpec& p) {
   if (!p.template_file.empty()) {
     e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(p.template_file).string();
   } else {
     e << YAML::Key << "fidelity" << YAML::Value << p.fidelity << YAML::Key << "grain_model" << YAML::Value << p.grain_model
-      << YAML::Key << "thousand_grain_mass_g" << YAML::Value << p.thousand_grain_mass_g;
+      << YAML::Key << "glume_model" << YAML::Value << p.glume_model << YAML::Key << "thousand_grain_mass_g" << YAML::Value << p.thousand_grain_mass_g;
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <omp.h>
 
+#include "flail/core/parallel.hpp"
 #include "flail/io/binary_stream.hpp"
 
 namespace flail {
@@ -64,9 +65,13 @@ Grid make_grid(const ParticleStore& p, double skin) {
   }
   g.origin = lo;
   g.cell_size = std::max(2.0 * max_radius + skin, std::numeric_limits<double>::min());
-  // Keep the number of cells within a small multiple of the particle count, so a few
-  // particles far from the rest cannot make the grid huge.
-  const double max_cells = std::max<double>(8.0, 2.0 * static_cast<double>(n));
+  // Keep the number of cells within a multiple of the particle count, so a few particles far
+  // from the rest cannot make the grid huge: 2 per particle, or up to 64 per particle while
+  // that stays below 2^20 cells (12 MB of cell arrays). Clustered particles in a large
+  // space (plants in a threshing drum: a few thousand spheres per plant across a metre)
+  // otherwise get cells many diameters wide, each holding whole spikelets.
+  const double nd = static_cast<double>(n);
+  const double max_cells = std::max({8.0, 2.0 * nd, std::min(1048576.0, 64.0 * nd)});
   std::array<long, 3> per_axis{};
   for (;;) {
     double cells = 1.0;
@@ -162,55 +167,183 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p) {
       for (std::uint32_t j = cell_start[cell]; j < cell_start[cell + 1]; ++j) visit(j);
     }
   };
+  // Two members of one rigid body never collide: they stay out of the list (a half glume
+  // of 60 touching spheres would otherwise fill every row with partners never tested).
+  const std::int32_t* body = p.body.data();
   auto within = [&](std::size_t i, std::size_t j) {
+    if (body[i] >= 0 && body[i] == body[j]) return false;
     const double reach = p.radius[i] + p.radius[j] + skin;
     return (p.position[i] - p.position[j]).squaredNorm() < reach * reach;
   };
 
-  // One pass of distance tests: each thread takes a contiguous block of particles and keeps
-  // its rows' partners; the blocks are then laid end to end (rows stay in particle order,
-  // so the list is the same for any thread count).
+  // Rows hold every partner j > i within reach, ascending: the particles are sorted by cell
+  // and a pair within reach lies in one cell or two neighbouring ones, so "j in a forward
+  // cell, or in i's own cell after i" is exactly "j > i". Two ways to find them, the same rows:
   const std::size_t threads = n < parallel_threshold ? 1 : static_cast<std::size_t>(omp_get_max_threads());
-  std::vector<std::vector<Index>> block_partners(threads);
-  std::vector<std::size_t> block_start(threads + 1, n);
   list_.row_offset.assign(n + 1, 0);
-  auto build_block = [&](std::size_t block, std::size_t begin, std::size_t end) {
-    std::vector<Index>& out = block_partners[block];
-    out.clear();
-    out.reserve(8 * (end - begin));
-    for (std::size_t i = begin; i < end; ++i) {
-      const std::size_t before = out.size();
-      for_each_candidate(i, [&](std::uint32_t j) {
-        if (within(i, j)) out.push_back(j);
-      });
-      list_.row_offset[i + 1] = static_cast<std::uint32_t>(out.size() - before);  // count, summed below
-    }
-  };
-  if (threads == 1) {
-    block_start[0] = 0;
-    build_block(0, 0, n);
-  } else {
+  double median_radius = 0.0;
+  if (n > 0) {
+    std::vector<double> radii(p.radius.begin(), p.radius.end());
+    std::nth_element(radii.begin(), radii.begin() + static_cast<long>(n / 2), radii.end());
+    median_radius = radii[n / 2];
+  }
+  const double fine_cell = 2.0 * median_radius + skin;
+  if (n < 64 || !(fine_cell < 0.7 * grid.cell_size)) {
+    // (a) Similar sizes: the 13 forward cells of the grid, whose cells fit the largest pair.
+    // Each thread takes a contiguous block of particles and keeps its rows' partners; the
+    // blocks are then laid end to end (the same list for any thread count).
+    std::vector<std::vector<Index>> block_partners(threads);
+    std::vector<std::size_t> block_start(threads + 1, n);
+    auto build_block = [&](std::size_t block, std::size_t begin, std::size_t end) {
+      std::vector<Index>& out = block_partners[block];
+      out.clear();
+      out.reserve(8 * (end - begin));
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::size_t before = out.size();
+        for_each_candidate(i, [&](std::uint32_t j) {
+          if (within(i, j)) out.push_back(j);
+        });
+        list_.row_offset[i + 1] = static_cast<std::uint32_t>(out.size() - before);  // count, summed below
+      }
+    };
+    if (threads == 1) {
+      block_start[0] = 0;
+      build_block(0, 0, n);
+    } else {
 #pragma omp parallel num_threads(static_cast<int>(threads))
-    {
-      const auto team = static_cast<std::size_t>(omp_get_num_threads());
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      block_start[me] = n * me / team;
-      build_block(me, n * me / team, n * (me + 1) / team);
+      {
+        const auto team = static_cast<std::size_t>(omp_get_num_threads());
+        const auto me = static_cast<std::size_t>(omp_get_thread_num());
+        block_start[me] = n * me / team;
+        build_block(me, n * me / team, n * (me + 1) / team);
+      }
     }
-  }
-  for (std::size_t i = 0; i < n; ++i) list_.row_offset[i + 1] += list_.row_offset[i];
-  const std::size_t pairs = list_.row_offset[n];
-  if (threads == 1) {
-    list_.partner.swap(block_partners[0]);
+    for (std::size_t i = 0; i < n; ++i) list_.row_offset[i + 1] += list_.row_offset[i];
+    const std::size_t pairs = list_.row_offset[n];
+    if (threads == 1) {
+      list_.partner.swap(block_partners[0]);
+    } else {
+      list_.partner.resize(pairs);
+      for (std::size_t b = 0; b < threads; ++b) {
+        if (block_partners[b].empty()) continue;
+        std::copy(block_partners[b].begin(), block_partners[b].end(), list_.partner.begin() + list_.row_offset[block_start[b]]);
+      }
+    }
   } else {
-    list_.partner.resize(pairs);
-    for (std::size_t b = 0; b < threads; ++b) {
-      if (block_partners[b].empty()) continue;
-      std::copy(block_partners[b].begin(), block_partners[b].end(),
-                list_.partner.begin() + list_.row_offset[block_start[b]]);
+    // (b) Mixed sizes (a plant: 0.5 mm glume spheres beside 2.5 mm stem spheres): cells sized
+    // for the largest pair hold dozens of small spheres each. Spheres up to the median
+    // radius ("small") meet each other through a finer, sparse grid of cells 2 r_median + skin
+    // wide (13 forward cells again, each small pair found once); a larger sphere tests every
+    // sphere in the 27 grid cells around it (a pair of two large ones is kept by the one with
+    // the lower index). The pairs are then sorted into rows.
+    const double inv_fine = 1.0 / fine_cell;
+    std::array<std::uint64_t, 3> fine_dims{};
+    {
+      Vec3 hi = grid.origin;
+      for (std::size_t i = 0; i < n; ++i) hi = hi.cwiseMax(p.position[i]);
+      for (int a = 0; a < 3; ++a) fine_dims[static_cast<std::size_t>(a)] = static_cast<std::uint64_t>(std::floor((hi[a] - grid.origin[a]) * inv_fine)) + 1;
     }
+    auto fine_coords = [&](std::size_t i) {
+      std::array<std::uint64_t, 3> c{};
+      for (int a = 0; a < 3; ++a) {
+        const double t = std::floor((p.position[i][a] - grid.origin[a]) * inv_fine);
+        c[static_cast<std::size_t>(a)] = std::min(static_cast<std::uint64_t>(std::max(t, 0.0)), fine_dims[static_cast<std::size_t>(a)] - 1);
+      }
+      return c;
+    };
+    auto fine_key = [&](const std::array<std::uint64_t, 3>& c) { return (c[2] * fine_dims[1] + c[1]) * fine_dims[0] + c[0]; };
+    std::vector<std::pair<std::uint64_t, Index>> small;  // (fine cell, particle), sorted
+    std::vector<Index> large;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.radius[i] <= median_radius) small.emplace_back(fine_key(fine_coords(i)), static_cast<Index>(i));
+      else large.push_back(static_cast<Index>(i));
+    }
+    std::sort(small.begin(), small.end());
+    std::vector<std::uint64_t> cell_key;
+    std::vector<std::uint32_t> cell_first;
+    for (std::size_t k = 0; k < small.size(); ++k) {
+      if (k == 0 || small[k].first != small[k - 1].first) {
+        cell_key.push_back(small[k].first);
+        cell_first.push_back(static_cast<std::uint32_t>(k));
+      }
+    }
+    cell_first.push_back(static_cast<std::uint32_t>(small.size()));
+    const std::size_t cells = cell_key.size();
+    std::vector<std::vector<std::pair<Index, Index>>> found(threads);
+    auto small_pairs = [&](std::size_t c_begin, std::size_t c_end, std::vector<std::pair<Index, Index>>& out) {
+      for (std::size_t c = c_begin; c < c_end; ++c) {
+        const std::uint64_t key = cell_key[c];
+        const std::array<std::uint64_t, 3> cc{key % fine_dims[0], (key / fine_dims[0]) % fine_dims[1], key / (fine_dims[0] * fine_dims[1])};
+        for (std::uint32_t a = cell_first[c]; a < cell_first[c + 1]; ++a)
+          for (std::uint32_t b = a + 1; b < cell_first[c + 1]; ++b) {
+            const Index i = small[a].second, j = small[b].second;
+            if (within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
+          }
+        for (const auto& o : offsets) {
+          std::array<std::uint64_t, 3> nc{};
+          bool inside = true;
+          for (std::size_t k = 0; k < 3; ++k) {
+            const long v = static_cast<long>(cc[k]) + o[k];
+            inside = inside && v >= 0 && static_cast<std::uint64_t>(v) < fine_dims[k];
+            nc[k] = static_cast<std::uint64_t>(std::max(v, 0L));
+          }
+          if (!inside) continue;
+          const auto it = std::lower_bound(cell_key.begin(), cell_key.end(), fine_key(nc));
+          if (it == cell_key.end() || *it != fine_key(nc)) continue;
+          const auto d = static_cast<std::size_t>(it - cell_key.begin());
+          for (std::uint32_t a = cell_first[c]; a < cell_first[c + 1]; ++a)
+            for (std::uint32_t b = cell_first[d]; b < cell_first[d + 1]; ++b) {
+              const Index i = small[a].second, j = small[b].second;
+              if (within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
+            }
+        }
+      }
+    };
+    auto large_pairs = [&](std::size_t l_begin, std::size_t l_end, std::vector<std::pair<Index, Index>>& out) {
+      for (std::size_t l = l_begin; l < l_end; ++l) {
+        const Index i = large[l];
+        const auto c = grid.coords(p.position[i]);
+        for (long dz = -1; dz <= 1; ++dz)
+          for (long dy = -1; dy <= 1; ++dy)
+            for (long dx = -1; dx <= 1; ++dx) {
+              const std::array<long, 3> nc{c[0] + dx, c[1] + dy, c[2] + dz};
+              if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= grid.dims[0] || nc[1] >= grid.dims[1] || nc[2] >= grid.dims[2]) continue;
+              const auto cell = static_cast<std::size_t>(grid.linear(nc));
+              for (std::uint32_t j = cell_start[cell]; j < cell_start[cell + 1]; ++j) {
+                if (j == i || (p.radius[j] > median_radius && j < i)) continue;  // two large: once
+                if (within(i, j)) out.emplace_back(std::min(i, static_cast<Index>(j)), std::max(i, static_cast<Index>(j)));
+              }
+            }
+      }
+    };
+    if (threads == 1) {
+      small_pairs(0, cells, found[0]);
+      large_pairs(0, large.size(), found[0]);
+    } else {
+#pragma omp parallel num_threads(static_cast<int>(threads))
+      {
+        const auto team = static_cast<std::size_t>(omp_get_num_threads());
+        const auto me = static_cast<std::size_t>(omp_get_thread_num());
+        small_pairs(cells * me / team, cells * (me + 1) / team, found[me]);
+        large_pairs(large.size() * me / team, large.size() * (me + 1) / team, found[me]);
+      }
+    }
+    // Rows: counted, filled, each sorted (ascending partners, whatever found them first).
+    for (const auto& f : found)
+      for (const auto& [i, j] : f) ++list_.row_offset[i + 1];
+    for (std::size_t i = 0; i < n; ++i) list_.row_offset[i + 1] += list_.row_offset[i];
+    list_.partner.resize(list_.row_offset[n]);
+    {
+      std::vector<std::uint32_t> fill(list_.row_offset.begin(), list_.row_offset.end() - 1);
+      for (const auto& f : found)
+        for (const auto& [i, j] : f) list_.partner[fill[i]++] = j;
+    }
+    found.clear();
+    parallel_for(n, [&](std::size_t i) {
+      std::sort(list_.partner.begin() + list_.row_offset[i], list_.partner.begin() + list_.row_offset[i + 1]);
+    });
   }
-  block_partners.clear();
+  const std::size_t pairs = list_.row_offset[n];
   list_.tangential_history.assign(pairs, Vec3::Zero());
   if (settings_.rolling_history) list_.rolling_history.assign(pairs, Vec3::Zero());
 
@@ -275,6 +408,7 @@ std::vector<std::pair<ParticleId, ParticleId>> brute_force_pairs(const ParticleS
   std::vector<std::pair<ParticleId, ParticleId>> out;
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = i + 1; j < p.size(); ++j) {
+      if (p.body[i] >= 0 && p.body[i] == p.body[j]) continue;
       const double reach = p.radius[i] + p.radius[j] + skin;
       if ((p.position[i] - p.position[j]).squaredNorm() < reach * reach) {
         out.emplace_back(std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]));

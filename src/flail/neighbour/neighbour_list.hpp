@@ -14,7 +14,8 @@
 // per-contact buffers.
 //
 // Contact history lives beside the partner index and is carried across rebuilds by the
-// particles' stable ids.
+// particles' stable ids. Two members of one rigid body (same body index >= 0) are never
+// listed: they do not collide.
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -74,7 +75,8 @@ class NeighbourSearch {
   std::size_t rebuilds_ = 0;
 };
 
-// Reference O(N^2) search: every pair (i < j) closer than r_i + r_j + skin, as (id, id)
+// Reference O(N^2) search: every pair (i < j) closer than r_i + r_j + skin and not members
+// of one rigid body, as (id, id)
 // pairs with the smaller id first, sorted. Used by tests to check the fast search.
 std::vector<std::pair<ParticleId, ParticleId>> brute_force_pairs(const ParticleStore& particles,
                                                                  double skin);

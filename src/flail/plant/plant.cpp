@@ -44,11 +44,12 @@ double union_volume(const std::vector<const PlantSphere*>& members) {
   return v;
 }
 
-// Union volume of the body of `organ` spheres of one instance (their common body label).
-double body_volume(const PlantTemplate& t, Organ organ, int instance) {
+// Union volume of the body of `organ` spheres of one instance (their common body label; for a
+// glume, `half` picks the half, -1 for the other organs).
+double body_volume(const PlantTemplate& t, Organ organ, int instance, int half = -1) {
   std::vector<const PlantSphere*> members;
   for (const auto& s : t.spheres)
-    if (s.organ == organ && s.instance == instance && s.body >= 0) members.push_back(&s);
+    if (s.organ == organ && s.instance == instance && s.half == half && s.body >= 0) members.push_back(&s);
   return union_volume(members);
 }
 }  // namespace
@@ -100,6 +101,14 @@ GrainModel grain_model_from_name(const std::string& name) {
   if (name == "bonded") return GrainModel::bonded;
   if (name == "rigid") return GrainModel::rigid;
   throw InputError(fmt::format("unknown grain model '{}' (expected bonded or rigid)", name));
+}
+
+const char* glume_model_name(GlumeModel m) { return m == GlumeModel::rigid ? "rigid" : "bonded"; }
+
+GlumeModel glume_model_from_name(const std::string& name) {
+  if (name == "bonded") return GlumeModel::bonded;
+  if (name == "rigid") return GlumeModel::rigid;
+  throw InputError(fmt::format("unknown glume model '{}' (expected bonded or rigid)", name));
 }
 
 std::size_t PlantTemplate::bond_count(const std::string& type) const {
@@ -265,6 +274,8 @@ PlantTemplate build_plant(const PlantParameters& p) {
   const std::vector<double>& grain_radius = grain.radii;
   const bool rigid_grains = p.grain_model == GrainModel::rigid;
   t.grain_model = grain_model_name(p.grain_model);
+  const bool rigid_glumes = p.glume_model == GlumeModel::rigid;
+  t.glume_model = glume_model_name(p.glume_model);
 
   // Half glume in its frame: mid-surface semi-axes (outer - wall/2).
   const int n_half = p.half_glume_spheres_override > 0 ? p.half_glume_spheres_override : half_glume_spheres(p.fidelity);
@@ -329,9 +340,13 @@ PlantTemplate build_plant(const PlantParameters& p) {
       }
     }
     half_begin[2] = static_cast<std::uint32_t>(t.spheres.size());
+    if (rigid_glumes)
+      for (int half = 0; half < 2; ++half)
+        for (std::uint32_t g = half_begin[half]; g < half_begin[half + 1]; ++g) t.spheres[g].body = p.grain_count + 2 * k + half;
     if (!rigid_grains) b.neighbour_bonds(grain_begin, grain_end, p.chain_bond_factor, "grain_internal");
-    for (int half = 0; half < 2; ++half)
-      b.neighbour_bonds(half_begin[half], half_begin[half + 1], p.shell_bond_factor, "glume_internal");
+    if (!rigid_glumes)
+      for (int half = 0; half < 2; ++half)
+        b.neighbour_bonds(half_begin[half], half_begin[half + 1], p.shell_bond_factor, "glume_internal");
     // Seam: stations evenly spaced in angle around the split ellipse of the mid-surface.
     for (int s = 0; s < p.seam_stations; ++s) {
       const double psi = 2.0 * pi * (s + 0.5) / p.seam_stations;
@@ -373,7 +388,7 @@ PlantTemplate build_plant(const PlantParameters& p) {
     if (m.name == "stem") m.density = stem_mass / volume_of(Organ::stem);
     if (m.name == "rachis") m.density = rachis_mass / volume_of(Organ::rachis);
     if (m.name == "grain") m.density = grain_mass / (rigid_grains ? body_volume(t, Organ::grain, 0) : volume_of(Organ::grain));
-    if (m.name == "glume") m.density = half_glume_mass / volume_of(Organ::glume);
+    if (m.name == "glume") m.density = half_glume_mass / (rigid_glumes ? body_volume(t, Organ::glume, 0, 0) : volume_of(Organ::glume));
   }
 
   // Unbonded spheres of different organ instances must not touch.
@@ -451,7 +466,7 @@ std::vector<OrganSummary> summarise(const PlantTemplate& t) {
 
 std::string format_organ_table(const PlantTemplate& t) {
   std::ostringstream out;
-  out << fmt::format("plant ({} fidelity, {} grains): {} spheres, {} bonds\n", t.fidelity, t.grain_model, t.spheres.size(), t.bonds.size());
+  out << fmt::format("plant ({} fidelity, {} grains, {} glumes): {} spheres, {} bonds\n", t.fidelity, t.grain_model, t.glume_model, t.spheres.size(), t.bonds.size());
   out << fmt::format("{:<8} {:>9} {:>8} {:>12} {:>14} {:>7}\n", "organ", "instances", "spheres", "mass_g", "mass_each_mg", "bonds");
   double total = 0.0;
   for (const auto& r : t.organs) {

@@ -35,6 +35,15 @@ enum class GrainModel { bonded, rigid };
 const char* grain_model_name(GrainModel m);
 GrainModel grain_model_from_name(const std::string& name);  // throws InputError if unknown
 
+// How a half glume's spheres hold together: bonded (glume_internal parallel bonds between
+// neighbouring shell spheres, so the shell can flex and tear) or rigid (each half glume one
+// rigid multi-sphere body, no glume_internal bonds; the seam, glume-grain and glume-rachis
+// bonds attach to the member spheres either way). Rigid halves remove most of a plant's
+// bonds and the light single shell spheres that limit the stable time step (docs/plant.md §3b).
+enum class GlumeModel { bonded, rigid };
+const char* glume_model_name(GlumeModel m);
+GlumeModel glume_model_from_name(const std::string& name);  // throws InputError if unknown
+
 // Every number the builder uses; defaults from Table 1 and docs/plant.md.
 struct PlantParameters {
   Fidelity fidelity = Fidelity::full;
@@ -49,6 +58,7 @@ struct PlantParameters {
   double grain_length = 6.8e-3, grain_width = 3.0e-3, grain_height = 2.3e-3;
   int grain_spheres = 8;
   GrainModel grain_model = GrainModel::bonded;
+  GlumeModel glume_model = GlumeModel::bonded;
   double thousand_grain_mass = 48.5e-3;  // kg per 1000 grains (Zhengmai 1860, §2.1)
   double grain_density = 0.0;            // kg/m^3 of the ellipsoid; > 0 overrides the TGM
   // Glume: thin-walled elliptic shell (Table 1), split in its middle plane into two halves.
@@ -77,7 +87,8 @@ struct PlantSphere {
   Vec3 position = Vec3::Zero();
   double radius = 0.0;
   std::string material;
-  int body = -1;      // rigid body label (rigid grains: the spikelet index); -1: a free sphere
+  int body = -1;      // rigid body label (rigid grain: the spikelet index k; rigid half glume:
+                      // grain count + 2 k + half); -1: a free sphere
 };
 
 struct PlantBond {
@@ -108,6 +119,7 @@ struct PlantTemplate {
   int format_version = 1;
   std::string fidelity = "full";
   std::string grain_model = "bonded";  // bonded | rigid
+  std::string glume_model = "bonded";  // bonded | rigid
   std::vector<Material> materials;
   std::vector<InteractionSpec> interactions;
   std::vector<bond::BondType> bond_types;

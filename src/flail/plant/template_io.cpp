@@ -85,10 +85,13 @@ std::string write_template_json(const PlantTemplate& t) {
   json j;
   j["format"] = "flail-plant-template";
   const bool has_bodies = std::any_of(t.spheres.begin(), t.spheres.end(), [](const PlantSphere& s) { return s.body >= 0; });
-  const bool version_2 = has_bodies || t.grain_model != "bonded";
+  const bool version_2 = has_bodies || t.grain_model != "bonded" || t.glume_model != "bonded";
   j["format_version"] = version_2 ? 2 : 1;
   j["fidelity"] = t.fidelity;
-  if (version_2) j["grain_model"] = t.grain_model;
+  if (version_2) {
+    j["grain_model"] = t.grain_model;
+    j["glume_model"] = t.glume_model;
+  }
   j["units"] = "SI (m, kg, Pa)";
   json materials = json::array();
   for (const auto& m : t.materials)
@@ -151,6 +154,11 @@ PlantTemplate read_template_json(const std::string& text, const std::string& sou
   if (version >= 2) {
     t.grain_model = r.string(j, "grain_model", "");
     if (t.grain_model != "bonded" && t.grain_model != "rigid") r.fail("grain_model", "expected bonded or rigid");
+    // Optional: templates written before rigid half glumes existed have bonded ones.
+    if (j.contains("glume_model")) {
+      t.glume_model = r.string(j, "glume_model", "");
+      if (t.glume_model != "bonded" && t.glume_model != "rigid") r.fail("glume_model", "expected bonded or rigid");
+    }
   }
   std::set<std::string> material_names;
   const json& materials = r.array(j, "materials", "");

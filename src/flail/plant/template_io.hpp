@@ -1,7 +1,8 @@
 #pragma once
 // The plant template file (JSON, docs/plant.md §5) and the plant's VTK.
 // Versions: 1 (bonded grains); 2 adds the top-level "grain_model" and a sphere's "body" label
-// (rigid grains). The writer writes version 1 whenever the plant has no body labels, so such
+// (rigid grains) and an optional top-level "glume_model" (rigid half glumes; bonded when
+// absent). The writer writes version 1 whenever the plant has no body labels, so such
 // files stay readable by older flail; the reader reads both.
 #include <string>
 

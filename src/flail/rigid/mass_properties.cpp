@@ -1,6 +1,8 @@
 #include "flail/rigid/mass_properties.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <vector>
 #include <cmath>
 #include <limits>
 
@@ -33,13 +35,22 @@ struct Octree {
   int max_depth = 0;
   Moments moments;
 
-  // Signed distance bounds: < -half_diag inside some sphere, > half_diag outside all.
-  void visit(const Vec3& c, double h, int depth) {
+  std::vector<std::vector<std::uint32_t>> near;  // per depth: the spheres a cell's children test
+
+  // Signed distance bounds: < -half_diag inside some sphere, > half_diag outside all. A
+  // cell tests only the spheres that reach into its parent (dist <= the parent's half
+  // diagonal), in their original order: another sphere is more than the cell's own half
+  // diagonal away from its centre, so it can neither contain the cell, nor touch it, nor be
+  // the nearest surface of a cut cell. The sums are bitwise those of testing every sphere.
+  void visit(const Vec3& c, double h, int depth, const std::vector<std::uint32_t>& candidates) {
     const double half_diag = 0.5 * std::sqrt(3.0) * h;
     bool outside_all = true;
     double nearest = std::numeric_limits<double>::infinity();
     Vec3 outward = Vec3::UnitX();
-    for (const auto& s : spheres) {
+    std::vector<std::uint32_t>& reach = near[static_cast<std::size_t>(depth)];
+    reach.clear();
+    for (const std::uint32_t k : candidates) {
+      const MemberSphere& s = spheres[k];
       const Vec3 r = c - s.centre;
       const double dist = r.norm() - s.radius;
       if (dist < nearest) {
@@ -50,7 +61,10 @@ struct Octree {
         moments.add_cube(c, h);
         return;
       }
-      if (dist <= half_diag) outside_all = false;
+      if (dist <= half_diag) {
+        outside_all = false;
+        reach.push_back(k);
+      }
     }
     if (outside_all) return;
     if (depth == max_depth) {
@@ -69,7 +83,7 @@ struct Octree {
     const double q = 0.25 * h;
     for (int k = 0; k < 8; ++k) {
       const Vec3 offset((k & 1) ? q : -q, (k & 2) ? q : -q, (k & 4) ? q : -q);
-      visit(c + offset, 0.5 * h, depth + 1);
+      visit(c + offset, 0.5 * h, depth + 1, reach);
     }
   }
 };
@@ -119,14 +133,17 @@ MassProperties multi_sphere_mass_properties(std::span<const MemberSphere> sphere
 
   // Base cells of edge min_radius/2, refined max_depth times to edge <= min_radius/resolution.
   const double base = 0.5 * min_radius;
-  Octree tree{local, 0, {}};
+  Octree tree{local, 0, {}, {}};
   while ((1 << tree.max_depth) * 2 < resolution) ++tree.max_depth;
+  tree.near.resize(static_cast<std::size_t>(tree.max_depth) + 1);
+  std::vector<std::uint32_t> all(local.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<std::uint32_t>(k);
   const Eigen::Vector3i cells = ((hi - lo) / base).array().ceil().cast<int>().max(1);
   const Vec3 origin = 0.5 * (lo + hi) - 0.5 * base * cells.cast<double>();
   for (int x = 0; x < cells.x(); ++x) {
     for (int y = 0; y < cells.y(); ++y) {
       for (int z = 0; z < cells.z(); ++z) {
-        tree.visit(origin + base * Vec3(x + 0.5, y + 0.5, z + 0.5), base, 0);
+        tree.visit(origin + base * Vec3(x + 0.5, y + 0.5, z + 0.5), base, 0, all);
       }
     }
   }

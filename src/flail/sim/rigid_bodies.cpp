@@ -1,6 +1,9 @@
 #include "flail/sim/rigid_bodies.hpp"
 
+#include <algorithm>
 #include <map>
+
+#include <Eigen/Geometry>
 
 #include <fmt/format.h>
 
@@ -10,8 +13,51 @@
 
 namespace flail {
 
+rigid::MassProperties RigidShapeCache::mass_properties(std::span<const rigid::MemberSphere> spheres, double density) {
+  if (!(density > 0.0)) return rigid::multi_sphere_mass_properties(spheres, density);  // its error message
+  const auto n = static_cast<Eigen::Index>(spheres.size());
+  Eigen::Matrix3Xd to(3, n);
+  for (Eigen::Index k = 0; k < n; ++k) to.col(k) = spheres[static_cast<std::size_t>(k)].centre;
+  for (const Shape& s : shapes_) {
+    if (s.spheres.size() != spheres.size()) continue;
+    bool same_radii = true;
+    for (std::size_t k = 0; k < spheres.size() && same_radii; ++k) same_radii = s.spheres[k].radius == spheres[k].radius;
+    if (!same_radii) continue;
+    Eigen::Matrix3Xd from(3, n);
+    for (Eigen::Index k = 0; k < n; ++k) from.col(k) = s.spheres[static_cast<std::size_t>(k)].centre;
+    const Eigen::Matrix4d m = Eigen::umeyama(from, to, false);
+    const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
+    const Vec3 t = m.topRightCorner<3, 1>();
+    double size = 0.0, off = 0.0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      size = std::max(size, (from.col(k) - from.col(0)).norm() + s.spheres[static_cast<std::size_t>(k)].radius);
+      off = std::max(off, (r * from.col(k) + t - to.col(k)).norm());
+    }
+    if (!(r.determinant() > 0.0) || !(off <= 1e-9 * size)) continue;
+    rigid::MassProperties out = s.unit;
+    out.mass = density * s.unit.volume;
+    out.centre_of_mass = r * s.unit.centre_of_mass + t;
+    out.inertia = density * (r * s.unit.inertia * r.transpose());
+    out.principal_moments = density * s.unit.principal_moments;
+    out.principal_axes = r * s.unit.principal_axes;
+    out.orientation = Eigen::Quaterniond(r) * s.unit.orientation;
+    out.orientation.normalize();
+    ++hits_;
+    return out;  // member_positions_body: the same in the moved body frame
+  }
+  Shape s;
+  s.spheres.assign(spheres.begin(), spheres.end());
+  s.unit = rigid::multi_sphere_mass_properties(spheres, 1.0);
+  shapes_.push_back(s);
+  rigid::MassProperties out = s.unit;
+  out.mass = density * s.unit.volume;
+  out.inertia = density * s.unit.inertia;
+  out.principal_moments = density * s.unit.principal_moments;
+  return out;
+}
+
 std::vector<RigidBody> make_rigid_bodies(const Scenario& s, const std::vector<std::size_t>& group_ends,
-                                         const MaterialTable& materials, ParticleStore& p) {
+                                         const MaterialTable& materials, ParticleStore& p, RigidShapeCache& cache) {
   std::vector<RigidBody> bodies;
   std::size_t begin = 0;
   for (std::size_t gi = 0; gi < s.groups.size(); ++gi) {
@@ -27,7 +73,7 @@ std::vector<RigidBody> make_rigid_bodies(const Scenario& s, const std::vector<st
         const double density = materials[p.material[ids.front()]].density;
         try {
           bodies.push_back(make_rigid_body(ids, p, density, first.velocity, first.angular_velocity,
-                                           static_cast<std::int32_t>(bodies.size())));
+                                           static_cast<std::int32_t>(bodies.size()), cache));
         } catch (const InputError& e) {
           throw InputError(fmt::format("{}: particles group '{}': body {}: {}", s.source, g.name, label, e.what()));
         }
@@ -38,8 +84,9 @@ std::vector<RigidBody> make_rigid_bodies(const Scenario& s, const std::vector<st
   return bodies;
 }
 
-RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::vector<rigid::MemberSphere>& spheres, double density) {
-  const rigid::MassProperties mp = rigid::multi_sphere_mass_properties(spheres, density);
+RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::vector<rigid::MemberSphere>& spheres, double density,
+                           RigidShapeCache& cache) {
+  const rigid::MassProperties mp = cache.mass_properties(spheres, density);
   RigidBody b;
   b.members = members;
   b.mass = mp.mass;
@@ -51,14 +98,14 @@ RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::ve
 }
 
 RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& p, double density, const Vec3& velocity,
-                          const Vec3& angular_velocity, std::int32_t index) {
+                          const Vec3& angular_velocity, std::int32_t index, RigidShapeCache& cache) {
   std::vector<ParticleId> members;
   std::vector<rigid::MemberSphere> spheres;
   for (std::size_t i : ids) {
     members.push_back(p.id[i]);
     spheres.push_back({p.position[i], p.radius[i]});
   }
-  RigidBody b = rigid_body_shape(members, spheres, density);
+  RigidBody b = rigid_body_shape(members, spheres, density, cache);
   b.state.velocity = velocity;
   b.state.angular_momentum = rigid::angular_momentum_from(b.state.orientation, angular_velocity, b.principal_moments);
   for (std::size_t i : ids) {
@@ -97,9 +144,12 @@ void advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>
   rigid::rotate_free(st.orientation, st.angular_momentum, b.principal_moments, dt);
   st.position += dt * st.velocity;
   const Vec3 w = rigid::angular_velocity(st.orientation, st.angular_momentum, b.principal_moments);
+  // One rotation matrix per body: cheaper per member than a quaternion product (and it
+  // avoids the store-forwarding stall of Eigen's quaternion-vector code in this loop).
+  const Eigen::Matrix3d rotation = st.orientation.toRotationMatrix();
   for (std::size_t k = 0; k < b.members.size(); ++k) {
     const std::size_t i = index_by_id[b.members[k]];
-    const Vec3 arm = st.orientation * b.member_offsets[k];
+    const Vec3 arm = rotation * b.member_offsets[k];
     p.position[i] = st.position + arm;
     p.velocity[i] = st.velocity + w.cross(arm);
     p.angular_velocity[i] = w;

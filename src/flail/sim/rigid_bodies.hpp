@@ -7,6 +7,7 @@
 // and the members are placed and given the body's velocity field. Contacts between members
 // of one body are skipped.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "flail/material/material.hpp"
@@ -25,20 +26,46 @@ struct RigidBody {
   rigid::RigidBodyState state;           // centre of mass, velocity (half step), orientation, L
 };
 
+// Mass properties of the bodies a run has met, so that a congruent copy (the same radii in
+// the same order, centres related by a proper rigid motion) costs a fit instead of an
+// integration: a plant's 56 half glumes and 28 grains are copies of two or three shapes, and
+// a factory inserts the plant again and again. A copy's properties are the cached shape's,
+// moved by the rigid motion that maps the cached centres onto the copy's (Eigen::umeyama,
+// accepted when no centre is off by more than 1e-9 of the body's size; a mirror image does not
+// fit and is integrated as a new shape). The result depends on which shape was integrated
+// first, so each Simulation keeps its own cache and fills it in the order its bodies are
+// made; a run resumed from a checkpoint makes them in the same order and gets bitwise the same
+// bodies.
+class RigidShapeCache {
+ public:
+  rigid::MassProperties mass_properties(std::span<const rigid::MemberSphere> spheres, double density);
+  std::size_t shapes() const { return shapes_.size(); }  // integrations so far
+  std::size_t hits() const { return hits_; }              // copies fitted
+
+ private:
+  struct Shape {
+    std::vector<rigid::MemberSphere> spheres;
+    rigid::MassProperties unit;  // at density 1
+  };
+  std::vector<Shape> shapes_;
+  std::size_t hits_ = 0;
+};
+
 // Bodies of the scenario's `body` labels (per group), their mass properties, and the members'
 // inverse mass set to the body's (m* of their contacts). group_ends: from create_particles.
 std::vector<RigidBody> make_rigid_bodies(const Scenario& scenario, const std::vector<std::size_t>& group_ends,
-                                         const MaterialTable& materials, ParticleStore& particles);
+                                         const MaterialTable& materials, ParticleStore& particles, RigidShapeCache& cache);
 
 // The shape of a body (members, mass, principal moments, member offsets, centre of mass and
 // orientation at the spheres' current positions); velocity and angular momentum left zero.
-RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::vector<rigid::MemberSphere>& spheres, double density);
+RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::vector<rigid::MemberSphere>& spheres, double density,
+                           RigidShapeCache& cache);
 
 // One body of the member spheres at store indices `ids` (mass properties of their union at
 // `density`), moving at `velocity` and `angular_velocity`; the members get the body's index,
 // its inverse mass and the body's velocity field. Throws InputError for a degenerate body.
 RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& particles, double density, const Vec3& velocity,
-                          const Vec3& angular_velocity, std::int32_t index);
+                          const Vec3& angular_velocity, std::int32_t index, RigidShapeCache& cache);
 
 // Sums the members' loads, kicks the body over `span` (dt, or dt/2 on the first step),
 // rotates and drifts it over dt, and places the members with the body's velocity field;

@@ -125,6 +125,7 @@ struct PlantSpec {
   std::string template_file;     // plant.json from `flail plant build`; empty = build
   std::string fidelity = "coarse";
   std::string grain_model = "bonded";  // bonded (8 bonded spheres) | rigid (one rigid body per grain)
+  std::string glume_model = "bonded";  // bonded (glume_internal bonds) | rigid (one rigid body per half glume)
   double thousand_grain_mass_g = 48.5;  // g per 1000 grains (kept in g so the resolved file round-trips exactly)
   std::uint64_t count = 1;
   Vec3 origin = Vec3::Zero();    // m, position of the first plant's template origin

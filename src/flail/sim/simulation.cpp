@@ -157,7 +157,7 @@ Simulation::Simulation(Scenario scenario)
   Rng rng(s.seed);
   std::vector<std::size_t> group_ends;
   create_particles(s, materials_, particles_, rng, &group_ends);
-  bodies_ = make_rigid_bodies(s, group_ends, materials_, particles_);
+  bodies_ = make_rigid_bodies(s, group_ends, materials_, particles_, shape_cache_);
   if (particles_.size() == 0 && s.factories.empty()) throw InputError(fmt::format("{}: particles: the scenario creates no particles", s.source));
   if (particles_.size() >= std::numeric_limits<Index>::max()) throw InputError("too many particles for one process");
 
@@ -465,7 +465,7 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
     if (!restore) {
       std::vector<std::size_t> ids;
       for (std::size_t k : members) ids.push_back(old_n + k);
-      bodies_.push_back(make_rigid_body(ids, p, density, v_store, Vec3::Zero(), static_cast<std::int32_t>(bodies_.size())));
+      bodies_.push_back(make_rigid_body(ids, p, density, v_store, Vec3::Zero(), static_cast<std::int32_t>(bodies_.size()), shape_cache_));
     } else {
       std::vector<ParticleId> ids;
       std::vector<rigid::MemberSphere> spheres;
@@ -473,7 +473,7 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
         ids.push_back(rec.first_id + static_cast<ParticleId>(k));
         spheres.push_back({lab[k], t.spheres[k].radius});
       }
-      bodies_.push_back(rigid_body_shape(ids, spheres, density));  // its state comes from the checkpoint
+      bodies_.push_back(rigid_body_shape(ids, spheres, density, shape_cache_));  // its state comes from the checkpoint
     }
   }
   inserted_.push_back(rec);
@@ -511,6 +511,7 @@ void Simulation::rebuild_lists() {
   const std::vector<Index> order = search_.rebuild(particles_);
   displacement_bound_ = 0.0;
   const std::size_t n = particles_.size();
+  mesh_near_.row_offset.clear();  // the particles were reordered: built again before the next mesh pass
 
   // Mesh contact rows follow their particles to the new order.
   if (mesh_contacts_.row_offset.size() == n + 1) {
@@ -892,8 +893,17 @@ void Simulation::step() {
   double* __restrict rr = p.rolling_resistance.data();
   const double* __restrict inv_m = p.inv_mass.data();
   const double* __restrict inv_i = p.inv_inertia.data();
-  // Rigid bodies first: they read and clear their members' forces and place them.
-  for (auto& b : bodies_) advance_rigid_body(b, p, index_by_id_, span, dt, g);
+  // Rigid bodies first: they read and clear their members' forces and place them. Each body
+  // writes only its own members, so bodies run in parallel with the same results.
+  if (!bodies_.empty()) {
+    const auto nb = static_cast<std::ptrdiff_t>(bodies_.size());
+    if (p.size() < parallel_threshold || nb < 8) {
+      for (auto& b : bodies_) advance_rigid_body(b, p, index_by_id_, span, dt, g);
+    } else {
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t k = 0; k < nb; ++k) advance_rigid_body(bodies_[static_cast<std::size_t>(k)], p, index_by_id_, span, dt, g);
+    }
+  }
   const std::int32_t* __restrict member_of = p.body.data();
   auto kick_drift = [&](std::size_t i) {
     if (member_of[i] >= 0) return v[i].squaredNorm();  // moved with its body
@@ -945,6 +955,7 @@ void Simulation::step() {
   // reads every particle's position at the build) runs only once that bound passes skin/2,
   // and then tightens the bound to the true largest displacement.
   displacement_bound_ += std::sqrt(fastest_sq) * dt;
+  mesh_near_.particle_bound += std::sqrt(fastest_sq) * dt;
   bool moved = false;
   if (displacement_bound_ * displacement_bound_ > limit_sq) {
     displacement_bound_ = search_.largest_displacement(p);
@@ -1066,21 +1077,25 @@ void Simulation::mesh_contacts() {
     ParticleId worst_id = 0;
     std::size_t worst_mesh = 0;
   };
+  if (!mesh_near_valid()) build_mesh_near();
+  const MeshNearList& near = mesh_near_;
   // Lab-to-body transforms of this step, once per mesh rather than once per particle.
   std::vector<Eigen::Isometry3d> to_body(meshes_.size());
   for (std::size_t mi = 0; mi < meshes_.size(); ++mi) to_body[mi] = meshes_[mi].pose.inverse();
   auto run_block = [&](std::size_t begin, std::size_t end, Block& b) {
-    std::vector<std::uint32_t> candidates;
     std::vector<geometry::TriangleContact> found;
     b.part.row_offset.assign(end - begin + 1, 0);
     for (std::size_t i = begin; i < end; ++i) {
       const double r = p.radius[i];
-      for (std::size_t mi = 0; mi < meshes_.size(); ++mi) {
+      // The row's triangles, one mesh at a time (sorted by mesh).
+      for (std::uint32_t k0 = near.row_offset[i]; k0 < near.row_offset[i + 1];) {
+        const std::size_t mi = near.mesh[k0];
+        std::uint32_t k1 = k0 + 1;
+        while (k1 < near.row_offset[i + 1] && near.mesh[k1] == mi) ++k1;
+        const std::span<const std::uint32_t> candidates(near.triangle.data() + k0, k1 - k0);
+        k0 = k1;
         const MeshWall& m = meshes_[mi];
         const Vec3 x_body = to_body[mi] * p.position[i];
-        if (((x_body.array() < m.box.lower.array() - r) || (x_body.array() > m.box.upper.array() + r)).any()) continue;
-        m.grid.candidates(x_body, r, candidates);
-        if (candidates.empty()) continue;
         geometry::sphere_mesh_contacts(m.body, x_body, r, candidates, found);
         for (const auto& c : found) {
           Vec3 history = Vec3::Zero(), rolling = Vec3::Zero();
@@ -1169,6 +1184,111 @@ void Simulation::mesh_contacts() {
   }
   mesh_contacts_ = std::move(joined);
   mesh_contact_count_ = contacts;
+}
+
+// Largest displacement of any point of mesh m between its pose at the last near-list build
+// and now. For rigid motions the displacement P1 x - P0 x is affine in x, so its norm is
+// convex and largest at a corner of the mesh's (body-frame) bounding box.
+namespace {
+double mesh_displacement_bound(const geometry::BoundingBox& box, const Eigen::Isometry3d& then, const Eigen::Isometry3d& now) {
+  double worst = 0.0;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 x((c & 1) ? box.upper.x() : box.lower.x(), (c & 2) ? box.upper.y() : box.lower.y(), (c & 4) ? box.upper.z() : box.lower.z());
+    worst = std::max(worst, (now * x - then * x).norm());
+  }
+  return worst;
+}
+}  // namespace
+
+bool Simulation::mesh_near_valid() {
+  MeshNearList& near = mesh_near_;
+  const std::size_t n = particles_.size();
+  if (near.row_offset.size() != n + 1 || near.pose_at_build.size() != meshes_.size()) return false;
+  const double skin = search_.settings().skin;
+  double mesh_moved = 0.0;
+  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) {
+    if (meshes_[mi].motion.moves()) mesh_moved = std::max(mesh_moved, mesh_displacement_bound(meshes_[mi].box, near.pose_at_build[mi], meshes_[mi].pose));
+  }
+  if (near.particle_bound + mesh_moved <= skin) return true;
+  // The bound (fastest speed times dt, summed) has passed: the true largest move decides.
+  double largest_sq = 0.0;
+  const Vec3* x = particles_.position.data();
+  const Vec3* x0 = near.position_at_build.data();
+  if (n < parallel_threshold) {
+    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (x[i] - x0[i]).squaredNorm());
+  } else {
+#pragma omp parallel for schedule(static) reduction(max : largest_sq)
+    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (x[i] - x0[i]).squaredNorm());
+  }
+  near.particle_bound = std::sqrt(largest_sq);
+  return near.particle_bound + mesh_moved <= skin;
+}
+
+// For each particle, the triangles within r + skin: the grid's candidates of the inflated
+// sphere, kept when their closest point is within reach. Blocks of particles per thread,
+// joined in order (the same list for any thread count).
+void Simulation::build_mesh_near() {
+  MeshNearList& near = mesh_near_;
+  const ParticleStore& p = particles_;
+  const std::size_t n = p.size();
+  const double skin = search_.settings().skin;
+  std::vector<Eigen::Isometry3d> to_body(meshes_.size());
+  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) to_body[mi] = meshes_[mi].pose.inverse();
+  struct Block {
+    std::vector<std::uint32_t> count;
+    std::vector<std::uint16_t> mesh;
+    std::vector<std::uint32_t> triangle;
+  };
+  auto run_block = [&](std::size_t begin, std::size_t end, Block& b) {
+    std::vector<std::uint32_t> candidates;
+    b.count.assign(end - begin, 0);
+    for (std::size_t i = begin; i < end; ++i) {
+      const double reach = p.radius[i] + skin;
+      const std::size_t before = b.triangle.size();
+      for (std::size_t mi = 0; mi < meshes_.size(); ++mi) {
+        const MeshWall& m = meshes_[mi];
+        const Vec3 x_body = to_body[mi] * p.position[i];
+        if (((x_body.array() < m.box.lower.array() - reach) || (x_body.array() > m.box.upper.array() + reach)).any()) continue;
+        m.grid.candidates(x_body, reach, candidates);
+        for (std::uint32_t t : candidates) {
+          const geometry::ClosestPoint q = geometry::closest_point_on_triangle(x_body, m.body.corner(t, 0), m.body.corner(t, 1), m.body.corner(t, 2));
+          if ((q.point - x_body).squaredNorm() > reach * reach) continue;
+          b.mesh.push_back(static_cast<std::uint16_t>(mi));
+          b.triangle.push_back(t);
+        }
+      }
+      b.count[i - begin] = static_cast<std::uint32_t>(b.triangle.size() - before);
+    }
+  };
+  const std::size_t threads = n < parallel_threshold ? 1 : static_cast<std::size_t>(omp_get_max_threads());
+  std::vector<Block> blocks(threads);
+  std::vector<std::size_t> first(threads + 1, n);
+  if (threads == 1) {
+    first[0] = 0;
+    run_block(0, n, blocks[0]);
+  } else {
+#pragma omp parallel num_threads(static_cast<int>(threads))
+    {
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      first[me] = n * me / team;
+      run_block(n * me / team, n * (me + 1) / team, blocks[me]);
+    }
+  }
+  near.row_offset.assign(n + 1, 0);
+  near.mesh.clear();
+  near.triangle.clear();
+  for (std::size_t b = 0; b < threads; ++b) {
+    for (std::size_t k = 0; k < blocks[b].count.size(); ++k) near.row_offset[first[b] + k + 1] = blocks[b].count[k];
+    near.mesh.insert(near.mesh.end(), blocks[b].mesh.begin(), blocks[b].mesh.end());
+    near.triangle.insert(near.triangle.end(), blocks[b].triangle.begin(), blocks[b].triangle.end());
+  }
+  for (std::size_t i = 0; i < n; ++i) near.row_offset[i + 1] += near.row_offset[i];
+  near.position_at_build.assign(p.position.begin(), p.position.end());
+  near.pose_at_build.resize(meshes_.size());
+  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) near.pose_at_build[mi] = meshes_[mi].pose;
+  near.particle_bound = 0.0;
+  ++near.builds;
 }
 
 std::vector<MeshLoad> Simulation::mesh_loads() const {

@@ -58,6 +58,25 @@ struct MeshContactList {
   std::vector<Vec3> point;            // m, contact point (lab)
 };
 
+// Triangles that may touch each particle (a Verlet list for meshes): for every particle, the
+// triangles of every mesh within radius + skin of it, in the particle's and the mesh's
+// positions at the build, as (mesh, triangle) rows sorted by mesh then triangle. A triangle
+// within r of a particle now was within r + skin at the build as long as the particle has
+// moved less than d_p and no point of the mesh more than d_m with d_p + d_m <= skin; the list
+// is built again before that can fail (and at every neighbour-list rebuild, which reorders
+// the particles). The contacts found through it are exactly those of a full grid query (the
+// extra candidates are tested and rejected), so when the list is rebuilt never changes a
+// result: a resumed run builds it afresh.
+struct MeshNearList {
+  std::vector<std::uint32_t> row_offset;  // size n + 1 when valid, else empty
+  std::vector<std::uint16_t> mesh;
+  std::vector<std::uint32_t> triangle;
+  std::vector<Vec3> position_at_build;          // m, lab, per particle
+  std::vector<Eigen::Isometry3d> pose_at_build; // per mesh
+  double particle_bound = 0.0;                  // m, bound of any particle's move since the build
+  std::size_t builds = 0;
+};
+
 // Load on one machine part from the current contacts (rolling-friction torques excluded,
 // as in EDEM's default geometry torque).
 struct MeshLoad {
@@ -217,6 +236,8 @@ class Simulation {
   void rebuild_lists();
   void place_meshes(double t);
   void mesh_contacts();
+  void build_mesh_near();     // MeshNearList at the current positions and poses
+  bool mesh_near_valid();    // false: the list may miss a triangle now (or is empty): build it again
   void compute_forces();
   void pair_rows(Index begin, Index end, ForceTally& tally);
   void wall_contacts(std::size_t i, ForceTally& tally);
@@ -232,7 +253,9 @@ class Simulation {
   WallContactList walls_;
   std::vector<MeshWall> meshes_;
   std::vector<RigidBody> bodies_;
+  RigidShapeCache shape_cache_;  // mass properties of the body shapes met so far (rigid_bodies.hpp)
   MeshContactList mesh_contacts_;
+  MeshNearList mesh_near_;
   std::size_t mesh_contact_count_ = 0;
   double mesh_worst_ = 0.0;          // largest mesh overlap fraction of the step
   ParticleId mesh_worst_id_ = 0;
