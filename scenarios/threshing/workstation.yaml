@@ -1,8 +1,9 @@
-# Threshing on a workstation: 6 coarse plants (3 657 spheres each, rigid grains) fed at
-# 12 kg/s and 8 m/s into the tangential threshing device of the study at 600 r/min, for
-# 0.08 s (the plants reach the drum after about 15 ms and make a first pass over the
-# concave). About 22 000 spheres, 212 759 steps: about half an hour on 2 idle cores
-# (docs/threshing.md, "Measured runs").
+# Threshing on a workstation: 20 coarse plants (3 657 spheres each: rigid grains and rigid
+# half glumes, docs/plant.md §3b) fed at 12 kg/s and 8 m/s into the tangential threshing
+# device of the study at 600 r/min, for 0.08 s (the plants reach the drum after about 15 ms
+# and make a first pass over the concave). 73 140 spheres, 212 759 steps (docs/threshing.md,
+# "Measured runs" has the wall time). workstation-bonded.yaml is the same run with bonded
+# half glumes (shells that flex and tear, 2.6 times the bonds) on 6 plants.
 name: threshing-workstation
 seed: 1
 time: {duration_s: 0.08, rayleigh_fraction: 0.2}
@@ -29,8 +30,8 @@ threshing:
   cover: {clearance_m: 0.02, start_deg: 15, end_deg: 180}
   receiver: {bins: 8, depth_m: 0.3}
   feed:
-    plant: {fidelity: coarse, grain_model: rigid}
-    plants: 6
+    plant: {fidelity: coarse, grain_model: rigid, glume_model: rigid}
+    plants: 20
     feed_rate_kg_s: 12
     speed_m_s: 8
     orientation: aligned

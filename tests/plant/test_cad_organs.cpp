@@ -199,3 +199,62 @@ plants:
   ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0);
 }
+
+TEST(RigidGlumes, OneBodyPerHalfGlumeNoInternalBondsSameMasses) {
+  PlantParameters p;
+  p.fidelity = Fidelity::coarse;
+  p.grain_model = GrainModel::rigid;
+  p.glume_model = GlumeModel::rigid;
+  const PlantTemplate rigid = build_plant(p);
+  const PlantTemplate& bonded = coarse(GrainModel::rigid);  // rigid grains, bonded glumes
+  EXPECT_EQ(rigid.glume_model, "rigid");
+  EXPECT_EQ(bonded.glume_model, "bonded");
+  ASSERT_EQ(rigid.spheres.size(), bonded.spheres.size());
+  // Labels: grain k -> k, half h of glume k -> 28 + 2k + h; one label per organ instance.
+  std::map<int, std::set<std::pair<int, int>>> owner;  // label -> (instance, half) of its spheres
+  std::map<int, std::size_t> members;
+  for (const auto& s : rigid.spheres) {
+    if (s.organ == Organ::glume) {
+      EXPECT_EQ(s.body, 28 + 2 * s.instance + s.half);
+    } else if (s.organ == Organ::grain) {
+      EXPECT_EQ(s.body, s.instance);
+    } else {
+      EXPECT_EQ(s.body, -1);
+    }
+    if (s.body >= 0) {
+      owner[s.body].insert({s.instance, s.half});
+      ++members[s.body];
+    }
+  }
+  EXPECT_EQ(owner.size(), 28u * 3u);
+  for (const auto& [label, who] : owner) EXPECT_EQ(who.size(), 1u) << label;
+  EXPECT_EQ(members.at(28), 60u);  // a coarse half glume: 60 spheres
+  // No glume_internal bonds; every other bond of the plant stays, on the same spheres.
+  EXPECT_EQ(rigid.bond_count("glume_internal"), 0u);
+  EXPECT_GT(bonded.bond_count("glume_internal"), 8000u);
+  for (const char* type : {"stem", "rachis", "stem_rachis", "glume_rachis", "half_glume_half_glume", "glume_grain"})
+    EXPECT_EQ(rigid.bond_count(type), bonded.bond_count(type)) << type;
+  // A rigid half keeps the half glume's mass: density x union volume of its spheres.
+  const double half = organ_mass(bonded, Organ::glume, 0, 0);
+  for (int k = 0; k < 28; k += 9)
+    for (int h = 0; h < 2; ++h) EXPECT_NEAR(organ_mass(rigid, Organ::glume, k, h), half, 1e-9 * half) << k << " " << h;
+  for (const Organ o : {Organ::stem, Organ::rachis}) EXPECT_EQ(organ_mass(rigid, o), organ_mass(bonded, o));
+  // The template file keeps the model and the labels; older files read as bonded.
+  const std::string text = write_template_json(rigid);
+  EXPECT_NE(text.find("\"glume_model\": \"rigid\""), std::string::npos);
+  const PlantTemplate back = read_template_json(text, "rigid-glumes.json");
+  EXPECT_EQ(back.glume_model, "rigid");
+  for (std::size_t i = 0; i < back.spheres.size(); i += 97) EXPECT_EQ(back.spheres[i].body, rigid.spheres[i].body);
+  nlohmann::json j = nlohmann::json::parse(text);
+  j.erase("glume_model");
+  EXPECT_EQ(read_template_json(j.dump(), "old.json").glume_model, "bonded");
+  j["glume_model"] = "soft";
+  try {
+    read_template_json(j.dump(), "bad.json");
+    ADD_FAILURE() << "an unknown glume model was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("glume_model"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(glume_model_from_name("soft"), InputError);
+}

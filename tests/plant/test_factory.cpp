@@ -18,7 +18,8 @@ using namespace flail;
 
 namespace {
 
-const plant::PlantTemplate& coarse_plant(bool rigid = false) {
+// model: 0 bonded grains and glumes, 1 rigid grains, 2 rigid grains and rigid half glumes.
+const plant::PlantTemplate& coarse_plant(int model = 0) {
   static const plant::PlantTemplate bonded = [] {
     plant::PlantParameters p;
     p.fidelity = plant::Fidelity::coarse;
@@ -30,16 +31,23 @@ const plant::PlantTemplate& coarse_plant(bool rigid = false) {
     p.grain_model = plant::GrainModel::rigid;
     return plant::build_plant(p);
   }();
-  return rigid ? rigid_grains : bonded;
+  static const plant::PlantTemplate rigid_glumes = [] {
+    plant::PlantParameters p;
+    p.fidelity = plant::Fidelity::coarse;
+    p.grain_model = plant::GrainModel::rigid;
+    p.glume_model = plant::GlumeModel::rigid;
+    return plant::build_plant(p);
+  }();
+  return model == 2 ? rigid_glumes : model == 1 ? rigid_grains : bonded;
 }
 
 // Glumes with grains poured into a box above a floor.
-Scenario glume_rain(std::uint64_t count, double end, Vec3 lower, Vec3 upper, bool rigid = false) {
+Scenario glume_rain(std::uint64_t count, double end, Vec3 lower, Vec3 upper, int model = 0) {
   Scenario s;
   s.name = "glume-rain";
   s.duration = 1.0;
   s.seed = 3;
-  plant::add_plant_definitions(coarse_plant(rigid), s);
+  plant::add_plant_definitions(coarse_plant(model), s);
   WallSpec floor;
   floor.name = "floor";
   floor.type = "plane";
@@ -56,7 +64,7 @@ Scenario glume_rain(std::uint64_t count, double end, Vec3 lower, Vec3 upper, boo
   f.upper = upper;
   f.velocity = Vec3(0.5, 0, -1.0);
   f.orientation = "random";
-  f.resolved = plant::make_insert_template(coarse_plant(rigid), f.part);
+  f.resolved = plant::make_insert_template(coarse_plant(model), f.part);
   s.factories.push_back(f);
   return s;
 }
@@ -179,11 +187,11 @@ TEST(Factory, BitwiseIdenticalOnOneAndTwoThreads) {
 
 TEST(Factory, RigidGrainsBecomeOneBodyPerCopy) {
   omp_set_num_threads(1);
-  Simulation sim(glume_rain(3, 1e-9, Vec3(-0.03, -0.03, 0), Vec3(0.03, 0.03, 0.02), true));
+  Simulation sim(glume_rain(3, 1e-9, Vec3(-0.03, -0.03, 0), Vec3(0.03, 0.03, 0.02), 1));
   sim.step();
   ASSERT_EQ(sim.factory_status()[0].placed, 3u);
   ASSERT_EQ(sim.rigid_bodies().size(), 3u);
-  const plant::PlantTemplate& t = coarse_plant(true);
+  const plant::PlantTemplate& t = coarse_plant(1);
   const double grain_mass = plant::organ_mass(t, plant::Organ::grain, 0);
   for (const auto& b : sim.rigid_bodies()) {
     EXPECT_EQ(b.members.size(), 8u);
@@ -201,7 +209,7 @@ TEST(Factory, RigidGrainsBecomeOneBodyPerCopy) {
   EXPECT_NEAR(gap(), before, 1e-12);
 }
 
-class FactoryResume : public ::testing::TestWithParam<bool> {};
+class FactoryResume : public ::testing::TestWithParam<int> {};
 
 TEST_P(FactoryResume, ResumedRunMatchesTheUninterruptedOne) {
   omp_set_num_threads(2);
@@ -225,7 +233,9 @@ TEST_P(FactoryResume, ResumedRunMatchesTheUninterruptedOne) {
   EXPECT_EQ(second.rigid_bodies().size(), straight.rigid_bodies().size());
 }
 
-INSTANTIATE_TEST_SUITE_P(BondedAndRigidGrains, FactoryResume, ::testing::Values(false, true));
+// Bonded; rigid grains; rigid grains and half glumes (three bodies per copy, the two halves
+// mirror images: the shape cache integrates each shape once and fits the later copies).
+INSTANTIATE_TEST_SUITE_P(BondedAndRigidParts, FactoryResume, ::testing::Values(0, 1, 2));
 
 TEST(Factory, ScenarioKeysRoundTripAndBadInputIsNamed) {
   const std::string text = R"(name: f

@@ -194,18 +194,25 @@ TEST(ThreshingDevice, ALoneGrainIsCarriedAtAboutTheToothSpeed) {
   EXPECT_LT(peak, 2.0 * tip_speed);  // a hit gives at most (1 + e) times the tooth speed
 }
 
-TEST(ThreshingAccounting, UnbreakableGlumesGiveAllAndZeroStrengthNone) {
+class ThreshingAccounting : public ::testing::TestWithParam<const char*> {};
+
+// Bonded half glumes (the CI scenario) and rigid ones (the workstation's) count alike.
+TEST_P(ThreshingAccounting, UnbreakableGlumesGiveAllAndZeroStrengthNone) {
   omp_set_num_threads(2);
-  auto run = [](const std::string& strength) {
+  const std::string glumes = GetParam();
+  auto run = [&](const std::string& strength) {
     const Scenario s = io::read_scenario_string(
         ci_text({{"name: half_glume_half_glume, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, "
                   "critical_normal_stress_pa: 1.0e6, critical_shear_stress_pa: 1.0e6",
                   "name: half_glume_half_glume, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, "
-                  "critical_normal_stress_pa: " + strength + ", critical_shear_stress_pa: " + strength}}),
+                  "critical_normal_stress_pa: " + strength + ", critical_shear_stress_pa: " + strength},
+                 {"plant: {fidelity: coarse, grain_model: rigid}", "plant: {fidelity: coarse, grain_model: rigid, glume_model: " + glumes + "}"}}),
         "<accounting>");
     Simulation sim(s);
     const thresh::ThreshingMonitor monitor(sim.scenario());
     sim.run_steps(50);
+    // Rigid halves: 28 grains + 56 half glumes are bodies, and no glume_internal bond formed.
+    EXPECT_EQ(sim.rigid_bodies().size(), glumes == "rigid" ? 84u : 28u);
     return monitor.measure(sim);
   };
   const thresh::ThreshingState strong = run("1.0e30");
@@ -219,15 +226,17 @@ TEST(ThreshingAccounting, UnbreakableGlumesGiveAllAndZeroStrengthNone) {
   EXPECT_DOUBLE_EQ(none.non_threshing_rate(), 0.0);
   EXPECT_EQ(none.attached_to_rachis, 28u);  // the other bonds hold
   for (const auto* st : {&strong, &none}) {
-    std::size_t grains = 0, glumes = 0;
+    std::size_t grains = 0, glumes_counted = 0;
     for (int p = 0; p < thresh::place_count; ++p) {
       grains += st->grains.count[static_cast<std::size_t>(p)];
-      glumes += st->half_glumes.count[static_cast<std::size_t>(p)];
+      glumes_counted += st->half_glumes.count[static_cast<std::size_t>(p)];
     }
     EXPECT_EQ(grains, st->grains_fed);
-    EXPECT_EQ(glumes, 2 * st->grains_fed);
+    EXPECT_EQ(glumes_counted, 2 * st->grains_fed);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(GlumeModels, ThreshingAccounting, ::testing::Values("bonded", "rigid"));
 
 TEST(ThreshingRun, CiScenarioEndToEndWithEveryReportSection) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("flail_thresh_ci_{}", ::getpid());

@@ -200,3 +200,42 @@ TEST(MeshMotion, TiltingPlateTurnsAboutItsEdge) {
   EXPECT_NEAR((motion.velocity_at(Vec3(0.25, 0, 0), 0.5) - Vec3(0, 0, 0.5 * 10.0 * pi / 180.0)).norm(), 0.0, 1e-12);
   EXPECT_EQ(motion.velocity_at(Vec3(0.25, 0, 0), 1.5), Vec3::Zero());  // stopped
 }
+
+TEST(MeshNearList, NeverMissesAContactOfAFastMovingMesh) {
+  // A paddle (plate mesh) spinning at 3 000 r/min through a cloud of falling spheres, with a
+  // small skin: the near list is built again whenever the paddle or a sphere may have moved
+  // too far, and at every step the contacts found through it equal a full grid query.
+  test::Materials m;
+  const std::string yaml = test::materials_yaml(m, 7.9e10) + R"(
+seed: 3
+time: {duration_s: 1, rayleigh_fraction: 0.2}
+neighbour: {skin_m: 0.0002}
+walls:
+  - name: paddle
+    type: mesh
+    material: plate
+    primitive: {shape: plate, centre_m: [0.02, 0.02, 0.015], normal: [1, 0, 0], length_direction: [0, 1, 0], length_m: 0.036, width_m: 0.02}
+    motion: [{type: rotation, axis_point_m: [0.02, 0.02, 0.015], axis: [0, 0, 1], speed_rpm: 3000}]
+  - {type: box, material: plate, min_m: [0, 0, 0], max_m: [0.04, 0.04, 0.06]}
+particles:
+  - material: ball
+    fill: random
+    count: 600
+    radius: {distribution: uniform, min_m: 0.0008, max_m: 0.0012}
+    region: {type: box, min_m: [0.001, 0.001, 0.028], max_m: [0.039, 0.039, 0.058]}
+    velocity_m_s: [0, 0, -3]
+)";
+  Simulation sim(test::scenario_from(yaml));
+  std::size_t touched = 0, checked = 0;
+  for (int s = 0; s < 4000; ++s) {
+    sim.step();
+    if (s % 4 != 0) continue;
+    ASSERT_EQ(sim.mesh_contact_count(), sim.mesh_contacts_by_full_query()) << "step " << s;
+    touched += sim.mesh_contact_count();
+    ++checked;
+  }
+  EXPECT_GT(touched, 200u);  // the paddle hits spheres
+  // Built more often than the neighbour list: the paddle's motion alone forces builds.
+  EXPECT_GT(sim.mesh_near_list_builds(), sim.neighbours().rebuild_count() + 10);
+  EXPECT_EQ(checked, 1000u);
+}

@@ -1200,6 +1200,24 @@ double mesh_displacement_bound(const geometry::BoundingBox& box, const Eigen::Is
 }
 }  // namespace
 
+std::size_t Simulation::mesh_contacts_by_full_query() const {
+  const ParticleStore& p = particles_;
+  std::vector<std::uint32_t> candidates;
+  std::vector<geometry::TriangleContact> found;
+  std::size_t count = 0;
+  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) {
+    const MeshWall& m = meshes_[mi];
+    const Eigen::Isometry3d to_body = m.pose.inverse();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3 x_body = to_body * p.position[i];
+      m.grid.candidates(x_body, p.radius[i], candidates);
+      geometry::sphere_mesh_contacts(m.body, x_body, p.radius[i], candidates, found);
+      count += found.size();
+    }
+  }
+  return count;
+}
+
 bool Simulation::mesh_near_valid() {
   MeshNearList& near = mesh_near_;
   const std::size_t n = particles_.size();

@@ -149,6 +149,12 @@ class Simulation {
   std::vector<MeshLoad> mesh_loads() const;
   const NeighbourSearch& neighbours() const { return search_; }
   const StepStatistics& statistics() const { return stats_; }
+  // Mesh contacts of the last mesh pass, and the same count by a full grid query of every
+  // particle against every mesh at the current positions and poses (for tests: the near
+  // list must never miss one); near_list_builds counts MeshNearList builds.
+  std::size_t mesh_contact_count() const { return mesh_contact_count_; }
+  std::size_t mesh_contacts_by_full_query() const;
+  std::size_t mesh_near_list_builds() const { return mesh_near_.builds; }
   EnergyReport energy() const;
 
   // Velocities at the current time (the store holds half-step values between steps).
