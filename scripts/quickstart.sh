@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds (Release) and runs the main job: the workstation threshing
-# scenario (scenarios/threshing/workstation.yaml: 6 coarse wheat plants fed into the study's
+# scenario (scenarios/threshing/workstation.yaml: 20 coarse wheat plants fed into the study's
 # tangential threshing drum at 600 r/min) into runs/, and prints where its report is.
 # Arguments are passed to `flail run` instead (e.g. `bash scripts/quickstart.sh my.yaml`).
 set -euo pipefail

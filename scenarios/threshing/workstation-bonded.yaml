@@ -40,14 +40,15 @@ threshing:
 # Bond types: the plant's defaults (docs/plant.md §4; strengths are placeholders to
 # calibrate, the study does not publish them) with the stiffness per area lowered 16 times,
 # so that the bonds' critical time step stays well above the contact one (physics.md §3.10).
-# half_glume_half_glume is the bond whose survival means "not threshed": its strength is
-# the quantity scenarios/threshing/calibrate-glume-bond.yaml calibrates.
+# half_glume_half_glume is the bond whose survival means "not threshed". Its strength,
+# 58.2 kPa, is the one calibrate-glume-bond-reduced-bonded.yaml found for bonded half glumes
+# on 3 of these plants over 0.05 s (docs/calibration.md §8.7).
 bond_types:
   - {name: stem, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 2.12e7, critical_shear_stress_pa: 4.91e6, bonded_disk_scale: 1}
   - {name: rachis, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 2.12e7, critical_shear_stress_pa: 4.91e6, bonded_disk_scale: 1}
   - {name: stem_rachis, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 2.12e7, critical_shear_stress_pa: 4.91e6, bonded_disk_scale: 1}
   - {name: glume_rachis, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 2.0e6, critical_shear_stress_pa: 2.0e6, bonded_disk_scale: 1}
-  - {name: half_glume_half_glume, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 1.0e6, critical_shear_stress_pa: 1.0e6, bonded_disk_scale: 1}
+  - {name: half_glume_half_glume, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 5.82e4, critical_shear_stress_pa: 5.82e4, bonded_disk_scale: 1}
   - {name: glume_grain, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 5.0e5, critical_shear_stress_pa: 5.0e5, bonded_disk_scale: 1}
   - {name: grain_internal, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 4.88e6, critical_shear_stress_pa: 4.88e6, bonded_disk_scale: 1}
   - {name: glume_internal, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 5.0e6, critical_shear_stress_pa: 5.0e6, bonded_disk_scale: 1}

@@ -1,12 +1,14 @@
 # Threshing on a workstation: 20 coarse plants (3 657 spheres each: rigid grains and rigid
 # half glumes, docs/plant.md §3b) fed at 12 kg/s and 8 m/s into the tangential threshing
-# device of the study at 600 r/min, for 0.08 s (the plants reach the drum after about 15 ms
-# and make a first pass over the concave). 73 140 spheres, 212 759 steps (docs/threshing.md,
-# "Measured runs" has the wall time). workstation-bonded.yaml is the same run with bonded
-# half glumes (shells that flex and tear, 2.6 times the bonds) on 6 plants.
+# device of the study at 600 r/min, for 0.05 s (the plants reach the drum after about 10 ms
+# and make a first pass over the concave; the seam strength below was calibrated for the rate
+# at 0.05 s). 73 140 spheres, 9 280 bonds, 131 811 steps of 3.79e-7 s: about 10 min on 2 idle cores
+# (measured: 9 min 35 s; docs/threshing.md "Measured runs"). workstation-bonded.yaml is the
+# same device and feed with bonded half glumes (shells that flex and tear, 19 times the
+# bonds) on 6 plants.
 name: threshing-workstation
 seed: 1
-time: {duration_s: 0.08, rayleigh_fraction: 0.2}
+time: {duration_s: 0.05, rayleigh_fraction: 0.2}
 neighbour: {skin_m: 0.001}
 divergence: {max_overlap_fraction: 2.0}
 # Organ stiffness: at the plant's defaults (glume 10 MPa, a placeholder; grain 20 MPa) a tooth
@@ -38,14 +40,17 @@ threshing:
 # Bond types: the plant's defaults (docs/plant.md §4; strengths are placeholders to
 # calibrate, the study does not publish them) with the stiffness per area lowered 16 times,
 # so that the bonds' critical time step stays well above the contact one (physics.md §3.10).
-# half_glume_half_glume is the bond whose survival means "not threshed": its strength is
-# the quantity scenarios/threshing/calibrate-glume-bond.yaml calibrates.
+# half_glume_half_glume is the bond whose survival means "not threshed". Its strength,
+# 56 kPa, is the one calibrate-glume-bond-reduced.yaml found for rigid half glumes on 3 of
+# these plants over 0.05 s (docs/calibration.md §8.9); a longer run or more plants break more
+# seams, so for this bench it is a first estimate (calibrate-glume-bond.yaml calibrates it on
+# the full 20 plants).
 bond_types:
   - {name: stem, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 2.12e7, critical_shear_stress_pa: 4.91e6, bonded_disk_scale: 1}
   - {name: rachis, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 2.12e7, critical_shear_stress_pa: 4.91e6, bonded_disk_scale: 1}
   - {name: stem_rachis, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 2.12e7, critical_shear_stress_pa: 4.91e6, bonded_disk_scale: 1}
   - {name: glume_rachis, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 2.0e6, critical_shear_stress_pa: 2.0e6, bonded_disk_scale: 1}
-  - {name: half_glume_half_glume, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 1.0e6, critical_shear_stress_pa: 1.0e6, bonded_disk_scale: 1}
+  - {name: half_glume_half_glume, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 5.6e4, critical_shear_stress_pa: 5.6e4, bonded_disk_scale: 1}
   - {name: glume_grain, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 5.0e5, critical_shear_stress_pa: 5.0e5, bonded_disk_scale: 1}
   - {name: grain_internal, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 4.88e6, critical_shear_stress_pa: 4.88e6, bonded_disk_scale: 1}
   - {name: glume_internal, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: 5.0e6, critical_shear_stress_pa: 5.0e6, bonded_disk_scale: 1}
