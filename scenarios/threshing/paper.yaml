@@ -40,7 +40,11 @@ threshing:
 # calibrate, the study does not publish them) with the stiffness per area lowered 16 times,
 # so that the bonds' critical time step stays well above the contact one (physics.md §3.10).
 # half_glume_half_glume is the bond whose survival means "not threshed": its strength is
-# the quantity scenarios/threshing/calibrate-glume-bond.yaml calibrates.
+# the quantity scenarios/threshing/calibrate-glume-bond.yaml calibrates. It stays the 1 MPa
+# placeholder here: the 56 kPa of workstation.yaml was calibrated on coarse rigid half
+# glumes, whose seam bonds have a bonded disk of 0.48 mm radius; a full plant's are 0.22 mm
+# (a fifth of the area), so the same stress is a fifth of the force, and the strength must be
+# calibrated at this fidelity (settings: scenario: paper.yaml in a copy of the campaign).
 bond_types:
   - {name: stem, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 2.12e7, critical_shear_stress_pa: 4.91e6, bonded_disk_scale: 1}
   - {name: rachis, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: 2.12e7, critical_shear_stress_pa: 4.91e6, bonded_disk_scale: 1}
