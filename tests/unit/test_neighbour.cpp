@@ -152,7 +152,9 @@ TEST(Neighbour, MixedSizesGiveTheSameAscendingRows) {
   for (std::size_t i = 0; i + 1 < l1.row_offset.size(); ++i)
     for (std::uint32_t k = l1.row_offset[i]; k < l1.row_offset[i + 1]; ++k) {
       ASSERT_GT(l1.partner[k], i);
-      if (k > l1.row_offset[i]) ASSERT_LT(l1.partner[k - 1], l1.partner[k]);
+      if (k > l1.row_offset[i]) {
+        ASSERT_LT(l1.partner[k - 1], l1.partner[k]);
+      }
     }
   const auto reference = brute_force_pairs(q1, skin);
   ASSERT_GT(reference.size(), 1000u);

@@ -18,6 +18,7 @@ namespace {
 // (fast, middle, slab): `axis` maps them to x, y, z, with the slab axis the one of most cells.
 struct Grid {
   Vec3 origin;
+  Vec3 upper;  // the particles' bounding box is [origin, upper]
   double cell_size = 1.0;
   std::array<long, 3> dims{1, 1, 1};  // in (fast, middle, slab) order
   std::array<int, 3> axis{0, 1, 2};
@@ -64,6 +65,7 @@ Grid make_grid(const ParticleStore& p, double skin) {
     hi.setZero();
   }
   g.origin = lo;
+  g.upper = hi;
   g.cell_size = std::max(2.0 * max_radius + skin, std::numeric_limits<double>::min());
   // Keep the number of cells within a multiple of the particle count, so a few particles far
   // from the rest cannot make the grid huge: 2 per particle, or up to 64 per particle while
@@ -94,17 +96,19 @@ Grid make_grid(const ParticleStore& p, double skin) {
 
 }  // namespace
 
-double NeighbourSearch::largest_displacement(const ParticleStore& p) const {
-  const std::size_t n = p.size();
+double largest_distance(std::span<const Vec3> now, std::span<const Vec3> then) {
+  const std::size_t n = now.size();
   double largest_sq = 0.0;
   if (n < parallel_threshold) {
-    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (p.position[i] - p.position_at_build[i]).squaredNorm());
+    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (now[i] - then[i]).squaredNorm());
   } else {
 #pragma omp parallel for schedule(static) reduction(max : largest_sq)
-    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (p.position[i] - p.position_at_build[i]).squaredNorm());
+    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (now[i] - then[i]).squaredNorm());
   }
   return std::sqrt(largest_sq);
 }
+
+double NeighbourSearch::largest_displacement(const ParticleStore& p) const { return largest_distance(p.position, p.position_at_build); }
 
 bool NeighbourSearch::needs_rebuild(const ParticleStore& p) const {
   if (rebuilds_ == 0 || list_.row_offset.size() != p.size() + 1) return true;
@@ -238,11 +242,8 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p) {
     // the lower index). The pairs are then sorted into rows.
     const double inv_fine = 1.0 / fine_cell;
     std::array<std::uint64_t, 3> fine_dims{};
-    {
-      Vec3 hi = grid.origin;
-      for (std::size_t i = 0; i < n; ++i) hi = hi.cwiseMax(p.position[i]);
-      for (int a = 0; a < 3; ++a) fine_dims[static_cast<std::size_t>(a)] = static_cast<std::uint64_t>(std::floor((hi[a] - grid.origin[a]) * inv_fine)) + 1;
-    }
+    for (int a = 0; a < 3; ++a)
+      fine_dims[static_cast<std::size_t>(a)] = static_cast<std::uint64_t>(std::floor((grid.upper[a] - grid.origin[a]) * inv_fine)) + 1;
     auto fine_coords = [&](std::size_t i) {
       std::array<std::uint64_t, 3> c{};
       for (int a = 0; a < 3; ++a) {

@@ -75,6 +75,10 @@ class NeighbourSearch {
   std::size_t rebuilds_ = 0;
 };
 
+// Largest |now[i] - then[i]| over i (m), threaded for large sets: the exact displacement
+// test of the neighbour list and of the mesh near-list (sim/simulation.hpp).
+double largest_distance(std::span<const Vec3> now, std::span<const Vec3> then);
+
 // Reference O(N^2) search: every pair (i < j) closer than r_i + r_j + skin and not members
 // of one rigid body, as (id, id)
 // pairs with the smaller id first, sorted. Used by tests to check the fast search.

@@ -13,6 +13,16 @@
 
 namespace flail {
 
+namespace {
+// Properties integrated at density 1 (and perhaps moved) at `density`.
+rigid::MassProperties at_density(rigid::MassProperties unit, double density) {
+  unit.mass = density * unit.volume;
+  unit.inertia = density * unit.inertia;
+  unit.principal_moments = density * unit.principal_moments;
+  return unit;
+}
+}  // namespace
+
 rigid::MassProperties RigidShapeCache::mass_properties(std::span<const rigid::MemberSphere> spheres, double density) {
   if (!(density > 0.0)) return rigid::multi_sphere_mass_properties(spheres, density);  // its error message
   const auto n = static_cast<Eigen::Index>(spheres.size());
@@ -34,26 +44,20 @@ rigid::MassProperties RigidShapeCache::mass_properties(std::span<const rigid::Me
       off = std::max(off, (r * from.col(k) + t - to.col(k)).norm());
     }
     if (!(r.determinant() > 0.0) || !(off <= 1e-9 * size)) continue;
-    rigid::MassProperties out = s.unit;
-    out.mass = density * s.unit.volume;
-    out.centre_of_mass = r * s.unit.centre_of_mass + t;
-    out.inertia = density * (r * s.unit.inertia * r.transpose());
-    out.principal_moments = density * s.unit.principal_moments;
-    out.principal_axes = r * s.unit.principal_axes;
-    out.orientation = Eigen::Quaterniond(r) * s.unit.orientation;
-    out.orientation.normalize();
+    rigid::MassProperties moved = s.unit;  // member_positions_body: the same in the moved body frame
+    moved.centre_of_mass = r * s.unit.centre_of_mass + t;
+    moved.inertia = r * s.unit.inertia * r.transpose();
+    moved.principal_axes = r * s.unit.principal_axes;
+    moved.orientation = Eigen::Quaterniond(r) * s.unit.orientation;
+    moved.orientation.normalize();
     ++hits_;
-    return out;  // member_positions_body: the same in the moved body frame
+    return at_density(moved, density);
   }
   Shape s;
   s.spheres.assign(spheres.begin(), spheres.end());
   s.unit = rigid::multi_sphere_mass_properties(spheres, 1.0);
   shapes_.push_back(s);
-  rigid::MassProperties out = s.unit;
-  out.mass = density * s.unit.volume;
-  out.inertia = density * s.unit.inertia;
-  out.principal_moments = density * s.unit.principal_moments;
-  return out;
+  return at_density(s.unit, density);
 }
 
 std::vector<RigidBody> make_rigid_bodies(const Scenario& s, const std::vector<std::size_t>& group_ends,

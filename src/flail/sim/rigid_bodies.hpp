@@ -4,8 +4,8 @@
 // in m*, as LIGGGHTS does for multisphere bodies); each step the members' forces and
 // torques are summed to the body, the body is integrated (leapfrog for the centre of mass,
 // NO_SQUISH rotation of the orientation with the angular momentum, rigid/rigid_body.hpp),
-// and the members are placed and given the body's velocity field. Contacts between members
-// of one body are skipped.
+// and the members are placed and given the body's velocity field. Members of one body never
+// collide (NeighbourSearch does not list them).
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -1229,16 +1229,7 @@ bool Simulation::mesh_near_valid() {
   }
   if (near.particle_bound + mesh_moved <= skin) return true;
   // The bound (fastest speed times dt, summed) has passed: the true largest move decides.
-  double largest_sq = 0.0;
-  const Vec3* x = particles_.position.data();
-  const Vec3* x0 = near.position_at_build.data();
-  if (n < parallel_threshold) {
-    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (x[i] - x0[i]).squaredNorm());
-  } else {
-#pragma omp parallel for schedule(static) reduction(max : largest_sq)
-    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (x[i] - x0[i]).squaredNorm());
-  }
-  near.particle_bound = std::sqrt(largest_sq);
+  near.particle_bound = largest_distance(particles_.position, near.position_at_build);
   return near.particle_bound + mesh_moved <= skin;
 }
 
