@@ -27,7 +27,9 @@ add_library(flail_warnings INTERFACE)
 target_compile_options(flail_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # Bitwise determinism across thread counts needs no value-changing optimisations.
-add_compile_options($<$<CONFIG:Release>:-O3> -fno-fast-math -ffp-contract=off)
+# -fno-math-errno changes no value: std::sqrt becomes the bare instruction, without the
+# branch to the library call that sets errno for a negative argument (flail never reads errno).
+add_compile_options($<$<CONFIG:Release>:-O3> -fno-fast-math -ffp-contract=off -fno-math-errno)
 
 add_subdirectory(src/flail)
 add_subdirectory(apps/flail)

@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
   const double n = static_cast<double>(sim.particles().size());
   const double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
   fmt::print("particles {} steps {} threads {} wall_s {:.3f} particle_steps_per_s {:.4g} peak_rss_bytes_per_particle {:.0f} "
-             "solver_bytes_per_particle {:.0f} contacts {} rebuilds {}\n",
+             "solver_bytes_per_particle {:.0f} contacts {} rebuilds {} candidate_pairs {}\n",
              sim.particles().size(), steps, threads, wall, n * static_cast<double>(steps) / wall, peak_bytes / n,
-             static_cast<double>(sim.memory_bytes()) / n, sim.statistics().contacts, sim.neighbours().rebuild_count());
+             static_cast<double>(sim.memory_bytes()) / n, sim.statistics().contacts, sim.neighbours().rebuild_count(), sim.neighbours().list().partner.size());
   return 0;
 }

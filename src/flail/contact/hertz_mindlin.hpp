@@ -51,8 +51,8 @@ struct HertzMindlinResult {
 
   const double normal_speed = relative_velocity.dot(normal);
   const double normal_elastic = (4.0 / 3.0) * p.effective_youngs * contact_radius * overlap;
-  const double normal_damping =
-      -p.damping_factor * std::sqrt(normal_stiffness * effective_mass) * normal_speed;
+  const double normal_dashpot = p.damping_factor * std::sqrt(normal_stiffness * effective_mass);
+  const double normal_damping = -normal_dashpot * normal_speed;
   const double normal_total = normal_elastic + normal_damping;
 
   // Tangential: rotate history into the current contact plane, keeping its length.
@@ -73,11 +73,11 @@ struct HertzMindlinResult {
     r.sliding = true;
     if (spring_sq > 0.0) {
       tangential_force *= friction_limit / std::sqrt(spring_sq);
-      tangential_history = -tangential_force / tangential_stiffness;
+      tangential_history = tangential_force * (-1.0 / tangential_stiffness);
     }
   } else {
-    tangential_force -= p.damping_factor * std::sqrt(tangential_stiffness * effective_mass) *
-                        tangential_velocity;
+    // Tangential dashpot damping_factor sqrt(St m*) = damping_factor sqrt(Sn m*) sqrt(St/Sn).
+    tangential_force -= (normal_dashpot * p.tangential_damping_scale) * tangential_velocity;
     const double total_sq = tangential_force.squaredNorm();
     if (total_sq > friction_limit * friction_limit) {
       tangential_force *= friction_limit / std::sqrt(total_sq);

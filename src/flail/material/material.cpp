@@ -24,6 +24,7 @@ PairParameters mix(const Material& a, const Material& b, const Interaction& inte
       (2.0 - a.poisson_ratio) / a.shear_modulus + (2.0 - b.poisson_ratio) / b.shear_modulus;
   p.effective_youngs = 1.0 / inv_e;
   p.effective_shear = 1.0 / inv_g;
+  p.tangential_damping_scale = std::sqrt(4.0 * p.effective_shear / p.effective_youngs);
   p.damping_factor = damping_factor_from_restitution(interaction.restitution);
   p.static_friction = interaction.static_friction;
   p.rolling_friction = interaction.rolling_friction;

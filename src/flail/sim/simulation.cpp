@@ -654,65 +654,85 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
   const std::uint32_t* __restrict row = list.row_offset.data();
   const Index* __restrict partner = list.partner.data();
   Vec3* __restrict history = list.tangential_history.data();
+  Vec3* __restrict rolling_history = type_c ? list.rolling_history.data() : nullptr;
   const std::uint32_t* __restrict wall_row = walls_.row_offset.data();
+  // Each row in two passes, the same sums in the same order: a tight pass over the candidate
+  // partners keeps the touching ones (most candidates are apart; the pass holds few values,
+  // so nothing spills to the stack), then the contact law runs on those. Rows longer than
+  // the buffer go in chunks.
+  constexpr std::uint32_t chunk = 64;
+  std::uint32_t touching[chunk];
   for (Index i = begin; i < end; ++i) {
     if (wall_row[i] != wall_row[i + 1]) wall_contacts(i, tally);
     const Vec3 xi = x[i];
     const double ri = radius[i];
     const std::int32_t bi = body[i];
-    for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
-      const Index j = partner[k];
-      if (bi >= 0 && body[j] == bi) continue;  // members of one rigid body do not collide
-      const Vec3 d = xi - x[j];
-      const double reach = ri + radius[j];
-      const double dist_sq = d.squaredNorm();
-      if (dist_sq >= reach * reach) {
+    for (std::uint32_t k0 = row[i]; k0 < row[i + 1]; k0 += chunk) {
+      const std::uint32_t k1 = std::min(row[i + 1], k0 + chunk);
+      std::uint32_t hits = 0;
+      for (std::uint32_t k = k0; k < k1; ++k) {
+        const Index j = partner[k];
+        const Vec3 d = xi - x[j];
+        const double reach = ri + radius[j];
+        if (d.squaredNorm() < reach * reach) {
+          touching[hits++] = k;
+          continue;
+        }
         // Contact open: history forgotten (tested first: most candidate pairs are apart and
         // already zero, and a read is cheaper than dirtying the cache line every step).
         Vec3& h = history[k];
         if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) h.setZero();
-        if (type_c) list.rolling_history[k].setZero();
-        continue;
+        if (type_c) rolling_history[k].setZero();
       }
-      if (skip_bonded && bonded(i, j)) continue;  // the bond carries the pair
-      const double dist = std::sqrt(dist_sq);
-      const Vec3 n = d / dist;
-      const double overlap = reach - dist;
-      const double lever_i = ri - 0.5 * overlap;
-      const double lever_j = radius[j] - 0.5 * overlap;
-      const Vec3 v_rel = v[i] - v[j] -
-                         (lever_i * w[i] + lever_j * w[j]).cross(n);
-      const double r_eff = ri * radius[j] / reach;
-      const double m_eff = 1.0 / (inv_m[i] + inv_m[j]);
-      const PairParameters& pp = materials_.pair(material[i], material[j]);
-      const auto res = contact::hertz_mindlin(pp, r_eff, m_eff, n, overlap, v_rel, dt, history[k]);
-      f[i] += res.force;
-      f[j] -= res.force;
-      const Vec3 n_cross_ft = n.cross(res.tangential);
-      t[i] -= lever_i * n_cross_ft;
-      t[j] -= lever_j * n_cross_ft;
-      if (pp.rolling_friction > 0.0) {
-        if (!type_c) {
-          rr[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever_i);
-          rr[j] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever_j);
-        } else {
-          const double ii = p.inertia(i) + p.mass(i) * ri * ri;
-          const double ij = p.inertia(j) + p.mass(j) * radius[j] * radius[j];
-          const double rolling_inertia = 1.0 / (1.0 / ii + 1.0 / ij);
-          const Vec3 m = contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r_eff,
-                                                        rolling_inertia, eta_r, n, w[i] - w[j],
-                                                        dt, list.rolling_history[k]);
-          t[i] += m;
-          t[j] -= m;
+      for (std::uint32_t q = 0; q < hits; ++q) {
+        const std::uint32_t k = touching[q];
+        const Index j = partner[k];
+        if (bi >= 0 && body[j] == bi) continue;     // members of one rigid body do not collide
+        if (skip_bonded && bonded(i, j)) continue;  // the bond carries the pair
+        const Vec3 d = xi - x[j];
+        const double reach = ri + radius[j];
+        const double dist = std::sqrt(d.squaredNorm());
+        const Vec3 n = d * (1.0 / dist);
+        const double overlap = reach - dist;
+        const double lever_i = ri - 0.5 * overlap;
+        const double lever_j = radius[j] - 0.5 * overlap;
+        const Vec3 v_rel = v[i] - v[j] -
+                           (lever_i * w[i] + lever_j * w[j]).cross(n);
+        // R* = ri rj / (ri + rj) and m* = 1 / (1/mi + 1/mj) from one division.
+        const double inv_m_sum = inv_m[i] + inv_m[j];
+        const double inv_rm = 1.0 / (reach * inv_m_sum);
+        const double r_eff = ri * radius[j] * inv_m_sum * inv_rm;
+        const double m_eff = reach * inv_rm;
+        const PairParameters& pp = materials_.pair(material[i], material[j]);
+        const auto res = contact::hertz_mindlin(pp, r_eff, m_eff, n, overlap, v_rel, dt, history[k]);
+        f[i] += res.force;
+        f[j] -= res.force;
+        const Vec3 n_cross_ft = n.cross(res.tangential);
+        t[i] -= lever_i * n_cross_ft;
+        t[j] -= lever_j * n_cross_ft;
+        if (pp.rolling_friction > 0.0) {
+          if (!type_c) {
+            rr[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever_i);
+            rr[j] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever_j);
+          } else {
+            const double ii = p.inertia(i) + p.mass(i) * ri * ri;
+            const double ij = p.inertia(j) + p.mass(j) * radius[j] * radius[j];
+            const double rolling_inertia = 1.0 / (1.0 / ii + 1.0 / ij);
+            const Vec3 m = contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r_eff,
+                                                          rolling_inertia, eta_r, n, w[i] - w[j],
+                                                          dt, rolling_history[k]);
+            t[i] += m;
+            t[j] -= m;
+          }
         }
-      }
-      ++tally.contacts;
-      const double fraction = overlap / std::min(ri, radius[j]);
-      if (fraction > tally.worst_fraction) {
-        tally.worst_fraction = fraction;
-        tally.worst_a = p.id[i];
-        tally.worst_b = p.id[j];
-        tally.worst_is_wall = false;
+        ++tally.contacts;
+        const double smaller = std::min(ri, radius[j]);
+        if (overlap > tally.worst_fraction * smaller) {  // divides only for a new worst
+          tally.worst_fraction = std::max(tally.worst_fraction, overlap / smaller);
+          tally.worst_a = p.id[i];
+          tally.worst_b = p.id[j];
+          tally.worst_is_wall = false;
+        }
       }
     }
   }
@@ -905,32 +925,46 @@ void Simulation::step() {
     }
   }
   const std::int32_t* __restrict member_of = p.body.data();
-  auto kick_drift = [&](std::size_t i) {
-    if (member_of[i] >= 0) return v[i].squaredNorm();  // moved with its body
-    if (rr[i] > 0.0) t[i] += rolling_torque(i, span);
-    v[i] += span * (inv_m[i] * f[i] + g);
-    w[i] += (span * inv_i[i]) * t[i];
-    x[i] += dt * v[i];
-    f[i].setZero();
-    t[i].setZero();
-    rr[i] = 0.0;
-    return v[i].squaredNorm();
-  };
-  // Runs kick_drift over [begin, end); returns the largest squared speed and records a
-  // non-finite particle (NaN and infinities propagate into the sums; the culprit is
-  // searched only when one is found).
-  auto sweep = [&](std::size_t begin, std::size_t end, std::size_t& first_bad) {
+  // Runs the kick and drift over [begin, end); returns the largest squared speed and records
+  // a non-finite particle (NaN and infinities propagate into the sums; the culprit is
+  // searched only when one is found). The pointers are copied into the lambda's own locals:
+  // Eigen's vector stores may alias anything, so pointers read through a capture would be
+  // loaded again after every store (measured: the sweep was a third of the settling run).
+  auto sweep = [=, this](std::size_t begin, std::size_t end, std::size_t& first_bad) {
+    Vec3* __restrict xs = x;
+    Vec3* __restrict vs = v;
+    Vec3* __restrict ws = w;
+    Vec3* __restrict fs = f;
+    Vec3* __restrict ts = t;
+    double* __restrict rs = rr;
+    const double* __restrict im = inv_m;
+    const double* __restrict ii = inv_i;
+    const std::int32_t* __restrict body = member_of;
+    const Vec3 gravity = g;
+    const double kick = span, drift = dt;
     double fastest = 0.0;
     Vec3 sum_x = Vec3::Zero(), sum_v = Vec3::Zero(), sum_w = Vec3::Zero();
     for (std::size_t i = begin; i < end; ++i) {
-      fastest = std::max(fastest, kick_drift(i));
-      sum_x += x[i];
-      sum_v += v[i];
-      sum_w += w[i];
+      if (body[i] < 0) {  // members move with their body
+        if (rs[i] > 0.0) {
+          const Vec3 spin_at_end = ws[i] + (kick * ii[i]) * ts[i];
+          ts[i] += contact::standard_rolling_torque(rs[i], spin_at_end, 1.0 / ii[i], kick);
+        }
+        vs[i] += kick * (im[i] * fs[i] + gravity);
+        ws[i] += (kick * ii[i]) * ts[i];
+        xs[i] += drift * vs[i];
+        fs[i].setZero();
+        ts[i].setZero();
+        rs[i] = 0.0;
+      }
+      fastest = std::max(fastest, vs[i].squaredNorm());
+      sum_x += xs[i];
+      sum_v += vs[i];
+      sum_w += ws[i];
     }
     if (!(sum_x + sum_v + sum_w).allFinite()) {
       for (std::size_t i = begin; i < end; ++i) {
-        if (!p.position[i].allFinite() || !p.velocity[i].allFinite() || !p.angular_velocity[i].allFinite()) {
+        if (!xs[i].allFinite() || !vs[i].allFinite() || !ws[i].allFinite()) {
           first_bad = std::min(first_bad, i);
           break;
         }
