@@ -3,7 +3,10 @@
 
 #include <cmath>
 
+#include <random>
+
 #include "flail/contact/hertz_mindlin.hpp"
+#include "flail/contact/hertz_mindlin_lanes.hpp"
 
 using namespace flail;
 using flail::contact::hertz_mindlin;
@@ -95,4 +98,73 @@ TEST(HertzMindlin, ContactTimeFormula) {
   // T_H = 2.87 (m*^2/(R* E*^2 v))^(1/5)
   const double t = contact::hertz_contact_time(1e8, 1e-3, 1e-5, 1.0);
   EXPECT_NEAR(t, 2.87 * std::pow(1e-10 / (1e-3 * 1e16 * 1.0), 0.2), 1e-15);
+}
+
+TEST(HertzMindlin, TangentialDashpotIsDampingFactorTimesSqrtStM) {
+  // Sticking contact, no history yet: Ft = -St vt dt - 2 sqrt(5/6) |beta| sqrt(St m*) vt.
+  const PairParameters p = params(0.4, 10.0);
+  Vec3 h = Vec3::Zero();
+  const double r = 1e-3, d = 1e-5, dt = 1e-6, m = 2e-5, vt = 0.02;
+  const auto res = hertz_mindlin(p, r, m, Vec3::UnitZ(), d, Vec3(vt, 0, 0), dt, h);
+  const double st = 8 * p.effective_shear * std::sqrt(r * d);
+  const double expected = -st * vt * dt - p.damping_factor * std::sqrt(st * m) * vt;
+  EXPECT_NEAR(res.tangential.x() / expected, 1.0, 1e-13);
+  EXPECT_FALSE(res.sliding);
+}
+
+// The pair pass computes contacts two at a time (contact/hertz_mindlin_lanes.hpp): each lane
+// must give exactly the one-contact law, and that law exactly hertz_mindlin(), over sticking,
+// sliding, capped-dashpot, turning-history and fresh contacts alike.
+TEST(HertzMindlinLanes, EitherLaneEqualsTheScalarLawBitwise) {
+  using simd::Lanes;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const PairParameters pa = params(0.5, 0.3), pb = params(0.2, 0.8);
+  int sliding = 0, sticking = 0, fresh = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Vec3 n[2], v[2], h[2];
+    double r[2], m[2], d[2];
+    for (int l = 0; l < 2; ++l) {
+      n[l] = Vec3(u(rng), u(rng), u(rng)).normalized();
+      v[l] = Vec3(u(rng), u(rng), u(rng)) * std::pow(10.0, 2.0 * u(rng) - 1.0);
+      const int kind = (trial + l) % 3;  // no history, history in the plane, history off the plane
+      h[l] = kind == 0 ? Vec3(Vec3::Zero()) : Vec3(Vec3(u(rng), u(rng), u(rng)) * 1e-6 * (1.5 + u(rng)));
+      if (kind == 1) h[l] -= h[l].dot(n[l]) * n[l];
+      r[l] = 1e-3 * (1.2 + u(rng));
+      m[l] = 1e-5 * (1.2 + u(rng));
+      d[l] = 1e-5 * (1.1 + u(rng));
+    }
+    const double dt = 2e-6;
+    // Eigen law, one contact at a time.
+    contact::HertzMindlinResult ref[2];
+    Vec3 ref_h[2] = {h[0], h[1]};
+    for (int l = 0; l < 2; ++l) {
+      ref[l] = hertz_mindlin(l == 0 ? pa : pb, r[l], m[l], n[l], d[l], v[l], dt, ref_h[l]);
+      if (h[l] == Vec3::Zero()) ++fresh;
+      ref[l].sliding ? ++sliding : ++sticking;
+    }
+    // Lane law, both contacts at once, and each alone.
+    auto lanes = contact::lane_parameters(pa, pb);
+    simd::V3<Lanes> hl = simd::v3(h[0], h[1]);
+    const auto both = contact::hertz_mindlin_lanes(lanes, Lanes{r[0], r[1]}, Lanes{m[0], m[1]}, simd::v3(n[0], n[1]),
+                                                   Lanes{d[0], d[1]}, simd::v3(v[0], v[1]), dt, hl);
+    for (int l = 0; l < 2; ++l) {
+      simd::V3<double> hs = simd::v3(h[l]);
+      const auto one = contact::hertz_mindlin_lanes(contact::lane_parameters(l == 0 ? pa : pb), r[l], m[l],
+                                                    simd::v3(n[l]), d[l], simd::v3(v[l]), dt, hs);
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_EQ(simd::lane(both.force, l)[a], simd::vec3(one.force)[a]) << "trial " << trial << " lane " << l;
+        ASSERT_EQ(simd::lane(hl, l)[a], simd::vec3(hs)[a]);
+        ASSERT_EQ(simd::vec3(one.force)[a], ref[l].force[a]) << "trial " << trial << " lane " << l;
+        ASSERT_EQ(simd::vec3(one.tangential)[a], ref[l].tangential[a]);
+        ASSERT_EQ(simd::vec3(hs)[a], ref_h[l][a]);
+      }
+      ASSERT_EQ(one.normal_elastic, ref[l].normal_elastic);
+      ASSERT_EQ(both.normal_stiffness[l], ref[l].normal_stiffness);
+    }
+  }
+  // The trials covered every branch.
+  EXPECT_GT(sliding, 200);
+  EXPECT_GT(sticking, 200);
+  EXPECT_GT(fresh, 200);
 }

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <type_traits>
 
 #include <fmt/format.h>
 #include <omp.h>
 
 #include "flail/contact/hertz_mindlin.hpp"
+#include "flail/contact/hertz_mindlin_lanes.hpp"
 #include "flail/contact/rolling_friction.hpp"
 #include "flail/core/error.hpp"
 #include "flail/core/parallel.hpp"
@@ -656,86 +658,143 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
   Vec3* __restrict history = list.tangential_history.data();
   Vec3* __restrict rolling_history = type_c ? list.rolling_history.data() : nullptr;
   const std::uint32_t* __restrict wall_row = walls_.row_offset.data();
-  // Each row in two passes, the same sums in the same order: a tight pass over the candidate
-  // partners keeps the touching ones (most candidates are apart; the pass holds few values,
-  // so nothing spills to the stack), then the contact law runs on those. Rows longer than
-  // the buffer go in chunks.
-  constexpr std::uint32_t chunk = 64;
-  std::uint32_t touching[chunk];
+  // Two passes. A tight pass over each row's candidate partners keeps the touching ones (most
+  // candidates are apart; the pass holds few values, so nothing spills to the stack) in a
+  // buffer that spans rows. The contact law then runs on the buffer two contacts at a time,
+  // one per SSE2 lane (a row seldom has two contacts; its square roots and divisions are most
+  // of a contact's cost), and the loads are added in buffer order. The buffer fills and
+  // empties at the same contacts for any thread count (pair_rows runs on whole slabs), and a
+  // contact's loads are bitwise the same in either lane or alone: the sums do not depend on
+  // the thread count.
+  struct Found {
+    Index i, j;
+    std::uint32_t k;
+  };
+  constexpr std::size_t capacity = 64;
+  Found found[capacity];
+  std::size_t pending = 0;
+  if (begin >= end) return;
+  const PairParameters* pair_table = &materials_.pair(0, 0);  // particles exist, so materials do
+  const std::size_t material_count = materials_.size();
+  // The contacts found[q .. q + lanes): T = double for one, simd::Lanes for two.
+  auto contacts = [&]<class T>(const Found* c) {
+    using namespace simd;
+    using contact::LaneContact, contact::LaneParameters, contact::hertz_mindlin_lanes, contact::lane_parameters;
+    constexpr int lanes = std::is_same_v<T, double> ? 1 : 2;
+    auto gather = [&](const auto& field) {
+      if constexpr (lanes == 1) return T{field[c[0].i]};
+      else return T{field[c[0].i], field[c[1].i]};
+    };
+    auto gather_j = [&](const auto& field) {
+      if constexpr (lanes == 1) return T{field[c[0].j]};
+      else return T{field[c[0].j], field[c[1].j]};
+    };
+    auto gather3 = [&](const Vec3* field, bool partner_side) {
+      if constexpr (lanes == 1) return v3(field[partner_side ? c[0].j : c[0].i]);
+      else return v3(field[partner_side ? c[0].j : c[0].i], field[partner_side ? c[1].j : c[1].i]);
+    };
+    const PairParameters* pp[lanes];
+    for (int l = 0; l < lanes; ++l)
+      pp[l] = &pair_table[static_cast<std::size_t>(material[c[l].i]) * material_count + material[c[l].j]];
+    LaneParameters<T> params;
+    if constexpr (lanes == 1) params = lane_parameters(*pp[0]);
+    else params = lane_parameters(*pp[0], *pp[1]);
+    const T ri = gather(radius), rj = gather_j(radius);
+    const V3<T> d = gather3(x, false) - gather3(x, true);
+    const T reach = ri + rj;
+    const T dist = lane_sqrt(dot(d, d));
+    const V3<T> n = (1.0 / dist) * d;
+    const T overlap = reach - dist;
+    const T lever_i = ri - 0.5 * overlap;
+    const T lever_j = rj - 0.5 * overlap;
+    const V3<T> v_rel = (gather3(v, false) - gather3(v, true)) -
+                        cross(lever_i * gather3(w, false) + lever_j * gather3(w, true), n);
+    // R* = ri rj / (ri + rj) and m* = 1 / (1/mi + 1/mj) from one division.
+    const T inv_m_sum = gather(inv_m) + gather_j(inv_m);
+    const T inv_rm = 1.0 / (reach * inv_m_sum);
+    const T r_eff = ri * rj * inv_m_sum * inv_rm;
+    const T m_eff = reach * inv_rm;
+    V3<T> h;
+    if constexpr (lanes == 1) h = v3(history[c[0].k]);
+    else h = v3(history[c[0].k], history[c[1].k]);
+    const LaneContact<T> res = hertz_mindlin_lanes(params, r_eff, m_eff, n, overlap, v_rel, dt, h);
+    const V3<T> n_cross_ft = cross(n, res.tangential);
+    for (int l = 0; l < lanes; ++l) {
+      auto at = [&](const T& value) {
+        if constexpr (lanes == 1) return value;
+        else return value[l];
+      };
+      auto at3 = [&](const V3<T>& value) {
+        if constexpr (lanes == 1) return vec3(value);
+        else return lane(value, l);
+      };
+      const Index i = c[l].i, j = c[l].j;
+      const std::uint32_t k = c[l].k;
+      history[k] = at3(h);
+      const Vec3 force = at3(res.force);
+      f[i] += force;
+      f[j] -= force;
+      const Vec3 nf = at3(n_cross_ft);
+      const double li = at(lever_i), lj = at(lever_j);
+      t[i] -= li * nf;
+      t[j] -= lj * nf;
+      const PairParameters& q = *pp[l];
+      if (q.rolling_friction > 0.0) {
+        if (!type_c) {
+          rr[i] += contact::standard_rolling_magnitude(q.rolling_friction, at(res.normal_elastic), li);
+          rr[j] += contact::standard_rolling_magnitude(q.rolling_friction, at(res.normal_elastic), lj);
+        } else {
+          const double ii = p.inertia(i) + p.mass(i) * radius[i] * radius[i];
+          const double ij = p.inertia(j) + p.mass(j) * radius[j] * radius[j];
+          const double rolling_inertia = 1.0 / (1.0 / ii + 1.0 / ij);
+          const Vec3 m = contact::type_c_rolling_torque(q.rolling_friction, at(res.normal_stiffness), at(res.normal_elastic),
+                                                        at(r_eff), rolling_inertia, eta_r, at3(n), w[i] - w[j], dt,
+                                                        rolling_history[k]);
+          t[i] += m;
+          t[j] -= m;
+        }
+      }
+      ++tally.contacts;
+      const double smaller = std::min(radius[i], radius[j]);
+      const double dn = at(overlap);
+      if (dn > tally.worst_fraction * smaller) {  // divides only for a new worst
+        tally.worst_fraction = std::max(tally.worst_fraction, dn / smaller);
+        tally.worst_a = p.id[i];
+        tally.worst_b = p.id[j];
+        tally.worst_is_wall = false;
+      }
+    }
+  };
+  auto flush = [&] {
+    std::size_t q = 0;
+    for (; q + 1 < pending; q += 2) contacts.template operator()<simd::Lanes>(found + q);
+    if (q < pending) contacts.template operator()<double>(found + q);
+    pending = 0;
+  };
   for (Index i = begin; i < end; ++i) {
     if (wall_row[i] != wall_row[i + 1]) wall_contacts(i, tally);
     const Vec3 xi = x[i];
     const double ri = radius[i];
     const std::int32_t bi = body[i];
-    for (std::uint32_t k0 = row[i]; k0 < row[i + 1]; k0 += chunk) {
-      const std::uint32_t k1 = std::min(row[i + 1], k0 + chunk);
-      std::uint32_t hits = 0;
-      for (std::uint32_t k = k0; k < k1; ++k) {
-        const Index j = partner[k];
-        const Vec3 d = xi - x[j];
-        const double reach = ri + radius[j];
-        if (d.squaredNorm() < reach * reach) {
-          touching[hits++] = k;
-          continue;
-        }
-        // Contact open: history forgotten (tested first: most candidate pairs are apart and
-        // already zero, and a read is cheaper than dirtying the cache line every step).
-        Vec3& h = history[k];
-        if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) h.setZero();
-        if (type_c) rolling_history[k].setZero();
-      }
-      for (std::uint32_t q = 0; q < hits; ++q) {
-        const std::uint32_t k = touching[q];
-        const Index j = partner[k];
+    for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+      const Index j = partner[k];
+      const Vec3 d = xi - x[j];
+      const double reach = ri + radius[j];
+      if (d.squaredNorm() < reach * reach) {
         if (bi >= 0 && body[j] == bi) continue;     // members of one rigid body do not collide
         if (skip_bonded && bonded(i, j)) continue;  // the bond carries the pair
-        const Vec3 d = xi - x[j];
-        const double reach = ri + radius[j];
-        const double dist = std::sqrt(d.squaredNorm());
-        const Vec3 n = d * (1.0 / dist);
-        const double overlap = reach - dist;
-        const double lever_i = ri - 0.5 * overlap;
-        const double lever_j = radius[j] - 0.5 * overlap;
-        const Vec3 v_rel = v[i] - v[j] -
-                           (lever_i * w[i] + lever_j * w[j]).cross(n);
-        // R* = ri rj / (ri + rj) and m* = 1 / (1/mi + 1/mj) from one division.
-        const double inv_m_sum = inv_m[i] + inv_m[j];
-        const double inv_rm = 1.0 / (reach * inv_m_sum);
-        const double r_eff = ri * radius[j] * inv_m_sum * inv_rm;
-        const double m_eff = reach * inv_rm;
-        const PairParameters& pp = materials_.pair(material[i], material[j]);
-        const auto res = contact::hertz_mindlin(pp, r_eff, m_eff, n, overlap, v_rel, dt, history[k]);
-        f[i] += res.force;
-        f[j] -= res.force;
-        const Vec3 n_cross_ft = n.cross(res.tangential);
-        t[i] -= lever_i * n_cross_ft;
-        t[j] -= lever_j * n_cross_ft;
-        if (pp.rolling_friction > 0.0) {
-          if (!type_c) {
-            rr[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever_i);
-            rr[j] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever_j);
-          } else {
-            const double ii = p.inertia(i) + p.mass(i) * ri * ri;
-            const double ij = p.inertia(j) + p.mass(j) * radius[j] * radius[j];
-            const double rolling_inertia = 1.0 / (1.0 / ii + 1.0 / ij);
-            const Vec3 m = contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r_eff,
-                                                          rolling_inertia, eta_r, n, w[i] - w[j],
-                                                          dt, rolling_history[k]);
-            t[i] += m;
-            t[j] -= m;
-          }
-        }
-        ++tally.contacts;
-        const double smaller = std::min(ri, radius[j]);
-        if (overlap > tally.worst_fraction * smaller) {  // divides only for a new worst
-          tally.worst_fraction = std::max(tally.worst_fraction, overlap / smaller);
-          tally.worst_a = p.id[i];
-          tally.worst_b = p.id[j];
-          tally.worst_is_wall = false;
-        }
+        found[pending++] = {i, j, k};
+        if (pending == capacity) flush();
+        continue;
       }
+      // Contact open: history forgotten (tested first: most candidate pairs are apart and
+      // already zero, and a read is cheaper than dirtying the cache line every step).
+      Vec3& h = history[k];
+      if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) h.setZero();
+      if (type_c) rolling_history[k].setZero();
     }
   }
+  flush();
 }
 
 // Contact forces and torques of the current positions. Forces, torques and rolling sums

@@ -1,0 +1,47 @@
+#pragma once
+// Two doubles in one SSE2 register, and the few operations the lane-wise laws need (the bond
+// law, the pair contact law). A law written once as a template on T = double (one item) or
+// T = Lanes (two items, one per lane) performs the same IEEE operations in the same order
+// either way (the build contracts nothing: -ffp-contract=off), so an item's result is bitwise
+// the same whichever way, and beside whichever partner, it is computed.
+#include <cmath>
+
+#include "flail/core/types.hpp"
+
+namespace flail::simd {
+
+using Lanes = double __attribute__((vector_size(16)));
+
+inline double lane_sqrt(double x) { return std::sqrt(x); }
+inline Lanes lane_sqrt(Lanes x) { return __builtin_ia32_sqrtpd(x); }
+inline double lane_abs(double x) { return std::abs(x); }
+inline Lanes lane_abs(Lanes x) { return __builtin_ia32_andnpd(Lanes{-0.0, -0.0}, x); }  // clears the sign
+template <class T> inline T splat(double x) { return T{} + x; }
+template <class M>
+inline double lane_select(M m, double a, double b) { return m ? a : b; }
+template <class M>
+inline Lanes lane_select(M m, Lanes a, Lanes b) { return m ? a : b; }
+
+template <class T>
+struct V3 {
+  T x, y, z;
+};
+template <class T> inline V3<T> operator+(const V3<T>& a, const V3<T>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T> inline V3<T> operator-(const V3<T>& a, const V3<T>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> inline V3<T> operator-(const V3<T>& a) { return {-a.x, -a.y, -a.z}; }
+template <class T> inline V3<T> operator*(const T& s, const V3<T>& a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class T> inline T dot(const V3<T>& a, const V3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T> inline V3<T> cross(const V3<T>& a, const V3<T>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+template <class T, class M> inline V3<T> select(M m, const V3<T>& a, const V3<T>& b) {
+  return {lane_select(m, a.x, b.x), lane_select(m, a.y, b.y), lane_select(m, a.z, b.z)};
+}
+inline V3<double> v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline Vec3 vec3(const V3<double>& v) { return {v.x, v.y, v.z}; }
+inline V3<Lanes> v3(const Vec3& a, const Vec3& b) { return {Lanes{a.x(), b.x()}, Lanes{a.y(), b.y()}, Lanes{a.z(), b.z()}}; }
+inline Vec3 lane(const V3<Lanes>& v, int l) { return {v.x[l], v.y[l], v.z[l]}; }
+inline Lanes lane_max(Lanes a, Lanes b) { return a < b ? b : a; }  // std::max's rule, per lane
+inline double lane_max(double a, double b) { return std::max(a, b); }
+
+}  // namespace flail::simd
