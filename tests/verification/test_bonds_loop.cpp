@@ -11,6 +11,7 @@
 
 #include "flail/contact/hertz_mindlin.hpp"
 #include "flail/core/error.hpp"
+#include "flail/neighbour/neighbour_list.hpp"
 #include "scenario_builder.hpp"
 
 using namespace flail;
@@ -138,6 +139,33 @@ TEST(BondsInLoop, PulledPairBreaksInTensionThenBouncesAsHertzMindlin) {
   std::printf("restitution after break %.5f (input %.2f)\n", rebound / approach, e);
   EXPECT_NEAR(rebound / approach / e, 1.0, 0.02);  // 2 %
   EXPECT_EQ(sim.bond_breaks().size(), 1u);          // no re-bonding
+}
+
+// A bonded pair stays out of the neighbour list (the bond carries it; a fibre's spheres touch
+// their bonded neighbours, and would be tested every step) and comes back in at the end of
+// the step its bond breaks in, so the next contact pass sees it; with
+// bonds.contact_while_bonded it stays in.
+TEST(BondsInLoop, BondedPairLeavesTheNeighbourListAndComesBackWhenItBreaks) {
+  omp_set_num_threads(1);
+  for (const bool contact_while_bonded : {false, true}) {
+    std::string yaml = pair_yaml(0.05, 2e4, 0.5, 0.2, 0.0);  // touching, moving apart slowly
+    const std::string key = "bonds:\n";
+    const auto at = yaml.find(key);
+    ASSERT_NE(at, std::string::npos);
+    if (contact_while_bonded) yaml.insert(at + key.size(), "  contact_while_bonded: true\n");
+    Simulation sim(test::scenario_from(yaml));
+    sim.initialise();
+    ASSERT_EQ(sim.bonds().size(), 1u);
+    const double skin = sim.neighbours().settings().skin;
+    ASSERT_EQ(brute_force_pairs(sim.particles(), skin).size(), 1u);
+    EXPECT_EQ(sim.neighbours().list().pair_count(), contact_while_bonded ? 1u : 0u);
+    int steps = 0;
+    for (; steps < 20000 && sim.bond_breaks().empty(); ++steps) sim.step();
+    ASSERT_EQ(sim.bond_breaks().size(), 1u) << "contact_while_bonded " << contact_while_bonded;
+    // The step that broke it rebuilt the list: the pair (still within reach + skin) is back.
+    ASSERT_EQ(brute_force_pairs(sim.particles(), skin).size(), 1u);
+    EXPECT_EQ(list_pairs(sim.particles(), sim.neighbours().list()), brute_force_pairs(sim.particles(), skin));
+  }
 }
 
 namespace {

@@ -115,7 +115,7 @@ bool NeighbourSearch::needs_rebuild(const ParticleStore& p) const {
   return largest_displacement(p) > 0.5 * settings_.skin;
 }
 
-std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p) {
+std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& exclude) {
   const std::size_t n = p.size();
   const double skin = settings_.skin;
   const Grid grid = make_grid(p, skin);
@@ -177,7 +177,8 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p) {
   auto within = [&](std::size_t i, std::size_t j) {
     if (body[i] >= 0 && body[i] == body[j]) return false;
     const double reach = p.radius[i] + p.radius[j] + skin;
-    return (p.position[i] - p.position[j]).squaredNorm() < reach * reach;
+    if (!((p.position[i] - p.position[j]).squaredNorm() < reach * reach)) return false;
+    return !exclude || !exclude(p.id[i], p.id[j]);
   };
 
   // Rows hold every partner j > i within reach, ascending: the particles are sorted by cell
@@ -347,6 +348,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p) {
   const std::size_t pairs = list_.row_offset[n];
   list_.tangential_history.assign(pairs, Vec3::Zero());
   if (settings_.rolling_history) list_.rolling_history.assign(pairs, Vec3::Zero());
+  list_.history_set.assign(pairs, 0);
 
   // History back into the rows; a pair stored as (j, i) now has the opposite sign.
   auto find = [&](Index i, Index j) -> std::ptrdiff_t {
@@ -364,6 +366,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p) {
     }
     if (k < 0) continue;  // moved apart beyond the list range: contact over
     list_.tangential_history[static_cast<std::size_t>(k)] = sign * c.tangential;
+    list_.history_set[static_cast<std::size_t>(k)] = 1;
     if (settings_.rolling_history) list_.rolling_history[static_cast<std::size_t>(k)] = sign * c.rolling;
   }
 
@@ -397,12 +400,21 @@ void NeighbourSearch::read_state(std::istream& in) {
   io::read_vector(in, list_.tangential_history);
   io::read_vector(in, list_.rolling_history);
   io::read_vector(in, list_.slab_start);
+  list_.mark_histories();
+}
+
+void NeighbourList::mark_histories() {
+  history_set.assign(partner.size(), 0);
+  for (std::size_t k = 0; k < partner.size(); ++k) {
+    const bool rolling = k < rolling_history.size() && rolling_history[k] != Vec3::Zero();
+    history_set[k] = (k < tangential_history.size() && tangential_history[k] != Vec3::Zero()) || rolling ? 1 : 0;
+  }
 }
 
 std::size_t NeighbourList::bytes() const {
   return row_offset.capacity() * sizeof(std::uint32_t) + partner.capacity() * sizeof(Index) +
          tangential_history.capacity() * sizeof(Vec3) + rolling_history.capacity() * sizeof(Vec3) +
-         slab_start.capacity() * sizeof(std::uint32_t);
+         history_set.capacity() + slab_start.capacity() * sizeof(std::uint32_t);
 }
 
 std::vector<std::pair<ParticleId, ParticleId>> brute_force_pairs(const ParticleStore& p, double skin) {

@@ -16,6 +16,7 @@
 // Contact history lives beside the partner index and is carried across rebuilds by the
 // particles' stable ids. Two members of one rigid body (same body index >= 0) are never
 // listed: they do not collide.
+#include <functional>
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -32,12 +33,17 @@ struct NeighbourList {
   std::vector<Index> partner;             // j of each pair
   std::vector<Vec3> tangential_history;   // m, accumulated tangential displacement xi of each pair
   std::vector<Vec3> rolling_history;      // N m, type C spring torque (empty unless enabled)
+  // 1 where the pair's histories may be non-zero (set by the contact pass, cleared when it
+  // zeroes them as the pair opens): the pass reads one byte per apart pair, not 24 or 48.
+  std::vector<std::uint8_t> history_set;
   std::vector<std::uint32_t> slab_start;  // particles of slab s are [slab_start[s], slab_start[s+1])
 
   std::size_t slab_count() const { return slab_start.empty() ? 0 : slab_start.size() - 1; }
 
   std::size_t pair_count() const { return partner.size(); }
   std::size_t bytes() const;
+  // history_set from the histories (after they were set from outside the contact pass).
+  void mark_histories();
 };
 
 struct NeighbourSettings {
@@ -52,7 +58,11 @@ class NeighbourSearch {
   // Sorts `particles` by cell, rebuilds the list, carries the history over from the
   // previous list and returns the permutation applied (new slot -> old index), so the
   // caller can reorder its own per-particle data.
-  std::vector<Index> rebuild(ParticleStore& particles);
+  // `exclude(a, b)` (ids), when given, keeps such pairs out of the list even within reach:
+  // the pairs an intact bond carries, as LAMMPS' special_bonds does (the caller rebuilds
+  // the list when a bond breaks). It is asked only about pairs within reach.
+  using Exclusion = std::function<bool(ParticleId, ParticleId)>;
+  std::vector<Index> rebuild(ParticleStore& particles, const Exclusion& exclude = {});
 
   // True when some particle moved more than skin/2 since the last rebuild.
   bool needs_rebuild(const ParticleStore& particles) const;

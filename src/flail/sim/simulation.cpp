@@ -383,13 +383,17 @@ void Simulation::form_bonds() {
 }
 
 // Bond loads added to the contact forces; broken bonds logged and removed.
-void Simulation::bond_forces(double span) {
-  if (bonds_.empty()) return;
+bool Simulation::bond_forces(double span) {
+  if (bonds_.empty()) return false;
   if (bond_pass(bonds_, particles_, span) > 0) {
     bonds_.remove_broken(time_, particles_, bond_breaks_);
     bonds_.refresh(index_by_id_, particles_.size());
+    return true;
   }
+  return false;
 }
+
+bool Simulation::list_excludes_bonds() const { return !scenario_.bonds.contact_while_bonded; }
 
 std::vector<std::size_t> Simulation::intact_bonds_per_type() const {
   std::vector<std::size_t> count(bond_types_.size(), 0);
@@ -510,7 +514,24 @@ void Simulation::rebuild_lists() {
     displacement_bound_ = 0.0;
     return;
   }
-  const std::vector<Index> order = search_.rebuild(particles_);
+  // Bonded pairs stay out of the list (the contact pass skips them anyway; a fibre's spheres
+  // touch their bonded neighbours, so those would be tested every step): asked of the bonds
+  // as they are before this rebuild (index_by_id_ and the bonds' rows are of the old order).
+  // A pair whose bond breaks comes in with the rebuild at the end of that step.
+  NeighbourSearch::Exclusion exclude;
+  if (!bonds_.empty() && list_excludes_bonds() && bonds_.row_offset.size() == particles_.size() + 1) {
+    exclude = [this](ParticleId a, ParticleId b) {
+      if (a >= index_by_id_.size() || b >= index_by_id_.size()) return false;
+      const Index ia = index_by_id_[a], ib = index_by_id_[b];
+      if (ia >= particles_.size()) return false;
+      for (std::uint32_t e = bonds_.row_offset[ia]; e < bonds_.row_offset[ia + 1]; ++e) {
+        const std::uint32_t k = bonds_.entry[e] >> 1;
+        if (((bonds_.entry[e] & 1u) == 0 ? bonds_.index_b[k] : bonds_.index_a[k]) == ib) return true;
+      }
+      return false;
+    };
+  }
+  const std::vector<Index> order = search_.rebuild(particles_, exclude);
   displacement_bound_ = 0.0;
   const std::size_t n = particles_.size();
   mesh_near_.row_offset.clear();  // the particles were reordered: built again before the next mesh pass
@@ -657,6 +678,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
   const Index* __restrict partner = list.partner.data();
   Vec3* __restrict history = list.tangential_history.data();
   Vec3* __restrict rolling_history = type_c ? list.rolling_history.data() : nullptr;
+  std::uint8_t* __restrict history_set = list.history_set.data();
   const std::uint32_t* __restrict wall_row = walls_.row_offset.data();
   // Two passes. A tight pass over each row's candidate partners keeps the touching ones (most
   // candidates are apart; the pass holds few values, so nothing spills to the stack) in a
@@ -731,6 +753,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
       const Index i = c[l].i, j = c[l].j;
       const std::uint32_t k = c[l].k;
       history[k] = at3(h);
+      history_set[k] = 1;
       const Vec3 force = at3(res.force);
       f[i] += force;
       f[j] -= force;
@@ -776,22 +799,22 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
     const Vec3 xi = x[i];
     const double ri = radius[i];
     const std::int32_t bi = body[i];
+    const bool exclusions = bi >= 0 || skip_bonded;
     for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
       const Index j = partner[k];
       const Vec3 d = xi - x[j];
       const double reach = ri + radius[j];
-      if (d.squaredNorm() < reach * reach) {
-        if (bi >= 0 && body[j] == bi) continue;     // members of one rigid body do not collide
-        if (skip_bonded && bonded(i, j)) continue;  // the bond carries the pair
-        found[pending++] = {i, j, k};
-        if (pending == capacity) flush();
-        continue;
+      bool touching = d.squaredNorm() < reach * reach;
+      // Members of one rigid body do not collide; an intact bond carries its pair.
+      if (exclusions && touching && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonded(i, j)))) touching = false;
+      found[pending] = {i, j, k};  // kept only when touching (no branch on it)
+      pending += touching ? 1 : 0;
+      if (!touching && history_set[k]) {  // the contact opened: its history is forgotten
+        history[k].setZero();
+        if (type_c) rolling_history[k].setZero();
+        history_set[k] = 0;
       }
-      // Contact open: history forgotten (tested first: most candidate pairs are apart and
-      // already zero, and a read is cheaper than dirtying the cache line every step).
-      Vec3& h = history[k];
-      if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) h.setZero();
-      if (type_c) rolling_history[k].setZero();
+      if (pending == capacity) flush();
     }
   }
   flush();
@@ -940,7 +963,10 @@ void Simulation::initialise() {
   // Bonds formed at t = 0 carry nothing at their formation state; the pass at the initial
   // state integrates no increment (span 0): the first step's v(1/2) dt is the first one.
   // They form before the first contact pass, which skips bonded pairs.
-  if (bonds_pending_ && scenario_.bonds.formation_time <= 1e-9 * dt_) form_bonds();
+  if (bonds_pending_ && scenario_.bonds.formation_time <= 1e-9 * dt_) {
+    form_bonds();
+    if (list_excludes_bonds()) rebuild_lists();  // the new bonds leave the list
+  }
   place_meshes(time_);
   mesh_contacts();
   compute_forces();
@@ -1068,11 +1094,16 @@ void Simulation::step() {
   // displacement of this step (incremental shear, twist and bending). On the step of
   // formation the new bonds are stress-free and integrate nothing.
   double bond_span = dt;
+  bool bonds_changed = false;
   if (bonds_pending_ && time_ + 1e-9 * dt_ >= scenario_.bonds.formation_time) {
     form_bonds();
     bond_span = 0.0;
+    bonds_changed = true;
   }
-  bond_forces(bond_span);
+  bonds_changed = bond_forces(bond_span) || bonds_changed;
+  // The list leaves bonded pairs out: new bonds leave it, broken ones come in for the next
+  // step's contact pass (which is the first that should see them).
+  if (bonds_changed && list_excludes_bonds()) rebuild_lists();
   check_health();
 }
 

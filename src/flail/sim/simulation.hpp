@@ -234,7 +234,8 @@ class Simulation {
   BondLimit bond_limit_of(const std::vector<BondCandidate>& bonds) const;
   void check_bond_time_step(const char* when) const;
   void form_bonds();
-  void bond_forces(double span);
+  bool bond_forces(double span);  // true when a bond broke
+  bool list_excludes_bonds() const;
 
   bool insert_due();
   void insert_copy(std::uint32_t factory, std::uint64_t copy, const Vec3& position, const Eigen::Quaterniond& orientation,
