@@ -75,6 +75,7 @@ TEST(Neighbour, RebuildCriterionAndHistorySurvive) {
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k)
       list.tangential_history[k] = tag(p.id[i], p.id[list.partner[k]]);
+  list.mark_histories();  // histories set from outside the contact pass
   EXPECT_FALSE(search.needs_rebuild(p));
   // Small moves (< skin/2): the list stays valid for all pairs in contact range.
   Rng rng(5);

@@ -72,6 +72,51 @@ TEST(RigidBodyLoop, VerticalGrainReboundsWithItsRestitution) {
   EXPECT_LT(sim.rigid_bodies()[0].state.angular_momentum.norm(), 1e-15);
 }
 
+TEST(RigidBodyLoop, TiltedRodStrikingWithOneEndReboundsThereWithItsRestitution) {
+  // Three touching spheres on a line tilted 30 degrees from the plate, falling at 1 m/s
+  // without gravity or friction: the lowest sphere strikes and the rod starts to turn. The
+  // contact point opposes the mass m_eff = 1 / (1/M + (r x n)^2 / I), here about half the
+  // rod's mass; its normal velocity must come back at e times the approach speed (2 %), as a
+  // sphere's does. Sizing the damping on the rod's mass M instead (as LIGGGHTS' multisphere
+  // does) over-damps the impact: e about 0.37 for an input of 0.5.
+  const double r = 1e-3, tilt = pi / 6.0, e = 0.5;
+  const Vec3 axis(std::cos(tilt), 0.0, std::sin(tilt));
+  const double centre_z = r + 2.0 * r * std::sin(tilt) + 2e-4;  // lowest point 0.2 mm above the plate
+  std::string spheres;
+  for (int k = -1; k <= 1; ++k) {
+    const Vec3 c = Vec3(0, 0, centre_z) + (2.0 * r * k) * axis;
+    spheres += fmt::format("{}{{position_m: [{}, {}, {}], radius_m: {}, body: 0, velocity_m_s: [0, 0, -1]}}", k > -1 ? ", " : "",
+                           c.x(), c.y(), c.z(), r);
+  }
+  std::string yaml = drop_yaml(spheres, e, 0.02);
+  yaml += "gravity_m_s2: [0, 0, 0]\n";
+  Simulation sim(test::scenario_from(yaml));
+  ASSERT_EQ(sim.rigid_bodies().size(), 1u);
+  const RigidBody& body = sim.rigid_bodies()[0];
+  // Normal velocity of the lowest point of the striking sphere (id 0), from the body's motion.
+  auto contact_point_speed = [&]() {
+    const Vec3 w = rigid::angular_velocity(body.state.orientation, body.state.angular_momentum, body.principal_moments);
+    const Vec3 point = sim.particles().position[static_cast<std::size_t>(sim.index_of(0))] - Vec3(0, 0, r);
+    return (body.state.velocity + w.cross(point - body.state.position)).z();  // no force outside the contact
+  };
+  bool touched = false;
+  double before = 0.0, after = 0.0;
+  for (int s = 0; s < 200000; ++s) {
+    if (!touched) before = contact_point_speed();
+    sim.step();
+    if (sim.statistics().wall_contacts > 0) touched = true;
+    if (touched && sim.statistics().wall_contacts == 0) {
+      after = contact_point_speed();
+      break;
+    }
+  }
+  ASSERT_TRUE(touched);
+  ASSERT_LT(before, 0.0);
+  const double restitution = -after / before;
+  std::printf("tilted rod: contact-point restitution %.4f (input %.2f)\n", restitution, e);
+  EXPECT_NEAR(restitution / e, 1.0, 0.02);
+}
+
 TEST(RigidBodyLoop, CollidingBodiesConserveMomentum) {
   // Two dumbbells meet off-centre in free space (friction on, e = 0.5): total linear and
   // angular momentum are conserved (1e-9 relative), and the collision makes them spin.

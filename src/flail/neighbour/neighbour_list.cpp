@@ -123,7 +123,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
   // Counting sort of particles by cell (stable, so the order is deterministic).
   const long cell_count = grid.count();
   std::vector<long> cell_of(n);
-  for (std::size_t i = 0; i < n; ++i) cell_of[i] = grid.linear(grid.coords(p.position[i]));
+  parallel_for(n, [&](std::size_t i) { cell_of[i] = grid.linear(grid.coords(p.position[i])); });
   std::vector<std::uint32_t> count(static_cast<std::size_t>(cell_count) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++count[static_cast<std::size_t>(cell_of[i]) + 1];
   std::vector<std::uint32_t> cell_start(count.size(), 0);
@@ -145,8 +145,13 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     for (std::size_t k = 0; k < n; ++k) new_of_old[order[k]] = static_cast<Index>(k);
     if (list_.row_offset.size() == n + 1) {
       const bool rolling = settings_.rolling_history && !list_.rolling_history.empty();
+      // Pairs the contact pass has marked hold every non-zero history (a list read from a
+      // checkpoint or filled by hand is marked from its histories first).
+      if (list_.history_set.size() != list_.partner.size()) list_.mark_histories();
+      const std::uint8_t* marked = list_.history_set.data();
       for (std::size_t i = 0; i < n; ++i)
         for (std::uint32_t k = list_.row_offset[i]; k < list_.row_offset[i + 1]; ++k) {
+          if (!marked[k]) continue;
           const bool has_rolling = rolling && list_.rolling_history[k] != Vec3::Zero();
           if (list_.tangential_history[k] == Vec3::Zero() && !has_rolling) continue;
           carried.push_back({new_of_old[i], new_of_old[list_.partner[k]], list_.tangential_history[k],
@@ -357,18 +362,19 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     }
     return -1;
   };
-  for (const Carried& c : carried) {
+  parallel_for(carried.size(), [&](std::size_t q) {  // each carried pair has its own slot
+    const Carried& c = carried[q];
     double sign = 1.0;
     std::ptrdiff_t k = find(c.a, c.b);
     if (k < 0) {
       k = find(c.b, c.a);
       sign = -1.0;
     }
-    if (k < 0) continue;  // moved apart beyond the list range: contact over
+    if (k < 0) return;  // moved apart beyond the list range: contact over
     list_.tangential_history[static_cast<std::size_t>(k)] = sign * c.tangential;
     list_.history_set[static_cast<std::size_t>(k)] = 1;
     if (settings_.rolling_history) list_.rolling_history[static_cast<std::size_t>(k)] = sign * c.rolling;
-  }
+  });
 
   // Slabs: cells are numbered slab-major, so each slab is a contiguous range of particles.
   const std::size_t cells_per_slab = static_cast<std::size_t>(grid.dims[0] * grid.dims[1]);
@@ -377,7 +383,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     list_.slab_start[slab] = cell_start[slab * cells_per_slab];
   }
 
-  for (std::size_t i = 0; i < n; ++i) p.position_at_build[i] = p.position[i];
+  parallel_for(n, [&](std::size_t i) { p.position_at_build[i] = p.position[i]; });
   ++rebuilds_;
   return order;
 }

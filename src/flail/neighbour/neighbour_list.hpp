@@ -42,7 +42,8 @@ struct NeighbourList {
 
   std::size_t pair_count() const { return partner.size(); }
   std::size_t bytes() const;
-  // history_set from the histories (after they were set from outside the contact pass).
+  // history_set from the histories: call after setting histories from outside the contact
+  // pass (a rebuild carries over only the marked pairs' histories).
   void mark_histories();
 };
 

@@ -393,6 +393,16 @@ bool Simulation::bond_forces(double span) {
   return false;
 }
 
+void Simulation::update_body_frames() {
+  body_frames_.resize(bodies_.size());
+  parallel_for(bodies_.size(), [&](std::size_t k) {
+    const RigidBody& b = bodies_[k];
+    const Eigen::Matrix3d rotation = b.state.orientation.toRotationMatrix();
+    body_frames_[k].centre = b.state.position;
+    body_frames_[k].inverse_inertia = rotation * b.principal_moments.cwiseInverse().asDiagonal() * rotation.transpose();
+  });
+}
+
 bool Simulation::list_excludes_bonds() const { return !scenario_.bonds.contact_while_bonded; }
 
 std::vector<std::size_t> Simulation::intact_bonds_per_type() const {
@@ -621,7 +631,8 @@ void Simulation::rebuild_lists() {
     const double lever = r - overlap;  // contact point on the wall surface
     const Vec3 v_rel = p.velocity[i] - lever * p.angular_velocity[i].cross(normal);
     const PairParameters& pp = materials_.pair(p.material[i], w.material);
-    const auto res = contact::hertz_mindlin(pp, r, p.mass(i), normal, overlap, v_rel, dt, walls_.tangential_history[k]);
+    const auto res = contact::hertz_mindlin(pp, r, 1.0 / contact_inverse_mass(i, normal), normal, overlap, v_rel, dt,
+                                            walls_.tangential_history[k]);
     p.force[i] += res.force;
     p.torque[i] -= lever * normal.cross(res.tangential);
     if (pp.rolling_friction > 0.0) {
@@ -697,6 +708,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
   std::size_t pending = 0;
   if (begin >= end) return;
   const PairParameters* pair_table = &materials_.pair(0, 0);  // particles exist, so materials do
+  const bool have_bodies = !bodies_.empty();
   const std::size_t material_count = materials_.size();
   // The contacts found[q .. q + lanes): T = double for one, simd::Lanes for two.
   auto contacts = [&]<class T>(const Found* c) {
@@ -731,8 +743,19 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
     const T lever_j = rj - 0.5 * overlap;
     const V3<T> v_rel = (gather3(v, false) - gather3(v, true)) -
                         cross(lever_i * gather3(w, false) + lever_j * gather3(w, true), n);
-    // R* = ri rj / (ri + rj) and m* = 1 / (1/mi + 1/mj) from one division.
-    const T inv_m_sum = gather(inv_m) + gather_j(inv_m);
+    // R* = ri rj / (ri + rj) and m* = 1 / (1/mi + 1/mj) from one division; a member of a
+    // rigid body opposes the mass its body has at the contact point, along n.
+    T inv_m_sum = gather(inv_m) + gather_j(inv_m);
+    if (have_bodies) {
+      for (int l = 0; l < lanes; ++l) {
+        Vec3 nl;
+        if constexpr (lanes == 1) nl = vec3(n);
+        else nl = lane(n, l);
+        const double sum = contact_inverse_mass(c[l].i, nl) + contact_inverse_mass(c[l].j, nl);
+        if constexpr (lanes == 1) inv_m_sum = sum;
+        else inv_m_sum[l] = sum;
+      }
+    }
     const T inv_rm = 1.0 / (reach * inv_m_sum);
     const T r_eff = ri * rj * inv_m_sum * inv_rm;
     const T m_eff = reach * inv_rm;
@@ -968,6 +991,7 @@ void Simulation::initialise() {
     if (list_excludes_bonds()) rebuild_lists();  // the new bonds leave the list
   }
   place_meshes(time_);
+  update_body_frames();
   mesh_contacts();
   compute_forces();
   bond_forces(0.0);
@@ -1088,6 +1112,7 @@ void Simulation::step() {
   if (!factory_times_.empty() && insert_due()) moved = true;
   if (moved) rebuild_lists();
   place_meshes(time_);
+  update_body_frames();
   mesh_contacts();
   compute_forces();
   // Bonds: loads at x(n+1) with the half-step velocities v(n+1/2), whose v dt is exactly the
@@ -1238,7 +1263,7 @@ void Simulation::mesh_contacts() {
           if (m.surface_velocity != Vec3::Zero()) wall_velocity += m.surface_velocity - m.surface_velocity.dot(normal) * normal;
           const Vec3 v_rel = p.velocity[i] - lever * p.angular_velocity[i].cross(normal) - wall_velocity;
           const PairParameters& pp = materials_.pair(p.material[i], m.material);
-          const auto res = contact::hertz_mindlin(pp, r, p.mass(i), normal, c.overlap, v_rel, dt, history);
+          const auto res = contact::hertz_mindlin(pp, r, 1.0 / contact_inverse_mass(i, normal), normal, c.overlap, v_rel, dt, history);
           p.force[i] += res.force;
           p.torque[i] -= lever * normal.cross(res.tangential);
           if (pp.rolling_friction > 0.0) {

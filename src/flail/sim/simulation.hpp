@@ -248,6 +248,17 @@ class Simulation {
   void compute_forces();
   void pair_rows(Index begin, Index end, ForceTally& tally);
   void wall_contacts(std::size_t i, ForceTally& tally);
+  // 1/m that particle i opposes to a contact along the unit normal n (through its centre):
+  // 1/m for a free sphere; for a member of a rigid body, 1/M + (r x n)^T I^-1 (r x n) with r
+  // from the body's centre of mass to the member's centre (the contact point lies on the
+  // member's centre line, so r x n is the lever of the contact point too).
+  double contact_inverse_mass(std::size_t i, const Vec3& n) const {
+    const std::int32_t b = particles_.body[i];
+    if (b < 0) return particles_.inv_mass[i];
+    const BodyFrame& f = body_frames_[static_cast<std::size_t>(b)];
+    const Vec3 lever = (particles_.position[i] - f.centre).cross(n);
+    return particles_.inv_mass[i] + lever.dot(f.inverse_inertia * lever);
+  }
   Vec3 rolling_torque(std::size_t i, double span) const;
   void check_health();
   std::string contact_step_hint() const;  // for an overlap divergence: the worst contact's own step limit
@@ -260,6 +271,14 @@ class Simulation {
   WallContactList walls_;
   std::vector<MeshWall> meshes_;
   std::vector<RigidBody> bodies_;
+  // Per rigid body, as of the current positions: its centre of mass and lab-frame inverse
+  // inertia tensor, for the mass its members' contacts feel (contact_inverse_mass()).
+  struct BodyFrame {
+    Vec3 centre = Vec3::Zero();
+    Eigen::Matrix3d inverse_inertia = Eigen::Matrix3d::Zero();
+  };
+  std::vector<BodyFrame> body_frames_;
+  void update_body_frames();
   RigidShapeCache shape_cache_;  // mass properties of the body shapes met so far (rigid_bodies.hpp)
   MeshContactList mesh_contacts_;
   MeshNearList mesh_near_;
