@@ -6,6 +6,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -269,9 +270,14 @@ bond_types:
   sim.step();
   EXPECT_TRUE(sim.bonds_formed());
   EXPECT_EQ(sim.bonds().size(), 54u);  // 3 axes x 3 x 3 lines x 2 bonds
-  for (std::size_t k = 0; k + 1 < sim.bonds().size(); ++k) {
-    EXPECT_LT(std::make_pair(sim.bonds().id_a[k], sim.bonds().id_b[k]), std::make_pair(sim.bonds().id_a[k + 1], sim.bonds().id_b[k + 1]));
+  // Each pair once, stored as (lower id, higher id); the store is in the pass's slab order.
+  std::vector<std::pair<ParticleId, ParticleId>> pairs;
+  for (std::size_t k = 0; k < sim.bonds().size(); ++k) {
+    EXPECT_LT(sim.bonds().id_a[k], sim.bonds().id_b[k]);
+    pairs.emplace_back(sim.bonds().id_a[k], sim.bonds().id_b[k]);
   }
+  std::sort(pairs.begin(), pairs.end());
+  EXPECT_EQ(std::adjacent_find(pairs.begin(), pairs.end()), pairs.end());
 }
 
 // (e) A time step above the bonds' critical step is refused, naming the bond type and pair;

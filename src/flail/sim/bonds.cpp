@@ -53,19 +53,26 @@ void BondStore::refresh(const std::vector<Index>& index_by_id, std::size_t parti
   index_a.resize(m);
   index_b.resize(m);
   if (constants.size() != m) rebuild_constants();
-  load.resize(m);
   failure.resize(m, bond::BondFailure::none);
-  row_offset.assign(particle_count + 1, 0);
+  bucketed = false;
   for (std::size_t k = 0; k < m; ++k) {
     index_a[k] = index_by_id[id_a[k]];
     index_b[k] = index_by_id[id_b[k]];
+  }
+  build_rows(particle_count);
+}
+
+void BondStore::build_rows(std::size_t particle_count) {
+  const std::size_t m = size();
+  row_offset.assign(particle_count + 1, 0);
+  for (std::size_t k = 0; k < m; ++k) {
     ++row_offset[index_a[k] + 1];
     ++row_offset[index_b[k] + 1];
   }
   for (std::size_t i = 0; i < particle_count; ++i) row_offset[i + 1] += row_offset[i];
   entry.resize(2 * m);
   std::vector<std::uint32_t> fill(row_offset.begin(), row_offset.end() - 1);
-  // Bonds in store order, so each particle's row lists its bonds in (id_a, id_b) order.
+  // Bonds in store order, so each particle's row lists its bonds in store order.
   for (std::size_t k = 0; k < m; ++k) {
     entry[fill[index_a[k]]++] = static_cast<std::uint32_t>(2 * k);
     entry[fill[index_b[k]]++] = static_cast<std::uint32_t>(2 * k + 1);
@@ -102,7 +109,7 @@ std::size_t BondStore::remove_broken(double time, const ParticleStore& p, std::v
   index_a.resize(kept);
   index_b.resize(kept);
   failure.assign(kept, bond::BondFailure::none);
-  load.resize(kept);
+  bucketed = false;
   return m - kept;
 }
 
@@ -111,7 +118,7 @@ std::size_t BondStore::bytes() const {
          parameters.capacity() * sizeof(bond::BondParameters) + constants.capacity() * sizeof(bond::BondConstants) +
          state.capacity() * sizeof(bond::BondState) +
          (index_a.capacity() + index_b.capacity()) * sizeof(Index) + (row_offset.capacity() + entry.capacity()) * 4 +
-         load.capacity() * sizeof(bond::BondLoad) + failure.capacity();
+         slab_bond_start.capacity() * 4 + failure.capacity();
 }
 
 std::vector<std::pair<ParticleId, ParticleId>> overlapping_contact_spheres(
@@ -191,82 +198,130 @@ inline bond::BondFailure bond_step(BondStore& b, const ParticleStore& p, std::si
   return bond::parallel_bond_step(c, pair, dt, b.state[k], load, stresses);
 }
 
-// Bonds k and k + 1 (k + 1 < size): both in the two lanes when neither is damped nor breaks,
-// else one after the other (bitwise the same loads either way).
-inline void bond_step2(BondStore& b, const ParticleStore& p, std::size_t k, double dt, bond::BondLoad& l0,
+// Bonds k0 and k1: both in the two lanes when neither is damped nor breaks, else one after
+// the other (bitwise the same loads either way).
+inline void bond_step2(BondStore& b, const ParticleStore& p, std::size_t k0, std::size_t k1, double dt, bond::BondLoad& l0,
                        bond::BondLoad& l1) {
-  const bond::BondConstants& c0 = b.constants[k];
-  const bond::BondConstants& c1 = b.constants[k + 1];
+  const bond::BondConstants& c0 = b.constants[k0];
+  const bond::BondConstants& c1 = b.constants[k1];
   if (!(c0.damping_ratio > 0.0) && !(c1.damping_ratio > 0.0) &&
-      bond::parallel_bond_step2(c0, c1, pair_of(p, b.index_a[k], b.index_b[k]),
-                                pair_of(p, b.index_a[k + 1], b.index_b[k + 1]), dt, b.state[k], b.state[k + 1], l0,
-                                l1)) {
-    b.failure[k] = bond::BondFailure::none;
-    b.failure[k + 1] = bond::BondFailure::none;
+      bond::parallel_bond_step2(c0, c1, pair_of(p, b.index_a[k0], b.index_b[k0]), pair_of(p, b.index_a[k1], b.index_b[k1]), dt,
+                                b.state[k0], b.state[k1], l0, l1)) {
+    b.failure[k0] = bond::BondFailure::none;
+    b.failure[k1] = bond::BondFailure::none;
     return;
   }
-  b.failure[k] = bond_step(b, p, k, dt, l0);
-  b.failure[k + 1] = bond_step(b, p, k + 1, dt, l1);
+  b.failure[k0] = bond_step(b, p, k0, dt, l0);
+  b.failure[k1] = bond_step(b, p, k1, dt, l1);
+}
+
+// Bonds [begin, end): each one's loads straight onto its two particles, in store order, two
+// bonds at a time in the lanes.
+inline void run_bonds(BondStore& b, ParticleStore& p, std::size_t begin, std::size_t end, double dt) {
+  auto add = [&](std::size_t k, const bond::BondLoad& load) {
+    const Index i = b.index_a[k], j = b.index_b[k];
+    p.force[i] += load.force_i;
+    p.torque[i] += load.torque_i;
+    p.force[j] += Vec3(-load.force_i);
+    p.torque[j] += load.torque_j;
+  };
+  std::size_t k = begin;
+  for (; k + 1 < end; k += 2) {
+    bond::BondLoad l0, l1;
+    bond_step2(b, p, k, k + 1, dt, l0, l1);
+    add(k, l0);
+    add(k + 1, l1);
+  }
+  if (k < end) {
+    bond::BondLoad l0;
+    b.failure[k] = bond_step(b, p, k, dt, l0);
+    add(k, l0);
+  }
 }
 
 }  // namespace
 
-std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt) {
+void BondStore::bucket_by_slab(std::span<const std::uint32_t> slab_start) {
+  const std::size_t m = size();
+  const std::size_t slabs = slab_start.empty() ? 0 : slab_start.size() - 1;
+  // Slab of a particle index (slabs are contiguous index ranges); `slabs` when beyond them
+  // (a particle inserted since the list was built).
+  auto slab_of = [&](Index i) -> std::size_t {
+    if (slabs == 0 || i >= slab_start[slabs]) return slabs;
+    return static_cast<std::size_t>(std::upper_bound(slab_start.begin(), slab_start.end(), i) - slab_start.begin()) - 1;
+  };
+  // Home slab of each bond: that of its lower particle, when the other lies in the same slab
+  // or the next; else `slabs` (far).
+  std::vector<std::uint32_t> home(m);
+  slab_bond_start.assign(slabs + 2, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t sa = slab_of(index_a[k]), sb = slab_of(index_b[k]);
+    const std::size_t lo = std::min(sa, sb), hi = std::max(sa, sb);
+    home[k] = static_cast<std::uint32_t>((hi < slabs && hi <= lo + 1) ? lo : slabs);
+    ++slab_bond_start[home[k] + 1];
+  }
+  for (std::size_t s = 0; s <= slabs; ++s) slab_bond_start[s + 1] += slab_bond_start[s];
+  // The store itself in home order (stable: bonds keep their order within a slab), so the
+  // pass reads the bonds' data in sequence; usually only a few bonds change slab between
+  // rebuilds, and none when nothing moved.
+  std::vector<std::uint32_t> order(m);
+  {
+    std::vector<std::uint32_t> fill(slab_bond_start.begin(), slab_bond_start.end() - 1);
+    for (std::size_t k = 0; k < m; ++k) order[fill[home[k]]++] = static_cast<std::uint32_t>(k);
+  }
+  bool identity = true;
+  for (std::size_t k = 0; k < m && identity; ++k) identity = order[k] == k;
+  if (!identity) {
+    auto apply = [&](auto& field) {
+      auto copy = field;
+      for (std::size_t k = 0; k < m; ++k) field[k] = copy[order[k]];
+    };
+    apply(id_a);
+    apply(id_b);
+    apply(type);
+    apply(parameters);
+    apply(constants);
+    apply(state);
+    apply(index_a);
+    apply(index_b);
+    apply(failure);
+    build_rows(row_offset.empty() ? 0 : row_offset.size() - 1);
+  }
+  slab_bond_start.pop_back();  // [slabs] .. m are the far bonds
+  bucketed = true;
+}
+
+std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const std::uint32_t> slab_start) {
   const std::size_t m = b.size();
   if (m == 0) return 0;
   const std::size_t n = p.size();
-  std::size_t broken = 0;
+  if (!b.bucketed) b.bucket_by_slab(slab_start);
+  // Bonds by the slab of their lower particle, the other particle in the same slab or the
+  // next: the bonds of even slabs, then those of odd slabs, write to disjoint particles
+  // within each phase (as the contact pass's rows do), so a thread takes the slabs that start
+  // in its own share of the particles (the share it sweeps) and adds the loads directly.
+  // Every particle gets its loads in the same order for any thread count: phase by phase,
+  // each slab's bonds in store order, then the few bonds spanning more slabs, serially.
+  const std::size_t slabs = b.slab_bond_start.size() - 1;
+  auto run_slab = [&](std::size_t s) { run_bonds(b, p, b.slab_bond_start[s], b.slab_bond_start[s + 1], dt); };
   if (omp_get_max_threads() == 1 || (m < parallel_threshold && n < parallel_threshold)) {
-    // One thread: each bond's loads straight onto its two particles, bonds in store order,
-    // so each particle sums its bonds in the order of its CSR row (the gather's order).
-    auto add = [&](std::size_t k, const bond::BondLoad& load) {
-      const Index i = b.index_a[k], j = b.index_b[k];
-      p.force[i] += load.force_i;
-      p.torque[i] += load.torque_i;
-      p.force[j] += Vec3(-load.force_i);
-      p.torque[j] += load.torque_j;
-    };
-    std::size_t k = 0;
-    for (; k + 1 < m; k += 2) {
-      bond::BondLoad l0, l1;
-      bond_step2(b, p, k, dt, l0, l1);
-      add(k, l0);
-      add(k + 1, l1);
-    }
-    if (k < m) {
-      bond::BondLoad l0;
-      b.failure[k] = bond_step(b, p, k, dt, l0);
-      add(k, l0);
-    }
-    for (std::size_t q = 0; q < m; ++q) broken += b.failure[q] != bond::BondFailure::none ? 1 : 0;
-    return broken;
-  }
-  // 1. Per pair of bonds (writes only load, failure and state of bonds 2q and 2q + 1).
-  parallel_for((m + 1) / 2, [&](std::size_t q) {
-    const std::size_t k = 2 * q;
-    if (k + 1 < m) {
-      bond_step2(b, p, k, dt, b.load[k], b.load[k + 1]);
-    } else {
-      b.failure[k] = bond_step(b, p, k, dt, b.load[k]);
-    }
-  });
-  // 2. Per particle, its bonds in store order (writes only particle i).
-  const std::uint32_t* row = b.row_offset.data();
-  const std::uint32_t* entry = b.entry.data();
-  const bond::BondLoad* load = b.load.data();
-  parallel_for(n, [&](std::size_t i) {
-    for (std::uint32_t q = row[i]; q < row[i + 1]; ++q) {
-      const std::uint32_t e = entry[q];
-      const bond::BondLoad& r = load[e >> 1];
-      if ((e & 1u) == 0) {
-        p.force[i] += r.force_i;
-        p.torque[i] += r.torque_i;
-      } else {
-        p.force[i] += Vec3(-r.force_i);
-        p.torque[i] += r.torque_j;
+    for (std::size_t parity = 0; parity < 2; ++parity)
+      for (std::size_t s = parity; s < slabs; s += 2) run_slab(s);
+  } else {
+#pragma omp parallel
+    {
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t lo = n * me / team, hi = n * (me + 1) / team;
+      for (std::size_t parity = 0; parity < 2; ++parity) {
+        for (std::size_t s = parity; s < slabs; s += 2)
+          if (slab_start[s] >= lo && slab_start[s] < hi) run_slab(s);
+#pragma omp barrier
       }
     }
-  });
+  }
+  run_bonds(b, p, b.slab_bond_start[slabs], m, dt);  // the far bonds
+  std::size_t broken = 0;
   for (std::size_t k = 0; k < m; ++k) broken += b.failure[k] != bond::BondFailure::none ? 1 : 0;
   return broken;
 }

@@ -13,6 +13,7 @@
 // The order of every floating-point sum is therefore independent of the thread count,
 // without atomics.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "flail/bond/bond_types.hpp"
@@ -53,10 +54,17 @@ struct BondStore {
   std::vector<std::uint32_t> row_offset;           // CSR by particle index, size n + 1
   std::vector<std::uint32_t> entry;                // 2 k + side (side 0: sphere i, 1: sphere j)
 
-  // Scratch of the multi-thread pass (one per bond): the loads between compute and gather,
-  // and the failure verdicts.
-  std::vector<bond::BondLoad> load;
+  // The pass's failure verdicts (one per bond).
   std::vector<bond::BondFailure> failure;
+
+  // Bonds by slab of the neighbour list (built by the pass after each refresh, which puts the
+  // store in this order): the bonds of slab s, whose lower particle lies in slab s and the
+  // other in s or s + 1, are [slab_bond_start[s], slab_bond_start[s + 1]); the rest (spanning
+  // more slabs, or with particles inserted since the list was built) follow the last slab.
+  std::vector<std::uint32_t> slab_bond_start;
+  bool bucketed = false;
+  void bucket_by_slab(std::span<const std::uint32_t> slab_start);
+  void build_rows(std::size_t particle_count);  // row_offset and entry from index_a, index_b
 
   std::size_t size() const { return id_a.size(); }
   bool empty() const { return id_a.empty(); }
@@ -65,7 +73,8 @@ struct BondStore {
   void add(ParticleId a, ParticleId b, std::uint32_t type_index, const bond::BondParameters& p,
            const bond::BondState& s);
 
-  // Sorts the bonds by (id_a, id_b) (formation order does not matter).
+  // Sorts the bonds by (id_a, id_b) (formation order does not matter; the pass then orders
+  // them by slab, bucket_by_slab()).
   void sort_by_ids();
 
   // Particle indices and the per-particle CSR for the current particle order.
@@ -95,6 +104,8 @@ std::vector<std::pair<ParticleId, ParticleId>> overlapping_contact_spheres(
 // (`dt` is the span its incremental loads integrate over: the time step, or 0 for the state
 // of formation), then the loads summed onto particles.force/torque. Returns the number of
 // bonds that broke in this pass (they carry nothing; remove them with remove_broken()).
-std::size_t bond_pass(BondStore& bonds, ParticleStore& particles, double dt);
+// slab_start: the neighbour list's slabs (NeighbourList::slab_start), which the pass uses to
+// hand bonds to threads; the sums do not depend on the thread count.
+std::size_t bond_pass(BondStore& bonds, ParticleStore& particles, double dt, std::span<const std::uint32_t> slab_start);
 
 }  // namespace flail

@@ -385,7 +385,7 @@ void Simulation::form_bonds() {
 // Bond loads added to the contact forces; broken bonds logged and removed.
 bool Simulation::bond_forces(double span) {
   if (bonds_.empty()) return false;
-  if (bond_pass(bonds_, particles_, span) > 0) {
+  if (bond_pass(bonds_, particles_, span, search_.list().slab_start) > 0) {
     bonds_.remove_broken(time_, particles_, bond_breaks_);
     bonds_.refresh(index_by_id_, particles_.size());
     return true;
