@@ -61,18 +61,16 @@ for n in $SIZES; do
   $bench --particles "$n" --write-liggghts-data "$work/data.settle"
   liggghts_input "$nx" "$ny" "$nz" "$a" "$r" "$dt" "$lx" "$ly" "$lz" "$fz" "$STEPS" > "$work/in.settle"
   declare -A pps mem
-  for t in 1 2; do
-    pps[flail$t]=0
-    for rep in $(seq "$REPEATS"); do
+  pps[flail1]=0; pps[flail2]=0; pps[lig1]=0; pps[lig2]=0
+  # Interleaved (flail 1, LIGGGHTS 1, flail 2, LIGGGHTS 2, repeated) so that both codes see
+  # the same machine load; best of REPEATS for each.
+  for rep in $(seq "$REPEATS"); do
+    for t in 1 2; do
       out=$($bench --particles "$n" --steps "$STEPS" --threads "$t")
       p=$(sed -E 's/.*particle_steps_per_s ([^ ]+).*/\1/' <<<"$out")
       if awk "BEGIN{exit !($p > ${pps[flail$t]})}"; then pps[flail$t]=$p; fi
       mem[flail$t]=$(sed -E 's/.*peak_rss_bytes_per_particle ([^ ]+).*/\1/' <<<"$out")
-    done
-  done
-  for np in 1 2; do
-    pps[lig$np]=0
-    for rep in $(seq "$REPEATS"); do
+      np=$t
       (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
          /usr/bin/time -f "rss_kb %M" liggghts -in in.settle -log log.$np -echo none > out.$np 2> err.$np) || {
         echo "LIGGGHTS failed on $np ranks:"; tail -20 "$work/out.$np" "$work/err.$np"; exit 1; }

@@ -4,12 +4,12 @@
 # type half_glume_half_glume, critical normal and shear stress set together) for which the
 # non-threshing rate at 600 r/min is the bench's 8.25 % (seed paper §4), then runs that
 # strength at 500, 600 and 700 r/min and reports the relative error at 600 r/min beside the
-# study's 4.36 % (docs/calibration.md §8.9: the measured result).
+# study's 4.36 % (docs/calibration.md §8.10: the measured result).
 #
 #   flail calibrate scenarios/threshing/calibrate-glume-bond-reduced.yaml --out runs/cal/glume-bond-reduced --jobs 2
 #
-# 8 strengths + 3 speeds x 3 repeats = 17 runs of 10 971 spheres and 132 975 steps of
-# 3.76e-7 s (1.46e9 particle-steps each; docs/calibration.md §8.9 has the measured time).
+# 8 strengths x 2 seeds + 3 speeds x 3 repeats = 25 runs of 10 971 spheres and 66 488 steps
+# of 7.5e-7 s (40 % of the Rayleigh step; docs/calibration.md §8.10 has the measured time).
 # The calibrated strength belongs to this bench and this glume model: the rate is read at
 # 0.05 s, after the plants' first pass along the concave, with 84 grains (one grain is
 # 1.2 %). Bonded half glumes (calibrate-glume-bond-reduced-bonded.yaml) load their seams
@@ -24,10 +24,12 @@ settings:
   threads: 1                  # one thread per run, --jobs runs at once
 factors:
   - {name: seam_strength_pa, parameter: bond_critical_stress_pa, bond_types: [half_glume_half_glume]}
-# Around the step of the bonded-glume bench (docs/calibration.md §8.7: 1 % at 45 kPa, 51 %
-# at 100 kPa), widened on both sides: rigid halves pass their loads to the seam otherwise.
-design: {type: levels, levels: [2.0e4, 3.0e4, 4.5e4, 6.5e4, 1.0e5, 1.5e5, 2.2e5, 4.0e5]}
-repeats: 1
+# Around the step (docs/calibration.md §8.10: 2.4 % at 45 kPa, 49 % at 100 kPa, 92 % at
+# 150 kPa), denser where the rate climbs through the target. Two seeds per level: one seed
+# per level placed the curve a few points off (the 3 verification repeats at the strength
+# it gave read 13 % for a target of 8.25 %, §8.10).
+design: {type: levels, levels: [3.0e4, 4.5e4, 5.5e4, 6.5e4, 8.0e4, 1.0e5, 1.5e5, 2.2e5]}
+repeats: 2
 seed: 1
 response: non_threshing_rate_pct
 target: {value: 8.25, quantity: bench non-threshing rate at 12 kg/s and 600 r/min (%)}

@@ -10,8 +10,8 @@
 # 73 140 spheres, 0.05 s at 600 r/min: the plants reach the drum after about 10 ms and make a
 # first pass over the concave); the non-threshing rate is measured at the end of each run.
 # 8 strengths + 3 drum speeds x 3 repeats at the calibrated strength = 17 runs. One run is
-# about 9.6e9 particle-steps (131 811 steps at 20 % of the Rayleigh step): 9 min 35 s on 2
-# idle cores (measured), so about 2 h 45 min for the campaign on 2 cores; with `threads: 2`
+# about 4.8e9 particle-steps (65 905 steps at 40 % of the Rayleigh step): 6 min 5 s on 2
+# cores (measured), so about 1 h 45 min for the campaign on 2 cores; with `threads: 2`
 # and --jobs 8 on a 16-core workstation the 8 design runs go in parallel, then the 9
 # verification runs: about 30 min. A run that diverges is reported `diverged` and left out
 # of the fit.
@@ -25,8 +25,8 @@ settings:
   threads: 2                  # OpenMP threads per run; --jobs runs at once
 factors:
   - {name: seam_strength_pa, parameter: bond_critical_stress_pa, bond_types: [half_glume_half_glume]}
-# The levels of the reduced bench (calibrate-glume-bond-reduced.yaml, docs/calibration.md
-# §8.9: 2.4 % at 45 kPa, 58 % at 100 kPa on 3 plants); 20 plants load the seams more often,
+# Around the step of the reduced bench (calibrate-glume-bond-reduced.yaml, docs/calibration.md
+# §8.10: 1.8 % at 45 kPa, 44 % at 100 kPa on 3 plants); 20 plants load the seams more often,
 # so the step may move up: 8.25 % must lie inside the swept rates, else the report says so
 # and calibrates nothing (widen the levels).
 design: {type: levels, levels: [2.0e4, 3.0e4, 4.5e4, 6.5e4, 1.0e5, 1.5e5, 2.2e5, 4.0e5]}

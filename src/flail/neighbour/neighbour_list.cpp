@@ -388,6 +388,55 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
   return order;
 }
 
+bool NeighbourSearch::insert_pairs(std::vector<std::pair<Index, Index>> pairs) {
+  const std::size_t n = list_.row_offset.empty() ? 0 : list_.row_offset.size() - 1;
+  for (auto& [a, b] : pairs)
+    if (a > b) std::swap(a, b);
+  if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& q) { return q.second >= n; })) return false;
+  std::erase_if(pairs, [&](const auto& q) { return q.first == q.second; });
+  const auto& slabs = list_.slab_start;
+  auto slab_of = [&](Index i) { return std::upper_bound(slabs.begin(), slabs.end(), i) - slabs.begin(); };
+  if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& q) { return slab_of(q.second) > slab_of(q.first) + 1; }))
+    return false;
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  if (pairs.empty()) return true;
+  const bool rolling = !list_.rolling_history.empty();
+  if (list_.history_set.size() != list_.partner.size()) list_.mark_histories();
+  NeighbourList merged;
+  merged.slab_start = list_.slab_start;
+  merged.row_offset.assign(n + 1, 0);
+  const std::size_t capacity = list_.partner.size() + pairs.size();
+  merged.partner.reserve(capacity);
+  merged.tangential_history.reserve(capacity);
+  merged.history_set.reserve(capacity);
+  if (rolling) merged.rolling_history.reserve(capacity);
+  std::size_t q = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t k = list_.row_offset[i];
+    const std::uint32_t end = list_.row_offset[i + 1];
+    auto keep = [&](std::uint32_t from) {
+      merged.partner.push_back(list_.partner[from]);
+      merged.tangential_history.push_back(list_.tangential_history[from]);
+      merged.history_set.push_back(list_.history_set[from]);
+      if (rolling) merged.rolling_history.push_back(list_.rolling_history[from]);
+    };
+    for (; q < pairs.size() && pairs[q].first == i; ++q) {
+      const Index j = pairs[q].second;
+      while (k < end && list_.partner[k] < j) keep(k++);
+      if (k < end && list_.partner[k] == j) continue;  // listed already
+      merged.partner.push_back(j);
+      merged.tangential_history.push_back(Vec3::Zero());
+      merged.history_set.push_back(0);
+      if (rolling) merged.rolling_history.push_back(Vec3::Zero());
+    }
+    while (k < end) keep(k++);
+    merged.row_offset[i + 1] = static_cast<std::uint32_t>(merged.partner.size());
+  }
+  list_ = std::move(merged);
+  return true;
+}
+
 void NeighbourSearch::write_state(std::ostream& out) const {
   io::write_pod(out, static_cast<std::uint64_t>(rebuilds_));
   io::write_vector(out, list_.row_offset);

@@ -65,6 +65,14 @@ class NeighbourSearch {
   using Exclusion = std::function<bool(ParticleId, ParticleId)>;
   std::vector<Index> rebuild(ParticleStore& particles, const Exclusion& exclude = {});
 
+  // Adds the pairs (particle indices, either order) to the list without a rebuild, each in
+  // its row in ascending place with no history (pairs already listed are left as they are):
+  // the pairs of bonds that broke, which the last rebuild left out. The particles' order
+  // and the slabs do not change; the pair goes to the lower index's row, as a rebuild puts it.
+  // Returns false, changing nothing, when a pair spans more than two neighbouring slabs (the
+  // contact pass's threads would then share a particle): the caller rebuilds instead.
+  bool insert_pairs(std::vector<std::pair<Index, Index>> pairs);
+
   // True when some particle moved more than skin/2 since the last rebuild.
   bool needs_rebuild(const ParticleStore& particles) const;
 

@@ -31,12 +31,17 @@ bond::BondStresses BondStore::stresses(std::size_t k, const ParticleStore& p) co
 }
 
 void BondStore::sort_by_ids() {
-  std::vector<std::size_t> order(size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+  std::vector<std::uint32_t> order(size());
+  std::iota(order.begin(), order.end(), std::uint32_t{0});
+  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
     return std::make_pair(id_a[x], id_b[x]) < std::make_pair(id_a[y], id_b[y]);
   });
+  permute(order);
+}
+
+void BondStore::permute(std::span<const std::uint32_t> order) {
   auto apply = [&](auto& field) {
+    if (field.size() != order.size()) return;  // a derived field not built yet
     auto copy = field;
     for (std::size_t k = 0; k < order.size(); ++k) field[k] = copy[order[k]];
   };
@@ -46,6 +51,9 @@ void BondStore::sort_by_ids() {
   apply(parameters);
   apply(constants);
   apply(state);
+  apply(index_a);
+  apply(index_b);
+  apply(failure);
 }
 
 void BondStore::refresh(const std::vector<Index>& index_by_id, std::size_t particle_count) {
@@ -272,19 +280,7 @@ void BondStore::bucket_by_slab(std::span<const std::uint32_t> slab_start) {
   bool identity = true;
   for (std::size_t k = 0; k < m && identity; ++k) identity = order[k] == k;
   if (!identity) {
-    auto apply = [&](auto& field) {
-      auto copy = field;
-      for (std::size_t k = 0; k < m; ++k) field[k] = copy[order[k]];
-    };
-    apply(id_a);
-    apply(id_b);
-    apply(type);
-    apply(parameters);
-    apply(constants);
-    apply(state);
-    apply(index_a);
-    apply(index_b);
-    apply(failure);
+    permute(order);
     build_rows(row_offset.empty() ? 0 : row_offset.size() - 1);
   }
   slab_bond_start.pop_back();  // [slabs] .. m are the far bonds

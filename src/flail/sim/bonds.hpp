@@ -65,6 +65,8 @@ struct BondStore {
   bool bucketed = false;
   void bucket_by_slab(std::span<const std::uint32_t> slab_start);
   void build_rows(std::size_t particle_count);  // row_offset and entry from index_a, index_b
+  // Puts bond order[k] at k in every per-bond field (the rows must be built again after).
+  void permute(std::span<const std::uint32_t> order);
 
   std::size_t size() const { return id_a.size(); }
   bool empty() const { return id_a.empty(); }

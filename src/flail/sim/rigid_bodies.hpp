@@ -1,7 +1,8 @@
 #pragma once
 // Rigid multi-sphere bodies in the time loop. The member spheres stay in the particle store
-// (so contacts, walls, meshes and bonds treat them like any sphere, with the body's mass
-// in m*, as LIGGGHTS does for multisphere bodies); each step the members' forces and
+// (so contacts, walls, meshes and bonds treat them like any sphere; a member's contact takes
+// in m* the mass the body opposes at the contact point along the normal, 1/M + (r x n)^T
+// I^-1 (r x n), Simulation::contact_inverse_mass()); each step the members' forces and
 // torques are summed to the body, the body is integrated (leapfrog for the centre of mass,
 // NO_SQUISH rotation of the orientation with the angular momentum, rigid/rigid_body.hpp),
 // and the members are placed and given the body's velocity field. Members of one body never
