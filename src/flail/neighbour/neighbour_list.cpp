@@ -394,9 +394,9 @@ bool NeighbourSearch::insert_pairs(std::vector<std::pair<Index, Index>> pairs) {
     if (a > b) std::swap(a, b);
   if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& q) { return q.second >= n; })) return false;
   std::erase_if(pairs, [&](const auto& q) { return q.first == q.second; });
-  const auto& slabs = list_.slab_start;
-  auto slab_of = [&](Index i) { return std::upper_bound(slabs.begin(), slabs.end(), i) - slabs.begin(); };
-  if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& q) { return slab_of(q.second) > slab_of(q.first) + 1; }))
+  if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& q) {
+        return slab_of(list_.slab_start, q.second) > slab_of(list_.slab_start, q.first) + 1;
+      }))
     return false;
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());

@@ -16,6 +16,7 @@
 // Contact history lives beside the partner index and is carried across rebuilds by the
 // particles' stable ids. Two members of one rigid body (same body index >= 0) are never
 // listed: they do not collide.
+#include <algorithm>
 #include <functional>
 #include <cstdint>
 #include <istream>
@@ -60,8 +61,8 @@ class NeighbourSearch {
   // previous list and returns the permutation applied (new slot -> old index), so the
   // caller can reorder its own per-particle data.
   // `exclude(a, b)` (ids), when given, keeps such pairs out of the list even within reach:
-  // the pairs an intact bond carries, as LAMMPS' special_bonds does (the caller rebuilds
-  // the list when a bond breaks). It is asked only about pairs within reach.
+  // the pairs an intact bond carries, as LAMMPS' special_bonds does (the caller puts a
+  // broken bond's pair back with insert_pairs()). It is asked only about pairs within reach.
   using Exclusion = std::function<bool(ParticleId, ParticleId)>;
   std::vector<Index> rebuild(ParticleStore& particles, const Exclusion& exclude = {});
 
@@ -93,6 +94,14 @@ class NeighbourSearch {
   NeighbourList list_;
   std::size_t rebuilds_ = 0;
 };
+
+// Slab of the particle at store index i (NeighbourList::slab_start: slabs are contiguous
+// index ranges); the slab count when i lies beyond them (inserted since the list was built).
+inline std::size_t slab_of(std::span<const std::uint32_t> slab_start, Index i) {
+  const std::size_t slabs = slab_start.empty() ? 0 : slab_start.size() - 1;
+  if (slabs == 0 || i >= slab_start[slabs]) return slabs;
+  return static_cast<std::size_t>(std::upper_bound(slab_start.begin(), slab_start.end(), i) - slab_start.begin()) - 1;
+}
 
 // Largest |now[i] - then[i]| over i (m), threaded for large sets: the exact displacement
 // test of the neighbour list and of the mesh near-list (sim/simulation.hpp).

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include "flail/core/parallel.hpp"
+#include "flail/neighbour/neighbour_list.hpp"
 
 namespace flail {
 
@@ -252,18 +253,12 @@ inline void run_bonds(BondStore& b, ParticleStore& p, std::size_t begin, std::si
 void BondStore::bucket_by_slab(std::span<const std::uint32_t> slab_start) {
   const std::size_t m = size();
   const std::size_t slabs = slab_start.empty() ? 0 : slab_start.size() - 1;
-  // Slab of a particle index (slabs are contiguous index ranges); `slabs` when beyond them
-  // (a particle inserted since the list was built).
-  auto slab_of = [&](Index i) -> std::size_t {
-    if (slabs == 0 || i >= slab_start[slabs]) return slabs;
-    return static_cast<std::size_t>(std::upper_bound(slab_start.begin(), slab_start.end(), i) - slab_start.begin()) - 1;
-  };
   // Home slab of each bond: that of its lower particle, when the other lies in the same slab
   // or the next; else `slabs` (far).
   std::vector<std::uint32_t> home(m);
   slab_bond_start.assign(slabs + 2, 0);
   for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t sa = slab_of(index_a[k]), sb = slab_of(index_b[k]);
+    const std::size_t sa = slab_of(slab_start, index_a[k]), sb = slab_of(slab_start, index_b[k]);
     const std::size_t lo = std::min(sa, sb), hi = std::max(sa, sb);
     home[k] = static_cast<std::uint32_t>((hi < slabs && hi <= lo + 1) ? lo : slabs);
     ++slab_bond_start[home[k] + 1];

@@ -65,6 +65,14 @@ struct BondStore {
   bool bucketed = false;
   void bucket_by_slab(std::span<const std::uint32_t> slab_start);
   void build_rows(std::size_t particle_count);  // row_offset and entry from index_a, index_b
+  // Whether an intact bond joins the particles at store indices a and b (scans a's row).
+  bool joins(Index a, Index b) const {
+    for (std::uint32_t e = row_offset[a]; e < row_offset[a + 1]; ++e) {
+      const std::uint32_t k = entry[e] >> 1;
+      if (((entry[e] & 1u) == 0 ? index_b[k] : index_a[k]) == b) return true;
+    }
+    return false;
+  }
   // Puts bond order[k] at k in every per-bond field (the rows must be built again after).
   void permute(std::span<const std::uint32_t> order);
 

@@ -527,18 +527,13 @@ void Simulation::rebuild_lists() {
   // Bonded pairs stay out of the list (the contact pass skips them anyway; a fibre's spheres
   // touch their bonded neighbours, so those would be tested every step): asked of the bonds
   // as they are before this rebuild (index_by_id_ and the bonds' rows are of the old order).
-  // A pair whose bond breaks comes in with the rebuild at the end of that step.
+  // A pair whose bond breaks is put into its row at the end of that step (step()).
   NeighbourSearch::Exclusion exclude;
   if (!bonds_.empty() && list_excludes_bonds() && bonds_.row_offset.size() == particles_.size() + 1) {
     exclude = [this](ParticleId a, ParticleId b) {
       if (a >= index_by_id_.size() || b >= index_by_id_.size()) return false;
       const Index ia = index_by_id_[a], ib = index_by_id_[b];
-      if (ia >= particles_.size()) return false;
-      for (std::uint32_t e = bonds_.row_offset[ia]; e < bonds_.row_offset[ia + 1]; ++e) {
-        const std::uint32_t k = bonds_.entry[e] >> 1;
-        if (((bonds_.entry[e] & 1u) == 0 ? bonds_.index_b[k] : bonds_.index_a[k]) == ib) return true;
-      }
-      return false;
+      return ia < particles_.size() && bonds_.joins(ia, ib);
     };
   }
   const std::vector<Index> order = search_.rebuild(particles_, exclude);
@@ -676,15 +671,6 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
   const MaterialIndex* __restrict material = p.material.data();
   const std::int32_t* __restrict body = p.body.data();
   const bool skip_bonded = !bonds_.empty() && !scenario_.bonds.contact_while_bonded;
-  // Is (i, j) an intact bond? Scans i's few bonds (CSR by particle index).
-  auto bonded = [&](Index a, Index b) {
-    for (std::uint32_t e = bonds_.row_offset[a]; e < bonds_.row_offset[a + 1]; ++e) {
-      const std::uint32_t k = bonds_.entry[e] >> 1;
-      const Index other = (bonds_.entry[e] & 1u) == 0 ? bonds_.index_b[k] : bonds_.index_a[k];
-      if (other == b) return true;
-    }
-    return false;
-  };
   const std::uint32_t* __restrict row = list.row_offset.data();
   const Index* __restrict partner = list.partner.data();
   Vec3* __restrict history = list.tangential_history.data();
@@ -828,8 +814,9 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
       const Vec3 d = xi - x[j];
       const double reach = ri + radius[j];
       bool touching = d.squaredNorm() < reach * reach;
-      // Members of one rigid body do not collide; an intact bond carries its pair.
-      if (exclusions && touching && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonded(i, j)))) touching = false;
+      // Members of one rigid body do not collide; an intact bond carries its pair (neither is
+      // listed by a rebuild; lists read from older checkpoints may still hold them).
+      if (exclusions && touching && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = false;
       found[pending] = {i, j, k};  // kept only when touching (no branch on it)
       pending += touching ? 1 : 0;
       if (!touching && history_set[k]) {  // the contact opened: its history is forgotten
@@ -1165,13 +1152,6 @@ EnergyReport Simulation::energy() const {
   // Only pairs that exert a contact force store Hertz energy: not two members of one rigid
   // body, nor an intact bonded pair unless bonds.contact_while_bonded (as in pair_rows).
   const bool skip_bonded = !bonds_.empty() && !scenario_.bonds.contact_while_bonded;
-  auto bonded = [&](std::size_t a, Index b) {
-    for (std::uint32_t q = bonds_.row_offset[a]; q < bonds_.row_offset[a + 1]; ++q) {
-      const std::uint32_t k = bonds_.entry[q] >> 1;
-      if (((bonds_.entry[q] & 1u) == 0 ? bonds_.index_b[k] : bonds_.index_a[k]) == b) return true;
-    }
-    return false;
-  };
   for (std::size_t i = 0; i + 1 < list.row_offset.size(); ++i) {
     for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k) {
       const Index j = list.partner[k];
@@ -1179,7 +1159,7 @@ EnergyReport Simulation::energy() const {
       const double dist = (p.position[i] - p.position[j]).norm();
       if (dist >= reach) continue;
       if (p.body[i] >= 0 && p.body[j] == p.body[i]) continue;
-      if (skip_bonded && bonded(i, j)) continue;
+      if (skip_bonded && bonds_.joins(static_cast<Index>(i), j)) continue;
       const double r_eff = p.radius[i] * p.radius[j] / reach;
       e.elastic += contact::hertz_elastic_energy(materials_.pair(p.material[i], p.material[j]), r_eff, reach - dist);
     }
