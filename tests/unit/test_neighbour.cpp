@@ -8,6 +8,7 @@
 
 #include "flail/core/rng.hpp"
 #include "flail/neighbour/neighbour_list.hpp"
+#include "flail/neighbour/slab_phases.hpp"
 
 using namespace flail;
 
@@ -220,4 +221,62 @@ TEST(Neighbour, InsertedPairsGiveTheRowsOfAFullRebuild) {
   const auto pairs_now = after.pair_count();
   EXPECT_FALSE(search.insert_pairs({{after.slab_start[0], after.slab_start[3]}}));
   EXPECT_EQ(search.list().pair_count(), pairs_now);
+}
+
+// The threads' shares (slab_phases.hpp) lie on slab starts, cover every particle once and
+// balance the slabs' costs: with one heavy slab in ten, the first thread's share ends where
+// the costs before and after it are closest to equal.
+TEST(Neighbour, BalancedSplitSharesTheSlabCostsAtSlabStarts) {
+  const std::vector<std::uint32_t> slab_start{0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100};
+  std::vector<double> cost(10, 1.0);
+  cost[0] = 9.0;  // a floor: the lowest slab costs as much as the nine others together
+  const auto two = balanced_split(slab_start, cost, 2, 100);
+  ASSERT_EQ(two.size(), 3u);
+  EXPECT_EQ(two[0], 0u);
+  EXPECT_EQ(two[1], 10u);  // 9 | 9: the heavy slab alone
+  EXPECT_EQ(two[2], 100u);
+  // Uniform costs: equal shares; four threads on ten slabs split at the nearest slab starts.
+  const std::vector<double> flat(10, 1.0);
+  EXPECT_EQ(balanced_split(slab_start, flat, 2, 100), (std::vector<std::size_t>{0, 50, 100}));
+  const auto four = balanced_split(slab_start, flat, 4, 100);
+  ASSERT_EQ(four.size(), 5u);
+  for (std::size_t t = 1; t < 4; ++t) {
+    EXPECT_TRUE(std::find(slab_start.begin(), slab_start.end(), four[t]) != slab_start.end()) << four[t];
+    EXPECT_LE(four[t - 1], four[t]);
+    EXPECT_NEAR(static_cast<double>(four[t]), 25.0 * static_cast<double>(t), 5.0);
+  }
+  EXPECT_EQ(four[4], 100u);
+  // One thread, or no slabs: everything in one share.
+  EXPECT_EQ(balanced_split(slab_start, flat, 1, 100), (std::vector<std::size_t>{0, 100}));
+  EXPECT_EQ(balanced_split({}, {}, 2, 7), (std::vector<std::size_t>{0, 7}));
+}
+
+// slab_phases visits every slab once, all even slabs before any odd one, each by the thread
+// whose share it starts in, whatever the team (shares left to a smaller team are taken too).
+TEST(Neighbour, SlabPhasesVisitEachSlabOnceEvenSlabsFirst) {
+  const std::vector<std::uint32_t> slab_start{0, 3, 3, 9, 12, 20, 21, 30};  // slab 1 is empty
+  const std::vector<std::size_t> split{0, 9, 30};                          // shares at slab starts
+  const int saved = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    std::vector<int> visits(7, 0), order(7, -1), by(7, -1);
+    int clock = 0;
+    slab_phases(slab_start, split, [&](std::size_t s, std::size_t me) {
+#pragma omp critical(test_slab_phases)
+      {
+        ++visits[s];
+        order[s] = clock++;
+        by[s] = static_cast<int>(me);
+      }
+    });
+    int last_even = -1, first_odd = 1 << 20;
+    for (std::size_t s = 0; s < 7; ++s) {
+      EXPECT_EQ(visits[s], 1) << "slab " << s << ", " << threads << " thread(s)";
+      if (s % 2 == 0) last_even = std::max(last_even, order[s]);
+      else first_odd = std::min(first_odd, order[s]);
+      if (threads == 2) EXPECT_EQ(by[s], slab_start[s] < 9 ? 0 : 1) << "slab " << s;
+    }
+    EXPECT_LT(last_even, first_odd) << threads << " thread(s)";
+  }
+  omp_set_num_threads(saved);
 }

@@ -498,3 +498,27 @@ std::vector<std::pair<ParticleId, ParticleId>> list_pairs(const ParticleStore& p
 }
 
 }  // namespace flail
+
+namespace flail {
+
+std::vector<std::size_t> balanced_split(std::span<const std::uint32_t> slab_start, std::span<const double> slab_cost,
+                                        std::size_t threads, std::size_t n) {
+  const std::size_t slabs = slab_start.empty() ? 0 : slab_start.size() - 1;
+  std::vector<std::size_t> split(std::max<std::size_t>(threads, 1) + 1, n);
+  split[0] = 0;
+  if (threads <= 1 || slabs == 0) return {0, n};
+  double total = 0.0;
+  for (std::size_t s = 0; s < slabs; ++s) total += slab_cost[s];
+  // Share t starts at the first slab whose preceding slabs cost at least t / threads of all.
+  double before = 0.0;
+  std::size_t s = 0;
+  for (std::size_t t = 1; t < threads; ++t) {
+    const double target = total * static_cast<double>(t) / static_cast<double>(threads);
+    while (s < slabs && before + 0.5 * slab_cost[s] < target) before += slab_cost[s++];
+    split[t] = s < slabs ? slab_start[s] : n;
+  }
+  for (std::size_t t = 1; t <= threads; ++t) split[t] = std::max(split[t], split[t - 1]);
+  return split;
+}
+
+}  // namespace flail

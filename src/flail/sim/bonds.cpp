@@ -9,6 +9,7 @@
 
 #include "flail/core/parallel.hpp"
 #include "flail/neighbour/neighbour_list.hpp"
+#include "flail/neighbour/slab_phases.hpp"
 
 namespace flail {
 
@@ -290,7 +291,8 @@ std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const
   // Bonds by the slab of their lower particle, the other particle in the same slab or the
   // next: the bonds of even slabs, then those of odd slabs, write to disjoint particles
   // within each phase (as the contact pass's rows do), so a thread takes the slabs that start
-  // in its own share of the particles (the share it sweeps) and adds the loads directly.
+  // in its share of the particles and adds the loads directly. The shares balance the bonds
+  // (slab_phases.hpp), not the contacts: a plant or a fibre bed has them in other places.
   // Every particle gets its loads in the same order for any thread count: phase by phase,
   // each slab's bonds in store order, then the few bonds spanning more slabs, serially.
   const std::size_t slabs = b.slab_bond_start.size() - 1;
@@ -299,17 +301,11 @@ std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const
     for (std::size_t parity = 0; parity < 2; ++parity)
       for (std::size_t s = parity; s < slabs; s += 2) run_slab(s);
   } else {
-#pragma omp parallel
-    {
-      const auto team = static_cast<std::size_t>(omp_get_num_threads());
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      const std::size_t lo = n * me / team, hi = n * (me + 1) / team;
-      for (std::size_t parity = 0; parity < 2; ++parity) {
-        for (std::size_t s = parity; s < slabs; s += 2)
-          if (slab_start[s] >= lo && slab_start[s] < hi) run_slab(s);
-#pragma omp barrier
-      }
-    }
+    std::vector<double> cost(slabs);
+    for (std::size_t s = 0; s < slabs; ++s) cost[s] = b.slab_bond_start[s + 1] - b.slab_bond_start[s];
+    const std::vector<std::size_t> split =
+        balanced_split(slab_start.first(slabs + 1), cost, static_cast<std::size_t>(omp_get_max_threads()), n);
+    slab_phases(slab_start.first(slabs + 1), split, [&](std::size_t s, std::size_t) { run_slab(s); });
   }
   run_bonds(b, p, b.slab_bond_start[slabs], m, dt);  // the far bonds
   std::size_t broken = 0;

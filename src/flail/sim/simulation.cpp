@@ -11,6 +11,7 @@
 
 #include "flail/contact/hertz_mindlin.hpp"
 #include "flail/contact/hertz_mindlin_lanes.hpp"
+#include "flail/neighbour/slab_phases.hpp"
 #include "flail/contact/rolling_friction.hpp"
 #include "flail/core/error.hpp"
 #include "flail/core/parallel.hpp"
@@ -803,31 +804,74 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
     if (q < pending) contacts.template operator()<double>(found + q);
     pending = 0;
   };
+  // The touching test is a 0/1 number, not a branch: about a quarter of the candidates touch,
+  // in no order a predictor could learn, and a branch on it cost about a quarter of the pass.
+  auto forget = [&](std::uint32_t k) {  // the contact opened: its history is forgotten
+    history[k].setZero();
+    if (type_c) rolling_history[k].setZero();
+    history_set[k] = 0;
+  };
   for (Index i = begin; i < end; ++i) {
     if (wall_row[i] != wall_row[i + 1]) wall_contacts(i, tally);
     const Vec3 xi = x[i];
     const double ri = radius[i];
     const std::int32_t bi = body[i];
-    const bool exclusions = bi >= 0 || skip_bonded;
-    for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
-      const Index j = partner[k];
-      const Vec3 d = xi - x[j];
-      const double reach = ri + radius[j];
-      bool touching = d.squaredNorm() < reach * reach;
-      // Members of one rigid body do not collide; an intact bond carries its pair (neither is
-      // listed by a rebuild; lists read from older checkpoints may still hold them).
-      if (exclusions && touching && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = false;
-      found[pending] = {i, j, k};  // kept only when touching (no branch on it)
-      pending += touching ? 1 : 0;
-      if (!touching && history_set[k]) {  // the contact opened: its history is forgotten
-        history[k].setZero();
-        if (type_c) rolling_history[k].setZero();
-        history_set[k] = 0;
+    const std::uint32_t k0 = row[i], k1 = row[i + 1];
+    if (bi < 0 && !skip_bonded) {
+      for (std::uint32_t k = k0; k < k1; ++k) {
+        const Index j = partner[k];
+        const Vec3 d = xi - x[j];
+        const double reach = ri + radius[j];
+        const std::uint32_t touching = d.squaredNorm() < reach * reach ? 1u : 0u;
+        found[pending] = {i, j, k};  // kept only when touching
+        pending += touching;
+        if (history_set[k] > touching) forget(k);
+        if (pending == capacity) flush();
       }
-      if (pending == capacity) flush();
+    } else {
+      for (std::uint32_t k = k0; k < k1; ++k) {
+        const Index j = partner[k];
+        const Vec3 d = xi - x[j];
+        const double reach = ri + radius[j];
+        std::uint32_t touching = d.squaredNorm() < reach * reach ? 1u : 0u;
+        // Members of one rigid body do not collide; an intact bond carries its pair (neither
+        // is listed by a rebuild; lists read from older checkpoints may still hold them).
+        if (touching && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = 0;
+        found[pending] = {i, j, k};
+        pending += touching;
+        if (history_set[k] > touching) forget(k);
+        if (pending == capacity) flush();
+      }
     }
   }
   flush();
+}
+
+// The threads' shares of the particles for this step's contact pass and the next sweep
+// (slab_phases.hpp): the work of each slab estimated from its particles, candidate pairs and
+// the contacts it had at the last pass. (The bond pass balances its bonds by itself.)
+void Simulation::balance_threads() {
+  const std::size_t n = particles_.size();
+  const NeighbourList& list = search_.list();
+  const std::size_t slabs = list.slab_count();
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (slab_contacts_.size() != slabs) slab_contacts_.assign(slabs, 0);
+  slab_cost_.resize(slabs);
+  for (std::size_t s = 0; s < slabs; ++s) {
+    const std::uint32_t a = list.slab_start[s], b = list.slab_start[s + 1];
+    slab_cost_[s] = SlabWork::per_particle * (b - a) + SlabWork::per_candidate * (list.row_offset[b] - list.row_offset[a]) +
+                    SlabWork::per_contact * slab_contacts_[s];
+  }
+  split_ = balanced_split(list.slab_start, slab_cost_, threads, n);
+}
+
+std::vector<std::size_t> Simulation::thread_split() const {
+  const std::size_t n = particles_.size();
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (split_.size() == threads + 1 && split_.back() == n) return split_;
+  std::vector<std::size_t> even(threads + 1);
+  for (std::size_t t = 0; t <= threads; ++t) even[t] = n * t / threads;
+  return even;
 }
 
 // Contact forces and torques of the current positions. Forces, torques and rolling sums
@@ -840,25 +884,18 @@ void Simulation::compute_forces() {
   if (n < parallel_threshold) {
     pair_rows(0, static_cast<Index>(n), total);
   } else {
-#pragma omp parallel
-    {
-      ForceTally mine;
-      // Even slabs, then odd slabs: within each phase no two slabs write to one particle.
-      // Each thread takes the slabs that start in its own share of the particles, the share
-      // the particle sweep gives it too: a particle's data then stays in one core's cache
-      // from step to step (measured: dynamic slabs made the bonded benchmark's 2-thread run
-      // only 1.1 times faster than 1 thread). Sums are the same for any assignment.
-      const auto team = static_cast<std::size_t>(omp_get_num_threads());
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      const std::size_t lo = n * me / team, hi = n * (me + 1) / team;
-      for (std::size_t parity = 0; parity < 2; ++parity) {
-        for (std::size_t s = parity; s < slabs; s += 2)
-          if (slab_start[s] >= lo && slab_start[s] < hi) pair_rows(slab_start[s], slab_start[s + 1], mine);
-#pragma omp barrier
-      }
-#pragma omp critical(flail_force_tally)
-      total.merge(mine);
-    }
+    // Even slabs, then odd slabs (slab_phases.hpp), each thread on its own share of the
+    // particles, the share the particle sweep and the bond pass give it too.
+    balance_threads();
+    std::vector<ForceTally> tallies(split_.size() - 1);
+    slab_contacts_.resize(slabs);
+    slab_phases(slab_start, split_, [&](std::size_t s, std::size_t me) {
+      ForceTally& mine = tallies[me];
+      const std::size_t before = mine.contacts + mine.wall_contacts;
+      pair_rows(slab_start[s], slab_start[s + 1], mine);
+      slab_contacts_[s] = static_cast<std::uint32_t>(mine.contacts + mine.wall_contacts - before);
+    });
+    for (const ForceTally& t : tallies) total.merge(t);
   }
   stats_.contacts = total.contacts;
   stats_.wall_contacts = total.wall_contacts;
@@ -1073,11 +1110,19 @@ void Simulation::step() {
   if (n < parallel_threshold) {
     fastest_sq = sweep(0, n, first_bad);
   } else {
+    // The shares of the last force pass (balance_threads()), so each thread sweeps the
+    // particles whose contacts it computed.
+    const std::vector<std::size_t> share = thread_split();
 #pragma omp parallel reduction(max : fastest_sq) reduction(min : first_bad)
     {
-      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      fastest_sq = sweep(n * me / threads, n * (me + 1) / threads, first_bad);
+      const std::size_t shares = share.size() - 1;
+      if (team == shares) {
+        fastest_sq = sweep(share[me], share[me + 1], first_bad);
+      } else {
+        fastest_sq = sweep(n * me / team, n * (me + 1) / team, first_bad);
+      }
     }
   }
   // Rebuild criterion: some particle moved more than skin/2 since the last build. The sum

@@ -246,6 +246,10 @@ class Simulation {
   void build_mesh_near();     // MeshNearList at the current positions and poses
   bool mesh_near_valid();    // false: the list may miss a triangle now (or is empty): build it again
   void compute_forces();
+  void balance_threads();
+  // The threads' shares of the particles (slab_phases.hpp): those of the last force pass when
+  // they still cover the store, else equal shares.
+  std::vector<std::size_t> thread_split() const;
   void pair_rows(Index begin, Index end, ForceTally& tally);
   void wall_contacts(std::size_t i, ForceTally& tally);
   // 1/m that particle i opposes to a contact along the unit normal n (through its centre):
@@ -287,6 +291,9 @@ class Simulation {
   ParticleId mesh_worst_id_ = 0;
   std::size_t mesh_worst_mesh_ = 0;
   std::string worst_wall_name_;     // the wall of the worst overlap, for messages
+  std::vector<std::size_t> split_;           // the threads' shares (balance_threads())
+  std::vector<std::uint32_t> slab_contacts_;  // contacts each slab's rows had at the last pass
+  std::vector<double> slab_cost_;            // scratch of balance_threads()
   std::vector<Index> index_by_id_;
   bond::BondTypeTable bond_types_;
   BondStore bonds_;
