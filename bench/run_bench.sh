@@ -3,13 +3,13 @@
 # `liggghts`), on 1 thread / 1 rank and 2 threads / 2 MPI ranks. Prints particle-steps per
 # second (time loop only, set-up excluded in both), their ratio, and peak memory per particle.
 #
-#   bash bench/run_bench.sh                 # N = 10000 and 100000
+#   bash bench/run_bench.sh                 # N = 10000 and 100000, 4 repeats
 #   SIZES="10000" STEPS=2000 bash bench/run_bench.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SIZES=${SIZES:-"10000 100000"}
 STEPS=${STEPS:-1000}
-REPEATS=${REPEATS:-3}   # best of REPEATS runs for each code (the machine may be shared)
+REPEATS=${REPEATS:-4}   # runs of each code; best and median reported (the machine may be shared)
 FLAIL_WITH_LIGGGHTS=1 bash scripts/install-deps.sh >/dev/null
 cmake --preset release >/dev/null
 cmake --build --preset release --target flail_bench >/dev/null
@@ -54,37 +54,58 @@ run $steps
 EOT
 }
 
-printf "%-8s %-22s %14s %12s %16s\n" "N" "code" "part-steps/s" "ratio" "peak B/particle"
+# Statistics of a list of numbers: best (largest), median.
+best_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | tail -1; }
+median_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{v[NR] = $1} END{printf "%.4g\n", (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+
+run_flail() {  # particles threads -> appends to runs[flail$t]
+  local out p
+  out=$($bench --particles "$1" --steps "$STEPS" --threads "$2")
+  p=$(sed -E 's/.*particle_steps_per_s ([^ ]+).*/\1/' <<<"$out")
+  runs[flail$2]+="$p "
+  last[flail$2]=$p
+  mem[flail$2]=$(sed -E 's/.*peak_rss_bytes_per_particle ([^ ]+).*/\1/' <<<"$out")
+}
+run_liggghts() {  # ranks -> appends to runs[lig$np]
+  local np=$1 loop p rss
+  (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
+     /usr/bin/time -f "rss_kb %M" liggghts -in in.settle -log log.$np -echo none > out.$np 2> err.$np) || {
+    echo "LIGGGHTS failed on $np ranks:"; tail -20 "$work/out.$np" "$work/err.$np"; exit 1; }
+  loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}')
+  p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$loop}")
+  runs[lig$np]+="$p "
+  last[lig$np]=$p
+  rss=$(grep -E "^rss_kb" "$work/err.$np" | awk '{s+=$2} END{print s}')
+  mem[lig$np]=$(awk "BEGIN{printf \"%.0f\", $rss*1024/$natoms}")
+}
+
+echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
+printf "%-8s %-20s %13s %13s %11s %11s %16s %16s\n" "N" "code" "best p-s/s" "median p-s/s" "ratio best" "ratio med." "paired ratios" "peak B/particle"
 for n in $SIZES; do
   read -r nx ny nz a r dt lx ly lz fz < <($bench --particles "$n" --print-problem)
   natoms=$((nx * ny * nz))
   $bench --particles "$n" --write-liggghts-data "$work/data.settle"
   liggghts_input "$nx" "$ny" "$nz" "$a" "$r" "$dt" "$lx" "$ly" "$lz" "$fz" "$STEPS" > "$work/in.settle"
-  declare -A pps mem
-  pps[flail1]=0; pps[flail2]=0; pps[lig1]=0; pps[lig2]=0
-  # Interleaved (flail 1, LIGGGHTS 1, flail 2, LIGGGHTS 2, repeated) so that both codes see
-  # the same machine load; best of REPEATS for each.
+  declare -A runs last mem paired
+  # Interleaved, and in alternating order (flail first in odd repeats, LIGGGHTS first in even
+  # ones: on this VM the second of two back-to-back runs is a few per cent slower on average),
+  # so that both codes see the same machine load. Each repeat also gives a paired ratio of two
+  # runs made a few seconds apart, the estimate least moved by the VM's slow spells.
   for rep in $(seq "$REPEATS"); do
     for t in 1 2; do
-      out=$($bench --particles "$n" --steps "$STEPS" --threads "$t")
-      p=$(sed -E 's/.*particle_steps_per_s ([^ ]+).*/\1/' <<<"$out")
-      if awk "BEGIN{exit !($p > ${pps[flail$t]})}"; then pps[flail$t]=$p; fi
-      mem[flail$t]=$(sed -E 's/.*peak_rss_bytes_per_particle ([^ ]+).*/\1/' <<<"$out")
-      np=$t
-      (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
-         /usr/bin/time -f "rss_kb %M" liggghts -in in.settle -log log.$np -echo none > out.$np 2> err.$np) || {
-        echo "LIGGGHTS failed on $np ranks:"; tail -20 "$work/out.$np" "$work/err.$np"; exit 1; }
-      loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}')
-      p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$loop}")
-      if awk "BEGIN{exit !($p > ${pps[lig$np]})}"; then pps[lig$np]=$p; fi
-      rss=$(grep -E "^rss_kb" "$work/err.$np" | awk '{s+=$2} END{print s}')
-      mem[lig$np]=$(awk "BEGIN{printf \"%.0f\", $rss*1024/$natoms}")
+      if (( rep % 2 )); then run_flail "$n" "$t"; run_liggghts "$t"; else run_liggghts "$t"; run_flail "$n" "$t"; fi
+      paired[$t]+="$(awk "BEGIN{printf \"%.3f\", ${last[flail$t]}/${last[lig$t]}}") "
     done
   done
   for t in 1 2; do
-    ratio=$(awk "BEGIN{printf \"%.2f\", ${pps[flail$t]}/${pps[lig$t]}}")
-    printf "%-8s %-22s %14s %12s %16s\n" "$natoms" "flail $t thread(s)" "${pps[flail$t]}" "${ratio}x" "${mem[flail$t]}"
-    printf "%-8s %-22s %14s %12s %16s\n" "$natoms" "LIGGGHTS $t rank(s)" "${pps[lig$t]}" "1.00x" "${mem[lig$t]}"
+    fb=$(best_of "${runs[flail$t]}"); fm=$(median_of "${runs[flail$t]}")
+    lb=$(best_of "${runs[lig$t]}"); lm=$(median_of "${runs[lig$t]}")
+    rb=$(awk "BEGIN{printf \"%.2f\", $fb/$lb}"); rm=$(awk "BEGIN{printf \"%.2f\", $fm/$lm}")
+    pr=$(tr ' ' '\n' <<<"${paired[$t]}" | grep . | sort -g | awk 'NR == 1 {lo = $1} {hi = $1} END{printf "%.2f-%.2f", lo, hi}')
+    printf "%-8s %-20s %13s %13s %11s %11s %16s %16s\n" "$natoms" "flail $t thread(s)" "$fb" "$fm" "${rb}x" "${rm}x" "$pr" "${mem[flail$t]}"
+    printf "%-8s %-20s %13s %13s %11s %11s %16s %16s\n" "$natoms" "LIGGGHTS $t rank(s)" "$lb" "$lm" "1.00x" "1.00x" "" "${mem[lig$t]}"
   done
-  unset pps mem
+  echo "paired ratios, 1 and 2 cores: ${paired[1]}| ${paired[2]}"
+  unset runs last mem paired
 done
+echo "load average after:  $(cut -d' ' -f1-3 /proc/loadavg)"

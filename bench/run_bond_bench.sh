@@ -6,7 +6,7 @@
 # and end of the timed loop (intact bonds, heights, bond lengths, energies) so that one can
 # see both codes ran the same bonded problem. Model mapping: bench/README.md.
 #
-#   bash bench/run_bond_bench.sh                     # 1000 fibres x 20 spheres, 1000 steps, best of 3
+#   bash bench/run_bond_bench.sh                     # 1000 fibres x 20 spheres, 1000 steps, 4 repeats
 #   FIBRES=250 STEPS=2000 REPEATS=5 bash bench/run_bond_bench.sh
 #   THREADS="1" bash bench/run_bond_bench.sh          # 1 thread / 1 rank only
 set -euo pipefail
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 FIBRES=${FIBRES:-1000}
 PER_FIBRE=${PER_FIBRE:-20}
 STEPS=${STEPS:-1000}
-REPEATS=${REPEATS:-3}   # best of REPEATS runs for each code (the machine may be shared)
+REPEATS=${REPEATS:-4}   # runs of each code; best and median reported (the machine may be shared)
 THREADS=${THREADS:-"1 2"}
 BUILD_JOBS=${BUILD_JOBS:-2}
 FLAIL_WITH_LAMMPS=1 bash scripts/install-deps.sh >/dev/null
@@ -41,10 +41,8 @@ run_flail() {  # threads
   local t=$1 key=flail$1 out p
   out=$($bench "${args[@]}" --steps "$STEPS" --threads "$t")
   p=$(sed -nE 's/.*particle_steps_per_s ([^ ]+).*/\1/p' <<<"$out")
-  if awk "BEGIN{exit !($p > ${pps[$key]})}"; then
-    pps[$key]=$p
-    bps[$key]=$(sed -nE 's/.*bond_steps_per_s ([^ ]+).*/\1/p' <<<"$out")
-  fi
+  runs[$key]+="$p "
+  last[$key]=$p
   mem[$key]=$(sed -nE 's/.*peak_rss_bytes_per_particle ([^ ]+).*/\1/p' <<<"$out")
   state_start[$key]=$(grep '^state start' <<<"$out" | cut -d' ' -f3-)
   state_end[$key]=$(grep '^state end' <<<"$out" | cut -d' ' -f3-)
@@ -58,10 +56,8 @@ run_lammps() {  # ranks
     echo "LAMMPS failed on $np ranks:"; tail -20 "$work/log.$np" "$work/out.$np" "$work/err.$np"; exit 1; }
   loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}')
   p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$loop}")
-  if awk "BEGIN{exit !($p > ${pps[$key]})}"; then
-    pps[$key]=$p
-    bps[$key]=$(awk "BEGIN{printf \"%.4g\", $nbonds*$STEPS/$loop}")
-  fi
+  runs[$key]+="$p "
+  last[$key]=$p
   rss=$(grep -E "^rss_kb" "$work/err.$np" | awk '{s+=$2} END{print s}')
   mem[$key]=$(awk "BEGIN{printf \"%.0f\", $rss*1024/$natoms}")
   # Thermo rows of the timed run (the second): the first is its start, the last its end.
@@ -70,26 +66,44 @@ run_lammps() {  # ranks
   state_end[$key]=$(lammps_state "$radius" "$(tail -1 <<<"$rows")")
 }
 
-declare -A pps bps mem state_start state_end
-for t in $THREADS; do pps[flail$t]=0; pps[lammps$t]=0; done
+# Statistics of a list of numbers: best (largest), median.
+best_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | tail -1; }
+median_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{v[NR] = $1} END{printf "%.4g\n", (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+
+declare -A runs last mem state_start state_end paired
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-# Interleaved (flail, LAMMPS, flail, ...) so that both codes see the same machine load.
+# Interleaved, and in alternating order (flail first in odd repeats, LAMMPS first in even ones:
+# on this VM the second of two back-to-back runs is a few per cent slower on average), so that
+# both codes see the same machine load. Each repeat also gives a paired ratio of two runs made
+# a few seconds apart, the estimate least moved by the VM's slow spells.
 for rep in $(seq "$REPEATS"); do
   for t in $THREADS; do
-    run_flail "$t"
-    run_lammps "$t"
+    if (( rep % 2 )); then run_flail "$t"; run_lammps "$t"; else run_lammps "$t"; run_flail "$t"; fi
+    paired[$t]+="$(awk "BEGIN{printf \"%.3f\", ${last[flail$t]}/${last[lammps$t]}}") "
   done
 done
 echo "load average after:  $(cut -d' ' -f1-3 /proc/loadavg)"
 
 echo
-echo "$natoms spheres, $nbonds bonds, $STEPS steps, best of $REPEATS"
-printf "%-22s %16s %16s %10s %16s\n" "code" "particle-steps/s" "bond-steps/s" "ratio" "peak B/particle"
+echo "$natoms spheres, $nbonds bonds, $STEPS steps, $REPEATS repeats (bond-steps/s = particle-steps/s x bonds per particle)"
+printf "%-20s %13s %13s %14s %11s %11s %14s %16s\n" "code" "best p-s/s" "median p-s/s" "best bond-s/s" "ratio best" "ratio med." "paired ratios" "peak B/particle"
 for t in $THREADS; do
-  ratio=$(awk "BEGIN{printf \"%.2f\", ${pps[flail$t]}/${pps[lammps$t]}}")
-  printf "%-22s %16s %16s %10s %16s\n" "flail $t thread(s)" "${pps[flail$t]}" "${bps[flail$t]}" "${ratio}x" "${mem[flail$t]}"
-  printf "%-22s %16s %16s %10s %16s\n" "LAMMPS $t rank(s)" "${pps[lammps$t]}" "${bps[lammps$t]}" "1.00x" "${mem[lammps$t]}"
+  for code in flail lammps; do
+    key=$code$t
+    b=$(best_of "${runs[$key]}"); m=$(median_of "${runs[$key]}")
+    bb=$(awk "BEGIN{printf \"%.4g\", $b*$nbonds/$natoms}")
+    if [[ $code == flail ]]; then
+      lb=$(best_of "${runs[lammps$t]}"); lm=$(median_of "${runs[lammps$t]}")
+      rb=$(awk "BEGIN{printf \"%.2fx\", $b/$lb}"); rm=$(awk "BEGIN{printf \"%.2fx\", $m/$lm}")
+      pr=$(tr ' ' '\n' <<<"${paired[$t]}" | grep . | sort -g | awk 'NR == 1 {lo = $1} {hi = $1} END{printf "%.2f-%.2f", lo, hi}')
+      name="flail $t thread(s)"
+    else
+      rb=1.00x; rm=1.00x; pr=""; name="LAMMPS $t rank(s)"
+    fi
+    printf "%-20s %13s %13s %14s %11s %11s %14s %16s\n" "$name" "$b" "$m" "$bb" "$rb" "$rm" "$pr" "${mem[$key]}"
+  done
 done
+for t in $THREADS; do echo "paired ratios, $t core(s): ${paired[$t]}"; done
 echo
 echo "state at the start and end of the timed loop (last repeat):"
 for t in $THREADS; do
