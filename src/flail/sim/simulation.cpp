@@ -11,7 +11,6 @@
 
 #include "flail/contact/hertz_mindlin.hpp"
 #include "flail/contact/hertz_mindlin_lanes.hpp"
-#include "flail/neighbour/slab_phases.hpp"
 #include "flail/contact/rolling_friction.hpp"
 #include "flail/core/error.hpp"
 #include "flail/core/parallel.hpp"
@@ -21,6 +20,7 @@
 #include "flail/geometry/stl.hpp"
 #include "flail/geometry/triangle_contact.hpp"
 #include "flail/io/binary_stream.hpp"
+#include "flail/neighbour/slab_phases.hpp"
 #include "flail/sim/factory.hpp"
 
 namespace flail {
@@ -804,8 +804,9 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
     if (q < pending) contacts.template operator()<double>(found + q);
     pending = 0;
   };
-  // The touching test is a 0/1 number, not a branch: about a quarter of the candidates touch,
-  // in no order a predictor could learn, and a branch on it cost about a quarter of the pass.
+  // The touching test is a 0/1 count, not a branch (about a quarter of the candidates touch,
+  // in no learnable order); rows that may hold excluded pairs (rigid members, intact bonds)
+  // take a second loop, so the common one has no test for them.
   auto forget = [&](std::uint32_t k) {  // the contact opened: its history is forgotten
     history[k].setZero();
     if (type_c) rolling_history[k].setZero();
@@ -885,7 +886,7 @@ void Simulation::compute_forces() {
     pair_rows(0, static_cast<Index>(n), total);
   } else {
     // Even slabs, then odd slabs (slab_phases.hpp), each thread on its own share of the
-    // particles, the share the particle sweep and the bond pass give it too.
+    // particles, the share it sweeps at the next step; the tallies merged in thread order.
     balance_threads();
     std::vector<ForceTally> tallies(split_.size() - 1);
     slab_contacts_.resize(slabs);
