@@ -42,6 +42,30 @@ TEST_P(NeighbourAgainstBruteForce, SamePairsOnRandomPolydisperseSets) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, NeighbourAgainstBruteForce, ::testing::Values(1, 2, 3, 4, 5, 6, 7, 8));
 
+// Narrow size ranges take the grid's own 13 forward cells (the spheres-only loop of the
+// rebuild, without rigid members or exclusions): the same pairs as the O(N^2) search, each row
+// ascending, on 1 and 2 threads.
+TEST(Neighbour, SamePairsOnNarrowSizeRangesThroughTheGridCells) {
+  const int saved = omp_get_max_threads();
+  for (std::uint64_t seed : {41u, 42u, 43u}) {
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      ParticleStore p = random_set(3000, 0.03, 0.8e-3, 1.0e-3, seed);
+      const double skin = 0.2e-3;
+      NeighbourSearch search(NeighbourSettings{skin, false});
+      search.rebuild(p);
+      const auto& list = search.list();
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::uint32_t k = list.row_offset[i]; k + 1 < list.row_offset[i + 1]; ++k)
+          ASSERT_LT(list.partner[k], list.partner[k + 1]) << "row " << i;
+      const auto reference = brute_force_pairs(p, skin);
+      ASSERT_GT(reference.size(), 1000u);
+      EXPECT_EQ(list_pairs(p, list), reference) << "seed " << seed << ", " << threads << " thread(s)";
+    }
+  }
+  omp_set_num_threads(saved);
+}
+
 TEST(Neighbour, SlabsOfOneParityNeverShareAWrittenParticle) {
   ParticleStore p = random_set(3000, 0.04, 0.5e-3, 1.0e-3, 11);
   NeighbourSearch search(NeighbourSettings{0.2e-3, false});

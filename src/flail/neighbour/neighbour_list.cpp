@@ -204,16 +204,55 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     // blocks are then laid end to end (the same list for any thread count).
     std::vector<std::vector<Index>> block_partners(threads);
     std::vector<std::size_t> block_start(threads + 1, n);
+    // Spheres only (no rigid members, no exclusions): the distance test alone, on pointers held
+    // in registers (a push_back may alias any vector's data, so the stores' base addresses
+    // would be loaded again per candidate) and without a branch on its outcome (about one
+    // candidate in six is kept, in no learnable order). The same partners in the same order.
+    bool plain = !exclude;
+    for (std::size_t i = 0; i < n && plain; ++i) plain = body[i] < 0;
+    std::uint32_t most_in_cell = 0;
+    for (std::size_t c = 0; c + 1 < cell_start.size(); ++c) most_in_cell = std::max(most_in_cell, cell_start[c + 1] - cell_start[c]);
     auto build_block = [&](std::size_t block, std::size_t begin, std::size_t end) {
       std::vector<Index>& out = block_partners[block];
       out.clear();
       out.reserve(8 * (end - begin));
+      if (!plain) {
+        for (std::size_t i = begin; i < end; ++i) {
+          const std::size_t before = out.size();
+          for_each_candidate(i, [&](std::uint32_t j) {
+            if (within(i, j)) out.push_back(j);
+          });
+          list_.row_offset[i + 1] = static_cast<std::uint32_t>(out.size() - before);  // count, summed below
+        }
+        return;
+      }
+      std::vector<Index> kept(static_cast<std::size_t>(most_in_cell) * (offsets.size() + 1));
+      const Vec3* __restrict x = p.position.data();
+      const double* __restrict radius = p.radius.data();
+      const std::uint32_t* __restrict first = cell_start.data();
+      Index* __restrict buffer = kept.data();
       for (std::size_t i = begin; i < end; ++i) {
-        const std::size_t before = out.size();
-        for_each_candidate(i, [&](std::uint32_t j) {
-          if (within(i, j)) out.push_back(j);
-        });
-        list_.row_offset[i + 1] = static_cast<std::uint32_t>(out.size() - before);  // count, summed below
+        const Vec3 xi = x[i];
+        const double ri = radius[i];
+        std::size_t m = 0;
+        auto range = [&](std::uint32_t a, std::uint32_t b) {
+          for (std::uint32_t j = a; j < b; ++j) {
+            const double reach = ri + radius[j] + skin;
+            buffer[m] = j;
+            m += (xi - x[j]).squaredNorm() < reach * reach ? 1 : 0;
+          }
+        };
+        const auto c = grid.coords(xi);
+        const auto own = static_cast<std::size_t>(grid.linear(c));
+        range(static_cast<std::uint32_t>(i) + 1, first[own + 1]);
+        for (const auto& o : offsets) {
+          const std::array<long, 3> nc{c[0] + o[0], c[1] + o[1], c[2] + o[2]};
+          if (nc[0] < 0 || nc[1] < 0 || nc[0] >= grid.dims[0] || nc[1] >= grid.dims[1] || nc[2] >= grid.dims[2]) continue;
+          const auto cell = static_cast<std::size_t>(grid.linear(nc));
+          range(first[cell], first[cell + 1]);
+        }
+        out.insert(out.end(), buffer, buffer + m);
+        list_.row_offset[i + 1] = static_cast<std::uint32_t>(m);  // count, summed below
       }
     };
     if (threads == 1) {
