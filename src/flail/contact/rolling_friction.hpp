@@ -37,6 +37,16 @@ inline Vec3 standard_rolling_torque(double magnitude_sum, const Vec3& spin_at_en
   return -spin_at_end * (magnitude_sum / spin);
 }
 
+// The standard rolling torque of one sphere for a velocity update lasting `span`, from its
+// rolling sum, spin, torque so far and inverse inertia: the particle sweep and the
+// synchronised angular velocity (Simulation::angular_velocity()) both call this.
+inline Vec3 sphere_rolling_torque(double magnitude_sum, const Vec3& spin, const Vec3& torque, double inv_inertia,
+                                  double span) {
+  if (magnitude_sum <= 0.0) return Vec3::Zero();
+  const Vec3 spin_at_end = spin + (span * inv_inertia) * torque;
+  return standard_rolling_torque(magnitude_sum, spin_at_end, 1.0 / inv_inertia, span);
+}
+
 // Type C (elastic-plastic spring-dashpot; Ai et al. 2011, LIGGGHTS `rolling_friction epsd`):
 //   kr = 2.25 Sn mu_r^2 R*^2                      rolling stiffness
 //   M_k <- M_k - kr (omega_rel,t dt),  |M_k| <= mu_r R* |Fn|

@@ -918,9 +918,7 @@ void Simulation::compute_forces() {
 // The standard rolling torque of particle i for a velocity update lasting `span`.
 [[gnu::always_inline]] inline Vec3 Simulation::rolling_torque(std::size_t i, double span) const {
   const ParticleStore& p = particles_;
-  if (p.rolling_resistance[i] <= 0.0) return Vec3::Zero();
-  const Vec3 spin_at_end = p.angular_velocity[i] + (span * p.inv_inertia[i]) * p.torque[i];
-  return contact::standard_rolling_torque(p.rolling_resistance[i], spin_at_end, p.inertia(i), span);
+  return contact::sphere_rolling_torque(p.rolling_resistance[i], p.angular_velocity[i], p.torque[i], p.inv_inertia[i], span);
 }
 
 Vec3 Simulation::velocity(std::size_t i) const {
@@ -1080,10 +1078,7 @@ void Simulation::step() {
     Vec3 sum_x = Vec3::Zero(), sum_v = Vec3::Zero(), sum_w = Vec3::Zero();
     for (std::size_t i = begin; i < end; ++i) {
       if (body[i] < 0) {  // members move with their body
-        if (rs[i] > 0.0) {
-          const Vec3 spin_at_end = ws[i] + (kick * ii[i]) * ts[i];
-          ts[i] += contact::standard_rolling_torque(rs[i], spin_at_end, 1.0 / ii[i], kick);
-        }
+        if (rs[i] > 0.0) ts[i] += contact::sphere_rolling_torque(rs[i], ws[i], ts[i], ii[i], kick);
         vs[i] += kick * (im[i] * fs[i] + gravity);
         ws[i] += (kick * ii[i]) * ts[i];
         xs[i] += drift * vs[i];
