@@ -304,3 +304,25 @@ TEST(Neighbour, SlabPhasesVisitEachSlabOnceEvenSlabsFirst) {
   }
   omp_set_num_threads(saved);
 }
+
+// Measured speeds move the split: a thread that did its share's work in twice the time of the
+// other gets about half as much next (speeds move a fifth of the way per pass, so after many
+// passes they reach the measured ratio), and a share without work changes nothing.
+TEST(Neighbour, SharesFollowTheThreadsMeasuredSpeeds) {
+  const std::vector<std::uint32_t> slab_start{0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120};
+  const std::vector<double> cost(12, 1.0);
+  std::vector<double> speed(2, 1.0);
+  EXPECT_EQ(balanced_split(slab_start, cost, 2, 120, speed), (std::vector<std::size_t>{0, 60, 120}));
+  for (int pass = 0; pass < 60; ++pass) {
+    const auto split = balanced_split(slab_start, cost, 2, 120, speed);
+    // Thread 1 runs at half the speed of thread 0: busy time = its share's cost / its speed.
+    const double c0 = static_cast<double>(split[1]) / 10.0, c1 = static_cast<double>(split[2] - split[1]) / 10.0;
+    const std::vector<double> busy{c0 / 1.0, c1 / 0.5};
+    update_share_speeds(split, slab_start, cost, busy, speed);
+  }
+  EXPECT_NEAR(speed[0] / speed[1], 2.0, 0.05);
+  EXPECT_EQ(balanced_split(slab_start, cost, 2, 120, speed), (std::vector<std::size_t>{0, 80, 120}));  // 8 : 4 slabs
+  const std::vector<double> before = speed;
+  update_share_speeds(std::vector<std::size_t>{0, 120, 120}, slab_start, cost, std::vector<double>{1.0, 0.0}, speed);
+  EXPECT_EQ(speed, before);
+}

@@ -283,7 +283,8 @@ void BondStore::bucket_by_slab(std::span<const std::uint32_t> slab_start) {
   bucketed = true;
 }
 
-std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const std::uint32_t> slab_start) {
+std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const std::uint32_t> slab_start,
+                      std::vector<double>* share_speed) {
   const std::size_t m = b.size();
   if (m == 0) return 0;
   const std::size_t n = p.size();
@@ -301,11 +302,20 @@ std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const
     for (std::size_t parity = 0; parity < 2; ++parity)
       for (std::size_t s = parity; s < slabs; s += 2) run_slab(s);
   } else {
+    const auto threads = static_cast<std::size_t>(omp_get_max_threads());
     std::vector<double> cost(slabs);
     for (std::size_t s = 0; s < slabs; ++s) cost[s] = b.slab_bond_start[s + 1] - b.slab_bond_start[s];
-    const std::vector<std::size_t> split =
-        balanced_split(slab_start.first(slabs + 1), cost, static_cast<std::size_t>(omp_get_max_threads()), n);
-    slab_phases(slab_start.first(slabs + 1), split, [&](std::size_t s, std::size_t) { run_slab(s); });
+    std::vector<double> equal;
+    std::vector<double>& speed = share_speed ? *share_speed : equal;
+    if (speed.size() != threads) speed.assign(threads, 1.0);
+    const std::vector<std::size_t> split = balanced_split(slab_start.first(slabs + 1), cost, threads, n, speed);
+    std::vector<double> busy(split.size() - 1, 0.0);
+    slab_phases(slab_start.first(slabs + 1), split, [&](std::size_t s, std::size_t me) {
+      const double start = omp_get_wtime();
+      run_slab(s);
+      busy[me] += omp_get_wtime() - start;
+    });
+    update_share_speeds(split, slab_start.first(slabs + 1), cost, busy, speed);
   }
   run_bonds(b, p, b.slab_bond_start[slabs], m, dt);  // the far bonds
   std::size_t broken = 0;

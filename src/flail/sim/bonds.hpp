@@ -116,6 +116,9 @@ std::vector<std::pair<ParticleId, ParticleId>> overlapping_contact_spheres(
 // bonds that broke in this pass (they carry nothing; remove them with remove_broken()).
 // slab_start: the neighbour list's slabs (NeighbourList::slab_start), which the pass uses to
 // hand bonds to threads; the sums do not depend on the thread count.
-std::size_t bond_pass(BondStore& bonds, ParticleStore& particles, double dt, std::span<const std::uint32_t> slab_start);
+// share_speed: the threads' relative speeds in this pass, kept by the caller from pass to pass
+// (slab_phases.hpp, update_share_speeds); null for equal speeds.
+std::size_t bond_pass(BondStore& bonds, ParticleStore& particles, double dt, std::span<const std::uint32_t> slab_start,
+                      std::vector<double>* share_speed = nullptr);
 
 }  // namespace flail

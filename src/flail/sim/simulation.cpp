@@ -386,7 +386,7 @@ void Simulation::form_bonds() {
 // Bond loads added to the contact forces; broken bonds logged and removed.
 bool Simulation::bond_forces(double span) {
   if (bonds_.empty()) return false;
-  if (bond_pass(bonds_, particles_, span, search_.list().slab_start) > 0) {
+  if (bond_pass(bonds_, particles_, span, search_.list().slab_start, &bond_share_speed_) > 0) {
     bonds_.remove_broken(time_, particles_, bond_breaks_);
     bonds_.refresh(index_by_id_, particles_.size());
     return true;
@@ -863,7 +863,8 @@ void Simulation::balance_threads() {
     slab_cost_[s] = SlabWork::per_particle * (b - a) + SlabWork::per_candidate * (list.row_offset[b] - list.row_offset[a]) +
                     SlabWork::per_contact * slab_contacts_[s];
   }
-  split_ = balanced_split(list.slab_start, slab_cost_, threads, n);
+  if (share_speed_.size() != threads) share_speed_.assign(threads, 1.0);
+  split_ = balanced_split(list.slab_start, slab_cost_, threads, n, share_speed_);
 }
 
 std::vector<std::size_t> Simulation::thread_split() const {
@@ -889,14 +890,18 @@ void Simulation::compute_forces() {
     // particles, the share it sweeps at the next step; the tallies merged in thread order.
     balance_threads();
     std::vector<ForceTally> tallies(split_.size() - 1);
+    std::vector<double> busy(split_.size() - 1, 0.0);
     slab_contacts_.resize(slabs);
     slab_phases(slab_start, split_, [&](std::size_t s, std::size_t me) {
       ForceTally& mine = tallies[me];
       const std::size_t before = mine.contacts + mine.wall_contacts;
+      const double start = omp_get_wtime();
       pair_rows(slab_start[s], slab_start[s + 1], mine);
+      busy[me] += omp_get_wtime() - start;
       slab_contacts_[s] = static_cast<std::uint32_t>(mine.contacts + mine.wall_contacts - before);
     });
     for (const ForceTally& t : tallies) total.merge(t);
+    update_share_speeds(split_, slab_start, slab_cost_, busy, share_speed_);
   }
   stats_.contacts = total.contacts;
   stats_.wall_contacts = total.wall_contacts;

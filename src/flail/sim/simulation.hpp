@@ -7,6 +7,7 @@
 #include <istream>
 #include <limits>
 #include <ostream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -294,6 +295,8 @@ class Simulation {
   std::vector<std::size_t> split_;           // the threads' shares (balance_threads())
   std::vector<std::uint32_t> slab_contacts_;  // contacts each slab's rows had at the last pass
   std::vector<double> slab_cost_;            // scratch of balance_threads()
+  std::vector<double> share_speed_;          // the threads' relative speeds in the contact pass,
+  std::vector<double> bond_share_speed_;     // and in the bond pass (update_share_speeds())
   std::vector<Index> index_by_id_;
   bond::BondTypeTable bond_types_;
   BondStore bonds_;
