@@ -60,7 +60,8 @@ median_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{v[NR] = $1} END{pri
 
 run_flail() {  # particles threads -> appends to runs[flail$t]
   local out p
-  out=$($bench --particles "$1" --steps "$STEPS" --threads "$2")
+  out=$($bench --particles "$1" --steps "$STEPS" --threads "$2") || {
+    echo "flail_bench failed (exit $?) on $2 thread(s), N = $1:"; echo "$out" | tail -20; exit 1; }
   p=$(sed -E 's/.*particle_steps_per_s ([^ ]+).*/\1/' <<<"$out")
   runs[flail$2]+="$p "
   last[flail$2]=$p

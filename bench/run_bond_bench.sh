@@ -39,7 +39,8 @@ radius=$(awk '/^1 1 / {print $6 / 2; exit}' "$work/data.fibres")
 
 run_flail() {  # threads
   local t=$1 key=flail$1 out p
-  out=$($bench "${args[@]}" --steps "$STEPS" --threads "$t")
+  out=$($bench "${args[@]}" --steps "$STEPS" --threads "$t") || {
+    echo "flail_bond_bench failed (exit $?) on $t thread(s):"; echo "$out" | tail -20; exit 1; }
   p=$(sed -nE 's/.*particle_steps_per_s ([^ ]+).*/\1/p' <<<"$out")
   runs[$key]+="$p "
   last[$key]=$p
