@@ -164,16 +164,17 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
   // Build rows: for each particle, partners in its own cell (later in order) and in the 13
   // forward cells. Rows are counted then filled, each step in parallel over particles.
   constexpr auto offsets = forward_offsets();
-  auto for_each_candidate = [&](std::size_t i, auto&& visit) {
+  // The candidates of i as index ranges [a, b): the rest of its own cell, then each forward cell.
+  auto for_each_candidate_range = [&](std::size_t i, auto&& range) {
     const auto c = grid.coords(p.position[i]);
     const std::size_t own = static_cast<std::size_t>(grid.linear(c));
-    for (std::uint32_t j = static_cast<std::uint32_t>(i) + 1; j < cell_start[own + 1]; ++j) visit(j);
+    range(static_cast<std::uint32_t>(i) + 1, cell_start[own + 1]);
     for (const auto& o : offsets) {
       const std::array<long, 3> nc{c[0] + o[0], c[1] + o[1], c[2] + o[2]};
       if (nc[0] < 0 || nc[1] < 0 || nc[0] >= grid.dims[0] || nc[1] >= grid.dims[1] ||
           nc[2] >= grid.dims[2]) continue;
       const std::size_t cell = static_cast<std::size_t>(grid.linear(nc));
-      for (std::uint32_t j = cell_start[cell]; j < cell_start[cell + 1]; ++j) visit(j);
+      range(cell_start[cell], cell_start[cell + 1]);
     }
   };
   // Two members of one rigid body never collide: they stay out of the list (a half glume
@@ -219,8 +220,9 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       if (!plain) {
         for (std::size_t i = begin; i < end; ++i) {
           const std::size_t before = out.size();
-          for_each_candidate(i, [&](std::uint32_t j) {
-            if (within(i, j)) out.push_back(j);
+          for_each_candidate_range(i, [&](std::uint32_t a, std::uint32_t b) {
+            for (std::uint32_t j = a; j < b; ++j)
+              if (within(i, j)) out.push_back(j);
           });
           list_.row_offset[i + 1] = static_cast<std::uint32_t>(out.size() - before);  // count, summed below
         }
@@ -229,28 +231,18 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       std::vector<Index> kept(static_cast<std::size_t>(most_in_cell) * (offsets.size() + 1));
       const Vec3* __restrict x = p.position.data();
       const double* __restrict radius = p.radius.data();
-      const std::uint32_t* __restrict first = cell_start.data();
       Index* __restrict buffer = kept.data();
       for (std::size_t i = begin; i < end; ++i) {
         const Vec3 xi = x[i];
         const double ri = radius[i];
         std::size_t m = 0;
-        auto range = [&](std::uint32_t a, std::uint32_t b) {
+        for_each_candidate_range(i, [&](std::uint32_t a, std::uint32_t b) {
           for (std::uint32_t j = a; j < b; ++j) {
             const double reach = ri + radius[j] + skin;
             buffer[m] = j;
             m += (xi - x[j]).squaredNorm() < reach * reach ? 1 : 0;
           }
-        };
-        const auto c = grid.coords(xi);
-        const auto own = static_cast<std::size_t>(grid.linear(c));
-        range(static_cast<std::uint32_t>(i) + 1, first[own + 1]);
-        for (const auto& o : offsets) {
-          const std::array<long, 3> nc{c[0] + o[0], c[1] + o[1], c[2] + o[2]};
-          if (nc[0] < 0 || nc[1] < 0 || nc[0] >= grid.dims[0] || nc[1] >= grid.dims[1] || nc[2] >= grid.dims[2]) continue;
-          const auto cell = static_cast<std::size_t>(grid.linear(nc));
-          range(first[cell], first[cell + 1]);
-        }
+        });
         out.insert(out.end(), buffer, buffer + m);
         list_.row_offset[i + 1] = static_cast<std::uint32_t>(m);  // count, summed below
       }
@@ -543,9 +535,9 @@ namespace flail {
 std::vector<std::size_t> balanced_split(std::span<const std::uint32_t> slab_start, std::span<const double> slab_cost,
                                         std::size_t threads, std::size_t n, std::span<const double> speed) {
   const std::size_t slabs = slab_start.empty() ? 0 : slab_start.size() - 1;
-  std::vector<std::size_t> split(std::max<std::size_t>(threads, 1) + 1, n);
-  split[0] = 0;
   if (threads <= 1 || slabs == 0) return {0, n};
+  std::vector<std::size_t> split(threads + 1, n);
+  split[0] = 0;
   double total = 0.0;
   for (std::size_t s = 0; s < slabs; ++s) total += slab_cost[s];
   // Share t starts at the first slab whose preceding slabs cost at least t / threads of all
@@ -563,9 +555,8 @@ std::vector<std::size_t> balanced_split(std::span<const std::uint32_t> slab_star
     }
     const double target = total * fraction;
     while (s < slabs && before + 0.5 * slab_cost[s] < target) before += slab_cost[s++];
-    split[t] = s < slabs ? slab_start[s] : n;
+    split[t] = s < slabs ? slab_start[s] : n;  // s only grows: the shares are in order
   }
-  for (std::size_t t = 1; t <= threads; ++t) split[t] = std::max(split[t], split[t - 1]);
   return split;
 }
 

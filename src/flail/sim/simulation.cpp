@@ -806,7 +806,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
   };
   // The touching test is a 0/1 count, not a branch (about a quarter of the candidates touch,
   // in no learnable order); rows that may hold excluded pairs (rigid members, intact bonds)
-  // take a second loop, so the common one has no test for them.
+  // take the scan with the exclusion test, the others the scan without it.
   auto forget = [&](std::uint32_t k) {  // the contact opened: its history is forgotten
     history[k].setZero();
     if (type_c) rolling_history[k].setZero();
@@ -817,33 +817,25 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
     const Vec3 xi = x[i];
     const double ri = radius[i];
     const std::int32_t bi = body[i];
-    const std::uint32_t k0 = row[i], k1 = row[i + 1];
-    if (bi < 0 && !skip_bonded) {
-      for (std::uint32_t k = k0; k < k1; ++k) {
+    // Members of one rigid body do not collide; an intact bond carries its pair (neither is
+    // listed by a rebuild; lists read from older checkpoints may still hold them).
+    auto scan = [&]<bool exclusions>() {
+      for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
         const Index j = partner[k];
         const Vec3 d = xi - x[j];
         const double reach = ri + radius[j];
-        const std::uint32_t touching = d.squaredNorm() < reach * reach ? 1u : 0u;
+        std::uint32_t touching = d.squaredNorm() < reach * reach ? 1u : 0u;
+        if constexpr (exclusions) {
+          if (touching && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = 0;
+        }
         found[pending] = {i, j, k};  // kept only when touching
         pending += touching;
         if (history_set[k] > touching) forget(k);
         if (pending == capacity) flush();
       }
-    } else {
-      for (std::uint32_t k = k0; k < k1; ++k) {
-        const Index j = partner[k];
-        const Vec3 d = xi - x[j];
-        const double reach = ri + radius[j];
-        std::uint32_t touching = d.squaredNorm() < reach * reach ? 1u : 0u;
-        // Members of one rigid body do not collide; an intact bond carries its pair (neither
-        // is listed by a rebuild; lists read from older checkpoints may still hold them).
-        if (touching && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = 0;
-        found[pending] = {i, j, k};
-        pending += touching;
-        if (history_set[k] > touching) forget(k);
-        if (pending == capacity) flush();
-      }
-    }
+    };
+    if (bi < 0 && !skip_bonded) scan.template operator()<false>();
+    else scan.template operator()<true>();
   }
   flush();
 }
@@ -880,7 +872,6 @@ std::vector<std::size_t> Simulation::thread_split() const {
 // must be zero on entry.
 void Simulation::compute_forces() {
   const std::size_t n = particles_.size();
-  const std::size_t slabs = search_.list().slab_count();
   const auto& slab_start = search_.list().slab_start;
   ForceTally total;
   if (n < parallel_threshold) {
@@ -891,7 +882,6 @@ void Simulation::compute_forces() {
     balance_threads();
     std::vector<ForceTally> tallies(split_.size() - 1);
     std::vector<double> busy(split_.size() - 1, 0.0);
-    slab_contacts_.resize(slabs);
     slab_phases(slab_start, split_, [&](std::size_t s, std::size_t me) {
       ForceTally& mine = tallies[me];
       const std::size_t before = mine.contacts + mine.wall_contacts;
