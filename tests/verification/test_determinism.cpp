@@ -13,9 +13,17 @@ namespace {
 
 struct State {
   std::vector<double> values;  // position, velocity, angular velocity by id
+  Simulation::PairPassCounts passes;
+  std::size_t candidates = 0;  // candidate pairs in the list at the end
 };
 
-State run(int threads, const std::string& rolling_model, bool drum = false) {
+struct Options {
+  double prune_fraction = 0.25;  // neighbour.prune_fraction
+  double speed = 0.3;            // m/s, downwards at the start
+  std::size_t min_contacts = 100;  // expected at the end at least
+};
+
+State run(int threads, const std::string& rolling_model, bool drum = false, Options o = {}) {
   omp_set_num_threads(threads);
   test::Materials m;
   m.rolling = 0.05;
@@ -23,6 +31,7 @@ State run(int threads, const std::string& rolling_model, bool drum = false) {
 seed: 11
 time: {{duration_s: 1, rayleigh_fraction: 0.25}}
 contact: {{rolling_model: {}}}
+neighbour: {{prune_fraction: {}}}
 walls:
   - {{type: box, material: plate, min_m: [0, 0, 0], max_m: [0.04, 0.04, 0.2]}}
 {}
@@ -32,18 +41,19 @@ particles:
     jitter: 0.5
     radius: {{distribution: normal, mean_m: 0.001, std_m: 0.0001}}
     region: {{type: box, min_m: [0, 0, 0], max_m: [0.04, 0.04, 0.035]}}
-    velocity_m_s: [0, 0, -0.3]
-)", rolling_model,
+    velocity_m_s: [0, 0, {}]
+)", rolling_model, o.prune_fraction,
                                                                  drum ? R"(  - name: turntable
     type: mesh
     material: plate
     primitive: {shape: plate, centre_m: [0.02, 0.02, 0.0001], normal: [0, 0, 1], length_m: 0.04, width_m: 0.04}
     motion: [{type: rotation, axis_point_m: [0.02, 0.02, 0], axis: [0, 0, 1], speed_rpm: 120}])"
-                                                                      : "");
+                                                                      : "",
+                                                                 -o.speed);
   Simulation sim(test::scenario_from(yaml));
   EXPECT_GE(sim.particles().size(), parallel_threshold);  // the threaded path runs
   sim.run_steps(3000);
-  EXPECT_GT(sim.statistics().contacts, 100u);  // the pair path is exercised
+  EXPECT_GT(sim.statistics().contacts, o.min_contacts);  // the pair path is exercised
   if (drum) {
     EXPECT_GT(sim.statistics().wall_contacts, 20u);  // and the mesh path
   }
@@ -54,6 +64,8 @@ particles:
       s.values.insert(s.values.end(), v->data(), v->data() + 3);
     }
   }
+  s.passes = sim.pair_pass_counts();
+  s.candidates = sim.neighbours().list().partner.size();
   return s;
 }
 
@@ -78,4 +90,33 @@ TEST(Determinism, RotatingMeshOneAndTwoThreadsAreBitwiseIdentical) {
   const State two = run(2, "standard", true);
   ASSERT_EQ(one.values.size(), two.values.size());
   EXPECT_EQ(std::memcmp(one.values.data(), two.values.data(), one.values.size() * sizeof(double)), 0);
+}
+
+// Pruned contact passes (neighbour.prune_fraction) test only the pairs a full pass found
+// within the margin, while no gap can have closed by it: they must find every contact a full
+// pass finds, in the same order, so the trajectories are bitwise those of a run that tests
+// every candidate at every step. Checked for a slow settling bed and for one hit at 3 m/s
+// (layers thrown back into those still falling: closing speeds of several m/s), on 1 and 2
+// threads, with the default margin and the widest one; and the pruned runs must have pruned.
+TEST(Determinism, PrunedContactPassesGiveTheTrajectoriesOfFullPasses) {
+  for (const double speed : {0.3, 3.0}) {
+    SCOPED_TRACE(speed);
+    const std::size_t contacts = speed < 1.0 ? 100 : 10;  // the fast bed has flown apart by the end
+    const State full = run(1, "standard", false, {0.0, speed, contacts});
+    const State pruned = run(2, "standard", false, {0.25, speed, contacts});
+    const State widest = run(1, "standard", false, {1.0, speed, contacts});
+    ASSERT_EQ(full.values.size(), pruned.values.size());
+    ASSERT_EQ(full.values.size(), widest.values.size());
+    EXPECT_EQ(std::memcmp(full.values.data(), pruned.values.data(), full.values.size() * sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(full.values.data(), widest.values.data(), full.values.size() * sizeof(double)), 0);
+    EXPECT_EQ(full.passes.pruned, 0u);
+    EXPECT_GT(full.passes.full, 3000u);
+    EXPECT_GT(widest.passes.pruned, pruned.passes.pruned);
+    EXPECT_GT(pruned.passes.pruned, 300u);
+    if (speed < 1.0) {  // the settling bed: most passes pruned, each testing well under the list
+      EXPECT_GT(pruned.passes.pruned, pruned.passes.full);
+      EXPECT_LT(static_cast<double>(pruned.passes.pruned_tests) / static_cast<double>(pruned.passes.pruned),
+                0.8 * static_cast<double>(pruned.candidates));
+    }
+  }
 }

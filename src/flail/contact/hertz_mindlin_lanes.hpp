@@ -68,16 +68,24 @@ template <class T>
   const T spring_sq = dot(spring, spring);
   const auto sliding = spring_sq > limit_sq;
   const auto capped = sliding & (spring_sq > 0.0);
-  // Sliding: the spring force at the Coulomb limit, the history consistent with it.
-  const V3<T> at_limit = (friction_limit / lane_sqrt(lane_select(capped, spring_sq, splat<T>(1.0)))) * spring;
+  // Sliding: the spring force at the Coulomb limit, the history consistent with it. Its
+  // square root and divisions run only when a lane needs them (most contacts stick): the
+  // selects below pick the same values either way.
+  V3<T> at_limit = spring;
+  V3<T> capped_history = spring_history;
+  if (any_lane(capped)) {
+    at_limit = (friction_limit / lane_sqrt(lane_select(capped, spring_sq, splat<T>(1.0)))) * spring;
+    capped_history = select(capped, (-1.0 / tangential_stiffness) * at_limit, spring_history);
+  }
   // Sticking: spring plus dashpot, capped at the limit as a whole.
   const V3<T> damped = spring - (normal_dashpot * p.tangential_scale) * tangential_velocity;
   const T damped_sq = dot(damped, damped);
   const auto over = damped_sq > limit_sq;
-  const V3<T> damped_capped =
-      select(over, (friction_limit / lane_sqrt(lane_select(over, damped_sq, splat<T>(1.0)))) * damped, damped);
+  V3<T> damped_capped = damped;
+  if (any_lane(over))
+    damped_capped = select(over, (friction_limit / lane_sqrt(lane_select(over, damped_sq, splat<T>(1.0)))) * damped, damped);
   const V3<T> tangential = select(sliding, select(capped, at_limit, spring), damped_capped);
-  history = select(capped, (-1.0 / tangential_stiffness) * at_limit, spring_history);
+  history = capped_history;
 
   r.tangential = tangential;
   r.force = normal_total * normal + tangential;

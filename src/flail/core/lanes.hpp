@@ -41,6 +41,14 @@ inline V3<double> v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 inline Vec3 vec3(const V3<double>& v) { return {v.x, v.y, v.z}; }
 inline V3<Lanes> v3(const Vec3& a, const Vec3& b) { return {Lanes{a.x(), b.x()}, Lanes{a.y(), b.y()}, Lanes{a.z(), b.z()}}; }
 inline Vec3 lane(const V3<Lanes>& v, int l) { return {v.x[l], v.y[l], v.z[l]}; }
+// Whether any lane of a comparison's mask is set (for a branch around work that only some
+// contacts need; the selects after it decide what each lane keeps).
+inline bool any_lane(bool m) { return m; }
+template <class M>
+  requires(sizeof(M) == 16)
+inline bool any_lane(M m) {
+  return (m[0] | m[1]) != 0;
+}
 inline Lanes lane_max(Lanes a, Lanes b) { return a < b ? b : a; }  // std::max's rule, per lane
 inline double lane_max(double a, double b) { return std::max(a, b); }
 

@@ -615,6 +615,7 @@ Scenario read(const YamlMap& root) {
 
   const YamlMap neighbour = root.map("neighbour");
   s.skin = neighbour.number("skin_m", 0.0, Range::non_negative());
+  s.prune_fraction = neighbour.number("prune_fraction", 0.25, Range::closed(0.0, 1.0));
   neighbour.reject_unknown_keys();
 
   std::size_t wall_index = 0;
@@ -830,7 +831,8 @@ std::string write_scenario(const Scenario& s) {
     << (s.rolling_model == contact::RollingModel::standard ? "standard" : "type_c")
     << YAML::Key << "rolling_damping_ratio" << YAML::Value << s.rolling_damping_ratio << YAML::EndMap;
   e << YAML::Key << "neighbour" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "skin_m" << YAML::Value << s.skin << YAML::EndMap;
+    << YAML::Key << "skin_m" << YAML::Value << s.skin << YAML::Key << "prune_fraction" << YAML::Value << s.prune_fraction
+    << YAML::EndMap;
   e << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
   for (const auto& w : s.walls) {
     if (w.generated) continue;  // written as its `threshing` block

@@ -264,6 +264,10 @@ struct Scenario {
   double rolling_damping_ratio = 0.3;  // type C viscous damping ratio eta_r
 
   double skin = 0.0;                   // m; 0 = 0.2 x the largest radius
+  // Contact passes between full ones test only the candidate pairs whose gap was below this
+  // fraction of the skin (Simulation: near lists); 0 tests every candidate at every pass.
+  // The forces are the same either way; only the speed differs.
+  double prune_fraction = 0.25;
   std::vector<WallSpec> walls;
   std::vector<ParticleGroupSpec> groups;
   std::vector<PlantSpec> plants;

@@ -298,6 +298,7 @@ Simulation::Simulation(Scenario scenario)
   ns.skin = s.skin > 0.0 ? s.skin : 0.2 * largest;
   ns.rolling_history = type_c_;
   search_ = NeighbourSearch(ns);
+  near_margin_ = s.prune_fraction * ns.skin;
   // Mesh triangles binned at about the particle size (looked up every step with radius r).
   for (auto& m : meshes_) {
     const double extent = m.box.size().maxCoeff();
@@ -539,6 +540,7 @@ void Simulation::rebuild_lists() {
   }
   const std::vector<Index> order = search_.rebuild(particles_, exclude);
   displacement_bound_ = 0.0;
+  near_valid_ = false;  // new rows
   const std::size_t n = particles_.size();
   mesh_near_.row_offset.clear();  // the particles were reordered: built again before the next mesh pass
 
@@ -654,7 +656,7 @@ void Simulation::rebuild_lists() {
 
 // Contacts of the rows of particles [begin, end): walls, then pairs (Hertz-Mindlin and
 // rolling friction). Writes to the row's particles and their partners.
-void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
+void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan) {
   ParticleStore& p = particles_;
   NeighbourList& list = search_.list();
   const double dt = dt_;
@@ -812,31 +814,74 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally) {
     if (type_c) rolling_history[k].setZero();
     history_set[k] = 0;
   };
-  for (Index i = begin; i < end; ++i) {
+  // Walls first, then the pairs: the same order whichever scan runs.
+  for (Index i = begin; i < end; ++i)
     if (wall_row[i] != wall_row[i + 1]) wall_contacts(i, tally);
+  if (scan == PairScan::near) {
+    // Only the pairs the last full pass kept (in its order); every other candidate is apart.
+    for (const NearPair* e = near.data(), *last = e + near.size(); e != last; ++e) {
+      const Index i = e->i;
+      const std::uint32_t k = e->k;
+      const Index j = partner[k];
+      const Vec3 d = x[i] - x[j];
+      const double reach = radius[i] + radius[j];
+      const std::uint32_t touching = d.squaredNorm() < reach * reach ? 1u : 0u;
+      found[pending] = {i, j, k};
+      pending += touching;
+      if (history_set[k] > touching) forget(k);
+      if (pending == capacity) flush();
+    }
+    flush();
+    return;
+  }
+  // The full scan; with `keep`, the pairs closer than the margin (excluded ones left out) are
+  // kept for the pruned passes, through a small buffer appended without a branch.
+  const double margin = near_margin_;
+  NearPair kept[capacity];
+  std::size_t kept_count = 0;
+  if (scan == PairScan::full_and_keep_near) near.clear();
+  for (Index i = begin; i < end; ++i) {
     const Vec3 xi = x[i];
     const double ri = radius[i];
     const std::int32_t bi = body[i];
     // Members of one rigid body do not collide; an intact bond carries its pair (neither is
     // listed by a rebuild; lists read from older checkpoints may still hold them).
-    auto scan = [&]<bool exclusions>() {
+    auto rows = [&]<bool exclusions, bool keep>() {
       for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
         const Index j = partner[k];
         const Vec3 d = xi - x[j];
-        const double reach = ri + radius[j];
-        std::uint32_t touching = d.squaredNorm() < reach * reach ? 1u : 0u;
+        const double reach = radius[j] + ri;
+        const double d_sq = d.squaredNorm();
+        std::uint32_t touching = d_sq < reach * reach ? 1u : 0u;
+        std::uint32_t close = 0;
+        if constexpr (keep) close = d_sq < (reach + margin) * (reach + margin) ? 1u : 0u;
         if constexpr (exclusions) {
-          if (touching && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = 0;
+          if ((keep ? close : touching) && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = close = 0;
         }
         found[pending] = {i, j, k};  // kept only when touching
         pending += touching;
         if (history_set[k] > touching) forget(k);
         if (pending == capacity) flush();
+        if constexpr (keep) {
+          kept[kept_count] = {i, k};
+          kept_count += close;
+          if (kept_count == capacity) {
+            near.insert(near.end(), kept, kept + capacity);
+            kept_count = 0;
+          }
+        }
       }
     };
-    if (bi < 0 && !skip_bonded) scan.template operator()<false>();
-    else scan.template operator()<true>();
+    const bool exclusions = bi >= 0 || skip_bonded;
+    if (scan == PairScan::full_and_keep_near) {
+      if (exclusions) rows.template operator()<true, true>();
+      else rows.template operator()<false, true>();
+    } else {
+      if (exclusions) rows.template operator()<true, false>();
+      else rows.template operator()<false, false>();
+    }
   }
+  if (scan == PairScan::full_and_keep_near) near.insert(near.end(), kept, kept + kept_count);
   flush();
 }
 
@@ -852,8 +897,8 @@ void Simulation::balance_threads() {
   slab_cost_.resize(slabs);
   for (std::size_t s = 0; s < slabs; ++s) {
     const std::uint32_t a = list.slab_start[s], b = list.slab_start[s + 1];
-    slab_cost_[s] = SlabWork::per_particle * (b - a) + SlabWork::per_candidate * (list.row_offset[b] - list.row_offset[a]) +
-                    SlabWork::per_contact * slab_contacts_[s];
+    const double tested = use_near_ ? static_cast<double>(near_[s].size()) : list.row_offset[b] - list.row_offset[a];
+    slab_cost_[s] = SlabWork::per_particle * (b - a) + SlabWork::per_candidate * tested + SlabWork::per_contact * slab_contacts_[s];
   }
   if (share_speed_.size() != threads) share_speed_.assign(threads, 1.0);
   split_ = balanced_split(list.slab_start, slab_cost_, threads, n, share_speed_);
@@ -874,8 +919,24 @@ void Simulation::compute_forces() {
   const std::size_t n = particles_.size();
   const auto& slab_start = search_.list().slab_start;
   ForceTally total;
+  // A pruned pass while the near lists are valid and no gap can have closed by the margin
+  // (with a tenth of it spare for round-off), else a full one that builds them again.
+  const std::size_t lists = n < parallel_threshold ? 1 : search_.list().slab_count();
+  const bool prune = bodies_.empty() && near_margin_ > 0.0;
+  use_near_ = prune && near_valid_ && near_.size() == lists && near_drift_ < 0.9 * near_margin_;
+  const PairScan scan = use_near_ ? PairScan::near : prune ? PairScan::full_and_keep_near : PairScan::full;
+  if (use_near_) {
+    ++pass_counts_.pruned;
+    for (const auto& l : near_) pass_counts_.pruned_tests += l.size();
+  } else {
+    ++pass_counts_.full;
+    near_.resize(prune ? lists : 0);
+    near_drift_ = 0.0;
+    near_valid_ = prune;
+  }
+  std::vector<NearPair> none;  // no near lists kept
   if (n < parallel_threshold) {
-    pair_rows(0, static_cast<Index>(n), total);
+    pair_rows(0, static_cast<Index>(n), total, prune ? near_[0] : none, scan);
   } else {
     // Even slabs, then odd slabs (slab_phases.hpp), each thread on its own share of the
     // particles, the share it sweeps at the next step; the tallies merged in thread order.
@@ -886,7 +947,7 @@ void Simulation::compute_forces() {
       ForceTally& mine = tallies[me];
       const std::size_t before = mine.contacts + mine.wall_contacts;
       const double start = omp_get_wtime();
-      pair_rows(slab_start[s], slab_start[s + 1], mine);
+      pair_rows(slab_start[s], slab_start[s + 1], mine, prune ? near_[s] : none, scan);
       busy[me] += omp_get_wtime() - start;
       slab_contacts_[s] = static_cast<std::uint32_t>(mine.contacts + mine.wall_contacts - before);
     });
@@ -1121,6 +1182,7 @@ void Simulation::step() {
   // reads every particle's position at the build) runs only once that bound passes skin/2,
   // and then tightens the bound to the true largest displacement.
   displacement_bound_ += std::sqrt(fastest_sq) * dt;
+  near_drift_ += 2.0 * std::sqrt(fastest_sq) * dt;  // two particles closing on each other
   mesh_near_.particle_bound += std::sqrt(fastest_sq) * dt;
   bool moved = false;
   if (displacement_bound_ * displacement_bound_ > limit_sq) {
@@ -1161,6 +1223,7 @@ void Simulation::step() {
       for (std::size_t q = breaks_before; q < bond_breaks_.size(); ++q)
         released.emplace_back(index_by_id_[bond_breaks_[q].id_a], index_by_id_[bond_breaks_[q].id_b]);
       if (!search_.insert_pairs(std::move(released))) rebuild_lists();
+      near_valid_ = false;  // the new pairs are in no near list
     }
   }
   check_health();
@@ -1218,7 +1281,9 @@ EnergyReport Simulation::energy() const {
 }
 
 std::size_t Simulation::memory_bytes() const {
-  return particles_.bytes() + search_.list().bytes() +
+  std::size_t near = near_.capacity() * sizeof(near_[0]);
+  for (const auto& l : near_) near += l.capacity() * sizeof(NearPair);
+  return particles_.bytes() + search_.list().bytes() + near +
          walls_.row_offset.capacity() * 4 + walls_.element.capacity() * 2 +
          (walls_.tangential_history.capacity() + walls_.rolling_history.capacity()) * sizeof(Vec3) +
          index_by_id_.capacity() * sizeof(Index) + bonds_.bytes();
@@ -1622,6 +1687,7 @@ void Simulation::read_state(std::istream& in) {
   io::read_pod(in, owned);
   particles_.owned = owned;
   search_.read_state(in);
+  near_valid_ = false;
   io::read_vector(in, walls_.row_offset);
   io::read_vector(in, walls_.element);
   io::read_vector(in, walls_.tangential_history);

@@ -150,6 +150,12 @@ class Simulation {
   std::vector<MeshLoad> mesh_loads() const;
   const NeighbourSearch& neighbours() const { return search_; }
   const StepStatistics& statistics() const { return stats_; }
+  // Contact passes so far that tested every candidate pair, that tested only the near ones
+  // (pruned), and the near pairs those tested in all (near_margin_ in simulation.hpp).
+  struct PairPassCounts {
+    std::uint64_t full = 0, pruned = 0, pruned_tests = 0;
+  };
+  const PairPassCounts& pair_pass_counts() const { return pass_counts_; }
   // Mesh contacts of the last mesh pass, and the same count by a full grid query of every
   // particle against every mesh at the current positions and poses (for tests: the near
   // list must never miss one); near_list_builds counts MeshNearList builds.
@@ -251,7 +257,14 @@ class Simulation {
   // The threads' shares of the particles (slab_phases.hpp): those of the last force pass when
   // they still cover the store, else equal shares.
   std::vector<std::size_t> thread_split() const;
-  void pair_rows(Index begin, Index end, ForceTally& tally);
+  // A candidate pair (row i, list entry k) kept by a full contact pass for the passes after it
+  // (pruned passes; see near_margin_).
+  struct NearPair {
+    Index i;
+    std::uint32_t k;
+  };
+  enum class PairScan { full, full_and_keep_near, near };
+  void pair_rows(Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan);
   void wall_contacts(std::size_t i, ForceTally& tally);
   // 1/m that particle i opposes to a contact along the unit normal n (through its centre):
   // 1/m for a free sphere; for a member of a rigid body, 1/M + (r x n)^T I^-1 (r x n) with r
@@ -293,6 +306,20 @@ class Simulation {
   std::size_t mesh_worst_mesh_ = 0;
   std::string worst_wall_name_;     // the wall of the worst overlap, for messages
   std::vector<std::size_t> split_;           // the threads' shares (balance_threads())
+  // Pruned contact passes (pair_rows()). A full pass tests every candidate pair of the list and
+  // keeps, per slab, those whose gap is below near_margin_; the passes after it test only
+  // those, while near_drift_ (how much any gap can have closed since: twice the sum of the
+  // fastest speed times dt) stays below the margin. Any other pair is still apart, so a pruned
+  // pass finds the same contacts in the same order as a full one: the forces are bitwise the
+  // same. A rebuild, inserted pairs, a restart or rigid bodies (members move with their body)
+  // make the next pass a full one.
+  std::vector<std::vector<NearPair>> near_;  // per slab (one list when the pass runs serially)
+  bool near_valid_ = false;
+  double near_drift_ = 0.0;   // m
+  double near_margin_ = 0.0;  // m, neighbour.prune_fraction of the skin
+  bool use_near_ = false;     // the current pass scans the near lists
+  PairPassCounts pass_counts_;
+  std::vector<std::uint32_t> slab_scanned_;  // candidate pairs each slab's rows test in the current pass
   std::vector<std::uint32_t> slab_contacts_;  // contacts each slab's rows had at the last pass
   std::vector<double> slab_cost_;            // scratch of balance_threads()
   std::vector<double> share_speed_;          // the threads' relative speeds in the contact pass,
