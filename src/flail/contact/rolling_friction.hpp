@@ -24,17 +24,24 @@ inline double standard_rolling_magnitude(double rolling_friction, double normal_
   return rolling_friction * normal_elastic * lever;
 }
 
+// standard_rolling_torque() with the rate spin_per_torque = half_dt / inertia (rad/s per N m):
+// the torque that stops the spin is spin / spin_per_torque. Written with one square root and
+// one division (the particle sweep runs it for every particle in contact).
+inline Vec3 capped_rolling_torque(double magnitude_sum, const Vec3& spin_at_end, double spin_per_torque) {
+  const double spin_sq = spin_at_end.squaredNorm();
+  if (magnitude_sum <= 0.0 || spin_sq == 0.0) return Vec3::Zero();
+  const double spin = std::sqrt(spin_sq);
+  if (magnitude_sum * spin_per_torque >= spin) return spin_at_end * (-1.0 / spin_per_torque);  // stops it
+  return -spin_at_end * (magnitude_sum / spin);
+}
+
 // magnitude_sum: sum of mu_r Fn_e R_i over the particle's contacts (N m);
 // spin_at_end: angular velocity the particle would have at the end of the step without the
 // rolling torque (rad/s); inertia: moment of inertia (kg m^2); half_dt: dt/2, the time over
 // which the torque acts before the end of the step in velocity Verlet.
 inline Vec3 standard_rolling_torque(double magnitude_sum, const Vec3& spin_at_end,
                                     double inertia, double half_dt) {
-  const double spin = spin_at_end.norm();
-  if (magnitude_sum <= 0.0 || spin == 0.0) return Vec3::Zero();
-  const double stopping_torque = inertia * spin / half_dt;
-  if (magnitude_sum >= stopping_torque) return -spin_at_end * (inertia / half_dt);
-  return -spin_at_end * (magnitude_sum / spin);
+  return capped_rolling_torque(magnitude_sum, spin_at_end, half_dt / inertia);
 }
 
 // The standard rolling torque of one sphere for a velocity update lasting `span`, from its
@@ -43,8 +50,8 @@ inline Vec3 standard_rolling_torque(double magnitude_sum, const Vec3& spin_at_en
 inline Vec3 sphere_rolling_torque(double magnitude_sum, const Vec3& spin, const Vec3& torque, double inv_inertia,
                                   double span) {
   if (magnitude_sum <= 0.0) return Vec3::Zero();
-  const Vec3 spin_at_end = spin + (span * inv_inertia) * torque;
-  return standard_rolling_torque(magnitude_sum, spin_at_end, 1.0 / inv_inertia, span);
+  const double rate = span * inv_inertia;
+  return capped_rolling_torque(magnitude_sum, spin + rate * torque, rate);
 }
 
 // Type C (elastic-plastic spring-dashpot; Ai et al. 2011, LIGGGHTS `rolling_friction epsd`):

@@ -142,21 +142,39 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
   std::vector<Carried> carried;
   {
     std::vector<Index> new_of_old(n);
-    for (std::size_t k = 0; k < n; ++k) new_of_old[order[k]] = static_cast<Index>(k);
+    parallel_for(n, [&](std::size_t k) { new_of_old[order[k]] = static_cast<Index>(k); });
     if (list_.row_offset.size() == n + 1) {
       const bool rolling = settings_.rolling_history && !list_.rolling_history.empty();
       // Pairs the contact pass has marked hold every non-zero history (a list read from a
       // checkpoint or filled by hand is marked from its histories first).
       if (list_.history_set.size() != list_.partner.size()) list_.mark_histories();
       const std::uint8_t* marked = list_.history_set.data();
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t k = list_.row_offset[i]; k < list_.row_offset[i + 1]; ++k) {
-          if (!marked[k]) continue;
-          const bool has_rolling = rolling && list_.rolling_history[k] != Vec3::Zero();
-          if (list_.tangential_history[k] == Vec3::Zero() && !has_rolling) continue;
-          carried.push_back({new_of_old[i], new_of_old[list_.partner[k]], list_.tangential_history[k],
-                             rolling ? list_.rolling_history[k] : Vec3::Zero()});
+      // Each thread collects the rows of a contiguous block; the blocks are joined in order.
+      auto collect = [&](std::size_t begin, std::size_t end, std::vector<Carried>& out) {
+        for (std::size_t i = begin; i < end; ++i)
+          for (std::uint32_t k = list_.row_offset[i]; k < list_.row_offset[i + 1]; ++k) {
+            if (!marked[k]) continue;
+            const bool has_rolling = rolling && list_.rolling_history[k] != Vec3::Zero();
+            if (list_.tangential_history[k] == Vec3::Zero() && !has_rolling) continue;
+            out.push_back({new_of_old[i], new_of_old[list_.partner[k]], list_.tangential_history[k],
+                           rolling ? list_.rolling_history[k] : Vec3::Zero()});
+          }
+      };
+      if (n < parallel_threshold) {
+        collect(0, n, carried);
+      } else {
+        std::vector<std::vector<Carried>> parts(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel num_threads(static_cast<int>(parts.size()))
+        {
+          const auto team = static_cast<std::size_t>(omp_get_num_threads());
+          const auto me = static_cast<std::size_t>(omp_get_thread_num());
+          collect(n * me / team, n * (me + 1) / team, parts[me]);
         }
+        std::size_t total = 0;
+        for (const auto& part : parts) total += part.size();
+        carried.reserve(total);
+        for (const auto& part : parts) carried.insert(carried.end(), part.begin(), part.end());
+      }
     }
   }
   p.permute(order);  // the list's arrays are refilled below in place (their capacity reused)
@@ -164,17 +182,23 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
   // Build rows: for each particle, partners in its own cell (later in order) and in the 13
   // forward cells. Rows are counted then filled, each step in parallel over particles.
   constexpr auto offsets = forward_offsets();
-  // The candidates of i as index ranges [a, b): the rest of its own cell, then each forward cell.
+  // The candidates of i as index ranges [a, b), ascending: the rest of its own cell, then the
+  // 13 forward cells (forward_offsets()). Cells x - 1, x, x + 1 of one row are consecutive in
+  // the particle order, so the stencil is at most five ranges: i's own cell and the next one,
+  // the row above (dy = 1), and the three rows of the next layer (dz = 1).
+  const long row_cells = grid.dims[0], layer_cells = grid.dims[0] * grid.dims[1];
   auto for_each_candidate_range = [&](std::size_t i, auto&& range) {
     const auto c = grid.coords(p.position[i]);
-    const std::size_t own = static_cast<std::size_t>(grid.linear(c));
-    range(static_cast<std::uint32_t>(i) + 1, cell_start[own + 1]);
-    for (const auto& o : offsets) {
-      const std::array<long, 3> nc{c[0] + o[0], c[1] + o[1], c[2] + o[2]};
-      if (nc[0] < 0 || nc[1] < 0 || nc[0] >= grid.dims[0] || nc[1] >= grid.dims[1] ||
-          nc[2] >= grid.dims[2]) continue;
-      const std::size_t cell = static_cast<std::size_t>(grid.linear(nc));
-      range(cell_start[cell], cell_start[cell + 1]);
+    const long own = grid.linear(c);
+    const long before = c[0] > 0 ? 1 : 0, after = c[0] + 1 < grid.dims[0] ? 1 : 0;  // cells x - 1, x + 1 exist
+    auto row = [&](long centre) {  // cells centre - before .. centre + after
+      range(cell_start[static_cast<std::size_t>(centre - before)], cell_start[static_cast<std::size_t>(centre + after + 1)]);
+    };
+    range(static_cast<std::uint32_t>(i) + 1, cell_start[static_cast<std::size_t>(own + after + 1)]);
+    if (c[1] + 1 < grid.dims[1]) row(own + row_cells);
+    if (c[2] + 1 < grid.dims[2]) {
+      for (long dy = -1; dy <= 1; ++dy)
+        if (c[1] + dy >= 0 && c[1] + dy < grid.dims[1]) row(own + layer_cells + dy * row_cells);
     }
   };
   // Two members of one rigid body never collide: they stay out of the list (a half glume
