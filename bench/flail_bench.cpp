@@ -22,10 +22,13 @@ int main(int argc, char** argv) {
   long count = 10000, steps = 1000;
   int threads = 1;
   bool print_problem = false;
+  double prune_fraction = flail::Scenario{}.prune_fraction;
   std::string write_scenario, write_liggghts;
   app.add_option("--particles,-n", count, "Number of spheres (rounded up to whole lattice layers)");
   app.add_option("--steps,-s", steps, "Time steps");
   app.add_option("--threads,-t", threads, "OpenMP threads");
+  app.add_option("--prune-fraction", prune_fraction, "neighbour.prune_fraction (0: every candidate pair tested at every step)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--print-problem", print_problem, "Print nx ny nz spacing radius dt box_x box_y box_z floor_z and exit");
   app.add_option("--write-scenario", write_scenario, "Write the problem as a flail scenario file and exit");
   app.add_option("--write-liggghts-data", write_liggghts, "Write the initial state as a LIGGGHTS data file and exit");
@@ -47,7 +50,9 @@ int main(int argc, char** argv) {
   if (!write_scenario.empty()) return write_file(write_scenario, flail::io::write_scenario(problem.scenario()));
   if (!write_liggghts.empty()) return write_file(write_liggghts, problem.liggghts_data(flail::Simulation(problem.scenario())));
   omp_set_num_threads(threads);
-  flail::Simulation sim(problem.scenario());
+  flail::Scenario scenario = problem.scenario();
+  scenario.prune_fraction = prune_fraction;
+  flail::Simulation sim(std::move(scenario));
   sim.step();  // first step builds the lists; excluded like LIGGGHTS' setup
   const auto start = std::chrono::steady_clock::now();
   sim.run_steps(static_cast<std::uint64_t>(steps));

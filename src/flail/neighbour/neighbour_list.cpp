@@ -135,11 +135,15 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
   }
   // Keep only the history of pairs in contact (non-zero history), re-indexed to the new
   // order; the list is then refilled in place, so a rebuild never holds two full lists.
+  // Collected in blocks of rows, one per thread (kept apart: joining them would hold the
+  // histories twice at the peak); the rolling histories (type C) beside them.
   struct Carried {
     Index a, b;  // new indices of the old (i, j)
-    Vec3 tangential, rolling;
+    Vec3 tangential;
   };
-  std::vector<Carried> carried;
+  const std::size_t blocks = n < parallel_threshold ? 1 : static_cast<std::size_t>(omp_get_max_threads());
+  std::vector<std::vector<Carried>> carried(blocks);
+  std::vector<std::vector<Vec3>> carried_rolling(blocks);
   {
     std::vector<Index> new_of_old(n);
     parallel_for(n, [&](std::size_t k) { new_of_old[order[k]] = static_cast<Index>(k); });
@@ -149,31 +153,25 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       // checkpoint or filled by hand is marked from its histories first).
       if (list_.history_set.size() != list_.partner.size()) list_.mark_histories();
       const std::uint8_t* marked = list_.history_set.data();
-      // Each thread collects the rows of a contiguous block; the blocks are joined in order.
-      auto collect = [&](std::size_t begin, std::size_t end, std::vector<Carried>& out) {
+      auto collect = [&](std::size_t block, std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
           for (std::uint32_t k = list_.row_offset[i]; k < list_.row_offset[i + 1]; ++k) {
             if (!marked[k]) continue;
             const bool has_rolling = rolling && list_.rolling_history[k] != Vec3::Zero();
             if (list_.tangential_history[k] == Vec3::Zero() && !has_rolling) continue;
-            out.push_back({new_of_old[i], new_of_old[list_.partner[k]], list_.tangential_history[k],
-                           rolling ? list_.rolling_history[k] : Vec3::Zero()});
+            carried[block].push_back({new_of_old[i], new_of_old[list_.partner[k]], list_.tangential_history[k]});
+            if (rolling) carried_rolling[block].push_back(list_.rolling_history[k]);
           }
       };
-      if (n < parallel_threshold) {
-        collect(0, n, carried);
+      if (blocks == 1) {
+        collect(0, 0, n);
       } else {
-        std::vector<std::vector<Carried>> parts(static_cast<std::size_t>(omp_get_max_threads()));
-#pragma omp parallel num_threads(static_cast<int>(parts.size()))
+#pragma omp parallel num_threads(static_cast<int>(blocks))
         {
           const auto team = static_cast<std::size_t>(omp_get_num_threads());
           const auto me = static_cast<std::size_t>(omp_get_thread_num());
-          collect(n * me / team, n * (me + 1) / team, parts[me]);
+          collect(me, n * me / team, n * (me + 1) / team);
         }
-        std::size_t total = 0;
-        for (const auto& part : parts) total += part.size();
-        carried.reserve(total);
-        for (const auto& part : parts) carried.insert(carried.end(), part.begin(), part.end());
       }
     }
   }
@@ -417,19 +415,23 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     }
     return -1;
   };
-  parallel_for(carried.size(), [&](std::size_t q) {  // each carried pair has its own slot
-    const Carried& c = carried[q];
-    double sign = 1.0;
-    std::ptrdiff_t k = find(c.a, c.b);
-    if (k < 0) {
-      k = find(c.b, c.a);
-      sign = -1.0;
-    }
-    if (k < 0) return;  // moved apart beyond the list range: contact over
-    list_.tangential_history[static_cast<std::size_t>(k)] = sign * c.tangential;
-    list_.history_set[static_cast<std::size_t>(k)] = 1;
-    if (settings_.rolling_history) list_.rolling_history[static_cast<std::size_t>(k)] = sign * c.rolling;
-  });
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::vector<Carried>& part = carried[block];
+    const std::vector<Vec3>& part_rolling = carried_rolling[block];
+    parallel_for(part.size(), [&](std::size_t q) {  // each carried pair has its own slot
+      const Carried& c = part[q];
+      double sign = 1.0;
+      std::ptrdiff_t k = find(c.a, c.b);
+      if (k < 0) {
+        k = find(c.b, c.a);
+        sign = -1.0;
+      }
+      if (k < 0) return;  // moved apart beyond the list range: contact over
+      list_.tangential_history[static_cast<std::size_t>(k)] = sign * c.tangential;
+      list_.history_set[static_cast<std::size_t>(k)] = 1;
+      if (settings_.rolling_history) list_.rolling_history[static_cast<std::size_t>(k)] = q < part_rolling.size() ? Vec3(sign * part_rolling[q]) : Vec3::Zero();
+    });
+  }
 
   // Slabs: cells are numbered slab-major, so each slab is a contiguous range of particles.
   const std::size_t cells_per_slab = static_cast<std::size_t>(grid.dims[0] * grid.dims[1]);
