@@ -5,7 +5,9 @@
 #
 #   bash bench/run_bench.sh                 # N = 10000 and 100000, 4 repeats
 #   SIZES="10000" STEPS=2000 bash bench/run_bench.sh
-set -euo pipefail
+set -Eeuo pipefail
+# Say where and why the script stops, should any command fail (a silent stop was seen twice).
+trap 'echo "$0: stopped at line $LINENO: \"$BASH_COMMAND\" failed (exit $?)" >&2' ERR
 cd "$(dirname "$0")/.."
 SIZES=${SIZES:-"10000 100000"}
 STEPS=${STEPS:-1000}
@@ -72,11 +74,17 @@ run_liggghts() {  # ranks -> appends to runs[lig$np]
   (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
      /usr/bin/time -f "rss_kb %M" liggghts -in in.settle -log log.$np -echo none > out.$np 2> err.$np) || {
     echo "LIGGGHTS failed on $np ranks:"; tail -20 "$work/out.$np" "$work/err.$np"; exit 1; }
-  loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}')
+  loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}') || true
+  if [[ -z "$loop" ]]; then
+    echo "no loop time in the peer's log on $np rank(s):"; tail -20 "$work/log.$np" "$work/out.$np" "$work/err.$np"; exit 1
+  fi
   p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$loop}")
   runs[lig$np]+="$p "
   last[lig$np]=$p
-  rss=$(grep -E "^rss_kb" "$work/err.$np" | awk '{s+=$2} END{print s}')
+  rss=$(grep -E "^rss_kb" "$work/err.$np" | awk '{s+=$2} END{print s}') || true
+  if [[ -z "$rss" || "$rss" == 0 ]]; then
+    echo "no peak memory from /usr/bin/time on $np rank(s):"; tail -20 "$work/err.$np"; exit 1
+  fi
   mem[lig$np]=$(awk "BEGIN{printf \"%.0f\", $rss*1024/$natoms}")
 }
 

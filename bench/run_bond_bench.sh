@@ -9,7 +9,9 @@
 #   bash bench/run_bond_bench.sh                     # 1000 fibres x 20 spheres, 1000 steps, 4 repeats
 #   FIBRES=250 STEPS=2000 REPEATS=5 bash bench/run_bond_bench.sh
 #   THREADS="1" bash bench/run_bond_bench.sh          # 1 thread / 1 rank only
-set -euo pipefail
+set -Eeuo pipefail
+# Say where and why the script stops, should any command fail (a silent stop was seen twice).
+trap 'echo "$0: stopped at line $LINENO: \"$BASH_COMMAND\" failed (exit $?)" >&2' ERR
 cd "$(dirname "$0")/.."
 FIBRES=${FIBRES:-1000}
 PER_FIBRE=${PER_FIBRE:-20}
@@ -55,11 +57,17 @@ run_lammps() {  # ranks
      /usr/bin/time -f "rss_kb %M" lmp -in in.fibres -var steps "$STEPS" -log "log.$np" -echo none -screen none \
      > "out.$np" 2> "err.$np") || {
     echo "LAMMPS failed on $np ranks:"; tail -20 "$work/log.$np" "$work/out.$np" "$work/err.$np"; exit 1; }
-  loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}')
+  loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}') || true
+  if [[ -z "$loop" ]]; then
+    echo "no loop time in the peer's log on $np rank(s):"; tail -20 "$work/log.$np" "$work/out.$np" "$work/err.$np"; exit 1
+  fi
   p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$loop}")
   runs[$key]+="$p "
   last[$key]=$p
-  rss=$(grep -E "^rss_kb" "$work/err.$np" | awk '{s+=$2} END{print s}')
+  rss=$(grep -E "^rss_kb" "$work/err.$np" | awk '{s+=$2} END{print s}') || true
+  if [[ -z "$rss" || "$rss" == 0 ]]; then
+    echo "no peak memory from /usr/bin/time on $np rank(s):"; tail -20 "$work/err.$np"; exit 1
+  fi
   mem[$key]=$(awk "BEGIN{printf \"%.0f\", $rss*1024/$natoms}")
   # Thermo rows of the timed run (the second): the first is its start, the last its end.
   rows=$(awk '/^ *Step +Atoms/ {n++; on = 1; next} /^Loop time/ {on = 0} on && n == 2 && NF == 9 && $1 ~ /^[0-9]+$/' "$work/log.$np")
