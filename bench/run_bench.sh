@@ -15,9 +15,13 @@ REPEATS=${REPEATS:-4}   # runs of each code; best and median reported (the machi
 FLAIL_WITH_LIGGGHTS=1 bash scripts/install-deps.sh >/dev/null
 cmake --preset release >/dev/null
 cmake --build --preset release --target flail_bench >/dev/null
-bench=./build/release/flail_bench
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# Run a copy, as an installed binary is: on this VM a binary fresh from the linker ran 20-25 %
+# slower on 2 threads than a byte-identical copy of it (bench/README.md, eighth round); the
+# peer runs from its Debian package, also a copied file.
+cp ./build/release/flail_bench "$work/flail_bench"
+bench="$work/flail_bench"
 
 liggghts_input() {  # nx ny nz spacing radius dt lx ly lz floor_z steps
   local nx=$1 ny=$2 nz=$3 a=$4 r=$5 dt=$6 lx=$7 ly=$8 lz=$9 fz=${10} steps=${11}

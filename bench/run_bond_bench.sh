@@ -22,9 +22,13 @@ BUILD_JOBS=${BUILD_JOBS:-2}
 FLAIL_WITH_LAMMPS=1 bash scripts/install-deps.sh >/dev/null
 cmake --preset release >/dev/null
 cmake --build --preset release --target flail_bond_bench -j "$BUILD_JOBS" >/dev/null
-bench=./build/release/flail_bond_bench
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# Run a copy, as an installed binary is: on this VM a binary fresh from the linker ran 20-25 %
+# slower on 2 threads than a byte-identical copy of it (bench/README.md, eighth round); the
+# peer runs from its Debian package, also a copied file.
+cp ./build/release/flail_bond_bench "$work/flail_bond_bench"
+bench="$work/flail_bond_bench"
 
 args=(--fibres "$FIBRES" --spheres-per-fibre "$PER_FIBRE")
 echo "problem: $($bench "${args[@]}" --print-problem)"

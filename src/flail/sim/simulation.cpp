@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <type_traits>
@@ -1132,9 +1133,12 @@ void Simulation::step() {
     const double kick = span, drift = dt;
     double fastest = 0.0;
     Vec3 sum_x = Vec3::Zero(), sum_v = Vec3::Zero(), sum_w = Vec3::Zero();
-    for (std::size_t i = begin; i < end; ++i) {
+    auto rolling = [&](std::size_t i) {
+      if (rs[i] > 0.0) ts[i] += contact::sphere_rolling_torque(rs[i], ws[i], ts[i], ii[i], kick);
+    };
+    auto one = [&](std::size_t i) {
       if (body[i] < 0) {  // members move with their body
-        if (rs[i] > 0.0) ts[i] += contact::sphere_rolling_torque(rs[i], ws[i], ts[i], ii[i], kick);
+        rolling(i);
         vs[i] += kick * (im[i] * fs[i] + gravity);
         ws[i] += (kick * ii[i]) * ts[i];
         xs[i] += drift * vs[i];
@@ -1146,8 +1150,59 @@ void Simulation::step() {
       sum_x += xs[i];
       sum_v += vs[i];
       sum_w += ws[i];
+    };
+    // Two free particles at a time: their six coordinates of a field are three SSE2 registers,
+    // and each coordinate gets the same IEEE operations in the same order as in one(), so the
+    // results are bitwise those of one() whichever particles are paired.
+    using simd::Lanes;
+    using Pick = long long __attribute__((vector_size(16)));
+    auto load = [](const double* a) {
+      Lanes r;
+      std::memcpy(&r, a, sizeof r);
+      return r;
+    };
+    auto store = [](double* a, const Lanes& r) { std::memcpy(a, &r, sizeof r); };
+    const Lanes k2 = {kick, kick}, d2 = {drift, drift}, zero = {0.0, 0.0};
+    const Lanes g0 = {gravity.x(), gravity.y()}, g1 = {gravity.z(), gravity.x()}, g2 = {gravity.y(), gravity.z()};
+    Lanes fastest2 = zero, check = zero;
+    std::size_t pair = begin;
+    for (; pair + 1 < end; pair += 2) {
+      const std::size_t i = pair;
+      if (!((body[i] & body[i + 1]) < 0)) {  // not both free
+        one(i);
+        one(i + 1);
+        continue;
+      }
+      rolling(i);
+      rolling(i + 1);
+      double* X = xs[i].data();
+      double* V = vs[i].data();
+      double* W = ws[i].data();
+      double* F = fs[i].data();
+      double* T = ts[i].data();
+      const Lanes m = load(im + i), m0 = __builtin_shuffle(m, Pick{0, 0}), m2 = __builtin_shuffle(m, Pick{1, 1});
+      const Lanes s = k2 * load(ii + i), s0 = __builtin_shuffle(s, Pick{0, 0}), s2 = __builtin_shuffle(s, Pick{1, 1});
+      const Lanes v0 = load(V) + k2 * (m0 * load(F) + g0);
+      const Lanes v1 = load(V + 2) + k2 * (m * load(F + 2) + g1);
+      const Lanes v2 = load(V + 4) + k2 * (m2 * load(F + 4) + g2);
+      const Lanes w0 = load(W) + s0 * load(T), w1 = load(W + 2) + s * load(T + 2), w2 = load(W + 4) + s2 * load(T + 4);
+      const Lanes x0 = load(X) + d2 * v0, x1 = load(X + 2) + d2 * v1, x2 = load(X + 4) + d2 * v2;
+      store(V, v0), store(V + 2, v1), store(V + 4, v2);
+      store(W, w0), store(W + 2, w1), store(W + 4, w2);
+      store(X, x0), store(X + 2, x1), store(X + 4, x2);
+      store(F, zero), store(F + 2, zero), store(F + 4, zero);
+      store(T, zero), store(T + 2, zero), store(T + 4, zero);
+      store(rs + i, zero);
+      // |v|^2 of both as (x^2 + y^2) + z^2, as squaredNorm() sums a Vec3.
+      const Lanes sq0 = v0 * v0, sq1 = v1 * v1, sq2 = v2 * v2;
+      const Lanes sq = (__builtin_shuffle(sq0, sq1, Pick{0, 3}) + __builtin_shuffle(sq0, sq2, Pick{1, 2})) +
+                       __builtin_shuffle(sq1, sq2, Pick{0, 3});
+      fastest2 = fastest2 < sq ? sq : fastest2;
+      check += ((x0 + x1) + (x2 + v0)) + ((v1 + v2) + (w0 + (w1 + w2)));
     }
-    if (!(sum_x + sum_v + sum_w).allFinite()) {
+    if (pair < end) one(pair);
+    fastest = std::max({fastest, fastest2[0], fastest2[1]});
+    if (!(sum_x + sum_v + sum_w).allFinite() || !std::isfinite(check[0] + check[1])) {
       for (std::size_t i = begin; i < end; ++i) {
         if (!xs[i].allFinite() || !vs[i].allFinite() || !ws[i].allFinite()) {
           first_bad = std::min(first_bad, i);
