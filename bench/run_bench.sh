@@ -75,8 +75,10 @@ run_flail() {  # particles threads -> appends to runs[flail$t]
 }
 run_liggghts() {  # ranks -> appends to runs[lig$np]
   local np=$1 loop p rss
+  rm -f "$work"/rss.*
   (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
-     /usr/bin/time -f "rss_kb %M" liggghts -in in.settle -log log.$np -echo none > out.$np 2> err.$np) || {
+     sh -c 'exec /usr/bin/time -f "rss_kb %M" -o "rss.$OMPI_COMM_WORLD_RANK" liggghts -in in.settle -log "log.$0" -echo none' "$np" \
+     > out.$np 2> err.$np) || {
     echo "LIGGGHTS failed on $np ranks:"; tail -20 "$work/out.$np" "$work/err.$np"; exit 1; }
   loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}') || true
   if [[ -z "$loop" ]]; then
@@ -85,9 +87,10 @@ run_liggghts() {  # ranks -> appends to runs[lig$np]
   p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$loop}")
   runs[lig$np]+="$p "
   last[lig$np]=$p
-  rss=$(grep -E "^rss_kb" "$work/err.$np" | awk '{s+=$2} END{print s}') || true
+  # One file per rank (the ranks' /usr/bin/time lines used to interleave in one stderr).
+  rss=$(cat "$work"/rss.* 2>/dev/null | awk '/^rss_kb/ {s += $2; k++} END{if (k) print s}') || true
   if [[ -z "$rss" || "$rss" == 0 ]]; then
-    echo "no peak memory from /usr/bin/time on $np rank(s):"; tail -20 "$work/err.$np"; exit 1
+    echo "no peak memory from /usr/bin/time on $np rank(s):"; tail -5 "$work"/rss.* "$work/err.$np"; exit 1
   fi
   mem[lig$np]=$(awk "BEGIN{printf \"%.0f\", $rss*1024/$natoms}")
 }

@@ -57,8 +57,9 @@ run_flail() {  # threads
 
 run_lammps() {  # ranks
   local np=$1 key=lammps$1 loop p rss rows
+  rm -f "$work"/rss.*
   (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
-     /usr/bin/time -f "rss_kb %M" lmp -in in.fibres -var steps "$STEPS" -log "log.$np" -echo none -screen none \
+     sh -c 'exec /usr/bin/time -f "rss_kb %M" -o "rss.$OMPI_COMM_WORLD_RANK" lmp -in in.fibres -var steps "$1" -log "log.$0" -echo none -screen none' "$np" "$STEPS" \
      > "out.$np" 2> "err.$np") || {
     echo "LAMMPS failed on $np ranks:"; tail -20 "$work/log.$np" "$work/out.$np" "$work/err.$np"; exit 1; }
   loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}') || true
@@ -68,9 +69,10 @@ run_lammps() {  # ranks
   p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$loop}")
   runs[$key]+="$p "
   last[$key]=$p
-  rss=$(grep -E "^rss_kb" "$work/err.$np" | awk '{s+=$2} END{print s}') || true
+  # One file per rank (the ranks' /usr/bin/time lines used to interleave in one stderr).
+  rss=$(cat "$work"/rss.* 2>/dev/null | awk '/^rss_kb/ {s += $2; k++} END{if (k) print s}') || true
   if [[ -z "$rss" || "$rss" == 0 ]]; then
-    echo "no peak memory from /usr/bin/time on $np rank(s):"; tail -20 "$work/err.$np"; exit 1
+    echo "no peak memory from /usr/bin/time on $np rank(s):"; tail -5 "$work"/rss.* "$work/err.$np"; exit 1
   fi
   mem[$key]=$(awk "BEGIN{printf \"%.0f\", $rss*1024/$natoms}")
   # Thermo rows of the timed run (the second): the first is its start, the last its end.
