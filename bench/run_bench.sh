@@ -17,11 +17,14 @@ cmake --preset release >/dev/null
 cmake --build --preset release --target flail_bench >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Run a copy, as an installed binary is: on this VM a binary fresh from the linker ran 20-25 %
-# slower on 2 threads than a byte-identical copy of it (bench/README.md, eighth round); the
-# peer runs from its Debian package, also a copied file.
+# Run copies, as an installed binary is, and a new copy for every timed run: on this VM a
+# binary fresh from the linker ran 20-25 % slower on 2 threads than a byte-identical copy,
+# and two copies of one binary differed by up to 20 % on 2 threads, steadily over minutes
+# (where the file's pages land; bench/README.md, eighth round). A copy per run samples that
+# instead of fixing one draw for the whole pass. The peer runs from its Debian package.
 cp ./build/release/flail_bench "$work/flail_bench"
 bench="$work/flail_bench"
+fresh_copy() { rm -f "$work/flail_bench.run"; cp "$bench" "$work/flail_bench.run"; echo "$work/flail_bench.run"; }
 
 liggghts_input() {  # nx ny nz spacing radius dt lx ly lz floor_z steps
   local nx=$1 ny=$2 nz=$3 a=$4 r=$5 dt=$6 lx=$7 ly=$8 lz=$9 fz=${10} steps=${11}
@@ -66,7 +69,7 @@ median_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{v[NR] = $1} END{pri
 
 run_flail() {  # particles threads -> appends to runs[flail$t]
   local out p
-  out=$($bench --particles "$1" --steps "$STEPS" --threads "$2") || {
+  out=$("$(fresh_copy)" --particles "$1" --steps "$STEPS" --threads "$2") || {
     echo "flail_bench failed (exit $?) on $2 thread(s), N = $1:"; echo "$out" | tail -20; exit 1; }
   p=$(sed -E 's/.*particle_steps_per_s ([^ ]+).*/\1/' <<<"$out")
   runs[flail$2]+="$p "

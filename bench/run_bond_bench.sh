@@ -24,11 +24,14 @@ cmake --preset release >/dev/null
 cmake --build --preset release --target flail_bond_bench -j "$BUILD_JOBS" >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Run a copy, as an installed binary is: on this VM a binary fresh from the linker ran 20-25 %
-# slower on 2 threads than a byte-identical copy of it (bench/README.md, eighth round); the
-# peer runs from its Debian package, also a copied file.
+# Run copies, as an installed binary is, and a new copy for every timed run: on this VM a
+# binary fresh from the linker ran 20-25 % slower on 2 threads than a byte-identical copy,
+# and two copies of one binary differed by up to 20 % on 2 threads, steadily over minutes
+# (where the file's pages land; bench/README.md, eighth round). A copy per run samples that
+# instead of fixing one draw for the whole pass. The peer runs from its Debian package.
 cp ./build/release/flail_bond_bench "$work/flail_bond_bench"
 bench="$work/flail_bond_bench"
+fresh_copy() { rm -f "$work/flail_bond_bench.run"; cp "$bench" "$work/flail_bond_bench.run"; echo "$work/flail_bond_bench.run"; }
 
 args=(--fibres "$FIBRES" --spheres-per-fibre "$PER_FIBRE")
 echo "problem: $($bench "${args[@]}" --print-problem)"
@@ -45,7 +48,7 @@ radius=$(awk '/^1 1 / {print $6 / 2; exit}' "$work/data.fibres")
 
 run_flail() {  # threads
   local t=$1 key=flail$1 out p
-  out=$($bench "${args[@]}" --steps "$STEPS" --threads "$t") || {
+  out=$("$(fresh_copy)" "${args[@]}" --steps "$STEPS" --threads "$t") || {
     echo "flail_bond_bench failed (exit $?) on $t thread(s):"; echo "$out" | tail -20; exit 1; }
   p=$(sed -nE 's/.*particle_steps_per_s ([^ ]+).*/\1/p' <<<"$out")
   runs[$key]+="$p "

@@ -589,6 +589,7 @@ void Simulation::rebuild_lists() {
   });
   walls_.row_offset.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) walls_.row_offset[i + 1] = walls_.row_offset[i] + count[i + 1];
+  walls_.index_rows();
   const std::size_t entries = walls_.row_offset[n];
   walls_.element.resize(entries);
   walls_.tangential_history.assign(entries, Vec3::Zero());
@@ -680,7 +681,6 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
   Vec3* __restrict history = list.tangential_history.data();
   Vec3* __restrict rolling_history = type_c ? list.rolling_history.data() : nullptr;
   std::uint8_t* __restrict history_set = list.history_set.data();
-  const std::uint32_t* __restrict wall_row = walls_.row_offset.data();
   // Two passes. A tight pass over each row's candidate partners keeps the touching ones (most
   // candidates are apart; the pass holds few values, so nothing spills to the stack) in a
   // buffer that spans rows. The contact law then runs on the buffer two contacts at a time,
@@ -803,7 +803,19 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
   };
   auto flush = [&] {
     std::size_t q = 0;
-    for (; q + 1 < pending; q += 2) contacts.template operator()<simd::Lanes>(found + q);
+    for (; q + 1 < pending; q += 2) {
+      if (q + 5 < pending) {  // the partners' loads and stores of the pair after next
+        for (std::size_t a = q + 4; a < q + 6; ++a) {
+          const Index j = found[a].j;
+          __builtin_prefetch(&f[j], 1);
+          __builtin_prefetch(&t[j], 1);
+          __builtin_prefetch(&v[j]);
+          __builtin_prefetch(&w[j]);
+          __builtin_prefetch(&history[found[a].k], 1);
+        }
+      }
+      contacts.template operator()<simd::Lanes>(found + q);
+    }
     if (q < pending) contacts.template operator()<double>(found + q);
     pending = 0;
   };
@@ -815,12 +827,24 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
     if (type_c) rolling_history[k].setZero();
     history_set[k] = 0;
   };
-  // Walls first, then the pairs: the same order whichever scan runs.
-  for (Index i = begin; i < end; ++i)
-    if (wall_row[i] != wall_row[i + 1]) wall_contacts(i, tally);
+  // Walls first, then the pairs: the same order whichever scan runs. Only the particles
+  // with wall candidates are visited.
+  for (auto r = std::lower_bound(walls_.rows.begin(), walls_.rows.end(), begin); r != walls_.rows.end() && *r < end; ++r)
+    wall_contacts(*r, tally);
   if (scan == PairScan::near) {
     // Only the pairs the last full pass kept (in its order); every other candidate is apart.
-    for (const NearPair* e = near.data(), *last = e + near.size(); e != last; ++e) {
+    // The partners are scattered over two slabs: their positions and radii are prefetched
+    // eight pairs ahead, the partner indices sixteen.
+    const NearPair* const first = near.data();
+    const std::size_t count = near.size();
+    for (std::size_t q = 0; q < count; ++q) {
+      if (q + 16 < count) __builtin_prefetch(&partner[first[q + 16].k]);
+      if (q + 8 < count) {
+        const Index ahead = partner[first[q + 8].k];
+        __builtin_prefetch(&x[ahead]);
+        __builtin_prefetch(&radius[ahead]);
+      }
+      const NearPair* e = first + q;
       const Index i = e->i;
       const std::uint32_t k = e->k;
       const Index j = partner[k];
@@ -1745,6 +1769,7 @@ void Simulation::read_state(std::istream& in) {
   near_valid_ = false;
   io::read_vector(in, walls_.row_offset);
   io::read_vector(in, walls_.element);
+  walls_.index_rows();
   io::read_vector(in, walls_.tangential_history);
   io::read_vector(in, walls_.rolling_history);
   io::read_vector(in, index_by_id_);

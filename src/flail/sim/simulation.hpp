@@ -29,6 +29,12 @@ struct WallContactList {
   std::vector<std::uint16_t> element;
   std::vector<Vec3> tangential_history;
   std::vector<Vec3> rolling_history;  // type C only
+  std::vector<Index> rows;            // the particles whose rows are not empty, ascending
+  void index_rows() {
+    rows.clear();
+    for (std::size_t i = 0; i + 1 < row_offset.size(); ++i)
+      if (row_offset[i + 1] != row_offset[i]) rows.push_back(static_cast<Index>(i));
+  }
 };
 
 // A machine part as a triangle mesh: geometry in its body frame (its pose at t = 0),
