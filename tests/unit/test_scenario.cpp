@@ -42,6 +42,7 @@ TEST(Scenario, DefaultsAreFilledIn) {
   EXPECT_EQ(s.rayleigh_fraction, 0.2);
   EXPECT_EQ(s.gravity, Vec3(0, 0, -9.81));
   EXPECT_EQ(s.rolling_model, contact::RollingModel::standard);
+  EXPECT_EQ(s.prune_fraction, 0.25);
   EXPECT_EQ(s.groups.at(0).spheres.size(), 1u);
 }
 
@@ -94,7 +95,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"fill: list", "fill: poured", "fill: 'poured' is not one of: lattice, random, list"},
         BadCase{"position_m: [0, 0, 0]", "position_m: [0, 0]", "position_m: expected a list of three numbers"},
         BadCase{"name: t", "name: t\ntime: {duration_s: -1}", "time.duration_s: -1 is out of range"},
-        BadCase{"name: t", "name: t\ntime: {duraton_s: 1}", "time.duraton_s: unknown key"}));
+        BadCase{"name: t", "name: t\ntime: {duraton_s: 1}", "time.duraton_s: unknown key"},
+        BadCase{"name: t", "name: t\nneighbour: {prune_fraction: 1.5}",
+                "neighbour.prune_fraction: 1.5 is out of range; expected a value in [0, 1]"}));
 
 TEST(Scenario, MissingInteractionIsNamed) {
   const std::string yaml = replace(base_yaml, "particles:", "walls:\n  - {type: plane, material: steel}\nparticles:");
