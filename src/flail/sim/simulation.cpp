@@ -834,20 +834,18 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
   if (scan == PairScan::near) {
     // Only the pairs the last full pass kept (in its order); every other candidate is apart.
     // The partners are scattered over two slabs: their positions and radii are prefetched
-    // eight pairs ahead, the partner indices sixteen.
+    // eight pairs ahead.
     const NearPair* const first = near.data();
     const std::size_t count = near.size();
     for (std::size_t q = 0; q < count; ++q) {
-      if (q + 16 < count) __builtin_prefetch(&partner[first[q + 16].k]);
       if (q + 8 < count) {
-        const Index ahead = partner[first[q + 8].k];
-        __builtin_prefetch(&x[ahead]);
-        __builtin_prefetch(&radius[ahead]);
+        __builtin_prefetch(&x[first[q + 8].j]);
+        __builtin_prefetch(&radius[first[q + 8].j]);
       }
       const NearPair* e = first + q;
       const Index i = e->i;
       const std::uint32_t k = e->k;
-      const Index j = partner[k];
+      const Index j = e->j;
       const Vec3 d = x[i] - x[j];
       const double reach = radius[i] + radius[j];
       const std::uint32_t touching = d.squaredNorm() < reach * reach ? 1u : 0u;
@@ -888,7 +886,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
         if (history_set[k] > touching) forget(k);
         if (pending == capacity) flush();
         if constexpr (keep) {
-          kept[kept_count] = {i, k};
+          kept[kept_count] = {i, k, j};
           kept_count += close;
           if (kept_count == capacity) {
             near.insert(near.end(), kept, kept + capacity);

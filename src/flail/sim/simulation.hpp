@@ -268,6 +268,7 @@ class Simulation {
   struct NearPair {
     Index i;
     std::uint32_t k;
+    Index j;  // partner[k], kept to spare the pruned pass a dependent load
   };
   enum class PairScan { full, full_and_keep_near, near };
   void pair_rows(Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan);
