@@ -827,6 +827,14 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
     if (type_c) rolling_history[k].setZero();
     history_set[k] = 0;
   };
+  // A tested candidate: into the buffer if touching (a 0/1 count), its history forgotten if
+  // the contact opened.
+  auto tested = [&](Index i, Index j, std::uint32_t k, std::uint32_t touching) {
+    found[pending] = {i, j, k};  // kept only when touching
+    pending += touching;
+    if (history_set[k] > touching) forget(k);
+    if (pending == capacity) flush();
+  };
   // Walls first, then the pairs: the same order whichever scan runs. Only the particles
   // with wall candidates are visited.
   for (auto r = std::lower_bound(walls_.rows.begin(), walls_.rows.end(), begin); r != walls_.rows.end() && *r < end; ++r)
@@ -848,11 +856,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
       const Index j = e->j;
       const Vec3 d = x[i] - x[j];
       const double reach = radius[i] + radius[j];
-      const std::uint32_t touching = d.squaredNorm() < reach * reach ? 1u : 0u;
-      found[pending] = {i, j, k};
-      pending += touching;
-      if (history_set[k] > touching) forget(k);
-      if (pending == capacity) flush();
+      tested(i, j, k, d.squaredNorm() < reach * reach ? 1u : 0u);
     }
     flush();
     return;
@@ -873,7 +877,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
       for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
         const Index j = partner[k];
         const Vec3 d = xi - x[j];
-        const double reach = radius[j] + ri;
+        const double reach = ri + radius[j];
         const double d_sq = d.squaredNorm();
         std::uint32_t touching = d_sq < reach * reach ? 1u : 0u;
         std::uint32_t close = 0;
@@ -881,10 +885,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
         if constexpr (exclusions) {
           if ((keep ? close : touching) && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = close = 0;
         }
-        found[pending] = {i, j, k};  // kept only when touching
-        pending += touching;
-        if (history_set[k] > touching) forget(k);
-        if (pending == capacity) flush();
+        tested(i, j, k, touching);
         if constexpr (keep) {
           kept[kept_count] = {i, k, j};
           kept_count += close;
@@ -911,7 +912,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
 // The threads' shares of the particles for this step's contact pass and the next sweep
 // (slab_phases.hpp): the work of each slab estimated from its particles, candidate pairs and
 // the contacts it had at the last pass. (The bond pass balances its bonds by itself.)
-void Simulation::balance_threads() {
+void Simulation::balance_threads(bool pruned) {
   const std::size_t n = particles_.size();
   const NeighbourList& list = search_.list();
   const std::size_t slabs = list.slab_count();
@@ -920,7 +921,7 @@ void Simulation::balance_threads() {
   slab_cost_.resize(slabs);
   for (std::size_t s = 0; s < slabs; ++s) {
     const std::uint32_t a = list.slab_start[s], b = list.slab_start[s + 1];
-    const double tested = use_near_ ? static_cast<double>(near_[s].size()) : list.row_offset[b] - list.row_offset[a];
+    const double tested = pruned ? static_cast<double>(near_[s].size()) : list.row_offset[b] - list.row_offset[a];
     slab_cost_[s] = SlabWork::per_particle * (b - a) + SlabWork::per_candidate * tested + SlabWork::per_contact * slab_contacts_[s];
   }
   if (share_speed_.size() != threads) share_speed_.assign(threads, 1.0);
@@ -946,9 +947,9 @@ void Simulation::compute_forces() {
   // (with a tenth of it spare for round-off), else a full one that builds them again.
   const std::size_t lists = n < parallel_threshold ? 1 : search_.list().slab_count();
   const bool prune = bodies_.empty() && near_margin_ > 0.0;
-  use_near_ = prune && near_valid_ && near_.size() == lists && near_drift_ < 0.9 * near_margin_;
-  const PairScan scan = use_near_ ? PairScan::near : prune ? PairScan::full_and_keep_near : PairScan::full;
-  if (use_near_) {
+  const bool use_near = prune && near_valid_ && near_.size() == lists && near_drift_ < 0.9 * near_margin_;
+  const PairScan scan = use_near ? PairScan::near : prune ? PairScan::full_and_keep_near : PairScan::full;
+  if (use_near) {
     ++pass_counts_.pruned;
     for (const auto& l : near_) pass_counts_.pruned_tests += l.size();
   } else {
@@ -963,7 +964,7 @@ void Simulation::compute_forces() {
   } else {
     // Even slabs, then odd slabs (slab_phases.hpp), each thread on its own share of the
     // particles, the share it sweeps at the next step; the tallies merged in thread order.
-    balance_threads();
+    balance_threads(use_near);
     std::vector<ForceTally> tallies(split_.size() - 1);
     std::vector<double> busy(split_.size() - 1, 0.0);
     slab_phases(slab_start, split_, [&](std::size_t s, std::size_t me) {
@@ -1258,9 +1259,10 @@ void Simulation::step() {
   // of the fastest speed times dt bounds every displacement, so the exact test (which
   // reads every particle's position at the build) runs only once that bound passes skin/2,
   // and then tightens the bound to the true largest displacement.
-  displacement_bound_ += std::sqrt(fastest_sq) * dt;
-  near_drift_ += 2.0 * std::sqrt(fastest_sq) * dt;  // two particles closing on each other
-  mesh_near_.particle_bound += std::sqrt(fastest_sq) * dt;
+  const double furthest = std::sqrt(fastest_sq) * dt;  // no particle moved further this step
+  displacement_bound_ += furthest;
+  near_drift_ += 2.0 * furthest;  // two particles closing on each other
+  mesh_near_.particle_bound += furthest;
   bool moved = false;
   if (displacement_bound_ * displacement_bound_ > limit_sq) {
     displacement_bound_ = search_.largest_displacement(p);
@@ -1361,7 +1363,7 @@ std::size_t Simulation::memory_bytes() const {
   std::size_t near = near_.capacity() * sizeof(near_[0]);
   for (const auto& l : near_) near += l.capacity() * sizeof(NearPair);
   return particles_.bytes() + search_.list().bytes() + near +
-         walls_.row_offset.capacity() * 4 + walls_.element.capacity() * 2 +
+         walls_.row_offset.capacity() * 4 + walls_.element.capacity() * 2 + walls_.rows.capacity() * sizeof(Index) +
          (walls_.tangential_history.capacity() + walls_.rolling_history.capacity()) * sizeof(Vec3) +
          index_by_id_.capacity() * sizeof(Index) + bonds_.bytes();
 }

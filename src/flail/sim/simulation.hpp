@@ -157,7 +157,7 @@ class Simulation {
   const NeighbourSearch& neighbours() const { return search_; }
   const StepStatistics& statistics() const { return stats_; }
   // Contact passes so far that tested every candidate pair, that tested only the near ones
-  // (pruned), and the near pairs those tested in all (near_margin_ in simulation.hpp).
+  // (pruned), and the near pairs those tested in all (see near_margin_ below).
   struct PairPassCounts {
     std::uint64_t full = 0, pruned = 0, pruned_tests = 0;
   };
@@ -259,7 +259,7 @@ class Simulation {
   void build_mesh_near();     // MeshNearList at the current positions and poses
   bool mesh_near_valid();    // false: the list may miss a triangle now (or is empty): build it again
   void compute_forces();
-  void balance_threads();
+  void balance_threads(bool pruned);  // pruned: the pass tests the near lists only
   // The threads' shares of the particles (slab_phases.hpp): those of the last force pass when
   // they still cover the store, else equal shares.
   std::vector<std::size_t> thread_split() const;
@@ -324,9 +324,7 @@ class Simulation {
   bool near_valid_ = false;
   double near_drift_ = 0.0;   // m
   double near_margin_ = 0.0;  // m, neighbour.prune_fraction of the skin
-  bool use_near_ = false;     // the current pass scans the near lists
   PairPassCounts pass_counts_;
-  std::vector<std::uint32_t> slab_scanned_;  // candidate pairs each slab's rows test in the current pass
   std::vector<std::uint32_t> slab_contacts_;  // contacts each slab's rows had at the last pass
   std::vector<double> slab_cost_;            // scratch of balance_threads()
   std::vector<double> share_speed_;          // the threads' relative speeds in the contact pass,
