@@ -298,7 +298,9 @@ TEST(Neighbour, SlabPhasesVisitEachSlabOnceEvenSlabsFirst) {
       EXPECT_EQ(visits[s], 1) << "slab " << s << ", " << threads << " thread(s)";
       if (s % 2 == 0) last_even = std::max(last_even, order[s]);
       else first_odd = std::min(first_odd, order[s]);
-      if (threads == 2) EXPECT_EQ(by[s], slab_start[s] < 9 ? 0 : 1) << "slab " << s;
+      if (threads == 2) {
+        EXPECT_EQ(by[s], slab_start[s] < 9 ? 0 : 1) << "slab " << s;
+      }
     }
     EXPECT_LT(last_even, first_odd) << threads << " thread(s)";
   }

@@ -8,6 +8,17 @@
 
 namespace flail {
 
+// A thread's own slot in a vector of per-thread values (a tally, a vector of results), alone
+// on its cache lines: slots of two threads side by side would share a line, and every write
+// by one (a contact counted, a push_back moving a vector's end) would take the line from the
+// other core (measured: the contact pass's tallies, 48 bytes each, made it 20 % slower on 2
+// threads).
+inline constexpr std::size_t cache_line = 64;
+template <class T>
+struct alignas(cache_line) PerThread {
+  T value{};
+};
+
 template <class Body>
 inline void parallel_for(std::size_t n, Body&& body) {
   if (n < parallel_threshold) {

@@ -142,8 +142,8 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     Vec3 tangential;
   };
   const std::size_t blocks = n < parallel_threshold ? 1 : static_cast<std::size_t>(omp_get_max_threads());
-  std::vector<std::vector<Carried>> carried(blocks);
-  std::vector<std::vector<Vec3>> carried_rolling(blocks);
+  std::vector<PerThread<std::vector<Carried>>> carried(blocks);  // each block on its own cache lines
+  std::vector<PerThread<std::vector<Vec3>>> carried_rolling(blocks);
   {
     std::vector<Index> new_of_old(n);
     parallel_for(n, [&](std::size_t k) { new_of_old[order[k]] = static_cast<Index>(k); });
@@ -159,8 +159,8 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
             if (!marked[k]) continue;
             const bool has_rolling = rolling && list_.rolling_history[k] != Vec3::Zero();
             if (list_.tangential_history[k] == Vec3::Zero() && !has_rolling) continue;
-            carried[block].push_back({new_of_old[i], new_of_old[list_.partner[k]], list_.tangential_history[k]});
-            if (rolling) carried_rolling[block].push_back(list_.rolling_history[k]);
+            carried[block].value.push_back({new_of_old[i], new_of_old[list_.partner[k]], list_.tangential_history[k]});
+            if (rolling) carried_rolling[block].value.push_back(list_.rolling_history[k]);
           }
       };
       if (blocks == 1) {
@@ -225,7 +225,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     // (a) Similar sizes: the 13 forward cells of the grid, whose cells fit the largest pair.
     // Each thread takes a contiguous block of particles and keeps its rows' partners; the
     // blocks are then laid end to end (the same list for any thread count).
-    std::vector<std::vector<Index>> block_partners(threads);
+    std::vector<PerThread<std::vector<Index>>> block_partners(threads);
     std::vector<std::size_t> block_start(threads + 1, n);
     // Spheres only (no rigid members, no exclusions): the distance test alone, on pointers held
     // in registers (a push_back may alias any vector's data, so the stores' base addresses
@@ -236,7 +236,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     std::uint32_t most_in_cell = 0;
     for (std::size_t c = 0; c + 1 < cell_start.size(); ++c) most_in_cell = std::max(most_in_cell, cell_start[c + 1] - cell_start[c]);
     auto build_block = [&](std::size_t block, std::size_t begin, std::size_t end) {
-      std::vector<Index>& out = block_partners[block];
+      std::vector<Index>& out = block_partners[block].value;
       out.clear();
       out.reserve(8 * (end - begin));
       if (!plain) {
@@ -284,12 +284,13 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     for (std::size_t i = 0; i < n; ++i) list_.row_offset[i + 1] += list_.row_offset[i];
     const std::size_t pairs = list_.row_offset[n];
     if (threads == 1) {
-      list_.partner.swap(block_partners[0]);
+      list_.partner.swap(block_partners[0].value);
     } else {
       list_.partner.resize(pairs);
       for (std::size_t b = 0; b < threads; ++b) {
-        if (block_partners[b].empty()) continue;
-        std::copy(block_partners[b].begin(), block_partners[b].end(), list_.partner.begin() + list_.row_offset[block_start[b]]);
+        const std::vector<Index>& part = block_partners[b].value;
+        if (part.empty()) continue;
+        std::copy(part.begin(), part.end(), list_.partner.begin() + list_.row_offset[block_start[b]]);
       }
     }
   } else {
@@ -329,7 +330,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     }
     cell_first.push_back(static_cast<std::uint32_t>(small.size()));
     const std::size_t cells = cell_key.size();
-    std::vector<std::vector<std::pair<Index, Index>>> found(threads);
+    std::vector<PerThread<std::vector<std::pair<Index, Index>>>> found(threads);
     auto small_pairs = [&](std::size_t c_begin, std::size_t c_end, std::vector<std::pair<Index, Index>>& out) {
       for (std::size_t c = c_begin; c < c_end; ++c) {
         const std::uint64_t key = cell_key[c];
@@ -377,26 +378,26 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       }
     };
     if (threads == 1) {
-      small_pairs(0, cells, found[0]);
-      large_pairs(0, large.size(), found[0]);
+      small_pairs(0, cells, found[0].value);
+      large_pairs(0, large.size(), found[0].value);
     } else {
 #pragma omp parallel num_threads(static_cast<int>(threads))
       {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto me = static_cast<std::size_t>(omp_get_thread_num());
-        small_pairs(cells * me / team, cells * (me + 1) / team, found[me]);
-        large_pairs(large.size() * me / team, large.size() * (me + 1) / team, found[me]);
+        small_pairs(cells * me / team, cells * (me + 1) / team, found[me].value);
+        large_pairs(large.size() * me / team, large.size() * (me + 1) / team, found[me].value);
       }
     }
     // Rows: counted, filled, each sorted (ascending partners, whatever found them first).
     for (const auto& f : found)
-      for (const auto& [i, j] : f) ++list_.row_offset[i + 1];
+      for (const auto& [i, j] : f.value) ++list_.row_offset[i + 1];
     for (std::size_t i = 0; i < n; ++i) list_.row_offset[i + 1] += list_.row_offset[i];
     list_.partner.resize(list_.row_offset[n]);
     {
       std::vector<std::uint32_t> fill(list_.row_offset.begin(), list_.row_offset.end() - 1);
       for (const auto& f : found)
-        for (const auto& [i, j] : f) list_.partner[fill[i]++] = j;
+        for (const auto& [i, j] : f.value) list_.partner[fill[i]++] = j;
     }
     found.clear();
     parallel_for(n, [&](std::size_t i) {
@@ -416,8 +417,8 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     return -1;
   };
   for (std::size_t block = 0; block < blocks; ++block) {
-    const std::vector<Carried>& part = carried[block];
-    const std::vector<Vec3>& part_rolling = carried_rolling[block];
+    const std::vector<Carried>& part = carried[block].value;
+    const std::vector<Vec3>& part_rolling = carried_rolling[block].value;
     parallel_for(part.size(), [&](std::size_t q) {  // each carried pair has its own slot
       const Carried& c = part[q];
       double sign = 1.0;

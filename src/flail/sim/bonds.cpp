@@ -309,13 +309,15 @@ std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const
     std::vector<double>& speed = share_speed ? *share_speed : equal;
     if (speed.size() != threads) speed.assign(threads, 1.0);
     const std::vector<std::size_t> split = balanced_split(slab_start.first(slabs + 1), cost, threads, n, speed);
-    std::vector<double> busy(split.size() - 1, 0.0);
+    std::vector<PerThread<double>> busy(split.size() - 1);
     slab_phases(slab_start.first(slabs + 1), split, [&](std::size_t s, std::size_t me) {
       const double start = omp_get_wtime();
       run_slab(s);
-      busy[me] += omp_get_wtime() - start;
+      busy[me].value += omp_get_wtime() - start;
     });
-    update_share_speeds(split, slab_start.first(slabs + 1), cost, busy, speed);
+    std::vector<double> seconds;
+    for (const auto& t : busy) seconds.push_back(t.value);
+    update_share_speeds(split, slab_start.first(slabs + 1), cost, seconds, speed);
   }
   run_bonds(b, p, b.slab_bond_start[slabs], m, dt);  // the far bonds
   std::size_t broken = 0;

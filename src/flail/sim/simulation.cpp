@@ -965,18 +965,20 @@ void Simulation::compute_forces() {
     // Even slabs, then odd slabs (slab_phases.hpp), each thread on its own share of the
     // particles, the share it sweeps at the next step; the tallies merged in thread order.
     balance_threads(use_near);
-    std::vector<ForceTally> tallies(split_.size() - 1);
-    std::vector<double> busy(split_.size() - 1, 0.0);
+    std::vector<PerThread<ForceTally>> tallies(split_.size() - 1);
+    std::vector<PerThread<double>> busy(split_.size() - 1);
     slab_phases(slab_start, split_, [&](std::size_t s, std::size_t me) {
-      ForceTally& mine = tallies[me];
+      ForceTally& mine = tallies[me].value;
       const std::size_t before = mine.contacts + mine.wall_contacts;
       const double start = omp_get_wtime();
       pair_rows(slab_start[s], slab_start[s + 1], mine, prune ? near_[s] : none, scan);
-      busy[me] += omp_get_wtime() - start;
+      busy[me].value += omp_get_wtime() - start;
       slab_contacts_[s] = static_cast<std::uint32_t>(mine.contacts + mine.wall_contacts - before);
     });
-    for (const ForceTally& t : tallies) total.merge(t);
-    update_share_speeds(split_, slab_start, slab_cost_, busy, share_speed_);
+    std::vector<double> seconds;
+    for (const auto& t : tallies) total.merge(t.value);
+    for (const auto& b : busy) seconds.push_back(b.value);
+    update_share_speeds(split_, slab_start, slab_cost_, seconds, share_speed_);
   }
   stats_.contacts = total.contacts;
   stats_.wall_contacts = total.wall_contacts;
@@ -1390,7 +1392,7 @@ void Simulation::mesh_contacts() {
   const MeshContactList& old = mesh_contacts_;
   const bool have_old = old.row_offset.size() == n + 1;
 
-  struct Block {
+  struct alignas(cache_line) Block {  // one per thread, each on its own cache lines
     MeshContactList part;       // rows of the block (row_offset relative to the block)
     std::size_t contacts = 0;
     double worst = 0.0;
@@ -1563,7 +1565,7 @@ void Simulation::build_mesh_near() {
   const double skin = search_.settings().skin;
   std::vector<Eigen::Isometry3d> to_body(meshes_.size());
   for (std::size_t mi = 0; mi < meshes_.size(); ++mi) to_body[mi] = meshes_[mi].pose.inverse();
-  struct Block {
+  struct alignas(cache_line) Block {  // one per thread, each on its own cache lines
     std::vector<std::uint32_t> count;
     std::vector<std::uint16_t> mesh;
     std::vector<std::uint32_t> triangle;
