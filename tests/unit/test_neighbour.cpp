@@ -107,7 +107,11 @@ TEST(Neighbour, RebuildCriterionAndHistorySurvive) {
   Rng rng(5);
   for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += 0.2 * skin * rng.unit_vector();
   EXPECT_FALSE(search.needs_rebuild(p));
+  // 0.6 skin for one particle: the displacements still fit in a ball of radius skin/2 (their
+  // box is [-0.2, 0.6] x [-0.2, 0.2]^2 skins), so no pair can have closed by a skin yet.
   p.position[17] = p.position_at_build[17] + Vec3(0.6 * skin, 0, 0);
+  EXPECT_FALSE(search.needs_rebuild(p));
+  p.position[17] = p.position_at_build[17] + Vec3(1.1 * skin, 0, 0);
   EXPECT_TRUE(search.needs_rebuild(p));
   search.rebuild(p);
   std::size_t carried = 0;
@@ -123,6 +127,35 @@ TEST(Neighbour, RebuildCriterionAndHistorySurvive) {
     }
   EXPECT_GT(carried, 100u);
   EXPECT_EQ(list_pairs(p, search.list()), brute_force_pairs(p, skin));
+}
+
+// The rebuild criterion counts how far the particles moved apart, not how far they moved
+// (neighbour_list.hpp). A set carried three skins as one, each particle also moved by up to
+// 0.25 skin: no rebuild is due, and every pair within contact range (reach without the skin)
+// is still listed. Against the old criterion ("any particle moved skin/2") this is a case it
+// would rebuild; moving half the set instead makes one due.
+TEST(Neighbour, ACommonDisplacementNeedsNoRebuild) {
+  ParticleStore p = random_set(2000, 0.025, 0.5e-3, 1.0e-3, 23);
+  const double skin = 0.4e-3;
+  NeighbourSearch search(NeighbourSettings{skin, false});
+  search.rebuild(p);
+  Rng rng(9);
+  const Vec3 carried(3.0 * skin, -1.0 * skin, 2.0 * skin);
+  for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += carried + 0.25 * skin * rng.uniform(0.0, 1.0) * rng.unit_vector();
+  const Displacements d = search.displacements(p);
+  EXPECT_GT(d.largest, 3.0 * skin);
+  EXPECT_LE(d.spread, 0.25 * std::sqrt(3.0) * skin + 1e-15);
+  EXPECT_FALSE(search.needs_rebuild(p));
+  // Every touching pair (brute force with no skin) is in the list.
+  const auto listed = list_pairs(p, search.list());
+  const auto touching = brute_force_pairs(p, 0.0);
+  ASSERT_GT(touching.size(), 20u);
+  for (const auto& pair : touching) EXPECT_TRUE(std::binary_search(listed.begin(), listed.end(), pair)) << pair.first << "," << pair.second;
+  // Half the set carried further by a skin: their distances to the other half change by up
+  // to that, so a rebuild is due.
+  for (std::size_t i = 0; i < p.size() / 2; ++i) p.position[i] += Vec3(skin, 0, 0);
+  EXPECT_TRUE(search.needs_rebuild(p));
+  EXPECT_GT(search.displacements(p).spread, 0.5 * skin);
 }
 
 TEST(Neighbour, MembersOfOneRigidBodyAreNeverListed) {

@@ -108,11 +108,52 @@ double largest_distance(std::span<const Vec3> now, std::span<const Vec3> then) {
   return std::sqrt(largest_sq);
 }
 
+Displacements displacement_extent(std::span<const Vec3> now, std::span<const Vec3> then) {
+  const std::size_t n = now.size();
+  if (n == 0) return {};
+  struct Extent {
+    double largest_sq = 0.0;
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 hi = -Vec3::Constant(std::numeric_limits<double>::infinity());
+  };
+  auto scan = [&](std::size_t begin, std::size_t end, Extent& e) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3 d = now[i] - then[i];
+      e.largest_sq = std::max(e.largest_sq, d.squaredNorm());
+      e.lo = e.lo.cwiseMin(d);
+      e.hi = e.hi.cwiseMax(d);
+    }
+  };
+  const std::size_t threads = n < parallel_threshold ? 1 : static_cast<std::size_t>(omp_get_max_threads());
+  std::vector<PerThread<Extent>> part(threads);
+  if (threads == 1) {
+    scan(0, n, part[0].value);
+  } else {
+#pragma omp parallel num_threads(static_cast<int>(threads))
+    {
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      scan(n * me / team, n * (me + 1) / team, part[me].value);
+    }
+  }
+  Extent all;
+  for (const auto& e : part) {
+    all.largest_sq = std::max(all.largest_sq, e.value.largest_sq);
+    all.lo = all.lo.cwiseMin(e.value.lo);
+    all.hi = all.hi.cwiseMax(e.value.hi);
+  }
+  return {std::sqrt(all.largest_sq), 0.5 * (all.hi - all.lo).norm()};
+}
+
 double NeighbourSearch::largest_displacement(const ParticleStore& p) const { return largest_distance(p.position, p.position_at_build); }
+
+Displacements NeighbourSearch::displacements(const ParticleStore& p) const {
+  return displacement_extent(p.position, p.position_at_build);
+}
 
 bool NeighbourSearch::needs_rebuild(const ParticleStore& p) const {
   if (rebuilds_ == 0 || list_.row_offset.size() != p.size() + 1) return true;
-  return largest_displacement(p) > 0.5 * settings_.skin;
+  return displacements(p).spread > 0.5 * settings_.skin;
 }
 
 std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& exclude) {

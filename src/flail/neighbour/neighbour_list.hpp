@@ -1,6 +1,11 @@
 #pragma once
 // Neighbour search: linked cells build a Verlet list (half list, CSR) with a skin; the list
-// is rebuilt when any particle has moved more than half the skin since the last build.
+// is rebuilt once the particles' displacements since the last build may have brought an
+// unlisted pair within contact range: when they no longer fit in a ball of radius skin/2
+// (Displacements::spread). A pair's distance changes by |d_i - d_j| <= |d_i - U| + |d_j - U|
+// for any common vector U, so what counts is how far the particles moved apart from each
+// other, not how far they all moved: a bed falling as one keeps its list (the usual criterion,
+// LAMMPS' and LIGGGHTS' "any particle moved skin/2", is the case U = 0).
 //
 // Each build sorts the particles by cell (cache locality), numbering cells slab by slab
 // along the axis with most cells, so a slab (one layer of cells) is a contiguous range of
@@ -28,6 +33,11 @@
 #include "flail/particles/particle_store.hpp"
 
 namespace flail {
+
+struct Displacements {
+  double largest = 0.0;  // m
+  double spread = 0.0;   // m
+};
 
 struct NeighbourList {
   std::vector<std::uint32_t> row_offset;  // size n+1: pairs of i are [row_offset[i], row_offset[i+1])
@@ -74,11 +84,14 @@ class NeighbourSearch {
   // contact pass's threads would then share a particle): the caller rebuilds instead.
   bool insert_pairs(std::vector<std::pair<Index, Index>> pairs);
 
-  // True when some particle moved more than skin/2 since the last rebuild.
+  // True when the particles' displacements since the last rebuild spread beyond skin/2
+  // (Displacements::spread): an unlisted pair may then be within contact range.
   bool needs_rebuild(const ParticleStore& particles) const;
 
   // Largest distance any particle moved since the last rebuild (m).
   double largest_displacement(const ParticleStore& particles) const;
+  // Both measures of the displacements since the last rebuild, in one pass.
+  Displacements displacements(const ParticleStore& particles) const;
 
   const NeighbourList& list() const { return list_; }
   NeighbourList& list() { return list_; }
@@ -104,8 +117,14 @@ inline std::size_t slab_of(std::span<const std::uint32_t> slab_start, Index i) {
 }
 
 // Largest |now[i] - then[i]| over i (m), threaded for large sets: the exact displacement
-// test of the neighbour list and of the mesh near-list (sim/simulation.hpp).
+// test of the mesh near-list (sim/simulation.hpp).
 double largest_distance(std::span<const Vec3> now, std::span<const Vec3> then);
+
+// The displacements d_i = now[i] - then[i] (m): `largest` = max |d_i| (what counts against a
+// fixed wall), `spread` = half the diagonal of their bounding box, the radius of a ball about
+// the box's centre U holding every d_i, so max |d_i - U| <= spread (what counts between two
+// particles: a pair's distance changed by at most 2 spread). spread <= largest.
+Displacements displacement_extent(std::span<const Vec3> now, std::span<const Vec3> then);
 
 // Reference O(N^2) search: every pair (i < j) closer than r_i + r_j + skin and not members
 // of one rigid body, as (id, id)

@@ -524,7 +524,7 @@ void Simulation::rebuild_lists() {
   if (particles_.size() == 0) {  // nothing yet (factories insert later)
     walls_ = WallContactList{};
     walls_.row_offset.assign(1, 0);
-    displacement_bound_ = 0.0;
+    spread_bound_ = wall_bound_ = 0.0;
     return;
   }
   // Bonded pairs stay out of the list (the contact pass skips them anyway; a fibre's spheres
@@ -540,7 +540,7 @@ void Simulation::rebuild_lists() {
     };
   }
   const std::vector<Index> order = search_.rebuild(particles_, exclude);
-  displacement_bound_ = 0.0;
+  spread_bound_ = wall_bound_ = 0.0;
   near_valid_ = false;  // new rows
   const std::size_t n = particles_.size();
   mesh_near_.row_offset.clear();  // the particles were reordered: built again before the next mesh pass
@@ -1116,7 +1116,7 @@ void Simulation::step() {
   const double dt = dt_;
   const double span = half_step_ ? dt_ : 0.5 * dt_;
   const Vec3 g = scenario_.gravity;
-  const double limit_sq = 0.25 * search_.settings().skin * search_.settings().skin;
+  const double pair_limit = 0.5 * search_.settings().skin, wall_limit = search_.settings().skin;
   // Raw pointers: the compiler cannot otherwise tell that writing a force does not move
   // the vectors' storage, and would reload every base address in every iteration.
   Vec3* __restrict x = p.position.data();
@@ -1144,7 +1144,7 @@ void Simulation::step() {
   // searched only when one is found). The pointers are copied into the lambda's own locals:
   // Eigen's vector stores may alias anything, so pointers read through a capture would be
   // loaded again after every store (measured: the sweep was a third of the settling run).
-  auto sweep = [=, this](std::size_t begin, std::size_t end, std::size_t& first_bad) {
+  auto sweep = [=, this](std::size_t begin, std::size_t end, std::size_t& first_bad, VelocityBox& box) {
     Vec3* __restrict xs = x;
     Vec3* __restrict vs = v;
     Vec3* __restrict ws = w;
@@ -1158,6 +1158,7 @@ void Simulation::step() {
     const double kick = span, drift = dt;
     double fastest = 0.0;
     Vec3 sum_x = Vec3::Zero(), sum_v = Vec3::Zero(), sum_w = Vec3::Zero();
+    Vec3 lo = box.lo, hi = box.hi;
     auto rolling = [&](std::size_t i) {
       if (rs[i] > 0.0) ts[i] += contact::sphere_rolling_torque(rs[i], ws[i], ts[i], ii[i], kick);
     };
@@ -1172,6 +1173,8 @@ void Simulation::step() {
         rs[i] = 0.0;
       }
       fastest = std::max(fastest, vs[i].squaredNorm());
+      lo = lo.cwiseMin(vs[i]);
+      hi = hi.cwiseMax(vs[i]);
       sum_x += xs[i];
       sum_v += vs[i];
       sum_w += ws[i];
@@ -1190,6 +1193,9 @@ void Simulation::step() {
     const Lanes k2 = {kick, kick}, d2 = {drift, drift}, zero = {0.0, 0.0};
     const Lanes g0 = {gravity.x(), gravity.y()}, g1 = {gravity.z(), gravity.x()}, g2 = {gravity.y(), gravity.z()};
     Lanes fastest2 = zero, check = zero;
+    // The velocities' bounding box: the three registers hold (x, y), (z, x), (y, z) of a pair.
+    Lanes lo0 = {lo.x(), lo.y()}, lo1 = {lo.z(), lo.x()}, lo2 = {lo.y(), lo.z()};
+    Lanes hi0 = {hi.x(), hi.y()}, hi1 = {hi.z(), hi.x()}, hi2 = {hi.y(), hi.z()};
     std::size_t pair = begin;
     for (; pair + 1 < end; pair += 2) {
       const std::size_t i = pair;
@@ -1223,10 +1229,16 @@ void Simulation::step() {
       const Lanes sq = (__builtin_shuffle(sq0, sq1, Pick{0, 3}) + __builtin_shuffle(sq0, sq2, Pick{1, 2})) +
                        __builtin_shuffle(sq1, sq2, Pick{0, 3});
       fastest2 = fastest2 < sq ? sq : fastest2;
+      lo0 = v0 < lo0 ? v0 : lo0, lo1 = v1 < lo1 ? v1 : lo1, lo2 = v2 < lo2 ? v2 : lo2;
+      hi0 = hi0 < v0 ? v0 : hi0, hi1 = hi1 < v1 ? v1 : hi1, hi2 = hi2 < v2 ? v2 : hi2;
       check += ((x0 + x1) + (x2 + v0)) + ((v1 + v2) + (w0 + (w1 + w2)));
     }
+    lo = lo.cwiseMin(Vec3(std::min(lo0[0], lo1[1]), std::min(lo0[1], lo2[0]), std::min(lo1[0], lo2[1])));
+    hi = hi.cwiseMax(Vec3(std::max(hi0[0], hi1[1]), std::max(hi0[1], hi2[0]), std::max(hi1[0], hi2[1])));
     if (pair < end) one(pair);
     fastest = std::max({fastest, fastest2[0], fastest2[1]});
+    box.lo = lo;
+    box.hi = hi;
     if (!(sum_x + sum_v + sum_w).allFinite() || !std::isfinite(check[0] + check[1])) {
       for (std::size_t i = begin; i < end; ++i) {
         if (!xs[i].allFinite() || !vs[i].allFinite() || !ws[i].allFinite()) {
@@ -1239,36 +1251,50 @@ void Simulation::step() {
   };
   double fastest_sq = 0.0;
   std::size_t first_bad = n;
+  VelocityBox box;
   if (n < parallel_threshold) {
-    fastest_sq = sweep(0, n, first_bad);
+    fastest_sq = sweep(0, n, first_bad, box);
   } else {
     // The shares of the last force pass (balance_threads()), so each thread sweeps the
     // particles whose contacts it computed.
     const std::vector<std::size_t> share = thread_split();
+    std::vector<PerThread<VelocityBox>> boxes(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel reduction(max : fastest_sq) reduction(min : first_bad)
     {
       const auto team = static_cast<std::size_t>(omp_get_num_threads());
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
       const std::size_t shares = share.size() - 1;
       if (team == shares) {
-        fastest_sq = sweep(share[me], share[me + 1], first_bad);
+        fastest_sq = sweep(share[me], share[me + 1], first_bad, boxes[me].value);
       } else {
-        fastest_sq = sweep(n * me / team, n * (me + 1) / team, first_bad);
+        fastest_sq = sweep(n * me / team, n * (me + 1) / team, first_bad, boxes[me].value);
       }
     }
+    for (const auto& b : boxes) {
+      box.lo = box.lo.cwiseMin(b.value.lo);
+      box.hi = box.hi.cwiseMax(b.value.hi);
+    }
   }
-  // Rebuild criterion: some particle moved more than skin/2 since the last build. The sum
-  // of the fastest speed times dt bounds every displacement, so the exact test (which
-  // reads every particle's position at the build) runs only once that bound passes skin/2,
-  // and then tightens the bound to the true largest displacement.
+  // Rebuild criterion (neighbour_list.hpp): the pairs' list holds while the displacements
+  // since the build fit in a ball of radius skin/2 (spread_bound_), the walls' lists while no
+  // particle moved a whole skin (wall_bound_: they list the elements within radius + skin).
+  // This step moved every particle by its v dt: by at most `furthest`, and by at most half
+  // the diagonal of the velocities' box times dt from the box centre's c dt, a vector common
+  // to all (so these sums bound the spread about the sum of those vectors). The exact test,
+  // which reads every particle's position at the build, runs only once a bound passes its
+  // limit, and then tightens both.
   const double furthest = std::sqrt(fastest_sq) * dt;  // no particle moved further this step
-  displacement_bound_ += furthest;
-  near_drift_ += 2.0 * furthest;  // two particles closing on each other
+  const double spread = n == 0 ? 0.0 : 0.5 * (box.hi - box.lo).norm() * dt;
+  spread_bound_ += spread;
+  wall_bound_ += furthest;
+  near_drift_ += 2.0 * spread;  // two particles closing on each other
   mesh_near_.particle_bound += furthest;
   bool moved = false;
-  if (displacement_bound_ * displacement_bound_ > limit_sq) {
-    displacement_bound_ = search_.largest_displacement(p);
-    moved = displacement_bound_ * displacement_bound_ > limit_sq;
+  if (spread_bound_ > pair_limit || wall_bound_ > wall_limit) {
+    const Displacements d = search_.displacements(p);
+    spread_bound_ = d.spread;
+    wall_bound_ = d.largest;
+    moved = spread_bound_ > pair_limit || wall_bound_ > wall_limit;
   }
   half_step_ = true;
   ++steps_;
@@ -1653,7 +1679,9 @@ std::vector<MeshLoad> Simulation::mesh_loads() const {
 }
 
 namespace {
-constexpr std::uint64_t state_magic = 0x31544e5054484346ULL;  // "FCHPTNT1"
+constexpr std::uint64_t state_magic = 0x32544e5054484346ULL;  // "FCHPTNT2"
+// Version 1 (until the rebuild criterion's spread): one displacement bound, any particle's.
+constexpr std::uint64_t state_magic_v1 = 0x31544e5054484346ULL;  // "FCHPTNT1"
 }
 
 void Simulation::write_state(std::ostream& out) const {
@@ -1664,7 +1692,8 @@ void Simulation::write_state(std::ostream& out) const {
   io::write_pod(out, time_);
   io::write_pod(out, static_cast<std::uint8_t>(forces_ready_));
   io::write_pod(out, static_cast<std::uint8_t>(half_step_));
-  io::write_pod(out, displacement_bound_);
+  io::write_pod(out, spread_bound_);
+  io::write_pod(out, wall_bound_);
   // Factories before the store: a resumed run re-creates the inserted copies' bodies first.
   io::write_pod(out, static_cast<std::uint64_t>(factory_status_.size()));
   for (const auto& st : factory_status_) io::write_pod(out, st);
@@ -1722,7 +1751,8 @@ void Simulation::write_state(std::ostream& out) const {
 void Simulation::read_state(std::istream& in) {
   std::uint64_t magic = 0, count = 0;
   io::read_pod(in, magic);
-  if (magic != state_magic) throw std::runtime_error("not a flail checkpoint");
+  if (magic != state_magic && magic != state_magic_v1) throw std::runtime_error("not a flail checkpoint");
+  const std::uint64_t version_magic = magic;
   io::read_pod(in, count);
   double dt = 0.0;
   io::read_pod(in, dt);
@@ -1737,7 +1767,10 @@ void Simulation::read_state(std::istream& in) {
   forces_ready_ = flag != 0;
   io::read_pod(in, flag);
   half_step_ = flag != 0;
-  io::read_pod(in, displacement_bound_);
+  io::read_pod(in, spread_bound_);
+  // A version 1 bound is of every displacement: it bounds their spread (about 0) as well.
+  wall_bound_ = spread_bound_;
+  if (version_magic == state_magic) io::read_pod(in, wall_bound_);
   std::uint64_t factory_count = 0, copy_count = 0;
   io::read_pod(in, factory_count);
   if (factory_count != factory_status_.size()) throw std::runtime_error("checkpoint holds another number of factories");
@@ -1825,7 +1858,7 @@ void Simulation::read_state(std::istream& in) {
   bonds_.refresh(index_by_id_, particles_.size());
   place_meshes(time_);
   io::read_pod(in, magic);
-  if (magic != state_magic) throw std::runtime_error("checkpoint is damaged (no end marker)");
+  if (magic != version_magic) throw std::runtime_error("checkpoint is damaged (no end marker)");
   for (const auto& field_size : {particles_.position.size(), particles_.velocity.size(), particles_.radius.size()}) {
     if (field_size != count) throw std::runtime_error("checkpoint is damaged (field sizes)");
   }

@@ -316,7 +316,7 @@ class Simulation {
   // Pruned contact passes (pair_rows()). A full pass tests every candidate pair of the list and
   // keeps, per slab, those whose gap is below near_margin_; the passes after it test only
   // those, while near_drift_ (how much any gap can have closed since: twice the sum of the
-  // fastest speed times dt) stays below the margin. Any other pair is still apart, so a pruned
+  // velocities' spread times dt, step()) stays below the margin. Any other pair is still apart, so a pruned
   // pass finds the same contacts in the same order as a full one: the forces are bitwise the
   // same. A rebuild, inserted pairs, a restart or rigid bodies (members move with their body)
   // make the next pass a full one.
@@ -356,7 +356,15 @@ class Simulation {
   bool worst_is_wall_ = false;
   long non_finite_ = -1;
   bool half_step_ = false;
-  double displacement_bound_ = 0.0;  // m, upper bound of any displacement since the last build  // the store holds v(n - 1/2) (after the first step)
+  // Upper bounds since the last build (step()): of the displacements' spread about a common
+  // vector (pairs' list valid while below skin/2), and of any displacement (walls' lists,
+  // valid while below the skin).
+  double spread_bound_ = 0.0;  // m
+  double wall_bound_ = 0.0;    // m
+  struct VelocityBox {  // of the particles' velocities in a sweep
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 hi = -Vec3::Constant(std::numeric_limits<double>::infinity());
+  };
 };
 
 }  // namespace flail
