@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cstring>
+#include <sstream>
 
 #include "scenario_builder.hpp"
 
@@ -119,4 +120,80 @@ TEST(Determinism, PrunedContactPassesGiveTheTrajectoriesOfFullPasses) {
                 0.8 * static_cast<double>(pruned.candidates));
     }
   }
+}
+
+// A checkpoint (Simulation::write_state) resumes bitwise: 400 steps, a checkpoint, 400 more
+// in a fresh simulation read from it, against 800 uninterrupted. A version 1 checkpoint (one
+// displacement bound, of every particle; written before the rebuild criterion's spread)
+// still reads, its bound taken for both, and runs on; anything else is refused.
+TEST(Checkpoint, ResumesBitwiseAndReadsVersionOne) {
+  omp_set_num_threads(2);
+  test::Materials m;
+  const std::string yaml = test::materials_yaml(m) + R"(
+seed: 5
+time: {duration_s: 1, rayleigh_fraction: 0.25}
+walls:
+  - {type: box, material: plate, min_m: [0, 0, 0], max_m: [0.03, 0.03, 0.1]}
+particles:
+  - material: ball
+    fill: lattice
+    jitter: 0.5
+    radius: {distribution: fixed, value_m: 0.001}
+    region: {type: box, min_m: [0, 0, 0], max_m: [0.03, 0.03, 0.03]}
+    velocity_m_s: [0.2, 0, -0.5]
+)";
+  auto values = [](const Simulation& sim) {
+    std::vector<double> out;
+    for (ParticleId id = 0; id < sim.particles().size(); ++id) {
+      const auto i = static_cast<std::size_t>(sim.index_of(id));
+      for (const Vec3* v : {&sim.particles().position[i], &sim.particles().velocity[i]}) out.insert(out.end(), v->data(), v->data() + 3);
+    }
+    return out;
+  };
+  Simulation straight(test::scenario_from(yaml));
+  straight.run_steps(800);
+  Simulation first(test::scenario_from(yaml));
+  first.run_steps(400);
+  std::stringstream state;
+  first.write_state(state);
+  const std::string bytes = state.str();
+  Simulation resumed(test::scenario_from(yaml));
+  std::stringstream in(bytes);
+  resumed.read_state(in);
+  resumed.run_steps(400);
+  ASSERT_GT(straight.statistics().contacts, 100u);
+  EXPECT_GT(straight.neighbours().rebuild_count(), 3u);
+  const auto a = values(straight), b = values(resumed);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+
+  // Version 1: its magic at both ends and one bound where version 2 has two (after the magic,
+  // count, dt, steps, time and two flags: byte 42); the one kept is the larger, every
+  // displacement's.
+  std::string v1 = bytes;
+  const std::uint64_t magic1 = 0x31544e5054484346ULL;
+  std::string magic_le(8, '\0');
+  std::memcpy(magic_le.data(), &magic1, 8);
+  double spread = 0.0, largest = 0.0;
+  std::memcpy(&spread, v1.data() + 42, 8);
+  std::memcpy(&largest, v1.data() + 50, 8);
+  EXPECT_GE(largest, spread);
+  v1.erase(42, 8);
+  v1.replace(0, 8, magic_le);
+  v1.replace(v1.size() - 8, 8, magic_le);
+  Simulation old(test::scenario_from(yaml));
+  std::stringstream in1(v1);
+  old.read_state(in1);
+  EXPECT_EQ(old.step_count(), 400u);
+  old.run_steps(400);
+  EXPECT_EQ(old.particles().size(), straight.particles().size());
+  // The same bed (its rebuilds may come at other steps: the same contacts within round-off).
+  EXPECT_NEAR(static_cast<double>(old.statistics().contacts), static_cast<double>(straight.statistics().contacts),
+              0.02 * static_cast<double>(straight.statistics().contacts));
+
+  std::string bad = bytes;
+  bad[0] = 'X';
+  Simulation refused(test::scenario_from(yaml));
+  std::stringstream in2(bad);
+  EXPECT_THROW(refused.read_state(in2), std::runtime_error);
 }
