@@ -167,9 +167,9 @@ particles:
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
 
-  // Version 1: its magic at both ends and one bound where version 2 has two (after the magic,
-  // count, dt, steps, time and two flags: byte 42); the one kept is the larger, every
-  // displacement's.
+  // Version 1: its magic at both ends and one bound where version 2 has two bounds and the
+  // reference velocity (after the magic, count, dt, steps, time and two flags: byte 42); the
+  // bound kept is the larger, every displacement's.
   std::string v1 = bytes;
   const std::uint64_t magic1 = 0x31544e5054484346ULL;
   std::string magic_le(8, '\0');
@@ -178,7 +178,8 @@ particles:
   std::memcpy(&spread, v1.data() + 42, 8);
   std::memcpy(&largest, v1.data() + 50, 8);
   EXPECT_GE(largest, spread);
-  v1.erase(42, 8);
+  v1.erase(42, 8);  // the spread bound
+  v1.erase(50, 24);  // the reference velocity
   v1.replace(0, 8, magic_le);
   v1.replace(v1.size() - 8, 8, magic_le);
   Simulation old(test::scenario_from(yaml));

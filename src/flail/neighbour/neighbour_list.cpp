@@ -108,17 +108,18 @@ double largest_distance(std::span<const Vec3> now, std::span<const Vec3> then) {
   return std::sqrt(largest_sq);
 }
 
-Displacements displacement_extent(std::span<const Vec3> now, std::span<const Vec3> then) {
-  const std::size_t n = now.size();
-  if (n == 0) return {};
-  struct Extent {
-    double largest_sq = 0.0;
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-    Vec3 hi = -Vec3::Constant(std::numeric_limits<double>::infinity());
-  };
+namespace {
+// The bounding box and largest squared norm of value(i), i < n, threaded for large sets.
+struct Extent {
+  double largest_sq = 0.0;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -Vec3::Constant(std::numeric_limits<double>::infinity());
+};
+template <class Value>
+Extent extent_of(std::size_t n, Value&& value) {
   auto scan = [&](std::size_t begin, std::size_t end, Extent& e) {
     for (std::size_t i = begin; i < end; ++i) {
-      const Vec3 d = now[i] - then[i];
+      const Vec3 d = value(i);
       e.largest_sq = std::max(e.largest_sq, d.squaredNorm());
       e.lo = e.lo.cwiseMin(d);
       e.hi = e.hi.cwiseMax(d);
@@ -142,7 +143,20 @@ Displacements displacement_extent(std::span<const Vec3> now, std::span<const Vec
     all.lo = all.lo.cwiseMin(e.value.lo);
     all.hi = all.hi.cwiseMax(e.value.hi);
   }
-  return {std::sqrt(all.largest_sq), 0.5 * (all.hi - all.lo).norm()};
+  return all;
+}
+}  // namespace
+
+Displacements displacement_extent(std::span<const Vec3> now, std::span<const Vec3> then) {
+  if (now.empty()) return {};
+  const Extent e = extent_of(now.size(), [&](std::size_t i) { return Vec3(now[i] - then[i]); });
+  return {std::sqrt(e.largest_sq), 0.5 * (e.hi - e.lo).norm()};
+}
+
+Vec3 box_centre(std::span<const Vec3> values) {
+  if (values.empty()) return Vec3::Zero();
+  const Extent e = extent_of(values.size(), [&](std::size_t i) { return values[i]; });
+  return 0.5 * (e.lo + e.hi);
 }
 
 double NeighbourSearch::largest_displacement(const ParticleStore& p) const { return largest_distance(p.position, p.position_at_build); }

@@ -125,6 +125,9 @@ double largest_distance(std::span<const Vec3> now, std::span<const Vec3> then);
 // the box's centre U holding every d_i, so max |d_i - U| <= spread (what counts between two
 // particles: a pair's distance changed by at most 2 spread). spread <= largest.
 Displacements displacement_extent(std::span<const Vec3> now, std::span<const Vec3> then);
+// The centre of the values' bounding box (zero for none): the reference velocity a build
+// measures the next displacements from (sim/simulation.hpp).
+Vec3 box_centre(std::span<const Vec3> values);
 
 // Reference O(N^2) search: every pair (i < j) closer than r_i + r_j + skin and not members
 // of one rigid body, as (id, id)

@@ -525,6 +525,7 @@ void Simulation::rebuild_lists() {
     walls_ = WallContactList{};
     walls_.row_offset.assign(1, 0);
     spread_bound_ = wall_bound_ = 0.0;
+    reference_velocity_.setZero();
     return;
   }
   // Bonded pairs stay out of the list (the contact pass skips them anyway; a fibre's spheres
@@ -541,6 +542,7 @@ void Simulation::rebuild_lists() {
   }
   const std::vector<Index> order = search_.rebuild(particles_, exclude);
   spread_bound_ = wall_bound_ = 0.0;
+  reference_velocity_ = box_centre(particles_.velocity);
   near_valid_ = false;  // new rows
   const std::size_t n = particles_.size();
   mesh_near_.row_offset.clear();  // the particles were reordered: built again before the next mesh pass
@@ -1144,7 +1146,8 @@ void Simulation::step() {
   // searched only when one is found). The pointers are copied into the lambda's own locals:
   // Eigen's vector stores may alias anything, so pointers read through a capture would be
   // loaded again after every store (measured: the sweep was a third of the settling run).
-  auto sweep = [=, this](std::size_t begin, std::size_t end, std::size_t& first_bad, VelocityBox& box) {
+  const Vec3 u = reference_velocity_;
+  auto sweep = [=, this](std::size_t begin, std::size_t end, std::size_t& first_bad) {
     Vec3* __restrict xs = x;
     Vec3* __restrict vs = v;
     Vec3* __restrict ws = w;
@@ -1158,7 +1161,6 @@ void Simulation::step() {
     const double kick = span, drift = dt;
     double fastest = 0.0;
     Vec3 sum_x = Vec3::Zero(), sum_v = Vec3::Zero(), sum_w = Vec3::Zero();
-    Vec3 lo = box.lo, hi = box.hi;
     auto rolling = [&](std::size_t i) {
       if (rs[i] > 0.0) ts[i] += contact::sphere_rolling_torque(rs[i], ws[i], ts[i], ii[i], kick);
     };
@@ -1172,9 +1174,7 @@ void Simulation::step() {
         ts[i].setZero();
         rs[i] = 0.0;
       }
-      fastest = std::max(fastest, vs[i].squaredNorm());
-      lo = lo.cwiseMin(vs[i]);
-      hi = hi.cwiseMax(vs[i]);
+      fastest = std::max(fastest, (vs[i] - u).squaredNorm());
       sum_x += xs[i];
       sum_v += vs[i];
       sum_w += ws[i];
@@ -1193,9 +1193,7 @@ void Simulation::step() {
     const Lanes k2 = {kick, kick}, d2 = {drift, drift}, zero = {0.0, 0.0};
     const Lanes g0 = {gravity.x(), gravity.y()}, g1 = {gravity.z(), gravity.x()}, g2 = {gravity.y(), gravity.z()};
     Lanes fastest2 = zero, check = zero;
-    // The velocities' bounding box: the three registers hold (x, y), (z, x), (y, z) of a pair.
-    Lanes lo0 = {lo.x(), lo.y()}, lo1 = {lo.z(), lo.x()}, lo2 = {lo.y(), lo.z()};
-    Lanes hi0 = {hi.x(), hi.y()}, hi1 = {hi.z(), hi.x()}, hi2 = {hi.y(), hi.z()};
+    const Lanes u0 = {u.x(), u.y()}, u1 = {u.z(), u.x()}, u2 = {u.y(), u.z()};
     std::size_t pair = begin;
     for (; pair + 1 < end; pair += 2) {
       const std::size_t i = pair;
@@ -1224,21 +1222,16 @@ void Simulation::step() {
       store(F, zero), store(F + 2, zero), store(F + 4, zero);
       store(T, zero), store(T + 2, zero), store(T + 4, zero);
       store(rs + i, zero);
-      // |v|^2 of both as (x^2 + y^2) + z^2, as squaredNorm() sums a Vec3.
-      const Lanes sq0 = v0 * v0, sq1 = v1 * v1, sq2 = v2 * v2;
+      // |v - u|^2 of both as (x^2 + y^2) + z^2, as squaredNorm() sums a Vec3.
+      const Lanes e0 = v0 - u0, e1 = v1 - u1, e2 = v2 - u2;
+      const Lanes sq0 = e0 * e0, sq1 = e1 * e1, sq2 = e2 * e2;
       const Lanes sq = (__builtin_shuffle(sq0, sq1, Pick{0, 3}) + __builtin_shuffle(sq0, sq2, Pick{1, 2})) +
                        __builtin_shuffle(sq1, sq2, Pick{0, 3});
       fastest2 = fastest2 < sq ? sq : fastest2;
-      lo0 = v0 < lo0 ? v0 : lo0, lo1 = v1 < lo1 ? v1 : lo1, lo2 = v2 < lo2 ? v2 : lo2;
-      hi0 = hi0 < v0 ? v0 : hi0, hi1 = hi1 < v1 ? v1 : hi1, hi2 = hi2 < v2 ? v2 : hi2;
       check += ((x0 + x1) + (x2 + v0)) + ((v1 + v2) + (w0 + (w1 + w2)));
     }
-    lo = lo.cwiseMin(Vec3(std::min(lo0[0], lo1[1]), std::min(lo0[1], lo2[0]), std::min(lo1[0], lo2[1])));
-    hi = hi.cwiseMax(Vec3(std::max(hi0[0], hi1[1]), std::max(hi0[1], hi2[0]), std::max(hi1[0], hi2[1])));
     if (pair < end) one(pair);
     fastest = std::max({fastest, fastest2[0], fastest2[1]});
-    box.lo = lo;
-    box.hi = hi;
     if (!(sum_x + sum_v + sum_w).allFinite() || !std::isfinite(check[0] + check[1])) {
       for (std::size_t i = begin; i < end; ++i) {
         if (!xs[i].allFinite() || !vs[i].allFinite() || !ws[i].allFinite()) {
@@ -1249,42 +1242,35 @@ void Simulation::step() {
     }
     return fastest;
   };
-  double fastest_sq = 0.0;
+  double fastest_sq = 0.0;  // of the velocities' deviation from u
   std::size_t first_bad = n;
-  VelocityBox box;
   if (n < parallel_threshold) {
-    fastest_sq = sweep(0, n, first_bad, box);
+    fastest_sq = sweep(0, n, first_bad);
   } else {
     // The shares of the last force pass (balance_threads()), so each thread sweeps the
     // particles whose contacts it computed.
     const std::vector<std::size_t> share = thread_split();
-    std::vector<PerThread<VelocityBox>> boxes(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel reduction(max : fastest_sq) reduction(min : first_bad)
     {
       const auto team = static_cast<std::size_t>(omp_get_num_threads());
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
       const std::size_t shares = share.size() - 1;
       if (team == shares) {
-        fastest_sq = sweep(share[me], share[me + 1], first_bad, boxes[me].value);
+        fastest_sq = sweep(share[me], share[me + 1], first_bad);
       } else {
-        fastest_sq = sweep(n * me / team, n * (me + 1) / team, first_bad, boxes[me].value);
+        fastest_sq = sweep(n * me / team, n * (me + 1) / team, first_bad);
       }
-    }
-    for (const auto& b : boxes) {
-      box.lo = box.lo.cwiseMin(b.value.lo);
-      box.hi = box.hi.cwiseMax(b.value.hi);
     }
   }
   // Rebuild criterion (neighbour_list.hpp): the pairs' list holds while the displacements
-  // since the build fit in a ball of radius skin/2 (spread_bound_), the walls' lists while no
-  // particle moved a whole skin (wall_bound_: they list the elements within radius + skin).
-  // This step moved every particle by its v dt: by at most `furthest`, and by at most half
-  // the diagonal of the velocities' box times dt from the box centre's c dt, a vector common
-  // to all (so these sums bound the spread about the sum of those vectors). The exact test,
-  // which reads every particle's position at the build, runs only once a bound passes its
-  // limit, and then tightens both.
-  const double furthest = std::sqrt(fastest_sq) * dt;  // no particle moved further this step
-  const double spread = n == 0 ? 0.0 : 0.5 * (box.hi - box.lo).norm() * dt;
+  // since the build stay within skin/2 of a vector common to all (spread_bound_), the walls'
+  // lists while no particle moved a whole skin (wall_bound_: they list the elements within
+  // radius + skin). This step moved each particle by v dt, which lies within `spread` of the
+  // common u dt (u: the reference velocity, fixed at the build), and within |u| dt + spread
+  // of where it was. The exact test, which reads every particle's position at the build,
+  // runs only once a bound passes its limit, and then tightens both.
+  const double spread = std::sqrt(fastest_sq) * dt;
+  const double furthest = u.norm() * dt + spread;  // no particle moved further this step
   spread_bound_ += spread;
   wall_bound_ += furthest;
   near_drift_ += 2.0 * spread;  // two particles closing on each other
@@ -1694,6 +1680,7 @@ void Simulation::write_state(std::ostream& out) const {
   io::write_pod(out, static_cast<std::uint8_t>(half_step_));
   io::write_pod(out, spread_bound_);
   io::write_pod(out, wall_bound_);
+  io::write_pod(out, reference_velocity_);
   // Factories before the store: a resumed run re-creates the inserted copies' bodies first.
   io::write_pod(out, static_cast<std::uint64_t>(factory_status_.size()));
   for (const auto& st : factory_status_) io::write_pod(out, st);
@@ -1770,7 +1757,11 @@ void Simulation::read_state(std::istream& in) {
   io::read_pod(in, spread_bound_);
   // A version 1 bound is of every displacement: it bounds their spread (about 0) as well.
   wall_bound_ = spread_bound_;
-  if (version_magic == state_magic) io::read_pod(in, wall_bound_);
+  reference_velocity_.setZero();
+  if (version_magic == state_magic) {
+    io::read_pod(in, wall_bound_);
+    io::read_pod(in, reference_velocity_);
+  }
   std::uint64_t factory_count = 0, copy_count = 0;
   io::read_pod(in, factory_count);
   if (factory_count != factory_status_.size()) throw std::runtime_error("checkpoint holds another number of factories");

@@ -356,15 +356,15 @@ class Simulation {
   bool worst_is_wall_ = false;
   long non_finite_ = -1;
   bool half_step_ = false;
-  // Upper bounds since the last build (step()): of the displacements' spread about a common
-  // vector (pairs' list valid while below skin/2), and of any displacement (walls' lists,
-  // valid while below the skin).
+  // Upper bounds since the last build (step()): of the displacements' distance from a vector
+  // common to all (pairs' list valid while below skin/2), and of any displacement (walls'
+  // lists, valid while below the skin).
   double spread_bound_ = 0.0;  // m
   double wall_bound_ = 0.0;    // m
-  struct VelocityBox {  // of the particles' velocities in a sweep
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-    Vec3 hi = -Vec3::Constant(std::numeric_limits<double>::infinity());
-  };
+  // The velocity the spread is measured from until the next build: the centre of the
+  // velocities' bounding box at the build (any vector is valid; this one keeps the spread
+  // small when the particles move together).
+  Vec3 reference_velocity_ = Vec3::Zero();  // m/s
 };
 
 }  // namespace flail
