@@ -573,21 +573,35 @@ void Simulation::rebuild_lists() {
   for (std::size_t i = 0; i < n; ++i) index_by_id_[particles_.id[i]] = static_cast<Index>(i);
   if (!bonds_.empty()) bonds_.refresh(index_by_id_, n);  // bonds follow their particles
 
-  // Wall candidates within radius + skin, history carried over from the old list. Counted,
-  // then filled, each in parallel over particles (rows stay in particle order).
+  // Wall candidates within radius + skin, history carried over from the old list. Each
+  // particle's elements are tested once (kept as a bit mask while there are at most 8; a box
+  // is 6), counted, then filled, each in parallel over particles (rows in particle order).
   WallContactList old = std::move(walls_);
   walls_ = WallContactList{};
   const bool have_old = old.row_offset.size() == n + 1;
   const double skin = search_.settings().skin;
+  const std::size_t elements = elements_.size();
   auto near = [&](std::size_t i, std::size_t e) {
+    const WallElement& w = elements_[e];
+    const Vec3& x = particles_.position[i];
+    const double reach = particles_.radius[i] + skin;
+    if (w.kind == WallElement::Kind::plane) return (x - w.point).dot(w.normal) < reach;
     Vec3 normal = Vec3::UnitZ();
-    return wall_distance(elements_[e], particles_.position[i], normal) < particles_.radius[i] + skin;
+    return wall_distance(w, x, normal) < reach;
   };
+  constexpr std::size_t mask_bits = 8;
+  const bool masked = elements <= mask_bits;
+  std::vector<std::uint8_t> mask(masked ? n : 0);
   std::vector<std::uint32_t> count(n + 1, 0);
   parallel_for(n, [&](std::size_t i) {
-    std::uint32_t c = 0;
-    for (std::size_t e = 0; e < elements_.size(); ++e) c += near(i, e) ? 1u : 0u;
+    std::uint32_t c = 0, m = 0;
+    for (std::size_t e = 0; e < elements; ++e) {
+      const std::uint32_t hit = near(i, e) ? 1u : 0u;
+      c += hit;
+      m |= hit << e;
+    }
     count[i + 1] = c;
+    if (masked) mask[i] = static_cast<std::uint8_t>(m);
   });
   walls_.row_offset.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) walls_.row_offset[i + 1] = walls_.row_offset[i] + count[i + 1];
@@ -597,9 +611,10 @@ void Simulation::rebuild_lists() {
   walls_.tangential_history.assign(entries, Vec3::Zero());
   if (type_c_) walls_.rolling_history.assign(entries, Vec3::Zero());
   parallel_for(n, [&](std::size_t i) {
+    if (count[i + 1] == 0) return;
     std::uint32_t k = walls_.row_offset[i];
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
-      if (!near(i, e)) continue;
+    for (std::size_t e = 0; e < elements; ++e) {
+      if (masked ? ((mask[i] >> e) & 1u) == 0 : !near(i, e)) continue;
       walls_.element[k] = static_cast<std::uint16_t>(e);
       if (have_old) {
         const Index oi = order[i];
