@@ -55,13 +55,12 @@ struct HertzMindlinResult {
   const double normal_damping = -normal_dashpot * normal_speed;
   const double normal_total = normal_elastic + normal_damping;
 
-  // Tangential: rotate history into the current contact plane, keeping its length.
+  // Tangential: rotate history into the current contact plane, keeping its length (a zero
+  // history stays zero: its projection is zero too).
   const double old_length_sq = tangential_history.squaredNorm();
-  if (old_length_sq > 0.0) {
-    tangential_history -= tangential_history.dot(normal) * normal;
-    const double new_length_sq = tangential_history.squaredNorm();
-    if (new_length_sq > 0.0) tangential_history *= std::sqrt(old_length_sq / new_length_sq);
-  }
+  tangential_history -= tangential_history.dot(normal) * normal;
+  const double new_length_sq = tangential_history.squaredNorm();
+  if (old_length_sq > 0.0 && new_length_sq > 0.0) tangential_history *= std::sqrt(old_length_sq / new_length_sq);
   const Vec3 tangential_velocity = relative_velocity - normal_speed * normal;
   tangential_history += tangential_velocity * dt;
 

@@ -50,32 +50,30 @@ template <class T>
   const T normal_dashpot = p.damping * lane_sqrt(normal_stiffness * effective_mass);
   const T normal_total = normal_elastic + -normal_dashpot * normal_speed;
 
-  // History into the contact plane, its length kept (where it had one and keeps one).
+  // History into the contact plane, its length kept (where it had one and keeps one). The
+  // factor is exactly 1 where there is nothing to rescale, so no select is needed after it.
   const T old_length_sq = dot(history, history);
   const V3<T> projected = history - dot(history, normal) * normal;
   const T new_length_sq = dot(projected, projected);
-  const auto had = old_length_sq > 0.0;
-  const auto rescale = had & (new_length_sq > 0.0);
+  const auto rescale = (old_length_sq > 0.0) & (new_length_sq > 0.0);
   const T factor = lane_sqrt(lane_select(rescale, old_length_sq, splat<T>(1.0)) /
                              lane_select(rescale, new_length_sq, splat<T>(1.0)));
-  const V3<T> turned = select(rescale, factor * projected, projected);
   const V3<T> tangential_velocity = relative_velocity - normal_speed * normal;
-  const V3<T> spring_history = select(had, turned, history) + splat<T>(dt) * tangential_velocity;
+  const V3<T> spring_history = factor * projected + splat<T>(dt) * tangential_velocity;
 
   const V3<T> spring = -tangential_stiffness * spring_history;
   const T friction_limit = p.friction * lane_max(normal_total, splat<T>(0.0));
   const T limit_sq = friction_limit * friction_limit;
   const T spring_sq = dot(spring, spring);
+  // Sliding (then spring_sq > limit_sq >= 0): the spring force at the Coulomb limit, the
+  // history consistent with it. Its square root and divisions run only when a lane needs them
+  // (most contacts stick): the selects below pick the same values either way.
   const auto sliding = spring_sq > limit_sq;
-  const auto capped = sliding & (spring_sq > 0.0);
-  // Sliding: the spring force at the Coulomb limit, the history consistent with it. Its
-  // square root and divisions run only when a lane needs them (most contacts stick): the
-  // selects below pick the same values either way.
   V3<T> at_limit = spring;
   V3<T> capped_history = spring_history;
-  if (any_lane(capped)) {
-    at_limit = (friction_limit / lane_sqrt(lane_select(capped, spring_sq, splat<T>(1.0)))) * spring;
-    capped_history = select(capped, (-1.0 / tangential_stiffness) * at_limit, spring_history);
+  if (any_lane(sliding)) {
+    at_limit = (friction_limit / lane_sqrt(lane_select(sliding, spring_sq, splat<T>(1.0)))) * spring;
+    capped_history = select(sliding, (-1.0 / tangential_stiffness) * at_limit, spring_history);
   }
   // Sticking: spring plus dashpot, capped at the limit as a whole.
   const V3<T> damped = spring - (normal_dashpot * p.tangential_scale) * tangential_velocity;
@@ -84,7 +82,7 @@ template <class T>
   V3<T> damped_capped = damped;
   if (any_lane(over))
     damped_capped = select(over, (friction_limit / lane_sqrt(lane_select(over, damped_sq, splat<T>(1.0)))) * damped, damped);
-  const V3<T> tangential = select(sliding, select(capped, at_limit, spring), damped_capped);
+  const V3<T> tangential = select(sliding, at_limit, damped_capped);
   history = capped_history;
 
   r.tangential = tangential;

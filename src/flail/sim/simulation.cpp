@@ -717,6 +717,8 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
   const PairParameters* pair_table = &materials_.pair(0, 0);  // particles exist, so materials do
   const bool have_bodies = !bodies_.empty();
   const std::size_t material_count = materials_.size();
+  const contact::LaneParameters<double> only_pair1 = contact::lane_parameters(*pair_table);
+  const contact::LaneParameters<simd::Lanes> only_pair2 = contact::lane_parameters(*pair_table, *pair_table);
   // The contacts found[q .. q + lanes): T = double for one, simd::Lanes for two.
   auto contacts = [&]<class T>(const Found* c) {
     using namespace simd;
@@ -734,12 +736,19 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
       if constexpr (lanes == 1) return v3(field[partner_side ? c[0].j : c[0].i]);
       else return v3(field[partner_side ? c[0].j : c[0].i], field[partner_side ? c[1].j : c[1].i]);
     };
+    // One material: one pair of parameters, packed once for the pass.
     const PairParameters* pp[lanes];
-    for (int l = 0; l < lanes; ++l)
-      pp[l] = &pair_table[static_cast<std::size_t>(material[c[l].i]) * material_count + material[c[l].j]];
     LaneParameters<T> params;
-    if constexpr (lanes == 1) params = lane_parameters(*pp[0]);
-    else params = lane_parameters(*pp[0], *pp[1]);
+    if (material_count == 1) {
+      for (int l = 0; l < lanes; ++l) pp[l] = pair_table;
+      if constexpr (lanes == 1) params = only_pair1;
+      else params = only_pair2;
+    } else {
+      for (int l = 0; l < lanes; ++l)
+        pp[l] = &pair_table[static_cast<std::size_t>(material[c[l].i]) * material_count + material[c[l].j]];
+      if constexpr (lanes == 1) params = lane_parameters(*pp[0]);
+      else params = lane_parameters(*pp[0], *pp[1]);
+    }
     const T ri = gather(radius), rj = gather_j(radius);
     const V3<T> d = gather3(x, false) - gather3(x, true);
     const T reach = ri + rj;
