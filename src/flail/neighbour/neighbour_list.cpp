@@ -459,10 +459,16 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       std::sort(list_.partner.begin() + list_.row_offset[i], list_.partner.begin() + list_.row_offset[i + 1]);
     });
   }
+  // Histories zeroed in parallel (their capacity is reused; resize fills only growth).
   const std::size_t pairs = list_.row_offset[n];
-  list_.tangential_history.assign(pairs, Vec3::Zero());
-  if (settings_.rolling_history) list_.rolling_history.assign(pairs, Vec3::Zero());
-  list_.history_set.assign(pairs, 0);
+  list_.tangential_history.resize(pairs);
+  if (settings_.rolling_history) list_.rolling_history.resize(pairs);
+  list_.history_set.resize(pairs);
+  parallel_for(pairs, [&](std::size_t k) {
+    list_.tangential_history[k].setZero();
+    if (settings_.rolling_history) list_.rolling_history[k].setZero();
+    list_.history_set[k] = 0;
+  });
 
   // History back into the rows; a pair stored as (j, i) now has the opposite sign.
   auto find = [&](Index i, Index j) -> std::ptrdiff_t {

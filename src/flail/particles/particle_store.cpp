@@ -1,5 +1,11 @@
 #include "flail/particles/particle_store.hpp"
 
+#include <algorithm>
+#include <cstddef>
+#include <memory>
+#include <new>
+#include <type_traits>
+
 #include "flail/core/parallel.hpp"
 
 namespace flail {
@@ -24,12 +30,20 @@ Index ParticleStore::add_sphere(ParticleId pid, MaterialIndex mat, double r, dou
   return static_cast<Index>(id.size() - 1);
 }
 
+// Each field gathered into one scratch buffer and copied back, both in parallel: a new
+// vector per field would be zero-filled first, serially, and freed after (the permutation
+// was half serial).
 void ParticleStore::permute(std::span<const Index> new_order) {
+  const std::size_t n = new_order.size();
+  std::size_t widest = 0;
+  for_each_field([&](auto& field) { widest = std::max(widest, sizeof(field[0])); });
+  std::unique_ptr<std::byte[]> scratch(new std::byte[std::max<std::size_t>(widest * n, 1)]);  // left uninitialised
   for_each_field([&](auto& field) {
-    using Field = std::remove_reference_t<decltype(field)>;
-    Field sorted(field.size());
-    parallel_for(new_order.size(), [&](std::size_t k) { sorted[k] = field[new_order[k]]; });
-    field.swap(sorted);
+    using T = typename std::remove_reference_t<decltype(field)>::value_type;
+    static_assert(std::is_trivially_destructible_v<T> && alignof(T) <= alignof(std::max_align_t));  // never destroyed
+    T* sorted = reinterpret_cast<T*>(scratch.get());
+    parallel_for(n, [&](std::size_t k) { new (sorted + k) T(field[new_order[k]]); });
+    parallel_for(n, [&](std::size_t k) { field[k] = sorted[k]; });
   });
 }
 
