@@ -3,6 +3,7 @@
 // more than their work. Results never depend on the choice (each iteration writes only its
 // own particle), so this only changes speed.
 #include <cstddef>
+#include <vector>
 
 #include "flail/core/types.hpp"
 
@@ -18,6 +19,14 @@ template <class T>
 struct alignas(cache_line) PerThread {
   T value{};
 };
+// The slots' values side by side, once the parallel work is done.
+template <class T>
+std::vector<T> values_of(const std::vector<PerThread<T>>& slots) {
+  std::vector<T> out;
+  out.reserve(slots.size());
+  for (const auto& s : slots) out.push_back(s.value);
+  return out;
+}
 
 template <class Body>
 inline void parallel_for(std::size_t n, Body&& body) {

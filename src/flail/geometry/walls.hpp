@@ -29,13 +29,8 @@ struct Wall {
   std::string type;  // "plane" or "box"
 };
 
-// Signed distance from the particle centre to the element surface and the contact normal
-// (unit, from the wall towards the particle centre).
-inline double wall_distance(const WallElement& w, const Vec3& x, Vec3& normal) {
-  if (w.kind == WallElement::Kind::plane) {
-    normal = w.normal;
-    return (x - w.point).dot(w.normal);
-  }
+// The solid box's part of wall_distance().
+inline double solid_box_distance(const WallElement& w, const Vec3& x, Vec3& normal) {
   const Vec3 closest = x.cwiseMax(w.lower).cwiseMin(w.upper);
   const Vec3 d = x - closest;
   const double dist = d.norm();
@@ -52,6 +47,17 @@ inline double wall_distance(const WallElement& w, const Vec3& x, Vec3& normal) {
     if (to_upper < best) { best = to_upper; normal = Vec3::Unit(a); }
   }
   return -best;
+}
+
+// Signed distance from the particle centre to the element surface and the contact normal
+// (unit, from the wall towards the particle centre). The plane, the common case, always
+// inline (the list rebuild tests every particle against every element).
+[[gnu::always_inline]] inline double wall_distance(const WallElement& w, const Vec3& x, Vec3& normal) {
+  if (w.kind == WallElement::Kind::plane) {
+    normal = w.normal;
+    return (x - w.point).dot(w.normal);
+  }
+  return solid_box_distance(w, x, normal);
 }
 
 }  // namespace flail

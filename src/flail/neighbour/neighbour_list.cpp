@@ -96,18 +96,6 @@ Grid make_grid(const ParticleStore& p, double skin) {
 
 }  // namespace
 
-double largest_distance(std::span<const Vec3> now, std::span<const Vec3> then) {
-  const std::size_t n = now.size();
-  double largest_sq = 0.0;
-  if (n < parallel_threshold) {
-    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (now[i] - then[i]).squaredNorm());
-  } else {
-#pragma omp parallel for schedule(static) reduction(max : largest_sq)
-    for (std::size_t i = 0; i < n; ++i) largest_sq = std::max(largest_sq, (now[i] - then[i]).squaredNorm());
-  }
-  return std::sqrt(largest_sq);
-}
-
 namespace {
 // The bounding box and largest squared norm of value(i), i < n, threaded for large sets.
 struct Extent {
@@ -158,8 +146,6 @@ Vec3 box_centre(std::span<const Vec3> values) {
   const Extent e = extent_of(values.size(), [&](std::size_t i) { return values[i]; });
   return 0.5 * (e.lo + e.hi);
 }
-
-double NeighbourSearch::largest_displacement(const ParticleStore& p) const { return largest_distance(p.position, p.position_at_build); }
 
 Displacements NeighbourSearch::displacements(const ParticleStore& p) const {
   return displacement_extent(p.position, p.position_at_build);

@@ -88,8 +88,6 @@ class NeighbourSearch {
   // (Displacements::spread): an unlisted pair may then be within contact range.
   bool needs_rebuild(const ParticleStore& particles) const;
 
-  // Largest distance any particle moved since the last rebuild (m).
-  double largest_displacement(const ParticleStore& particles) const;
   // Both measures of the displacements since the last rebuild, in one pass.
   Displacements displacements(const ParticleStore& particles) const;
 
@@ -116,11 +114,8 @@ inline std::size_t slab_of(std::span<const std::uint32_t> slab_start, Index i) {
   return static_cast<std::size_t>(std::upper_bound(slab_start.begin(), slab_start.end(), i) - slab_start.begin()) - 1;
 }
 
-// Largest |now[i] - then[i]| over i (m), threaded for large sets: the exact displacement
-// test of the mesh near-list (sim/simulation.hpp).
-double largest_distance(std::span<const Vec3> now, std::span<const Vec3> then);
-
-// The displacements d_i = now[i] - then[i] (m): `largest` = max |d_i| (what counts against a
+// The displacements d_i = now[i] - then[i] (m), threaded for large sets (the exact tests of
+// the neighbour list and of the mesh near-list): `largest` = max |d_i| (what counts against a
 // fixed wall), `spread` = half the diagonal of their bounding box, the radius of a ball about
 // the box's centre U holding every d_i, so max |d_i - U| <= spread (what counts between two
 // particles: a pair's distance changed by at most 2 spread). spread <= largest.

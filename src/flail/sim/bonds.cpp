@@ -315,9 +315,7 @@ std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const
       run_slab(s);
       busy[me].value += omp_get_wtime() - start;
     });
-    std::vector<double> seconds;
-    for (const auto& t : busy) seconds.push_back(t.value);
-    update_share_speeds(split, slab_start.first(slabs + 1), cost, seconds, speed);
+    update_share_speeds(split, slab_start.first(slabs + 1), cost, values_of(busy), speed);
   }
   run_bonds(b, p, b.slab_bond_start[slabs], m, dt);  // the far bonds
   std::size_t broken = 0;

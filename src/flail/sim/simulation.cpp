@@ -582,12 +582,8 @@ void Simulation::rebuild_lists() {
   const double skin = search_.settings().skin;
   const std::size_t elements = elements_.size();
   auto near = [&](std::size_t i, std::size_t e) {
-    const WallElement& w = elements_[e];
-    const Vec3& x = particles_.position[i];
-    const double reach = particles_.radius[i] + skin;
-    if (w.kind == WallElement::Kind::plane) return (x - w.point).dot(w.normal) < reach;
     Vec3 normal = Vec3::UnitZ();
-    return wall_distance(w, x, normal) < reach;
+    return wall_distance(elements_[e], particles_.position[i], normal) < particles_.radius[i] + skin;
   };
   constexpr std::size_t mask_bits = 8;
   const bool masked = elements <= mask_bits;
@@ -1001,10 +997,8 @@ void Simulation::compute_forces() {
       busy[me].value += omp_get_wtime() - start;
       slab_contacts_[s] = static_cast<std::uint32_t>(mine.contacts + mine.wall_contacts - before);
     });
-    std::vector<double> seconds;
     for (const auto& t : tallies) total.merge(t.value);
-    for (const auto& b : busy) seconds.push_back(b.value);
-    update_share_speeds(split_, slab_start, slab_cost_, seconds, share_speed_);
+    update_share_speeds(split_, slab_start, slab_cost_, values_of(busy), share_speed_);
   }
   stats_.contacts = total.contacts;
   stats_.wall_contacts = total.wall_contacts;
@@ -1587,7 +1581,7 @@ bool Simulation::mesh_near_valid() {
   }
   if (near.particle_bound + mesh_moved <= skin) return true;
   // The bound (fastest speed times dt, summed) has passed: the true largest move decides.
-  near.particle_bound = largest_distance(particles_.position, near.position_at_build);
+  near.particle_bound = displacement_extent(particles_.position, near.position_at_build).largest;
   return near.particle_bound + mesh_moved <= skin;
 }
 
