@@ -6,8 +6,6 @@
 #   bash bench/run_bench.sh                 # N = 10000 and 100000, 4 repeats
 #   SIZES="10000" STEPS=2000 bash bench/run_bench.sh
 set -Eeuo pipefail
-# Say where and why the script stops, should any command fail (a silent stop was seen twice).
-trap 'echo "$0: stopped at line $LINENO: \"$BASH_COMMAND\" failed (exit $?)" >&2' ERR
 cd "$(dirname "$0")/.."
 SIZES=${SIZES:-"10000 100000"}
 STEPS=${STEPS:-1000}
@@ -17,14 +15,8 @@ cmake --preset release >/dev/null
 cmake --build --preset release --target flail_bench >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Run copies, as an installed binary is, and a new copy for every timed run: on this VM a
-# binary fresh from the linker ran 20-25 % slower on 2 threads than a byte-identical copy,
-# and two copies of one binary differed by up to 20 % on 2 threads, steadily over minutes
-# (where the file's pages land; bench/README.md, eighth round). A copy per run samples that
-# instead of fixing one draw for the whole pass. The peer runs from its Debian package.
-cp ./build/release/flail_bench "$work/flail_bench"
-bench="$work/flail_bench"
-fresh_copy() { rm -f "$work/flail_bench.run"; cp "$bench" "$work/flail_bench.run"; echo "$work/flail_bench.run"; }
+source bench/common.sh
+use_copy_of ./build/release/flail_bench
 
 liggghts_input() {  # nx ny nz spacing radius dt lx ly lz floor_z steps
   local nx=$1 ny=$2 nz=$3 a=$4 r=$5 dt=$6 lx=$7 ly=$8 lz=$9 fz=${10} steps=${11}
@@ -63,10 +55,6 @@ run $steps
 EOT
 }
 
-# Statistics of a list of numbers: best (largest), median.
-best_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | tail -1; }
-median_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{v[NR] = $1} END{printf "%.4g\n", (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
-
 run_flail() {  # particles threads -> appends to runs[flail$t]
   local out p
   out=$("$(fresh_copy)" --particles "$1" --steps "$STEPS" --threads "$2") || {
@@ -77,25 +65,12 @@ run_flail() {  # particles threads -> appends to runs[flail$t]
   mem[flail$2]=$(sed -E 's/.*peak_rss_bytes_per_particle ([^ ]+).*/\1/' <<<"$out")
 }
 run_liggghts() {  # ranks -> appends to runs[lig$np]
-  local np=$1 loop p rss
-  rm -f "$work"/rss.*
-  (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
-     sh -c 'exec /usr/bin/time -f "rss_kb %M" -o "rss.$OMPI_COMM_WORLD_RANK" liggghts -in in.settle -log "log.$0" -echo none' "$np" \
-     > out.$np 2> err.$np) || {
-    echo "LIGGGHTS failed on $np ranks:"; tail -20 "$work/out.$np" "$work/err.$np"; exit 1; }
-  loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}') || true
-  if [[ -z "$loop" ]]; then
-    echo "no loop time in the peer's log on $np rank(s):"; tail -20 "$work/log.$np" "$work/out.$np" "$work/err.$np"; exit 1
-  fi
-  p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$loop}")
+  local np=$1 p
+  run_peer LIGGGHTS "$np" liggghts -in in.settle -log "log.$np" -echo none
+  p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$peer_loop}")
   runs[lig$np]+="$p "
   last[lig$np]=$p
-  # One file per rank (the ranks' /usr/bin/time lines used to interleave in one stderr).
-  rss=$(cat "$work"/rss.* 2>/dev/null | awk '/^rss_kb/ {s += $2; k++} END{if (k) print s}') || true
-  if [[ -z "$rss" || "$rss" == 0 ]]; then
-    echo "no peak memory from /usr/bin/time on $np rank(s):"; tail -5 "$work"/rss.* "$work/err.$np"; exit 1
-  fi
-  mem[lig$np]=$(awk "BEGIN{printf \"%.0f\", $rss*1024/$natoms}")
+  mem[lig$np]=$(awk "BEGIN{printf \"%.0f\", $peer_rss_kb*1024/$natoms}")
 }
 
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -120,7 +95,7 @@ for n in $SIZES; do
     fb=$(best_of "${runs[flail$t]}"); fm=$(median_of "${runs[flail$t]}")
     lb=$(best_of "${runs[lig$t]}"); lm=$(median_of "${runs[lig$t]}")
     rb=$(awk "BEGIN{printf \"%.2f\", $fb/$lb}"); rm=$(awk "BEGIN{printf \"%.2f\", $fm/$lm}")
-    pr=$(tr ' ' '\n' <<<"${paired[$t]}" | grep . | sort -g | awk 'NR == 1 {lo = $1} {hi = $1} END{printf "%.2f-%.2f", lo, hi}')
+    pr=$(range_of "${paired[$t]}")
     printf "%-8s %-20s %13s %13s %11s %11s %16s %16s\n" "$natoms" "flail $t thread(s)" "$fb" "$fm" "${rb}x" "${rm}x" "$pr" "${mem[flail$t]}"
     printf "%-8s %-20s %13s %13s %11s %11s %16s %16s\n" "$natoms" "LIGGGHTS $t rank(s)" "$lb" "$lm" "1.00x" "1.00x" "" "${mem[lig$t]}"
   done

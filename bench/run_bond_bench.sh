@@ -10,8 +10,6 @@
 #   FIBRES=250 STEPS=2000 REPEATS=5 bash bench/run_bond_bench.sh
 #   THREADS="1" bash bench/run_bond_bench.sh          # 1 thread / 1 rank only
 set -Eeuo pipefail
-# Say where and why the script stops, should any command fail (a silent stop was seen twice).
-trap 'echo "$0: stopped at line $LINENO: \"$BASH_COMMAND\" failed (exit $?)" >&2' ERR
 cd "$(dirname "$0")/.."
 FIBRES=${FIBRES:-1000}
 PER_FIBRE=${PER_FIBRE:-20}
@@ -24,14 +22,8 @@ cmake --preset release >/dev/null
 cmake --build --preset release --target flail_bond_bench -j "$BUILD_JOBS" >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Run copies, as an installed binary is, and a new copy for every timed run: on this VM a
-# binary fresh from the linker ran 20-25 % slower on 2 threads than a byte-identical copy,
-# and two copies of one binary differed by up to 20 % on 2 threads, steadily over minutes
-# (where the file's pages land; bench/README.md, eighth round). A copy per run samples that
-# instead of fixing one draw for the whole pass. The peer runs from its Debian package.
-cp ./build/release/flail_bond_bench "$work/flail_bond_bench"
-bench="$work/flail_bond_bench"
-fresh_copy() { rm -f "$work/flail_bond_bench.run"; cp "$bench" "$work/flail_bond_bench.run"; echo "$work/flail_bond_bench.run"; }
+source bench/common.sh
+use_copy_of ./build/release/flail_bond_bench
 
 args=(--fibres "$FIBRES" --spheres-per-fibre "$PER_FIBRE")
 echo "problem: $($bench "${args[@]}" --print-problem)"
@@ -59,34 +51,17 @@ run_flail() {  # threads
 }
 
 run_lammps() {  # ranks
-  local np=$1 key=lammps$1 loop p rss rows
-  rm -f "$work"/rss.*
-  (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
-     sh -c 'exec /usr/bin/time -f "rss_kb %M" -o "rss.$OMPI_COMM_WORLD_RANK" lmp -in in.fibres -var steps "$1" -log "log.$0" -echo none -screen none' "$np" "$STEPS" \
-     > "out.$np" 2> "err.$np") || {
-    echo "LAMMPS failed on $np ranks:"; tail -20 "$work/log.$np" "$work/out.$np" "$work/err.$np"; exit 1; }
-  loop=$(grep -E "^Loop time of" "$work/log.$np" | tail -1 | awk '{print $4}') || true
-  if [[ -z "$loop" ]]; then
-    echo "no loop time in the peer's log on $np rank(s):"; tail -20 "$work/log.$np" "$work/out.$np" "$work/err.$np"; exit 1
-  fi
-  p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$loop}")
+  local np=$1 key=lammps$1 p rows
+  run_peer LAMMPS "$np" lmp -in in.fibres -var steps "$STEPS" -log "log.$np" -echo none -screen none
+  p=$(awk "BEGIN{printf \"%.4g\", $natoms*$STEPS/$peer_loop}")
   runs[$key]+="$p "
   last[$key]=$p
-  # One file per rank (the ranks' /usr/bin/time lines used to interleave in one stderr).
-  rss=$(cat "$work"/rss.* 2>/dev/null | awk '/^rss_kb/ {s += $2; k++} END{if (k) print s}') || true
-  if [[ -z "$rss" || "$rss" == 0 ]]; then
-    echo "no peak memory from /usr/bin/time on $np rank(s):"; tail -5 "$work"/rss.* "$work/err.$np"; exit 1
-  fi
-  mem[$key]=$(awk "BEGIN{printf \"%.0f\", $rss*1024/$natoms}")
+  mem[$key]=$(awk "BEGIN{printf \"%.0f\", $peer_rss_kb*1024/$natoms}")
   # Thermo rows of the timed run (the second): the first is its start, the last its end.
   rows=$(awk '/^ *Step +Atoms/ {n++; on = 1; next} /^Loop time/ {on = 0} on && n == 2 && NF == 9 && $1 ~ /^[0-9]+$/' "$work/log.$np")
   state_start[$key]=$(lammps_state "$radius" "$(head -1 <<<"$rows")")
   state_end[$key]=$(lammps_state "$radius" "$(tail -1 <<<"$rows")")
 }
-
-# Statistics of a list of numbers: best (largest), median.
-best_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | tail -1; }
-median_of() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{v[NR] = $1} END{printf "%.4g\n", (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
 declare -A runs last mem state_start state_end paired
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -113,7 +88,7 @@ for t in $THREADS; do
     if [[ $code == flail ]]; then
       lb=$(best_of "${runs[lammps$t]}"); lm=$(median_of "${runs[lammps$t]}")
       rb=$(awk "BEGIN{printf \"%.2fx\", $b/$lb}"); rm=$(awk "BEGIN{printf \"%.2fx\", $m/$lm}")
-      pr=$(tr ' ' '\n' <<<"${paired[$t]}" | grep . | sort -g | awk 'NR == 1 {lo = $1} {hi = $1} END{printf "%.2f-%.2f", lo, hi}')
+      pr=$(range_of "${paired[$t]}")
       name="flail $t thread(s)"
     else
       rb=1.00x; rm=1.00x; pr=""; name="LAMMPS $t rank(s)"
