@@ -22,7 +22,7 @@ flail_test(thresh_tests thresh/test_threshing.cpp)
 add_dependencies(thresh_tests flail)
 
 add_subdirectory(doe)
-foreach(dir geometry bond plant calib)
+foreach(dir geometry bond plant calib regression)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
