@@ -136,14 +136,46 @@ MassProperties multi_sphere_mass_properties(std::span<const MemberSphere> sphere
   Octree tree{local, 0, {}, {}};
   while ((1 << tree.max_depth) * 2 < resolution) ++tree.max_depth;
   tree.near.resize(static_cast<std::size_t>(tree.max_depth) + 1);
-  std::vector<std::uint32_t> all(local.size());
-  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<std::uint32_t>(k);
   const Eigen::Vector3i cells = ((hi - lo) / base).array().ceil().cast<int>().max(1);
   const Vec3 origin = 0.5 * (lo + hi) - 0.5 * base * cells.cast<double>();
+  // Each base cell tests only the spheres that can reach it: a sphere is listed in every
+  // base cell whose centre lies in its box grown by the cell's half diagonal, in sphere
+  // order. visit() keeps, of any list, the spheres within the half diagonal in their order,
+  // and a sphere farther away can neither contain the cell, nor touch it, nor be the nearest
+  // surface of a cell that something touches: the sums are bitwise those of testing every
+  // sphere in every base cell (which cost most of the time for shells of many small spheres).
+  const double reach = 0.5 * std::sqrt(3.0) * base;
+  const auto cell_count = static_cast<std::size_t>(cells.x()) * static_cast<std::size_t>(cells.y()) * static_cast<std::size_t>(cells.z());
+  auto cell_of = [&](int x, int y, int z) {
+    return (static_cast<std::size_t>(x) * static_cast<std::size_t>(cells.y()) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(cells.z()) +
+           static_cast<std::size_t>(z);
+  };
+  std::vector<std::uint32_t> count(cell_count + 1, 0);
+  auto for_cells_of = [&](const MemberSphere& sph, auto&& visit_cell) {
+    const Vec3 a = (sph.centre - Vec3::Constant(sph.radius + reach) - origin) / base - Vec3::Constant(0.5);
+    const Vec3 b = (sph.centre + Vec3::Constant(sph.radius + reach) - origin) / base - Vec3::Constant(0.5);
+    const Eigen::Vector3i from = a.array().ceil().cast<int>().max(0);
+    const Eigen::Vector3i to = b.array().floor().cast<int>().min(cells.array() - 1);
+    for (int x = from.x(); x <= to.x(); ++x)
+      for (int y = from.y(); y <= to.y(); ++y)
+        for (int z = from.z(); z <= to.z(); ++z) visit_cell(cell_of(x, y, z));
+  };
+  for (const auto& sph : local) for_cells_of(sph, [&](std::size_t c) { ++count[c + 1]; });
+  for (std::size_t c = 0; c < cell_count; ++c) count[c + 1] += count[c];
+  std::vector<std::uint32_t> listed(count[cell_count]);
+  {
+    std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
+    for (std::size_t k = 0; k < local.size(); ++k)
+      for_cells_of(local[k], [&](std::size_t c) { listed[fill[c]++] = static_cast<std::uint32_t>(k); });
+  }
+  std::vector<std::uint32_t> candidates;
   for (int x = 0; x < cells.x(); ++x) {
     for (int y = 0; y < cells.y(); ++y) {
       for (int z = 0; z < cells.z(); ++z) {
-        tree.visit(origin + base * Vec3(x + 0.5, y + 0.5, z + 0.5), base, 0, all);
+        const std::size_t c = cell_of(x, y, z);
+        if (count[c] == count[c + 1]) continue;  // nothing reaches it: an empty cell
+        candidates.assign(listed.begin() + count[c], listed.begin() + count[c + 1]);
+        tree.visit(origin + base * Vec3(x + 0.5, y + 0.5, z + 0.5), base, 0, candidates);
       }
     }
   }
