@@ -77,6 +77,8 @@ struct Case {
   std::uint64_t steps;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 const Case cases[] = {
     {"settling", "tests/regression/scenarios/settling.yaml", 600},
     {"bonded_beam", "tests/regression/scenarios/bonded-beam.yaml", 3000},

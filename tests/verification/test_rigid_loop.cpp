@@ -72,7 +72,9 @@ TEST(RigidBodyLoop, VerticalGrainReboundsWithItsRestitution) {
   EXPECT_LT(sim.rigid_bodies()[0].state.angular_momentum.norm(), 1e-15);
 }
 
-TEST(RigidBodyLoop, TiltedRodStrikingWithOneEndReboundsThereWithItsRestitution) {
+class MemberDampingModes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MemberDampingModes, TiltedRodStrikingWithOneEndReboundsThereWithItsRestitution) {
   // Three touching spheres on a line tilted 30 degrees from the plate, falling at 1 m/s
   // without gravity or friction: the lowest sphere strikes and the rod starts to turn. The
   // contact point opposes the mass m_eff = 1 / (1/M + (r x n)^2 / I), here about half the
@@ -89,7 +91,7 @@ TEST(RigidBodyLoop, TiltedRodStrikingWithOneEndReboundsThereWithItsRestitution) 
                            c.x(), c.y(), c.z(), r);
   }
   std::string yaml = drop_yaml(spheres, e, 0.02);
-  yaml += "gravity_m_s2: [0, 0, 0]\n";
+  yaml += fmt::format("gravity_m_s2: [0, 0, 0]\ncontact: {{member_damping: {}}}\n", GetParam());
   Simulation sim(test::scenario_from(yaml));
   ASSERT_EQ(sim.rigid_bodies().size(), 1u);
   const RigidBody& body = sim.rigid_bodies()[0];
@@ -113,8 +115,66 @@ TEST(RigidBodyLoop, TiltedRodStrikingWithOneEndReboundsThereWithItsRestitution) 
   ASSERT_TRUE(touched);
   ASSERT_LT(before, 0.0);
   const double restitution = -after / before;
-  std::printf("tilted rod: contact-point restitution %.4f (input %.2f)\n", restitution, e);
+  std::printf("tilted rod (%s): contact-point restitution %.4f (input %.2f)\n", GetParam(), restitution, e);
   EXPECT_NEAR(restitution / e, 1.0, 0.02);
+}
+
+// One contact carries the body: the shared model's share is 1 and it damps as contact_point.
+INSTANTIATE_TEST_SUITE_P(SingleContact, MemberDampingModes, ::testing::Values("contact_point", "shared"));
+
+namespace {
+
+// A flat 4 x 4 layer of touching spheres (one rigid body) falls flat from `height` (lowest
+// point above the plate) without spin: all 16 members strike at once. Returns the rise of
+// the body's centre after the impact over the fall height.
+double flat_layer_rebound(const char* damping, double e, double height) {
+  const double r = 1e-3;
+  std::string spheres;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      spheres += fmt::format("{}{{position_m: [{}, {}, {}], radius_m: {}, body: 0}}", i + j ? ", " : "", 2 * r * i, 2 * r * j, r + height, r);
+  std::string yaml = drop_yaml(spheres, e, 0.05);
+  yaml += fmt::format("contact: {{member_damping: {}}}\n", damping);
+  Simulation sim(test::scenario_from(yaml));
+  // Highest centre after the first impact, until the body lands again (or rests: an
+  // over-damped layer never leaves the plate).
+  bool touched = false, flying = false;
+  double top = 0.0;
+  for (int s = 0; s < 400000; ++s) {
+    sim.step();
+    const double z = sim.rigid_bodies()[0].state.position.z();
+    const bool contact = sim.statistics().wall_contacts > 0;
+    if (contact && flying) break;
+    if (contact) touched = true;
+    if (touched && !contact) flying = true;
+    if (touched) top = std::max(top, z);
+  }
+  return (top - r) / height;
+}
+
+}  // namespace
+
+TEST(RigidBodyLoop, FlatLayerLandingOnSixteenSpheresReboundsWithItsRestitutionWhenTheContactsShareTheBody) {
+  // Sixteen equal contacts in parallel carry the body: together a stiffness 16 S on the mass
+  // M. Damping each with the body's mass (body) or the mass at its contact point (about M
+  // here: the levers are small) gives each contact the damping of one that carries M alone,
+  // sqrt(16) = 4 times what the sixteen need together, so the layer keeps far less than e^2
+  // of its height. The shared model gives contact k the mass M S_k / sum S: the sum of the
+  // dampings is that of one contact of stiffness 16 S on M, and the layer rebounds to
+  // e^2 H like a sphere, up to the levers' rotational compliance that the shared model keeps
+  // per contact (measured 5.5 % high at e = 0.4, 3.1 % at 0.6; tolerance 7 %, i.e. the
+  // restitution within 3.5 %).
+  for (const double e : {0.4, 0.6}) {
+    const double height = 0.01;
+    const double shared = flat_layer_rebound("shared", e, height);
+    const double body = flat_layer_rebound("body", e, height);
+    const double point = flat_layer_rebound("contact_point", e, height);
+    std::printf("flat layer, e = %.1f: rebound / (e^2 H) shared %.4f, body %.4f, contact_point %.4f\n", e, shared / (e * e),
+                body / (e * e), point / (e * e));
+    EXPECT_NEAR(shared / (e * e), 1.0, 0.07);
+    EXPECT_LT(body / (e * e), 0.6);
+    EXPECT_LT(point / (e * e), 0.6);
+  }
 }
 
 TEST(RigidBodyLoop, CollidingBodiesConserveMomentum) {

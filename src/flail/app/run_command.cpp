@@ -352,7 +352,9 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
                  spec.name, std::string(spec.name.size() < 11 ? 11 - spec.name.size() : 0, ' '), st.planned, spec.part,
                  spec.resolved.spheres.size(), spec.resolved.bonds.size(), 1e3 * spec.resolved.mass, spec.start, spec.end, st.placed);
     }
-    fmt::print("  Rayleigh time step   {:.4g} s\n", sim.rayleigh_time_step());
+    fmt::print("  Rayleigh time step   {:.4g} s", sim.rayleigh_time_step());
+    if (sim.rayleigh_limit() != sim.rayleigh_time_step()) fmt::print(" (rigid members with their bodies' mass: {:.4g} s, the largest step accepted)", sim.rayleigh_limit());
+    fmt::print("\n");
     fmt::print("  time step            {:.4g} s ({:.1f} % of Rayleigh)\n", dt, 100.0 * dt / sim.rayleigh_time_step());
     if (sim.uses_bonds()) {
       fmt::print("  bond time step       {:.4g} s ({}; time step {:.1f} % of it)\n", sim.bond_time_step(),
@@ -448,6 +450,7 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   summary["steps"] = sim.step_count();
   summary["time_step_s"] = dt;
   summary["rayleigh_time_step_s"] = sim.rayleigh_time_step();
+  summary["rayleigh_limit_s"] = sim.rayleigh_limit();
   summary["simulated_time_s"] = sim.time();
   summary["wall_time_s"] = wall;
   summary["threads"] = threads;

@@ -79,7 +79,10 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     BounceSettings& b = r.bounce;
     b.drop_height = m.number("drop_height_mm", b.drop_height * 1e3, Range::positive()) * 1e-3;
     b.plate_material = m.text("plate_material", b.plate_material);
-    b.random_orientation = m.boolean("random_orientation", b.random_orientation);
+    if (m.has("random_orientation") && m.has("orientation")) m.fail("random_orientation", "give orientation or random_orientation, not both");
+    if (m.has("random_orientation")) b.orientation = m.boolean("random_orientation", true) ? "random" : "aligned";  // the older key
+    b.orientation = m.choice("orientation", b.orientation, {"random", "aligned", "flat", "upright"});
+    b.drop_reference = m.choice("drop_reference", b.drop_reference, {"lowest_point", "centre_of_mass"});
     b.max_time = m.number("max_time_s", b.max_time, Range::non_negative());
   } else if (r.rig == "incline") {
     InclineSettings& in = r.incline;
@@ -259,11 +262,14 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   const YamlMap contact = top.map("contact");
   r.physics.rolling_model = contact.choice("rolling_model", "standard", {"standard", "type_c"}) == "type_c" ? contact::RollingModel::type_c
                                                                                                           : contact::RollingModel::standard;
+  r.physics.member_damping = member_damping_from(contact.choice("member_damping", "contact_point", {"contact_point", "body", "shared"}));
   contact.reject_unknown_keys();
   r.physics.gravity = top.vector3("gravity_m_s2", r.physics.gravity);
   for (const YamlMap& m : top.list_of_maps("materials")) {
-    Material mat{m.text("name"), m.number("density_kg_m3", Range::positive()), m.number("poisson_ratio", Range::open(-1, 0.5)),
-                 m.number("shear_modulus_pa", Range::positive())};
+    // density_kg_m3 may be left out for a material of the specimen (a plant part): the stiffness
+    // is then the campaign's and the density the specimen's, which keeps the part's mass.
+    Material mat{m.text("name"), m.has("density_kg_m3") ? m.number("density_kg_m3", Range::positive()) : 0.0,
+                 m.number("poisson_ratio", Range::open(-1, 0.5)), m.number("shear_modulus_pa", Range::positive())};
     for (const auto& o : r.physics.materials)
       if (o.name == mat.name) m.fail("name", fmt::format("material '{}' is defined twice", mat.name));
     m.reject_unknown_keys();

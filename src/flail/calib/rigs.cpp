@@ -32,6 +32,7 @@ Scenario base_scenario(const RigSpec& spec, std::uint64_t seed, const std::strin
   s.time_step = spec.physics.time_step;
   s.rayleigh_fraction = spec.physics.rayleigh_fraction;
   s.rolling_model = spec.physics.rolling_model;
+  s.member_damping = spec.physics.member_damping;
   s.gravity = spec.physics.gravity;
   s.materials = spec.physics.materials;
   s.interactions = spec.physics.interactions;
@@ -49,6 +50,9 @@ void ensure_steel(Scenario& s, const std::string& name) {
 // Place specimens; a single-sphere specimen is a plain sphere (no rigid body).
 void place(const Specimen& sp, const std::vector<Eigen::Isometry3d>& poses, Scenario& s) {
   add_specimens(sp, poses, s);
+  for (const Material& m : s.materials)
+    if (!(m.density > 0.0))
+      throw InputError(fmt::format("campaign: materials '{}': density_kg_m3 is missing; only a material of the specimen (a plant part) may leave it out", m.name));
   if (sp.spheres.size() == 1)
     for (auto& x : s.groups.back().spheres) x.body = -1;
   // One specimen never touches itself (members of a rigid body do not interact), but the
@@ -103,12 +107,30 @@ Eigen::Isometry3d pose_of(const Eigen::Matrix3d& rotation, const Vec3& translati
 
 // --- bounce -------------------------------------------------------------------------
 
+Eigen::Matrix3d bounce_orientation(const std::string& orientation, const Specimen& sp, std::uint64_t seed) {
+  if (orientation == "random") return random_rotation(seed);
+  if (orientation == "aligned") return Eigen::Matrix3d::Identity();
+  if (orientation == "upright") return Eigen::AngleAxisd(0.5 * pi, Vec3::UnitY()).toRotationMatrix();  // x -> -z
+  if (orientation == "flat") {
+    // Long axis x stays horizontal; the thinner of the y and z extents goes vertical.
+    const Vec3 e = sp.half_extent(Eigen::Matrix3d::Identity());
+    return e.y() < e.z() ? Eigen::AngleAxisd(0.5 * pi, Vec3::UnitX()).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  }
+  throw InputError(fmt::format("bounce: orientation '{}' is not random, aligned, flat or upright", orientation));
+}
+
 Scenario bounce_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp) {
   const BounceSettings& b = spec.bounce;
   if (!(b.drop_height > 0.0)) throw InputError("bounce: drop height must be > 0");
   Scenario s = base_scenario(spec, seed, "bounce");
-  const Eigen::Matrix3d r = b.random_orientation ? random_rotation(seed) : Eigen::Matrix3d::Identity();
-  place(sp, {pose_of(r, Vec3(0, 0, b.drop_height - sp.lowest_point(r)))}, s);
+  const Eigen::Matrix3d r = bounce_orientation(b.orientation, sp, seed);
+  // The specimen origin is its centre of mass (plant parts are recentred on their volume
+  // centroid; spheres, blocks and cylinders are symmetric).
+  if (b.drop_reference != "lowest_point" && b.drop_reference != "centre_of_mass")
+    throw InputError(fmt::format("bounce: drop_reference '{}' is not lowest_point or centre_of_mass", b.drop_reference));
+  const double z = b.drop_reference == "lowest_point" ? b.drop_height - sp.lowest_point(r) : b.drop_height;
+  if (z + sp.lowest_point(r) <= 0.0) throw InputError("bounce: the specimen would start in the plate (raise drop_height_mm)");
+  place(sp, {pose_of(r, Vec3(0, 0, z))}, s);
   ensure_steel(s, b.plate_material);
   WallSpec plate;
   plate.name = "plate";
@@ -326,7 +348,7 @@ std::uint64_t steps_for(const Simulation& sim, double duration) {
 Material q235_steel() { return Material{"steel", 7850.0, 0.3, 7.9e10}; }
 
 std::vector<std::string> rig_outputs(const std::string& rig) {
-  if (rig == "bounce") return {"bounce_height_mm", "com_rebound_mm"};
+  if (rig == "bounce") return {"bounce_height_mm", "com_rebound_mm", "com_height_mm"};
   if (rig == "incline") return {"critical_angle_deg"};
   if (rig == "accumulation") return {"repose_angle_deg", "left_angle_deg", "right_angle_deg", "surface_fit_angle_deg", "pile_height_mm"};
   if (rig == "threshing")
@@ -367,6 +389,7 @@ BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* tr
     // the camera records.
     max_gap = std::max(max_gap, gap);
     max_com = std::max(max_com, com.z());
+    out.centre_of_mass_height = std::max(out.centre_of_mass_height, com.z());
     if (v.z() > 0.0) rising = true;
     if (rising && v.z() < 0.0) apex = true;
     if (apex && gap <= 0.0) out.returned = true;
@@ -528,7 +551,9 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
   RigOutcome out;
   if (spec.rig == "bounce") {
     const BounceResult b = run_bounce(spec, seed, &out.trace_csv, &out.scenario_yaml, folder);
-    out.values = {{"bounce_height_mm", b.lowest_point_rebound * 1e3}, {"com_rebound_mm", b.centre_of_mass_rebound * 1e3}};
+    out.values = {{"bounce_height_mm", b.lowest_point_rebound * 1e3},
+                  {"com_rebound_mm", b.centre_of_mass_rebound * 1e3},
+                  {"com_height_mm", b.centre_of_mass_height * 1e3}};
     if (!b.returned) out.note = "the specimen had not come back to the plate after its first rebound when the run ended";
   } else if (spec.rig == "incline") {
     const InclineResult r = run_incline(spec, seed, &out.trace_csv, &out.scenario_yaml, folder);

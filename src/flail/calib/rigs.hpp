@@ -27,6 +27,7 @@ struct RigPhysics {
   double rayleigh_fraction = 0.1;             // dt = fraction x Rayleigh time
   double time_step = 0.0;                     // s; > 0 overrides rayleigh_fraction
   contact::RollingModel rolling_model = contact::RollingModel::standard;
+  MemberDamping member_damping = MemberDamping::contact_point;
   Vec3 gravity = Vec3(0, 0, -9.81);
   // Threshing: bond type name -> its critical normal and shear stress (Pa), set together.
   std::vector<std::pair<std::string, double>> bond_strengths;
@@ -36,9 +37,13 @@ struct RigPhysics {
 Material q235_steel();
 
 struct BounceSettings {
-  double drop_height = 0.100;        // m, lowest point above the plate at release (study: 100 mm)
+  double drop_height = 0.100;        // m, height of `drop_reference` above the plate at release (study: 100 mm)
+  std::string drop_reference = "lowest_point";  // lowest_point | centre_of_mass
   std::string plate_material = "steel";
-  bool random_orientation = true;    // a uniformly random orientation per repeat (seeded)
+  // Orientation at release: random (uniformly random per repeat, seeded), aligned (the
+  // specimen frame: long axis x, as cut), flat (long axis horizontal, its thinnest extent
+  // vertical: how it rests on the plate), upright (long axis vertical).
+  std::string orientation = "random";
   double max_time = 0.0;             // s; 0 = 4 x the free-fall time
 };
 
@@ -126,6 +131,7 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
 struct BounceResult {
   double lowest_point_rebound = 0.0;  // m: largest gap of the lowest point above the plate after the first contact
   double centre_of_mass_rebound = 0.0;// m: rise of the centre of mass above its height at the first contact
+  double centre_of_mass_height = 0.0; // m: largest height of the centre of mass above the plate after the first contact
   double first_contact_time = 0.0;    // s
   bool returned = false;              // came back to the plate after the apex of a rebound
 };

@@ -89,8 +89,9 @@ Specimen make_specimen(const SpecimenSpec& spec) {
 void add_specimens(const Specimen& specimen, const std::vector<Eigen::Isometry3d>& poses, Scenario& scenario,
                    const std::string& group) {
   for (const auto& m : specimen.materials) {
-    const bool known = std::any_of(scenario.materials.begin(), scenario.materials.end(), [&](const Material& x) { return x.name == m.name; });
-    if (!known) scenario.materials.push_back(m);
+    const auto known = std::find_if(scenario.materials.begin(), scenario.materials.end(), [&](const Material& x) { return x.name == m.name; });
+    if (known == scenario.materials.end()) scenario.materials.push_back(m);
+    else if (known->density == 0.0) known->density = m.density;  // stiffness given, the specimen's density kept (its mass)
   }
   for (const auto& i : specimen.interactions) {
     const bool known = std::any_of(scenario.interactions.begin(), scenario.interactions.end(), [&](const InteractionSpec& x) {

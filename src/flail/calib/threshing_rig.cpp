@@ -68,8 +68,15 @@ Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed) {
   if (regenerate) thresh::regenerate_threshing(s, t.scenario);
   for (const Material& m : spec.physics.materials) {
     auto it = std::find_if(s.materials.begin(), s.materials.end(), [&](const Material& x) { return x.name == m.name; });
-    if (it == s.materials.end()) s.materials.push_back(m);
-    else *it = m;
+    if (it == s.materials.end()) {
+      if (!(m.density > 0.0))
+        throw InputError(fmt::format("campaign: materials '{}': density_kg_m3 is missing and the scenario has no such material to take it from", m.name));
+      s.materials.push_back(m);
+    } else {
+      const double density = it->density;
+      *it = m;
+      if (!(m.density > 0.0)) it->density = density;  // stiffness from the campaign, density (the organ's mass) kept
+    }
   }
   for (const InteractionSpec& i : spec.physics.interactions) {
     auto it = std::find_if(s.interactions.begin(), s.interactions.end(), [&](const InteractionSpec& x) { return same_pair(x, i.material_a, i.material_b); });

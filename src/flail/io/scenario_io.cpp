@@ -611,6 +611,7 @@ Scenario read(const YamlMap& root) {
   const std::string rolling = contact.choice("rolling_model", "standard", {"standard", "type_c"});
   s.rolling_model = rolling == "standard" ? contact::RollingModel::standard : contact::RollingModel::type_c;
   s.rolling_damping_ratio = contact.number("rolling_damping_ratio", 0.3, Range::non_negative());
+  s.member_damping = member_damping_from(contact.choice("member_damping", "contact_point", {"contact_point", "body", "shared"}));
   contact.reject_unknown_keys();
 
   const YamlMap neighbour = root.map("neighbour");
@@ -829,7 +830,8 @@ std::string write_scenario(const Scenario& s) {
   e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap
     << YAML::Key << "rolling_model" << YAML::Value
     << (s.rolling_model == contact::RollingModel::standard ? "standard" : "type_c")
-    << YAML::Key << "rolling_damping_ratio" << YAML::Value << s.rolling_damping_ratio << YAML::EndMap;
+    << YAML::Key << "rolling_damping_ratio" << YAML::Value << s.rolling_damping_ratio
+    << YAML::Key << "member_damping" << YAML::Value << member_damping_name(s.member_damping) << YAML::EndMap;
   e << YAML::Key << "neighbour" << YAML::Value << YAML::BeginMap
     << YAML::Key << "skin_m" << YAML::Value << s.skin << YAML::Key << "prune_fraction" << YAML::Value << s.prune_fraction
     << YAML::EndMap;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <fmt/format.h>
@@ -121,6 +122,17 @@ RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& p,
     p.angular_velocity[i] = angular_velocity;
   }
   return b;
+}
+
+double member_least_mass(const RigidBody& b, std::size_t k) {
+  const Vec3& r = b.member_offsets[k];  // principal frame: I is diagonal there
+  Eigen::Matrix3d skew;
+  skew << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
+  // (r x n)^T I^-1 (r x n) = n^T [r]x^T I^-1 [r]x n: its largest value over unit n is the
+  // largest eigenvalue of that symmetric matrix.
+  const Eigen::Matrix3d a = skew.transpose() * b.principal_moments.cwiseInverse().asDiagonal() * skew;
+  const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(a, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  return 1.0 / (1.0 / b.mass + std::max(0.0, largest));
 }
 
 void advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>& index_by_id, double span, double dt,

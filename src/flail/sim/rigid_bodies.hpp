@@ -68,6 +68,12 @@ RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::ve
 RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& particles, double density, const Vec3& velocity,
                           const Vec3& angular_velocity, std::int32_t index, RigidShapeCache& cache);
 
+// The least mass member k of the body opposes to a contact through its centre, over every
+// direction n: 1 / (1/M + max_n (r x n)^T I^-1 (r x n)), r its offset from the centre of
+// mass. A contact on that member moves at most as fast as one on a free sphere of this mass,
+// so the member's Rayleigh time step is taken with it (Simulation's time step).
+double member_least_mass(const RigidBody& body, std::size_t k);
+
 // Sums the members' loads, kicks the body over `span` (dt, or dt/2 on the first step),
 // rotates and drifts it over dt, and places the members with the body's velocity field;
 // clears the members' forces. index_by_id maps ids to store indices.

@@ -15,6 +15,10 @@
 
 namespace flail {
 
+enum class MemberDamping { contact_point, body, shared };
+const char* member_damping_name(MemberDamping m);
+MemberDamping member_damping_from(const std::string& name);  // one of the names; InputError otherwise
+
 namespace geometry {
 class TriangleMesh;
 }
@@ -262,6 +266,13 @@ struct Scenario {
   std::vector<InteractionSpec> interactions;
   contact::RollingModel rolling_model = contact::RollingModel::standard;
   double rolling_damping_ratio = 0.3;  // type C viscous damping ratio eta_r
+  // The mass m* that damps a contact of a rigid body's member sphere (docs/rigid-contacts.md):
+  // contact_point: the mass the body opposes at the contact point, 1/M + (r x n)^T I^-1 (r x n);
+  // body: the body's mass M (LIGGGHTS' multisphere, EDEM's multi-sphere particles);
+  // shared: contact_point times the contact's share S / (n^T K n) of the body's normal
+  // stiffness K = sum S_k n_k n_k^T over its contacts at the last pass, so that k member
+  // contacts that carry the body together (a flat landing) damp it as one contact would.
+  MemberDamping member_damping = MemberDamping::contact_point;
 
   double skin = 0.0;                   // m; 0 = 0.2 x the largest radius
   // Contact passes between full ones test only the candidate pairs whose gap was below this

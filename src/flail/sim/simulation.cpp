@@ -189,22 +189,51 @@ Simulation::Simulation(Scenario scenario)
     planned_ids += st.planned * spec.resolved.spheres.size();
   }
 
+  // Rayleigh time steps. rayleigh_: of every sphere with its own density, the scale of
+  // time.rayleigh_fraction (as EDEM's). rayleigh_limit_: the same, but a member of a rigid body
+  // with the density that gives its sphere the least mass its body opposes to a contact on it
+  // (member_least_mass: a contact on a member moves the body, not the sphere alone); a time
+  // step above it is refused. For free spheres the two agree.
   double largest = 0.0;
-  rayleigh_ = std::numeric_limits<double>::max();
+  rayleigh_ = rayleigh_limit_ = std::numeric_limits<double>::max();
   std::string smallest_what;
-  auto consider = [&](double radius, MaterialIndex material, const std::string& what) {
+  auto consider = [&](double radius, MaterialIndex material, const std::string& what, double member_mass) {
     largest = std::max(largest, radius);
-    const double t = rayleigh_time(radius, materials_[material]);
-    if (t < rayleigh_) {
-      rayleigh_ = t;
-      smallest_what = fmt::format("{} of material '{}', radius {:.4g} m", what, materials_[material].name, radius);
+    Material m = materials_[material];
+    rayleigh_ = std::min(rayleigh_, rayleigh_time(radius, m));
+    if (member_mass > 0.0) m.density = member_mass / (4.0 / 3.0 * pi * radius * radius * radius);
+    const double t = rayleigh_time(radius, m);
+    if (t < rayleigh_limit_) {
+      rayleigh_limit_ = t;
+      smallest_what = fmt::format("{} of material '{}', radius {:.4g} m{}", what, m.name, radius,
+                                  member_mass > 0.0 ? fmt::format(", a rigid member whose body opposes at least {:.3g} kg", member_mass) : "");
     }
   };
-  for (std::size_t i = 0; i < particles_.size(); ++i) consider(particles_.radius[i], particles_.material[i], fmt::format("particle {}", particles_.id[i]));
+  {
+    std::vector<double> member_mass(particles_.size(), 0.0);  // by id = index here
+    for (const RigidBody& b : bodies_)
+      for (std::size_t k = 0; k < b.members.size(); ++k) member_mass[b.members[k]] = member_least_mass(b, k);
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      consider(particles_.radius[i], particles_.material[i], fmt::format("particle {}", particles_.id[i]), member_mass[particles_.id[i]]);
+  }
   for (std::size_t f = 0; f < s.factories.size(); ++f) {
     const auto& t = s.factories[f].resolved;
+    // The template's bodies, in label order, as its copies will make them: their shapes enter
+    // the cache here (in the template frame), and every copy is fitted to them.
+    std::vector<double> member_mass(t.spheres.size(), 0.0);
+    std::map<long, std::vector<std::size_t>> by_label;
     for (std::size_t k = 0; k < t.spheres.size(); ++k)
-      consider(t.spheres[k].radius, materials_.index_of(t.spheres[k].material), fmt::format("sphere {} of factory '{}'", k, s.factories[f].name));
+      if (t.spheres[k].body >= 0) by_label[t.spheres[k].body].push_back(k);
+    for (const auto& [label, members] : by_label) {
+      std::vector<rigid::MemberSphere> spheres;
+      for (std::size_t k : members) spheres.push_back({t.spheres[k].position, t.spheres[k].radius});
+      const double density = materials_[materials_.index_of(t.spheres[members.front()].material)].density;
+      const RigidBody shape = rigid_body_shape({}, spheres, density, shape_cache_);
+      for (std::size_t q = 0; q < members.size(); ++q) member_mass[members[q]] = member_least_mass(shape, q);
+    }
+    for (std::size_t k = 0; k < t.spheres.size(); ++k)
+      consider(t.spheres[k].radius, materials_.index_of(t.spheres[k].material), fmt::format("sphere {} of factory '{}'", k, s.factories[f].name),
+               member_mass[k]);
   }
   for (ParticleId probe : s.probes) {
     if (probe >= planned_ids) {
@@ -284,17 +313,18 @@ Simulation::Simulation(Scenario scenario)
   if (s.time_step <= 0.0 && std::isfinite(bond_limit_.time_step)) {
     dt_ = std::min(dt_, s.bonds.time_step_fraction * bond_limit_.time_step);
   }
-  if (dt_ > rayleigh_ && !s.force_time_step) {
+  if (dt_ > rayleigh_limit_ && !s.force_time_step) {
     throw InputError(fmt::format(
         "{}: time: the time step {:.4g} s exceeds the Rayleigh time step {:.4g} s of this scenario "
         "({}); choose time.time_step_s <= {:.4g} s or "
         "time.rayleigh_fraction <= 1 (typical 0.1 to 0.4), or set time.force_time_step: true (or --force-dt) to run anyway",
-        s.source, dt_, rayleigh_, smallest_what, rayleigh_));
+        s.source, dt_, rayleigh_limit_, smallest_what, rayleigh_limit_));
   }
 
   check_bond_time_step("");
 
   type_c_ = s.rolling_model == contact::RollingModel::type_c;
+  member_damping_ = s.member_damping;
   NeighbourSettings ns;
   ns.skin = s.skin > 0.0 ? s.skin : 0.2 * largest;
   ns.rolling_history = type_c_;
@@ -403,6 +433,20 @@ void Simulation::update_body_frames() {
     const Eigen::Matrix3d rotation = b.state.orientation.toRotationMatrix();
     body_frames_[k].centre = b.state.position;
     body_frames_[k].inverse_inertia = rotation * b.principal_moments.cwiseInverse().asDiagonal() * rotation.transpose();
+  });
+}
+
+void Simulation::gather_member_stiffness() {
+  if (member_damping_ != MemberDamping::shared || bodies_.empty()) return;
+  body_stiffness_.resize(bodies_.size());
+  parallel_for(bodies_.size(), [&](std::size_t k) {
+    StiffnessTensor sum;
+    for (ParticleId id : bodies_[k].members) {
+      StiffnessTensor& m = member_stiffness_[index_by_id_[id]];
+      sum.add(m);
+      m = StiffnessTensor{};
+    }
+    body_stiffness_[k] = sum;
   });
 }
 
@@ -644,7 +688,7 @@ void Simulation::rebuild_lists() {
     const double lever = r - overlap;  // contact point on the wall surface
     const Vec3 v_rel = p.velocity[i] - lever * p.angular_velocity[i].cross(normal);
     const PairParameters& pp = materials_.pair(p.material[i], w.material);
-    const auto res = contact::hertz_mindlin(pp, r, 1.0 / contact_inverse_mass(i, normal), normal, overlap, v_rel, dt,
+    const auto res = contact::hertz_mindlin(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, overlap), normal, overlap, v_rel, dt,
                                             walls_.tangential_history[k]);
     p.force[i] += res.force;
     p.torque[i] -= lever * normal.cross(res.tangential);
@@ -763,7 +807,11 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
         Vec3 nl;
         if constexpr (lanes == 1) nl = vec3(n);
         else nl = lane(n, l);
-        const double sum = contact_inverse_mass(c[l].i, nl) + contact_inverse_mass(c[l].j, nl);
+        double rl, ol;
+        if constexpr (lanes == 1) rl = ri * rj / reach, ol = overlap;
+        else rl = ri[l] * rj[l] / reach[l], ol = overlap[l];
+        const double e_star = pp[l]->effective_youngs;
+        const double sum = damping_inverse_mass(c[l].i, nl, e_star, rl, ol) + damping_inverse_mass(c[l].j, nl, e_star, rl, ol);
         if constexpr (lanes == 1) inv_m_sum = sum;
         else inv_m_sum[l] = sum;
       }
@@ -1117,8 +1165,13 @@ void Simulation::initialise() {
   }
   place_meshes(time_);
   update_body_frames();
+  if (member_damping_ == MemberDamping::shared && !bodies_.empty()) {
+    if (member_stiffness_.size() != particles_.size()) member_stiffness_.assign(particles_.size(), StiffnessTensor{});
+    body_stiffness_.resize(bodies_.size());
+  }
   mesh_contacts();
   compute_forces();
+  gather_member_stiffness();
   bond_forces(0.0);
   check_health();
   forces_ready_ = true;
@@ -1309,8 +1362,13 @@ void Simulation::step() {
   if (moved) rebuild_lists();
   place_meshes(time_);
   update_body_frames();
+  if (member_damping_ == MemberDamping::shared && !bodies_.empty()) {
+    if (member_stiffness_.size() != particles_.size()) member_stiffness_.assign(particles_.size(), StiffnessTensor{});
+    body_stiffness_.resize(bodies_.size());
+  }
   mesh_contacts();
   compute_forces();
+  gather_member_stiffness();
   // Bonds: loads at x(n+1) with the half-step velocities v(n+1/2), whose v dt is exactly the
   // displacement of this step (incremental shear, twist and bending). On the step of
   // formation the new bonds are stress-free and integrate nothing.
@@ -1466,7 +1524,8 @@ void Simulation::mesh_contacts() {
           if (m.surface_velocity != Vec3::Zero()) wall_velocity += m.surface_velocity - m.surface_velocity.dot(normal) * normal;
           const Vec3 v_rel = p.velocity[i] - lever * p.angular_velocity[i].cross(normal) - wall_velocity;
           const PairParameters& pp = materials_.pair(p.material[i], m.material);
-          const auto res = contact::hertz_mindlin(pp, r, 1.0 / contact_inverse_mass(i, normal), normal, c.overlap, v_rel, dt, history);
+          const auto res = contact::hertz_mindlin(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, c.overlap), normal,
+                                                  c.overlap, v_rel, dt, history);
           p.force[i] += res.force;
           p.torque[i] -= lever * normal.cross(res.tangential);
           if (pp.rolling_friction > 0.0) {
@@ -1735,6 +1794,7 @@ void Simulation::write_state(std::ostream& out) const {
     io::write_pod(out, b.state.orientation.coeffs().eval());
     io::write_pod(out, b.state.angular_momentum);
   }
+  if (member_damping_ == MemberDamping::shared) io::write_vector(out, body_stiffness_);  // the last pass's, for the next
   io::write_pod(out, stats_);
   // Bonds: pending flag, the intact bonds and their state, the break log.
   io::write_pod(out, static_cast<std::uint8_t>(bonds_pending_));
@@ -1837,6 +1897,10 @@ void Simulation::read_state(std::istream& in) {
     io::read_pod(in, q);
     b.state.orientation.coeffs() = q;
     io::read_pod(in, b.state.angular_momentum);
+  }
+  if (member_damping_ == MemberDamping::shared) {
+    io::read_vector(in, body_stiffness_);
+    if (body_stiffness_.size() != bodies_.size()) throw std::runtime_error("checkpoint is damaged (body stiffness)");
   }
   io::read_pod(in, stats_);
   io::read_pod(in, flag);

@@ -145,7 +145,11 @@ class Simulation {
   double time() const { return time_; }
   std::uint64_t step_count() const { return steps_; }
   double time_step() const { return dt_; }
+  // Rayleigh time step of the smallest sphere with its own density (the scale of
+  // time.rayleigh_fraction), and the largest step the run accepts: the same with every rigid
+  // member taken with the least mass its body opposes at it (member_least_mass()).
   double rayleigh_time_step() const { return rayleigh_; }
+  double rayleigh_limit() const { return rayleigh_limit_; }
   const Scenario& scenario() const { return scenario_; }
   const MaterialTable& materials() const { return materials_; }
   const ParticleStore& particles() const { return particles_; }
@@ -284,6 +288,27 @@ class Simulation {
     const Vec3 lever = (particles_.position[i] - f.centre).cross(n);
     return particles_.inv_mass[i] + lever.dot(f.inverse_inertia * lever);
   }
+  // The 1/m that damps a contact of particle i along n (contact.member_damping): for a member
+  // of a rigid body, 1/M (body), contact_inverse_mass (contact_point), or (shared)
+  // 1/(s M) + (r x n)^T I^-1 (r x n) with s = min(1, S / (n^T K n)) the contact's share of
+  // the normal stiffness its body carried along n at the last pass: the contact moves its
+  // share s M of the body's mass, and its own lever turns the body. One contact (s = 1) is
+  // contact_point; k equal contacts carrying the body together (a flat landing) damp it as one
+  // contact of k times the stiffness would. The contact's own S = 2 E* sqrt(R* overlap) is
+  // recorded for the next pass. Writes only member_stiffness_[i]: call it where particle i's
+  // loads are written.
+  double damping_inverse_mass(std::size_t i, const Vec3& n, double effective_youngs, double effective_radius, double overlap) {
+    const std::int32_t b = particles_.body[i];
+    if (b < 0 || member_damping_ == MemberDamping::body) return particles_.inv_mass[i];
+    if (member_damping_ == MemberDamping::contact_point) return contact_inverse_mass(i, n);
+    const double stiffness = 2.0 * effective_youngs * std::sqrt(effective_radius * overlap);
+    member_stiffness_[i].add(stiffness, n);
+    const double carried = body_stiffness_[static_cast<std::size_t>(b)].along(n);
+    const double translation = carried > stiffness ? particles_.inv_mass[i] * (carried / stiffness) : particles_.inv_mass[i];
+    return translation + (contact_inverse_mass(i, n) - particles_.inv_mass[i]);
+  }
+  // Sums each body's member_stiffness_ into body_stiffness_ (member order) and clears it.
+  void gather_member_stiffness();
   Vec3 rolling_torque(std::size_t i, double span) const;
   void check_health();
   std::string contact_step_hint() const;  // for an overlap divergence: the worst contact's own step limit
@@ -303,6 +328,23 @@ class Simulation {
     Eigen::Matrix3d inverse_inertia = Eigen::Matrix3d::Zero();
   };
   std::vector<BodyFrame> body_frames_;
+  // contact.member_damping: shared. Normal stiffness tensors K = sum S n n^T (N/m): per
+  // particle, of the contacts of the current pass (scratch, cleared by
+  // gather_member_stiffness()); per body, of its members' contacts at the last pass.
+  struct StiffnessTensor {
+    double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
+    void add(double s, const Vec3& n) {
+      xx += s * n.x() * n.x(), yy += s * n.y() * n.y(), zz += s * n.z() * n.z();
+      xy += s * n.x() * n.y(), xz += s * n.x() * n.z(), yz += s * n.y() * n.z();
+    }
+    void add(const StiffnessTensor& o) { xx += o.xx, yy += o.yy, zz += o.zz, xy += o.xy, xz += o.xz, yz += o.yz; }
+    double along(const Vec3& n) const {
+      return xx * n.x() * n.x() + yy * n.y() * n.y() + zz * n.z() * n.z() + 2.0 * (xy * n.x() * n.y() + xz * n.x() * n.z() + yz * n.y() * n.z());
+    }
+  };
+  MemberDamping member_damping_ = MemberDamping::contact_point;
+  std::vector<StiffnessTensor> member_stiffness_;
+  std::vector<StiffnessTensor> body_stiffness_;
   void update_body_frames();
   RigidShapeCache shape_cache_;  // mass properties of the body shapes met so far (rigid_bodies.hpp)
   MeshContactList mesh_contacts_;
@@ -347,6 +389,7 @@ class Simulation {
   StepStatistics stats_;
   double dt_ = 0.0;
   double rayleigh_ = 0.0;
+  double rayleigh_limit_ = 0.0;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   bool forces_ready_ = false;
