@@ -204,4 +204,19 @@ TEST(Cli, PlotsArePngWhenGnuplotIsAvailable) {
   for (const char* f : {"contour_AB.png", "contour_AC.png", "contour_BC.png"}) EXPECT_TRUE(is_png(dir / f)) << f;
 }
 
+TEST(Plot, ARelativeOutputPathLandsWhereTheCallerMeantIt) {
+  // gnuplot runs in a temporary folder; a relative output path once landed (and failed) there.
+  if (!flail::doe::gnuplot_available()) GTEST_SKIP() << "gnuplot with a PNG terminal not installed";
+  const auto dir = std::filesystem::temp_directory_path() / "flail_doe_relative_plot";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto previous = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  const auto outcome = flail::doe::plot_with_gnuplot("plot 'data.dat' using 1:2 with lines notitle\n", "0 0\n1 1\n",
+                                                     std::filesystem::path("figures") / "line.png");
+  std::filesystem::current_path(previous);
+  EXPECT_TRUE(outcome.written) << outcome.message;
+  EXPECT_TRUE(is_png(dir / "figures" / "line.png"));
+}
+
 }  // namespace

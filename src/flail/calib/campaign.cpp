@@ -83,11 +83,13 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     if (m.has("random_orientation")) b.orientation = m.boolean("random_orientation", true) ? "random" : "aligned";  // the older key
     b.orientation = m.choice("orientation", b.orientation, {"random", "aligned", "flat", "upright"});
     b.drop_reference = m.choice("drop_reference", b.drop_reference, {"lowest_point", "centre_of_mass"});
+    b.release_tilt = m.number("release_tilt_deg", b.release_tilt / deg, Range::closed(0, 90)) * deg;
     b.max_time = m.number("max_time_s", b.max_time, Range::non_negative());
   } else if (r.rig == "incline") {
     InclineSettings& in = r.incline;
     in.mode = m.choice("mode", in.mode, {"tilting", "bisection"});
     in.placement = m.choice("placement", in.placement, {"longitudinal", "transverse"});
+    in.yaw = m.number("yaw_deg", in.yaw / deg, Range::closed(0, 180)) * deg;
     in.specimens = static_cast<int>(m.integer("specimens", static_cast<std::uint64_t>(in.specimens), 1, 1000));
     in.spacing = m.number("spacing_mm", in.spacing * 1e3, Range::non_negative()) * 1e-3;
     in.plate_length = m.number("plate_length_mm", in.plate_length * 1e3, Range::positive()) * 1e-3;
@@ -100,6 +102,8 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     in.hold_time = m.number("hold_time_s", in.hold_time, Range::positive());
     in.threshold = m.number("threshold_mm", in.threshold * 1e3, Range::positive()) * 1e-3;
     in.onset_fraction = m.number("onset_fraction", in.onset_fraction, Range::left_open(0, 1));
+    in.criterion = m.choice("criterion", in.criterion, {"displacement", "slip"});
+    in.slip_speed = m.number("slip_speed_mm_s", in.slip_speed * 1e3, Range::positive()) * 1e-3;
     in.drop_gap = m.number("drop_gap_mm", in.drop_gap * 1e3, Range::non_negative()) * 1e-3;
     const YamlMap b = m.map("bisection");
     in.bisection_low = b.number("low_deg", in.bisection_low / deg, Range::closed(0, 89)) * deg;
@@ -121,6 +125,10 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     a.settle_time = m.number("settle_time_s", a.settle_time, Range::non_negative());
     a.lift_speed = m.number("lift_speed_mm_s", a.lift_speed * 1e3, Range::positive()) * 1e-3;
     a.rest_time = m.number("rest_time_s", a.rest_time, Range::non_negative());
+    a.phases = m.choice("phases", a.phases, {"adaptive", "fixed"});
+    a.rest_speed = m.number("rest_speed_mm_s", a.rest_speed * 1e3, Range::positive()) * 1e-3;
+    a.rest_hold = m.number("rest_hold_s", a.rest_hold, Range::non_negative());
+    a.lift_clearance = m.number("lift_clearance_mm", a.lift_clearance * 1e3, Range::non_negative()) * 1e-3;
     a.funnel_outlet_radius = m.number("funnel_outlet_radius_mm", a.funnel_outlet_radius * 1e3, Range::positive()) * 1e-3;
     a.funnel_top_radius = m.number("funnel_top_radius_mm", a.funnel_top_radius * 1e3, Range::positive()) * 1e-3;
     a.funnel_height = m.number("funnel_height_mm", a.funnel_height * 1e3, Range::positive()) * 1e-3;
@@ -249,9 +257,9 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   std::optional<Scenario> base;  // threshing: the scenario file as read
   if (threshing) {
     // The scenario holds the plants, the device, the time step and the contact model.
-    for (const char* key : {"specimen", "time", "contact", "gravity_m_s2"})
+    for (const char* key : {"specimen", "time", "contact", "gravity_m_s2", "divergence"})
       if (top.has(key))
-        top.fail(key, "the threshing rig runs its scenario's plants, time step, contact model and gravity; set them in the scenario file (settings.scenario)");
+        top.fail(key, "the threshing rig runs its scenario's plants, time step, contact model, gravity and divergence limit; set them in the scenario file (settings.scenario)");
   }
   if (!threshing) r.specimen = read_specimen(top.map("specimen"));
   read_settings(top.map("settings"), r, base);
@@ -265,6 +273,9 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   r.physics.member_damping = member_damping_from(contact.choice("member_damping", "contact_point", {"contact_point", "body", "shared"}));
   contact.reject_unknown_keys();
   r.physics.gravity = top.vector3("gravity_m_s2", r.physics.gravity);
+  const YamlMap divergence = top.map("divergence");
+  r.physics.max_overlap_fraction = divergence.number("max_overlap_fraction", r.physics.max_overlap_fraction, Range::left_open(0, 2));
+  divergence.reject_unknown_keys();
   for (const YamlMap& m : top.list_of_maps("materials")) {
     // density_kg_m3 may be left out for a material of the specimen (a plant part): the stiffness
     // is then the campaign's and the density the specimen's, which keeps the part's mass.

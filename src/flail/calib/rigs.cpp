@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include "flail/core/rng.hpp"
 #include "flail/io/scenario_io.hpp"
 #include "flail/io/vtk.hpp"
+#include "flail/rigid/rigid_body.hpp"
 #include "flail/sim/simulation.hpp"
 
 namespace flail::calib {
@@ -33,6 +35,7 @@ Scenario base_scenario(const RigSpec& spec, std::uint64_t seed, const std::strin
   s.rayleigh_fraction = spec.physics.rayleigh_fraction;
   s.rolling_model = spec.physics.rolling_model;
   s.member_damping = spec.physics.member_damping;
+  s.max_overlap_fraction = spec.physics.max_overlap_fraction;
   s.gravity = spec.physics.gravity;
   s.materials = spec.physics.materials;
   s.interactions = spec.physics.interactions;
@@ -83,6 +86,30 @@ struct Tracker {
     if (rigid) return sim.rigid_bodies()[k].state.velocity;
     return sim.velocity(static_cast<std::size_t>(sim.index_of(base + k * per)));
   }
+  // Velocity of the material point of specimen k at its lowest point along -normal (the
+  // point that touches a plate with that unit normal), minus `plate_velocity` there, in the
+  // plate's tangent plane: how fast the specimen slides over the plate.
+  Vec3 slip_velocity(std::size_t k, const Vec3& normal, const std::function<Vec3(const Vec3&)>& plate_velocity) const {
+    const auto& p = sim.particles();
+    double low = 1e300;
+    std::size_t at = 0;
+    for (std::size_t j = 0; j < per; ++j) {
+      const auto i = static_cast<std::size_t>(sim.index_of(base + k * per + j));
+      const double h = p.position[i].dot(normal) - p.radius[i];
+      if (h < low) low = h, at = i;
+    }
+    const Vec3 point = p.position[at] - p.radius[at] * normal;
+    Vec3 v;
+    if (rigid) {
+      const RigidBody& b = sim.rigid_bodies()[k];
+      const Vec3 w = rigid::angular_velocity(b.state.orientation, b.state.angular_momentum, b.principal_moments);
+      v = b.state.velocity + w.cross(point - b.state.position);
+    } else {
+      v = sim.velocity(at) + sim.angular_velocity(at).cross(point - p.position[at]);
+    }
+    v -= plate_velocity(point);
+    return v - v.dot(normal) * normal;
+  }
   double lowest(std::size_t k) const {
     double z = 1e300;
     const auto& p = sim.particles();
@@ -107,23 +134,32 @@ Eigen::Isometry3d pose_of(const Eigen::Matrix3d& rotation, const Vec3& translati
 
 // --- bounce -------------------------------------------------------------------------
 
-Eigen::Matrix3d bounce_orientation(const std::string& orientation, const Specimen& sp, std::uint64_t seed) {
-  if (orientation == "random") return random_rotation(seed);
-  if (orientation == "aligned") return Eigen::Matrix3d::Identity();
-  if (orientation == "upright") return Eigen::AngleAxisd(0.5 * pi, Vec3::UnitY()).toRotationMatrix();  // x -> -z
-  if (orientation == "flat") {
+Eigen::Matrix3d bounce_orientation(const BounceSettings& b, const Specimen& sp, std::uint64_t seed) {
+  if (b.orientation == "random") return random_rotation(seed);
+  Eigen::Matrix3d base;
+  if (b.orientation == "aligned") {
+    base = Eigen::Matrix3d::Identity();
+  } else if (b.orientation == "upright") {
+    base = Eigen::AngleAxisd(0.5 * pi, Vec3::UnitY()).toRotationMatrix();  // x -> -z
+  } else if (b.orientation == "flat") {
     // Long axis x stays horizontal; the thinner of the y and z extents goes vertical.
     const Vec3 e = sp.half_extent(Eigen::Matrix3d::Identity());
-    return e.y() < e.z() ? Eigen::AngleAxisd(0.5 * pi, Vec3::UnitX()).toRotationMatrix() : Eigen::Matrix3d::Identity();
+    base = e.y() < e.z() ? Eigen::AngleAxisd(0.5 * pi, Vec3::UnitX()).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  } else {
+    throw InputError(fmt::format("bounce: orientation '{}' is not random, aligned, flat or upright", b.orientation));
   }
-  throw InputError(fmt::format("bounce: orientation '{}' is not random, aligned, flat or upright", orientation));
+  if (!(b.release_tilt > 0.0)) return base;
+  Rng rng(seed * 7919ULL + 17ULL);
+  const double axis_angle = 2.0 * pi * rng.uniform(), tilt = b.release_tilt * rng.uniform(), turn = 2.0 * pi * rng.uniform();
+  const Vec3 axis(std::cos(axis_angle), std::sin(axis_angle), 0.0);
+  return (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * Eigen::AngleAxisd(tilt, axis)).toRotationMatrix() * base;
 }
 
 Scenario bounce_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp) {
   const BounceSettings& b = spec.bounce;
   if (!(b.drop_height > 0.0)) throw InputError("bounce: drop height must be > 0");
   Scenario s = base_scenario(spec, seed, "bounce");
-  const Eigen::Matrix3d r = bounce_orientation(b.orientation, sp, seed);
+  const Eigen::Matrix3d r = bounce_orientation(b, sp, seed);
   // The specimen origin is its centre of mass (plant parts are recentred on their volume
   // centroid; spheres, blocks and cylinders are symmetric).
   if (b.drop_reference != "lowest_point" && b.drop_reference != "centre_of_mass")
@@ -175,11 +211,17 @@ Scenario incline_scenario(const RigSpec& spec, std::uint64_t seed, const Specime
   if ((in.specimens - 1) * spacing + 2 * extent.y() > in.plate_width || 2 * extent.x() > 0.5 * in.plate_length)
     throw InputError(fmt::format("incline: {} specimens {:.3g} mm apart do not fit on the {:.3g} x {:.3g} mm plate", in.specimens,
                                  spacing * 1e3, in.plate_length * 1e3, in.plate_width * 1e3));
-  const Eigen::Isometry3d tilt = plate_tilt(in, angle);
+  // A fixed angle (bisection) tilts gravity, not the plate: the plate frame is the lab frame,
+  // so every try starts its specimens from the same positions (their rigid bodies' mass
+  // properties are then integrated once per campaign process) and the plate is the same mesh.
+  const Eigen::Isometry3d tilt = plate_tilt(in, tilting ? angle : 0.0);
+  if (!tilting) s.gravity = plate_tilt(in, angle).linear().transpose() * s.gravity;
   std::vector<Eigen::Isometry3d> poses;
+  Rng yaw_rng(seed * 6151ULL + 3ULL);
   for (int k = 0; k < in.specimens; ++k) {
-    const Vec3 at(0.0, (k - 0.5 * (in.specimens - 1)) * spacing, in.drop_gap - sp.lowest_point(r));
-    poses.push_back(tilt * pose_of(r, at));
+    const Eigen::Matrix3d turned = in.yaw > 0.0 ? Eigen::AngleAxisd(in.yaw * (2.0 * yaw_rng.uniform() - 1.0), Vec3::UnitZ()).toRotationMatrix() * r : r;
+    const Vec3 at(0.0, (k - 0.5 * (in.specimens - 1)) * spacing, in.drop_gap - sp.lowest_point(turned));
+    poses.push_back(tilt * pose_of(turned, at));
   }
   place(sp, poses, s);
   ensure_steel(s, in.plate_material);
@@ -410,8 +452,11 @@ double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double a
   Simulation sim(s);
   const Tracker tr = tracker_for(sim, sp);
   const auto n = static_cast<std::size_t>(spec.incline.specimens);
-  const Eigen::Isometry3d to_plate = plate_tilt(spec.incline, angle).inverse();
+  const Eigen::Isometry3d to_plate = Eigen::Isometry3d::Identity();  // incline_scenario tilts gravity: the plate frame is the lab's
   std::vector<Vec3> reference;
+  std::vector<double> slip(n, 0.0);
+  const bool by_slip = spec.incline.criterion == "slip";
+  const auto still_plate = [](const Vec3&) { return Vec3::Zero(); };
   double largest = 0.0;
   const std::uint64_t steps = steps_for(sim, s.duration);
   for (std::uint64_t k = 0; k < steps; ++k) {
@@ -419,7 +464,15 @@ double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double a
     if (sim.time() < spec.incline.settle_time) continue;
     if (reference.empty())
       for (std::size_t j = 0; j < n; ++j) reference.push_back(to_plate * tr.centre(j));
-    for (std::size_t j = 0; j < n; ++j) largest = std::max(largest, (to_plate * tr.centre(j) - reference[j]).norm());
+    for (std::size_t j = 0; j < n; ++j) {
+      if (by_slip) {
+        const double speed = tr.slip_velocity(j, Vec3::UnitZ(), still_plate).norm();
+        slip[j] = speed > spec.incline.slip_speed ? slip[j] + speed * sim.time_step() : 0.0;
+        largest = std::max(largest, slip[j]);
+      } else {
+        largest = std::max(largest, (to_plate * tr.centre(j) - reference[j]).norm());
+      }
+    }
     if (largest > spec.incline.threshold) break;  // moving: no need to watch longer
   }
   return largest;
@@ -470,19 +523,29 @@ InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* 
   const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.01 / sim.time_step()));
   if (trace_csv) *trace_csv = "time_s,plate_angle_deg,largest_displacement_mm\n";
   out.critical_angle = nan_value;
+  const bool by_slip = in.criterion == "slip";
+  std::vector<double> slip(n, 0.0);
   for (std::uint64_t k = 0; k < steps; ++k) {
     sim.step();
     const double t = sim.time();
     if (t < in.settle_time) continue;
-    const Eigen::Isometry3d to_plate = motion.pose(t).inverse();
+    const Eigen::Isometry3d pose = motion.pose(t);
+    const Eigen::Isometry3d to_plate = pose.inverse();
     if (reference.empty())
       for (std::size_t j = 0; j < n; ++j) reference.push_back(to_plate * tr.centre(j));
     const double angle = std::min(in.max_angle, in.start_angle + in.tilt_rate * std::max(0.0, t - in.settle_time));
     double largest = 0.0;
     int who = -1;
+    const Vec3 normal = pose.linear() * Vec3::UnitZ();
+    const auto plate_velocity = [&](const Vec3& x) { return motion.velocity_at(x, t); };
     for (std::size_t j = 0; j < n; ++j) {
-      const double d = (to_plate * tr.centre(j) - reference[j]).norm();
-      if (d <= in.onset_fraction * in.threshold) still[j] = angle;
+      if (by_slip) {
+        const double speed = tr.slip_velocity(j, normal, plate_velocity).norm();
+        slip[j] = speed > in.slip_speed ? slip[j] + speed * sim.time_step() : 0.0;
+        if (slip[j] == 0.0) still[j] = angle;  // the run that passes the threshold starts after this angle
+      }
+      const double d = by_slip ? slip[j] : (to_plate * tr.centre(j) - reference[j]).norm();
+      if (!by_slip && d <= in.onset_fraction * in.threshold) still[j] = angle;
       if (d > largest) largest = d, who = static_cast<int>(j);
     }
     if (trace_csv && k % trace_every == 0) *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g}\n", t, angle / deg, largest * 1e3);
@@ -501,22 +564,65 @@ ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std:
                                    const std::filesystem::path& folder, std::size_t* jammed) {
   const Specimen sp = make_specimen(spec.specimen);
   const Scenario s = accumulation_scenario(spec, seed, sp);
-  if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
+  const AccumulationSettings& set = spec.accumulation;
+  const bool adaptive = set.phases == "adaptive";
+  if (set.phases != "adaptive" && set.phases != "fixed") throw InputError(fmt::format("accumulation: phases '{}' is not adaptive or fixed", set.phases));
+  const bool cylinder = set.method == "cylinder";
   Simulation sim(s);
   const std::uint64_t steps = steps_for(sim, s.duration);
-  const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.02 / sim.time_step()));
-  if (trace_csv) *trace_csv = "time_s,cylinder_lift_mm,highest_top_mm,kinetic_energy_j\n";
+  const double dt = sim.time_step();
+  const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(0.02 / dt));
+  const auto check_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(1e-3 / dt));
+  double total_mass = 0.0;
+  for (const RigidBody& b : sim.rigid_bodies()) total_mass += b.mass;
+  if (sim.rigid_bodies().empty())
+    for (std::size_t i = 0; i < sim.particles().size(); ++i) total_mass += sim.particles().mass(i);
+  // Phases: 0 settle (the fill falls and packs), 1 lift (cylinder) or discharge (funnel), 2 rest.
+  int phase = 0;
+  double lift_start = set.settle_time, lift_end = set.settle_time + set.cylinder_height / set.lift_speed, still_since = -1.0;
+  const double fall_time = std::sqrt(2.0 * (cylinder ? set.cylinder_height : set.outlet_height + set.funnel_height) / s.gravity.norm());
+  auto highest_top = [&]() {
+    const auto& p = sim.particles();
+    double top = -1e300;
+    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
+    return top;
+  };
+  if (trace_csv) *trace_csv = "time_s,phase,cylinder_lift_mm,highest_top_mm,kinetic_energy_j,rms_speed_mm_s\n";
   for (std::uint64_t k = 0; k < steps; ++k) {
     sim.step();
-    if (trace_csv && k % trace_every == 0) {
-      const auto& p = sim.particles();
-      double top = -1e300;
-      for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
-      const EnergyReport e = sim.energy();
-      const double lift = std::clamp(sim.time() - spec.accumulation.settle_time, 0.0, 1.5 * spec.accumulation.cylinder_height / spec.accumulation.lift_speed) * spec.accumulation.lift_speed;
-      *trace_csv += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", sim.time(), lift * 1e3, top * 1e3, e.kinetic_translational + e.kinetic_rotational);
+    const double t = sim.time();
+    const bool check = k % check_every == 0, trace = trace_csv && k % trace_every == 0;
+    if (!check && !trace) continue;
+    const EnergyReport e = sim.energy();
+    const double kinetic = e.kinetic_translational + e.kinetic_rotational;
+    const double rms = std::sqrt(2.0 * kinetic / total_mass);
+    const double lift = std::clamp(t - lift_start, 0.0, 1.5 * set.cylinder_height / set.lift_speed) * set.lift_speed;
+    if (trace) *trace_csv += fmt::format("{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g}\n", t, phase, lift * 1e3, highest_top() * 1e3, kinetic, rms * 1e3);
+    if (!check) continue;
+    still_since = rms < set.rest_speed ? (still_since < 0.0 ? t : still_since) : -1.0;
+    const bool at_rest = still_since >= 0.0 && t - still_since >= set.rest_hold;
+    if (phase == 0) {
+      if (t >= set.settle_time) {
+        phase = 1;  // the prescribed start
+      } else if (adaptive && cylinder && at_rest && t > fall_time) {
+        lift_start = t;
+        lift_end = t + set.cylinder_height / set.lift_speed;
+        sim.reschedule_motion("cylinder", 0, t, t + 1.5 * set.cylinder_height / set.lift_speed);
+        phase = 1;
+      }
+    } else if (phase == 1) {
+      const bool cleared = cylinder && adaptive && s.walls.back().mesh.base.z() + lift > highest_top() + set.lift_clearance;
+      const double discharged = set.settle_time + set.discharge_time;
+      if (cleared || (cylinder && t >= lift_end) || (!cylinder && t >= discharged)) {
+        lift_end = t;
+        phase = 2;
+        still_since = -1.0;
+      }
+    } else if ((adaptive && at_rest) || t >= lift_end + set.rest_time) {
+      break;
     }
   }
+  if (scenario_yaml) *scenario_yaml = io::write_scenario(sim.scenario());  // with the lift as it ran
   write_final_state(sim, folder);
   // The pile: every sphere (funnel: those below the outlet; the rest jammed in the funnel).
   const auto& p = sim.particles();

@@ -29,6 +29,7 @@ struct RigPhysics {
   contact::RollingModel rolling_model = contact::RollingModel::standard;
   MemberDamping member_damping = MemberDamping::contact_point;
   Vec3 gravity = Vec3(0, 0, -9.81);
+  double max_overlap_fraction = 0.3;          // divergence: a run stops beyond this overlap / radius
   // Threshing: bond type name -> its critical normal and shear stress (Pa), set together.
   std::vector<std::pair<std::string, double>> bond_strengths;
 };
@@ -44,12 +45,18 @@ struct BounceSettings {
   // specimen frame: long axis x, as cut), flat (long axis horizontal, its thinnest extent
   // vertical: how it rests on the plate), upright (long axis vertical).
   std::string orientation = "random";
+  // aligned, flat, upright: tilted by a uniformly random angle in [0, release_tilt] about a
+  // random horizontal axis, then turned by a random angle about the vertical (seeded per
+  // repeat): a hand release is never exact, and the repeats then scatter as the bench's do.
+  double release_tilt = 0.0;         // rad
   double max_time = 0.0;             // s; 0 = 4 x the free-fall time
 };
 
 struct InclineSettings {
   std::string mode = "tilting";           // tilting | bisection
   std::string placement = "longitudinal"; // longitudinal (long axis down the slope: sliding) | transverse (rolling)
+  double yaw = 0.0;                       // rad: each specimen turned about the plate normal by a uniformly random
+                                          // angle in [-yaw, yaw] (seeded per repeat and specimen): repeats then differ
   int specimens = 5;                      // side by side across the plate
   double spacing = 0.0;                   // m, centre to centre across the plate; 0 = 1.5 x the specimen width
   double plate_length = 0.2, plate_width = 0.2;  // m
@@ -59,7 +66,16 @@ struct InclineSettings {
   double max_angle = 60.0 * pi / 180.0;   // rad, tilting: give up beyond it
   double settle_time = 0.05;              // s, before the tilt starts
   double hold_time = 0.5;                 // s, bisection: observation at the fixed angle
-  double threshold = 0.5e-3;              // m, displacement relative to the plate that counts as moving
+  double threshold = 0.5e-3;              // m, displacement (or slip) relative to the plate that counts as moving
+  // What counts as moving: displacement (the centre of mass relative to the plate: rolling
+  // moves it) or slip: the distance the specimen's lowest point has slid over the plate in
+  // one run of sliding faster than slip_speed (a run ends when it slows below; a curved
+  // specimen that rocks into a new rest moves its centre and its lowest point back and forth
+  // without sliding away, which `displacement` would take for the onset of sliding). With
+  // slip, tilting mode takes the plate angle at the start of the run that passes the
+  // threshold as the onset.
+  std::string criterion = "displacement";
+  double slip_speed = 1e-3;               // m/s
   double onset_fraction = 0.1;            // tilting: the movement began when the displacement last
                                           // was below this fraction of the threshold
   double drop_gap = 0.05e-3;              // m, lowest point above the plate at release
@@ -75,9 +91,19 @@ struct AccumulationSettings {
   int cylinder_segments = 48;
   std::string floor_material = "steel", cylinder_material = "steel";
   double fill_spacing = 0.0;              // m, least centre distance of the random initial fill; 0 = 2.1 x bounding radius
-  double settle_time = 0.3;               // s, before the lift
+  double settle_time = 0.3;               // s, before the lift (phases adaptive: at most)
   double lift_speed = 0.05;               // m/s
-  double rest_time = 0.5;                 // s, after the cylinder has risen by its height / after the discharge
+  double rest_time = 0.5;                 // s, after the cylinder has risen by its height / after the discharge (adaptive: at most)
+  // Phases. fixed: the times above. adaptive (cylinder): the lift starts once the fill is at
+  // rest (rms speed of the specimens' mass below rest_speed for rest_hold, not before the
+  // fill could have fallen to the floor), ends once the cylinder's lower edge is
+  // lift_clearance above the pile's highest point (the cylinder is lifted only as far as the
+  // pile needs), and the pile is measured once it is at rest again (or after rest_time). The
+  // funnel's rest phase ends at rest too.
+  std::string phases = "adaptive";
+  double rest_speed = 5e-3;               // m/s, rms over the specimens' mass (kinetic energy incl. rotation)
+  double rest_hold = 0.05;                // s
+  double lift_clearance = 2e-3;           // m
   // Funnel: an open cone, outlet down at outlet_height above the floor, shut by a gate
   // plate that slides away at settle_time; the pile is measured discharge_time + rest_time later.
   double funnel_outlet_radius = 0.008, funnel_top_radius = 0.04, funnel_height = 0.06;  // m

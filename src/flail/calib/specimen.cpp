@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -30,10 +34,32 @@ Vec3 Specimen::half_extent(const Eigen::Matrix3d& rotation) const {
   return e;
 }
 
+namespace {
+
+// Plant parts cut from a freshly built plant: the build (the glume shells' fill) is a pure
+// function of the part's spec, so the parts made in this process are kept and handed out
+// again (a campaign makes the same specimen for every run).
+std::optional<Specimen> remembered_part(const SpecimenSpec& spec, const Specimen* add = nullptr) {
+  static std::mutex mutex;
+  static std::vector<std::pair<std::string, Specimen>> parts;
+  const std::string key = fmt::format("{}|{}|{}", spec.kind, spec.fidelity, spec.spikelet);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (add) {
+    parts.emplace_back(key, *add);
+    return std::nullopt;
+  }
+  for (const auto& [k, part] : parts)
+    if (k == key) return part;
+  return std::nullopt;
+}
+
+}  // namespace
+
 Specimen make_specimen(const SpecimenSpec& spec) {
   Specimen out;
   out.kind = spec.kind;
   if (spec.kind == "glume_with_grain" || spec.kind == "half_glume" || spec.kind == "grain") {
+    if (auto known = remembered_part(spec)) return *known;
     plant::PlantParameters p;
     p.fidelity = plant::fidelity_from_name(spec.fidelity);
     if (spec.spikelet < 0 || spec.spikelet >= p.grain_count)
@@ -66,6 +92,7 @@ Specimen make_specimen(const SpecimenSpec& spec) {
       if (known(i.material_a) && known(i.material_b)) out.interactions.push_back(i);
     }
     out.mass = mass;
+    remembered_part(spec, &out);
     return out;
   }
   if (!(spec.radius > 0.0)) throw InputError("specimen: radius must be > 0");

@@ -53,8 +53,9 @@ PlotOutcome run_gnuplot(const std::string& script, const std::string& data, cons
   const auto dir = make_temp_dir();
   {
     std::ofstream(dir / "data.dat") << data;
+    // gnuplot runs in the temporary folder: a relative output path would land there.
     std::ofstream(dir / "plot.gp") << "set terminal " << terminal << "\nset output "
-                                   << gp_quote(png.string()) << "\n" << script;
+                                   << gp_quote(std::filesystem::absolute(png).string()) << "\n" << script;
   }
   const std::string cmd = "cd " + shell_quote(dir.string()) + " && gnuplot plot.gp >gnuplot.log 2>&1";
   const int rc = std::system(cmd.c_str());

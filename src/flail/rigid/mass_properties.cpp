@@ -1,6 +1,11 @@
 #include "flail/rigid/mass_properties.hpp"
 
 #include <algorithm>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
 #include <cstdint>
 #include <vector>
 #include <cmath>
@@ -99,8 +104,62 @@ double lens_volume(double r1, double r2, double d) {
          (d * d + 2.0 * d * (r1 + r2) - 3.0 * (r1 * r1 + r2 * r2) + 6.0 * r1 * r2) / (12.0 * d);
 }
 
+namespace {
+
+// Results of recent integrations, keyed by their exact input bytes: the integration is a pure
+// function of its input, so a hit returns bitwise what integrating again would. Calibration
+// campaigns build the same specimen in the same pose run after run (flat bounce drops,
+// fixed-angle incline tries), each in a new Simulation.
+class Memo {
+ public:
+  static std::string key(std::span<const MemberSphere> spheres, double density, int resolution) {
+    std::string k;
+    k.reserve(spheres.size() * 4 * sizeof(double) + sizeof(double) + sizeof(int));
+    auto put = [&](const auto& v) { k.append(reinterpret_cast<const char*>(&v), sizeof v); };
+    for (const auto& s : spheres) put(s.centre.x()), put(s.centre.y()), put(s.centre.z()), put(s.radius);
+    put(density);
+    put(resolution);
+    return k;
+  }
+  std::optional<MassProperties> find(const std::string& k) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [key, value] : entries_)
+      if (key == k) return value;
+    return std::nullopt;
+  }
+  void add(std::string k, const MassProperties& value) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() >= capacity) entries_.pop_front();
+    entries_.emplace_back(std::move(k), value);
+  }
+
+ private:
+  static constexpr std::size_t capacity = 32;
+  std::mutex mutex_;
+  std::deque<std::pair<std::string, MassProperties>> entries_;
+};
+
+Memo& memo() {
+  static Memo m;
+  return m;
+}
+
+MassProperties integrate(std::span<const MemberSphere> spheres, double density, int resolution);
+
+}  // namespace
+
 MassProperties multi_sphere_mass_properties(std::span<const MemberSphere> spheres, double density,
                                             int resolution) {
+  std::string key = Memo::key(spheres, density, resolution);
+  if (auto hit = memo().find(key)) return *hit;
+  MassProperties p = integrate(spheres, density, resolution);
+  memo().add(std::move(key), p);
+  return p;
+}
+
+namespace {
+
+MassProperties integrate(std::span<const MemberSphere> spheres, double density, int resolution) {
   if (spheres.empty()) throw InputError("rigid body: no member spheres");
   if (!(density > 0.0) || !std::isfinite(density)) {
     throw InputError(fmt::format("rigid body: density = {} kg/m^3; expected a finite value > 0", density));
@@ -202,5 +261,7 @@ MassProperties multi_sphere_mass_properties(std::span<const MemberSphere> sphere
   }
   return p;
 }
+
+}  // namespace
 
 }  // namespace flail::rigid

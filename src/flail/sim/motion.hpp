@@ -34,6 +34,12 @@ class Motion {
 
   bool moves() const { return !steps_.empty(); }
   const std::vector<MotionSpec>& steps() const { return steps_; }
+  // Moves step k to run between start and stop (rigs that start a motion when a pile has
+  // settled). Only a step that has not begun may be moved: the poses up to now stay.
+  void reschedule(std::size_t k, double start, double stop) {
+    steps_.at(k).start = start;
+    steps_.at(k).stop = stop;
+  }
 
   // Pose at time t: x_lab = pose(t) * x_body (body frame = the part at time 0).
   Eigen::Isometry3d pose(double t) const;

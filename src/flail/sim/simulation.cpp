@@ -1462,6 +1462,18 @@ std::size_t Simulation::memory_bytes() const {
 
 namespace flail {
 
+void Simulation::reschedule_motion(const std::string& name, std::size_t k, double start, double stop) {
+  auto mesh = std::find_if(meshes_.begin(), meshes_.end(), [&](const MeshWall& m) { return m.name == name; });
+  if (mesh == meshes_.end()) throw InputError(fmt::format("reschedule_motion: no mesh '{}'", name));
+  if (k >= mesh->motion.steps().size()) throw InputError(fmt::format("reschedule_motion: mesh '{}' has no motion step {}", name, k));
+  if (mesh->motion.steps()[k].start < time_ || start < time_ || !(stop >= start))
+    throw InputError(fmt::format("reschedule_motion: mesh '{}' step {}: only a step that has not begun can move, to start >= now", name, k));
+  mesh->motion.reschedule(k, start, stop);
+  MotionSpec& spec = scenario_.walls[mesh->wall].mesh.motion[k];
+  spec.start = start;
+  spec.stop = stop;
+}
+
 void Simulation::place_meshes(double t) {
   for (auto& m : meshes_) m.pose = m.motion.pose(t);
 }

@@ -158,6 +158,10 @@ class Simulation {
   const std::vector<MeshWall>& meshes() const { return meshes_; }
   const std::vector<RigidBody>& rigid_bodies() const { return bodies_; }
   std::vector<MeshLoad> mesh_loads() const;
+  // Runs step k of mesh `name`'s motion between start and stop instead (start >= now; the
+  // step must not have begun). Throws InputError otherwise. The scenario is updated too, so
+  // scenario() writes what ran.
+  void reschedule_motion(const std::string& name, std::size_t k, double start, double stop);
   const NeighbourSearch& neighbours() const { return search_; }
   const StepStatistics& statistics() const { return stats_; }
   // Contact passes so far that tested every candidate pair, that tested only the near ones
