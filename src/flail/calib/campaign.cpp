@@ -122,6 +122,8 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     a.floor_material = m.text("floor_material", a.floor_material);
     a.cylinder_material = m.text("cylinder_material", a.cylinder_material);
     a.fill_spacing = m.number("fill_spacing_mm", a.fill_spacing * 1e3, Range::non_negative()) * 1e-3;
+    a.fill = m.choice("fill", a.fill, {"bounding", "members"});
+    a.fill_gap = m.number("fill_gap_mm", a.fill_gap * 1e3, Range::non_negative()) * 1e-3;
     a.settle_time = m.number("settle_time_s", a.settle_time, Range::non_negative());
     a.lift_speed = m.number("lift_speed_mm_s", a.lift_speed * 1e3, Range::positive()) * 1e-3;
     a.rest_time = m.number("rest_time_s", a.rest_time, Range::non_negative());

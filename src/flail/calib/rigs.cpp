@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <unordered_map>
 #include <limits>
 
 #include <fmt/format.h>
@@ -285,7 +286,60 @@ Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Sp
   std::vector<Vec3> centres;
   std::uint64_t attempts = 0;
   const std::uint64_t max_attempts = 2000ULL * static_cast<std::uint64_t>(a.specimens);
-  while (static_cast<int>(centres.size()) < a.specimens && attempts++ < max_attempts) {
+  if (a.fill != "bounding" && a.fill != "members") throw InputError(fmt::format("accumulation: fill '{}' is not bounding or members", a.fill));
+  if (a.fill == "members" && funnel) throw InputError("accumulation: fill members is for the cylinder method (the funnel fills by bounding spheres)");
+  if (a.fill == "members" && !funnel) {
+    // Exact random sequential insertion: member spheres in a hash grid of cells of the
+    // largest contact reach; a candidate pose is kept when every member lies inside the
+    // cylinder, above the floor and fill_gap clear of every placed member.
+    double largest = 0.0;
+    for (const auto& m : sp.spheres) largest = std::max(largest, m.radius);
+    const double cell = 2.0 * largest + a.fill_gap;
+    std::unordered_map<std::uint64_t, std::vector<std::pair<Vec3, double>>> grid;
+    auto key = [&](const Vec3& x) {
+      const auto c = (x / cell).array().floor().cast<std::int64_t>();
+      return (static_cast<std::uint64_t>(c.x() + (1 << 20)) << 42) ^ (static_cast<std::uint64_t>(c.y() + (1 << 20)) << 21) ^
+             static_cast<std::uint64_t>(c.z() + (1 << 20));
+    };
+    const double z_top = floor_z + a.cylinder_height;
+    while (static_cast<int>(poses.size()) < a.specimens && attempts++ < max_attempts) {
+      const double fill = std::min(1.0, 0.02 + static_cast<double>(attempts) / static_cast<double>(max_attempts) * 8.0);
+      const double z = floor_z + rb + (z_top - floor_z - 2.0 * rb) * fill * rng.uniform();
+      const double rho = std::sqrt(rng.uniform()), phi = 2.0 * pi * rng.uniform();
+      const double reach_xy = a.cylinder_radius - 0.3 * rb;
+      const Eigen::Matrix3d r = random_rotation(seed * 1000003ULL + attempts);
+      const Eigen::Isometry3d pose = pose_of(r, Vec3(reach_xy * rho * std::cos(phi), reach_xy * rho * std::sin(phi), z));
+      bool clear = true;
+      std::vector<Vec3> at;
+      for (const auto& m : sp.spheres) {
+        const Vec3 x = pose * m.offset;
+        at.push_back(x);
+        if (x.head<2>().norm() + m.radius + a.fill_gap > a.cylinder_radius || x.z() - m.radius - a.fill_gap < floor_z ||
+            x.z() + m.radius > z_top) {
+          clear = false;
+          break;
+        }
+      }
+      for (std::size_t k = 0; clear && k < at.size(); ++k) {
+        const Vec3& x = at[k];
+        for (int dx = -1; dx <= 1 && clear; ++dx)
+          for (int dy = -1; dy <= 1 && clear; ++dy)
+            for (int dz = -1; dz <= 1 && clear; ++dz) {
+              const auto found = grid.find(key(x + cell * Vec3(dx, dy, dz)));
+              if (found == grid.end()) continue;
+              for (const auto& [y, ry] : found->second)
+                if ((x - y).norm() < sp.spheres[k].radius + ry + a.fill_gap) {
+                  clear = false;
+                  break;
+                }
+            }
+      }
+      if (!clear) continue;
+      for (std::size_t k = 0; k < at.size(); ++k) grid[key(at[k])].push_back({at[k], sp.spheres[k].radius});
+      poses.push_back(pose);
+    }
+  }
+  while (a.fill == "bounding" && static_cast<int>(centres.size()) < a.specimens && attempts++ < max_attempts) {
     // Fill from the bottom: the height window grows with the attempts.
     const double fill = std::min(1.0, 0.05 + static_cast<double>(attempts) / static_cast<double>(max_attempts) * 4.0);
     const double z = z_lo + (z_hi - z_lo) * fill * rng.uniform();
@@ -305,8 +359,8 @@ Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Sp
     poses.push_back(pose_of(r, c));
   }
   if (static_cast<int>(poses.size()) < a.specimens)
-    throw InputError(fmt::format("accumulation: only {} of {} specimens (bounding radius {:.3g} mm) fit into the {}; make it larger",
-                                 poses.size(), a.specimens, rb * 1e3, funnel ? "funnel" : "cylinder"));
+    throw InputError(fmt::format("accumulation: only {} of {} specimens (bounding radius {:.3g} mm) fit into the {} ({} fill); make it larger",
+                                 poses.size(), a.specimens, rb * 1e3, funnel ? "funnel" : "cylinder", a.fill));
   place(sp, poses, s);
   ensure_steel(s, a.floor_material);
   ensure_steel(s, a.cylinder_material);

@@ -91,6 +91,12 @@ struct AccumulationSettings {
   int cylinder_segments = 48;
   std::string floor_material = "steel", cylinder_material = "steel";
   double fill_spacing = 0.0;              // m, least centre distance of the random initial fill; 0 = 2.1 x bounding radius
+  // Initial fill: bounding (random sequential insertion of the specimens' bounding spheres,
+  // fill_spacing apart) or members (each randomly turned specimen is kept where none of its
+  // spheres comes within fill_gap of a sphere already placed or of the container: thin
+  // shells then fill a column a few times shorter, so the fill falls less far and settles sooner).
+  std::string fill = "bounding";
+  double fill_gap = 0.05e-3;              // m
   double settle_time = 0.3;               // s, before the lift (phases adaptive: at most)
   double lift_speed = 0.05;               // m/s
   double rest_time = 0.5;                 // s, after the cylinder has risen by its height / after the discharge (adaptive: at most)

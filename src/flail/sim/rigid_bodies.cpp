@@ -1,6 +1,8 @@
 #include "flail/sim/rigid_bodies.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 
 #include <Eigen/Eigenvalues>
@@ -97,6 +99,7 @@ RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::ve
   b.mass = mp.mass;
   b.principal_moments = mp.principal_moments;
   b.member_offsets = mp.member_positions_body;
+  for (const Vec3& r : b.member_offsets) b.reach = std::max(b.reach, r.norm());
   b.state.position = mp.centre_of_mass;
   b.state.orientation = mp.orientation;
   return b;
@@ -135,11 +138,13 @@ double member_least_mass(const RigidBody& b, std::size_t k) {
   return 1.0 / (1.0 / b.mass + std::max(0.0, largest));
 }
 
-void advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>& index_by_id, double span, double dt,
-                        const Vec3& gravity) {
+double advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>& index_by_id, double span, double dt,
+                          const Vec3& gravity, const Vec3& u, std::span<StiffnessTensor> member_stiffness, StiffnessTensor* stiffness) {
   rigid::RigidBodyState& st = b.state;
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   double rolling = 0.0;
+  const bool gather = !member_stiffness.empty();
+  if (gather) *stiffness = StiffnessTensor{};
   for (ParticleId id : b.members) {
     const std::size_t i = index_by_id[id];
     force += p.force[i];
@@ -148,6 +153,10 @@ void advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>
     p.force[i].setZero();
     p.torque[i].setZero();
     p.rolling_resistance[i] = 0.0;
+    if (gather) {
+      stiffness->add(member_stiffness[i]);
+      member_stiffness[i] = StiffnessTensor{};
+    }
   }
   // Standard rolling friction on the body: opposes its spin, never reverses it in one kick
   // (the cap uses the smallest principal moment, the most easily stopped axis).
@@ -170,6 +179,8 @@ void advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>
     p.velocity[i] = st.velocity + w.cross(arm);
     p.angular_velocity[i] = w;
   }
+  const double bound = (st.velocity - u).norm() + w.norm() * b.reach;
+  return std::isfinite(bound) && st.position.allFinite() ? bound : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace flail

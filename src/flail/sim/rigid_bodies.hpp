@@ -22,6 +22,7 @@ namespace flail {
 struct RigidBody {
   std::vector<ParticleId> members;       // ids of the member spheres
   std::vector<Vec3> member_offsets;      // m, member centres in the body (principal) frame
+  double reach = 0.0;                    // m, largest distance of a member centre from the centre of mass
   double mass = 0.0;                     // kg, of the union of the spheres
   Vec3 principal_moments = Vec3::Zero(); // kg m^2
   rigid::RigidBodyState state;           // centre of mass, velocity (half step), orientation, L
@@ -74,10 +75,29 @@ RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& pa
 // so the member's Rayleigh time step is taken with it (Simulation's time step).
 double member_least_mass(const RigidBody& body, std::size_t k);
 
+// Normal stiffness tensor K = sum S n n^T (N/m) of a set of contacts (contact.member_damping:
+// shared): K along a unit n is n^T K n.
+struct StiffnessTensor {
+  double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
+  void add(double s, const Vec3& n) {
+    xx += s * n.x() * n.x(), yy += s * n.y() * n.y(), zz += s * n.z() * n.z();
+    xy += s * n.x() * n.y(), xz += s * n.x() * n.z(), yz += s * n.y() * n.z();
+  }
+  void add(const StiffnessTensor& o) { xx += o.xx, yy += o.yy, zz += o.zz, xy += o.xy, xz += o.xz, yz += o.yz; }
+  double along(const Vec3& n) const {
+    return xx * n.x() * n.x() + yy * n.y() * n.y() + zz * n.z() * n.z() + 2.0 * (xy * n.x() * n.y() + xz * n.x() * n.z() + yz * n.y() * n.z());
+  }
+};
+
 // Sums the members' loads, kicks the body over `span` (dt, or dt/2 on the first step),
 // rotates and drifts it over dt, and places the members with the body's velocity field;
-// clears the members' forces. index_by_id maps ids to store indices.
-void advance_rigid_body(RigidBody& body, ParticleStore& particles, const std::vector<Index>& index_by_id,
-                        double span, double dt, const Vec3& gravity);
+// clears the members' forces. index_by_id maps ids to store indices. With member_stiffness
+// (not empty), the members' stiffness tensors of the last contact pass are summed into
+// *stiffness (member order) and cleared. Returns a bound of |v - u| over the members after
+// the step, |v_body - u| + |omega| reach (the sweep's spread for the rebuild criterion);
+// NaN when the body's state is not finite.
+double advance_rigid_body(RigidBody& body, ParticleStore& particles, const std::vector<Index>& index_by_id,
+                          double span, double dt, const Vec3& gravity, const Vec3& u,
+                          std::span<StiffnessTensor> member_stiffness = {}, StiffnessTensor* stiffness = nullptr);
 
 }  // namespace flail

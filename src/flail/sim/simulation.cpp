@@ -436,20 +436,6 @@ void Simulation::update_body_frames() {
   });
 }
 
-void Simulation::gather_member_stiffness() {
-  if (member_damping_ != MemberDamping::shared || bodies_.empty()) return;
-  body_stiffness_.resize(bodies_.size());
-  parallel_for(bodies_.size(), [&](std::size_t k) {
-    StiffnessTensor sum;
-    for (ParticleId id : bodies_[k].members) {
-      StiffnessTensor& m = member_stiffness_[index_by_id_[id]];
-      sum.add(m);
-      m = StiffnessTensor{};
-    }
-    body_stiffness_[k] = sum;
-  });
-}
-
 bool Simulation::list_excludes_bonds() const { return !scenario_.bonds.contact_while_bonded; }
 
 std::vector<std::size_t> Simulation::intact_bonds_per_type() const {
@@ -1171,7 +1157,7 @@ void Simulation::initialise() {
   }
   mesh_contacts();
   compute_forces();
-  gather_member_stiffness();
+  stiffness_pending_ = member_damping_ == MemberDamping::shared && !bodies_.empty();
   bond_forces(0.0);
   check_health();
   forces_ready_ = true;
@@ -1202,14 +1188,34 @@ void Simulation::step() {
   const double* __restrict inv_i = p.inv_inertia.data();
   // Rigid bodies first: they read and clear their members' forces and place them. Each body
   // writes only its own members, so bodies run in parallel with the same results.
+  // The members skip the sweep below: each body bounds its members' |v - u| for the rebuild
+  // criterion (body_fastest) and says whether its state is finite.
+  double body_fastest = 0.0;
+  std::size_t bad_body = bodies_.size();
   if (!bodies_.empty()) {
     const auto nb = static_cast<std::ptrdiff_t>(bodies_.size());
+    const bool gather = stiffness_pending_;
+    if (gather) body_stiffness_.resize(bodies_.size());
+    auto advance = [&](std::size_t k) {
+      return advance_rigid_body(bodies_[k], p, index_by_id_, span, dt, g, reference_velocity_,
+                                gather ? std::span<StiffnessTensor>(member_stiffness_) : std::span<StiffnessTensor>(),
+                                gather ? &body_stiffness_[k] : nullptr);
+    };
     if (p.size() < parallel_threshold || nb < 8) {
-      for (auto& b : bodies_) advance_rigid_body(b, p, index_by_id_, span, dt, g);
+      for (std::size_t k = 0; k < bodies_.size(); ++k) {
+        const double bound = advance(k);
+        if (!(bound >= 0.0)) bad_body = std::min(bad_body, k);
+        body_fastest = std::max(body_fastest, bound);
+      }
     } else {
-#pragma omp parallel for schedule(static)
-      for (std::ptrdiff_t k = 0; k < nb; ++k) advance_rigid_body(bodies_[static_cast<std::size_t>(k)], p, index_by_id_, span, dt, g);
+#pragma omp parallel for schedule(static) reduction(max : body_fastest) reduction(min : bad_body)
+      for (std::ptrdiff_t k = 0; k < nb; ++k) {
+        const double bound = advance(static_cast<std::size_t>(k));
+        if (!(bound >= 0.0)) bad_body = std::min(bad_body, static_cast<std::size_t>(k));
+        body_fastest = std::max(body_fastest, bound);
+      }
     }
+    stiffness_pending_ = false;
   }
   const std::int32_t* __restrict member_of = p.body.data();
   // Runs the kick and drift over [begin, end); returns the largest squared speed and records
@@ -1236,15 +1242,14 @@ void Simulation::step() {
       if (rs[i] > 0.0) ts[i] += contact::sphere_rolling_torque(rs[i], ws[i], ts[i], ii[i], kick);
     };
     auto one = [&](std::size_t i) {
-      if (body[i] < 0) {  // members move with their body
-        rolling(i);
-        vs[i] += kick * (im[i] * fs[i] + gravity);
-        ws[i] += (kick * ii[i]) * ts[i];
-        xs[i] += drift * vs[i];
-        fs[i].setZero();
-        ts[i].setZero();
-        rs[i] = 0.0;
-      }
+      if (body[i] >= 0) return;  // members move with their body, which bounds their speed
+      rolling(i);
+      vs[i] += kick * (im[i] * fs[i] + gravity);
+      ws[i] += (kick * ii[i]) * ts[i];
+      xs[i] += drift * vs[i];
+      fs[i].setZero();
+      ts[i].setZero();
+      rs[i] = 0.0;
       fastest = std::max(fastest, (vs[i] - u).squaredNorm());
       sum_x += xs[i];
       sum_v += vs[i];
@@ -1340,6 +1345,8 @@ void Simulation::step() {
   // common u dt (u: the reference velocity, fixed at the build), and within |u| dt + spread
   // of where it was. The exact test, which reads every particle's position at the build,
   // runs only once a bound passes its limit, and then tightens both.
+  fastest_sq = std::max(fastest_sq, body_fastest * body_fastest);
+  if (bad_body < bodies_.size()) first_bad = std::min(first_bad, static_cast<std::size_t>(index_by_id_[bodies_[bad_body].members.front()]));
   const double spread = std::sqrt(fastest_sq) * dt;
   const double furthest = u.norm() * dt + spread;  // no particle moved further this step
   spread_bound_ += spread;
@@ -1368,7 +1375,7 @@ void Simulation::step() {
   }
   mesh_contacts();
   compute_forces();
-  gather_member_stiffness();
+  stiffness_pending_ = member_damping_ == MemberDamping::shared && !bodies_.empty();
   // Bonds: loads at x(n+1) with the half-step velocities v(n+1/2), whose v dt is exactly the
   // displacement of this step (incremental shear, twist and bending). On the step of
   // formation the new bonds are stress-free and integrate nothing.
@@ -1806,7 +1813,17 @@ void Simulation::write_state(std::ostream& out) const {
     io::write_pod(out, b.state.orientation.coeffs().eval());
     io::write_pod(out, b.state.angular_momentum);
   }
-  if (member_damping_ == MemberDamping::shared) io::write_vector(out, body_stiffness_);  // the last pass's, for the next
+  if (member_damping_ == MemberDamping::shared) {
+    // The stiffness the next pass will use: the bodies' sums of the last pass if the bodies
+    // have not summed it yet (they do when they next advance; a resumed run reads it summed).
+    std::vector<StiffnessTensor> next = body_stiffness_;
+    if (stiffness_pending_) {
+      next.assign(bodies_.size(), StiffnessTensor{});
+      for (std::size_t k = 0; k < bodies_.size(); ++k)
+        for (ParticleId id : bodies_[k].members) next[k].add(member_stiffness_[index_by_id_[id]]);
+    }
+    io::write_vector(out, next);
+  }
   io::write_pod(out, stats_);
   // Bonds: pending flag, the intact bonds and their state, the break log.
   io::write_pod(out, static_cast<std::uint8_t>(bonds_pending_));
@@ -1913,6 +1930,8 @@ void Simulation::read_state(std::istream& in) {
   if (member_damping_ == MemberDamping::shared) {
     io::read_vector(in, body_stiffness_);
     if (body_stiffness_.size() != bodies_.size()) throw std::runtime_error("checkpoint is damaged (body stiffness)");
+    member_stiffness_.assign(particles_.size(), StiffnessTensor{});
+    stiffness_pending_ = false;
   }
   io::read_pod(in, stats_);
   io::read_pod(in, flag);

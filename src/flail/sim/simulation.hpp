@@ -311,8 +311,6 @@ class Simulation {
     const double translation = carried > stiffness ? particles_.inv_mass[i] * (carried / stiffness) : particles_.inv_mass[i];
     return translation + (contact_inverse_mass(i, n) - particles_.inv_mass[i]);
   }
-  // Sums each body's member_stiffness_ into body_stiffness_ (member order) and clears it.
-  void gather_member_stiffness();
   Vec3 rolling_torque(std::size_t i, double span) const;
   void check_health();
   std::string contact_step_hint() const;  // for an overlap divergence: the worst contact's own step limit
@@ -332,23 +330,14 @@ class Simulation {
     Eigen::Matrix3d inverse_inertia = Eigen::Matrix3d::Zero();
   };
   std::vector<BodyFrame> body_frames_;
-  // contact.member_damping: shared. Normal stiffness tensors K = sum S n n^T (N/m): per
-  // particle, of the contacts of the current pass (scratch, cleared by
-  // gather_member_stiffness()); per body, of its members' contacts at the last pass.
-  struct StiffnessTensor {
-    double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
-    void add(double s, const Vec3& n) {
-      xx += s * n.x() * n.x(), yy += s * n.y() * n.y(), zz += s * n.z() * n.z();
-      xy += s * n.x() * n.y(), xz += s * n.x() * n.z(), yz += s * n.y() * n.z();
-    }
-    void add(const StiffnessTensor& o) { xx += o.xx, yy += o.yy, zz += o.zz, xy += o.xy, xz += o.xz, yz += o.yz; }
-    double along(const Vec3& n) const {
-      return xx * n.x() * n.x() + yy * n.y() * n.y() + zz * n.z() * n.z() + 2.0 * (xy * n.x() * n.y() + xz * n.x() * n.z() + yz * n.y() * n.z());
-    }
-  };
+  // contact.member_damping: shared. Normal stiffness tensors: per particle, of the contacts of
+  // the last pass (summed into their body's and cleared when the bodies advance, so
+  // stiffness_pending_ says whether they hold a pass not yet summed); per body, of its
+  // members' contacts at the pass before the one being computed.
   MemberDamping member_damping_ = MemberDamping::contact_point;
   std::vector<StiffnessTensor> member_stiffness_;
   std::vector<StiffnessTensor> body_stiffness_;
+  bool stiffness_pending_ = false;
   void update_body_frames();
   RigidShapeCache shape_cache_;  // mass properties of the body shapes met so far (rigid_bodies.hpp)
   MeshContactList mesh_contacts_;
