@@ -21,6 +21,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED)
 find_package(PNG REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checkpoint checksums
 
 # Warnings for our own code only.
 add_library(flail_warnings INTERFACE)

@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libpng-dev libnlopt-cxx-dev gnuplot-nox
+  libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libpng-dev libnlopt-cxx-dev libxxhash-dev gnuplot-nox
   libopenmpi-dev openmpi-bin   # optional for the build: `mpirun flail calibrate` (docs/calibration.md)
 )
 if [[ "${FLAIL_WITH_LIGGGHTS:-0}" == "1" ]]; then

@@ -16,7 +16,7 @@ flail_test(unit_tests unit/test_material.cpp unit/test_hertz_mindlin.cpp unit/te
 flail_test(verification_tests verification/test_impact.cpp verification/test_rolling_sliding.cpp
            verification/test_energy.cpp verification/test_determinism.cpp verification/test_meshes.cpp verification/test_rigid_loop.cpp
            verification/test_bonds_loop.cpp verification/test_stability.cpp verification/test_rebuild.cpp)
-flail_test(cli_tests cli/test_cli.cpp)
+flail_test(cli_tests cli/test_cli.cpp cli/test_checkpoint.cpp)
 add_dependencies(cli_tests flail)
 flail_test(thresh_tests thresh/test_threshing.cpp)
 add_dependencies(thresh_tests flail)

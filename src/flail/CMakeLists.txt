@@ -19,7 +19,7 @@ add_library(flail_core STATIC ${FLAIL_CORE_SOURCES})
 target_include_directories(flail_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flail_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE flail_warnings)
+  PRIVATE flail_warnings PkgConfig::XXHASH)
 
 # Design of experiments and statistics (independent of the physics).
 add_subdirectory(doe)

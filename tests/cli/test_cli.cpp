@@ -11,32 +11,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_run.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result flail(const std::string& args) {
-  const std::string cmd = std::string(FLAIL_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("flail_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+using cli_test::run_flail;
+using cli_test::read;
+using cli_test::Result;
+using cli_test::temp_dir;
+using cli_test::write;
 
 std::string fmt_number(double duration) {
   char text[64];
@@ -50,25 +35,10 @@ std::string fmt_frame(long k) {
   return name;
 }
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-const char* small_scenario = R"(name: small
+const std::string small_scenario = R"(name: small
 seed: 3
 time: {duration_s: 0.02, rayleigh_fraction: 0.2}
-materials:
-  - {name: glass, density_kg_m3: 2500, poisson_ratio: 0.25, shear_modulus_pa: 1.0e8}
-  - {name: steel, density_kg_m3: 7850, poisson_ratio: 0.3, shear_modulus_pa: 7.9e10}
-interactions:
-  - {materials: [glass, glass], restitution: 0.5, static_friction: 0.5, rolling_friction: 0.01}
-  - {materials: [glass, steel], restitution: 0.5, static_friction: 0.5, rolling_friction: 0.01}
-walls:
+)" + cli_test::glass_and_steel + R"(walls:
   - {name: bin, type: box, material: steel, min_m: [0, 0, 0], max_m: [0.02, 0.02, 0.05]}
 particles:
   - name: beads
@@ -85,24 +55,24 @@ output:
 }  // namespace
 
 TEST(Cli, HelpListsCommandsAndExitsZero) {
-  const Result r = flail("--help");
+  const Result r = run_flail("--help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("run"), std::string::npos);
-  const Result run_help = flail("run --help");
+  const Result run_help = run_flail("run --help");
   EXPECT_EQ(run_help.code, 0);
   EXPECT_NE(run_help.output.find("--threads"), std::string::npos);
   EXPECT_NE(run_help.output.find("Exit codes"), std::string::npos);
 }
 
 TEST(Cli, UnknownOptionIsExitTwo) {
-  EXPECT_EQ(flail("run --no-such-option").code, 2);
-  EXPECT_EQ(flail("").code, 2);
+  EXPECT_EQ(run_flail("run --no-such-option").code, 2);
+  EXPECT_EQ(run_flail("").code, 2);
 }
 
 TEST(Cli, RunWritesACompleteRunFolder) {
   const fs::path dir = temp_dir("run");
   write(dir / "s.yaml", small_scenario);
-  const Result r = flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string() + " --threads 2");
+  const Result r = run_flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string() + " --threads 2");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("Rayleigh time step"), std::string::npos);
   const fs::path out = dir / "out";
@@ -137,7 +107,7 @@ TEST(Cli, RunWritesACompleteRunFolder) {
   std::memcpy(&first_block, vtp.data() + underscore + 1, 8);
   EXPECT_EQ(first_block, 200u * 3u * 8u);  // Points: 200 x 3 Float64
   // The resolved scenario runs again with identical results.
-  const Result again = flail("run " + (out / "scenario.resolved.yaml").string() + " --out " + (dir / "again").string() + " -q");
+  const Result again = run_flail("run " + (out / "scenario.resolved.yaml").string() + " --out " + (dir / "again").string() + " -q");
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_EQ(read(dir / "again" / "probes.csv"), probes);
 }
@@ -147,11 +117,11 @@ TEST(Cli, RefusesNonEmptyFolderUnlessOverwrite) {
   write(dir / "s.yaml", small_scenario);
   fs::create_directories(dir / "out");
   write(dir / "out" / "precious.txt", "keep me");
-  const Result r = flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  const Result r = run_flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("not empty"), std::string::npos) << r.output;
   EXPECT_EQ(read(dir / "out" / "precious.txt"), "keep me");
-  EXPECT_EQ(flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string() + " --overwrite -q").code, 0);
+  EXPECT_EQ(run_flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string() + " --overwrite -q").code, 0);
   EXPECT_FALSE(fs::exists(dir / "out" / "precious.txt"));
 }
 
@@ -162,12 +132,12 @@ TEST(Cli, BadScenarioIsExitTwoAndTouchesNothing) {
   write(dir / "bad.yaml", bad);
   fs::create_directories(dir / "out");
   write(dir / "out" / "old.txt", "earlier results");
-  const Result r = flail("run " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string() + " --overwrite");
+  const Result r = run_flail("run " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string() + " --overwrite");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("bad.yaml:5:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("materials[0].poisson_ratio: 0.75 is out of range; expected a value in (-1, 0.5)"), std::string::npos) << r.output;
   EXPECT_EQ(read(dir / "out" / "old.txt"), "earlier results");
-  EXPECT_EQ(flail("run " + (dir / "missing.yaml").string()).code, 2);
+  EXPECT_EQ(run_flail("run " + (dir / "missing.yaml").string()).code, 2);
 }
 
 TEST(Cli, TimeStepAboveRayleighNeedsForce) {
@@ -175,7 +145,7 @@ TEST(Cli, TimeStepAboveRayleighNeedsForce) {
   std::string s = small_scenario;
   s.replace(s.find("rayleigh_fraction: 0.2"), 22, "rayleigh_fraction: 1.5");
   write(dir / "s.yaml", s);
-  const Result r = flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "a").string());
+  const Result r = run_flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "a").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("exceeds the Rayleigh time step"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "a"));
@@ -188,7 +158,7 @@ TEST(Cli, DivergedRunIsExitThreeAndKeepsLastGoodSnapshot) {
   s.replace(s.find("rayleigh_fraction: 0.2"), 22, "time_step_s: 2.0e-4, force_time_step: true");
   s.replace(s.find("count: 200"), 10, "count: 200\n    velocity_m_s: [0, 0, -3]");
   write(dir / "s.yaml", s);
-  const Result r = flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  const Result r = run_flail("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("diverged at t ="), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("overlap by"), std::string::npos) << r.output;
@@ -201,7 +171,7 @@ TEST(Cli, DivergedRunIsExitThreeAndKeepsLastGoodSnapshot) {
 }
 
 TEST(Cli, DefaultScenarioPrints) {
-  const Result r = flail("scenario default");
+  const Result r = run_flail("scenario default");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("settling-beads"), std::string::npos);
 }
@@ -224,11 +194,11 @@ TEST(Restart, StopAndResumeMatchesUninterruptedBitwise) {
   const fs::path dir = temp_dir("restart");
   write(dir / "s.yaml", restart_scenario(0.02));
   const std::string run = "run " + (dir / "s.yaml").string() + " -q --threads 2 --out ";
-  ASSERT_EQ(flail(run + (dir / "full").string()).code, 0);
-  const Result stopped = flail(run + (dir / "split").string() + " --stop-after-steps 1500");
+  ASSERT_EQ(run_flail(run + (dir / "full").string()).code, 0);
+  const Result stopped = run_flail(run + (dir / "split").string() + " --stop-after-steps 1500");
   ASSERT_EQ(stopped.code, 0) << stopped.output;
   EXPECT_EQ(nlohmann::json::parse(read(dir / "split" / "summary.json"))["status"], "stopped");
-  const Result resumed = flail("run -q --threads 1 --resume " + (dir / "split").string());
+  const Result resumed = run_flail("run -q --threads 1 --resume " + (dir / "split").string());
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   for (const char* f : {"probes.csv", "timeseries.csv", "particles.pvd"}) {
     EXPECT_EQ(read(dir / "split" / f), read(dir / "full" / f)) << f;
@@ -246,7 +216,7 @@ TEST(Restart, SurvivesSigkillDuringTheRun) {
   const fs::path dir = temp_dir("sigkill");
   write(dir / "s.yaml", restart_scenario(0.06));
   const std::string run = "run " + (dir / "s.yaml").string() + " -q --threads 1 --out ";
-  ASSERT_EQ(flail(run + (dir / "full").string()).code, 0);
+  ASSERT_EQ(run_flail(run + (dir / "full").string()).code, 0);
   // Start the same run in the background, kill it hard once it has written a checkpoint.
   const std::string cmd = std::string(FLAIL_BINARY) + " " + run + (dir / "killed").string() + " > /dev/null 2>&1 & echo $! > " + (dir / "pid").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0);
@@ -261,7 +231,7 @@ TEST(Restart, SurvivesSigkillDuringTheRun) {
   std::system(("kill -9 " + pid + " 2>/dev/null").c_str());
   usleep(100000);
   if (fs::exists(dir / "killed" / "summary.json")) GTEST_SKIP() << "the run finished before it could be killed";
-  const Result resumed = flail("run -q --resume " + (dir / "killed").string());
+  const Result resumed = run_flail("run -q --resume " + (dir / "killed").string());
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_EQ(read(dir / "killed" / "probes.csv"), read(dir / "full" / "probes.csv"));
   EXPECT_EQ(read(dir / "killed" / "timeseries.csv"), read(dir / "full" / "timeseries.csv"));
@@ -269,12 +239,12 @@ TEST(Restart, SurvivesSigkillDuringTheRun) {
 
 TEST(Restart, ResumeRefusesAFolderWithoutCheckpoint) {
   const fs::path dir = temp_dir("nockpt");
-  const Result r = flail("run --resume " + dir.string());
+  const Result r = run_flail("run --resume " + dir.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("no scenario.resolved.yaml"), std::string::npos) << r.output;
   write(dir / "scenario.resolved.yaml", small_scenario);
   write(dir / "checkpoint.bin", "garbage");
-  const Result g = flail("run --resume " + dir.string());
+  const Result g = run_flail("run --resume " + dir.string());
   EXPECT_EQ(g.code, 2);
   EXPECT_NE(g.output.find("cannot use"), std::string::npos) << g.output;
 }
@@ -301,7 +271,7 @@ TEST(Restart, BondedRunWritesBondOutputsAndResumesBitwise) {
   const fs::path dir = temp_dir("bonded");
   write(dir / "s.yaml", bonded_scenario());
   const std::string run = "run " + (dir / "s.yaml").string() + " -q --threads 2 --out ";
-  const Result full = flail(run + (dir / "full").string());
+  const Result full = run_flail(run + (dir / "full").string());
   ASSERT_EQ(full.code, 0) << full.output;
   const std::string breaks = read(dir / "full" / "bond_breaks.csv");
   EXPECT_EQ(breaks.rfind("time_s,id_a,id_b,type,criterion,normal_stress_pa,shear_stress_pa\n", 0), 0u) << breaks;
@@ -328,9 +298,9 @@ TEST(Restart, BondedRunWritesBondOutputsAndResumesBitwise) {
   EXPECT_GT(summary["intact_bonds"].get<int>(), 0);
   EXPECT_GT(summary["bond_breaks"].get<int>(), 0);
 
-  const Result stopped = flail(run + (dir / "split").string() + " --stop-after-steps 1500");
+  const Result stopped = run_flail(run + (dir / "split").string() + " --stop-after-steps 1500");
   ASSERT_EQ(stopped.code, 0) << stopped.output;
-  const Result resumed = flail("run -q --threads 1 --resume " + (dir / "split").string());
+  const Result resumed = run_flail("run -q --threads 1 --resume " + (dir / "split").string());
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   for (const char* f : {"probes.csv", "timeseries.csv", "particles.pvd", "bonds.csv", "bond_breaks.csv"}) {
     EXPECT_EQ(read(dir / "split" / f), read(dir / "full" / f)) << f;
@@ -368,10 +338,10 @@ TEST(Restart, RotatingDrumAndRigidBodiesResumeBitwise) {
   s.insert(output_at, particles_tail);
   write(dir / "s.yaml", s);
   const std::string run = "run " + (dir / "s.yaml").string() + " -q --threads 2 --out ";
-  const Result full = flail(run + (dir / "full").string());
+  const Result full = run_flail(run + (dir / "full").string());
   ASSERT_EQ(full.code, 0) << full.output;
-  ASSERT_EQ(flail(run + (dir / "split").string() + " --stop-after-steps 900").code, 0);
-  const Result resumed = flail("run -q --threads 1 --resume " + (dir / "split").string());
+  ASSERT_EQ(run_flail(run + (dir / "split").string() + " --stop-after-steps 900").code, 0);
+  const Result resumed = run_flail("run -q --threads 1 --resume " + (dir / "split").string());
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   for (const char* f : {"probes.csv", "timeseries.csv", "mesh_forces.csv", "particles.pvd"}) {
     EXPECT_EQ(read(dir / "split" / f), read(dir / "full" / f)) << f;

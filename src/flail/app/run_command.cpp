@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -16,7 +17,9 @@
 #include <omp.h>
 
 #include "flail/core/error.hpp"
+#include "flail/core/version.hpp"
 #include "flail/io/binary_stream.hpp"
+#include "flail/io/checkpoint_file.hpp"
 #include "flail/io/output_folder.hpp"
 #include "flail/io/progress.hpp"
 #include "flail/io/scenario_io.hpp"
@@ -30,6 +33,8 @@ namespace flail::app {
 
 namespace {
 
+// The checkpoint's scenario hash: of the resolved scenario, as scenario.resolved.yaml holds it.
+std::uint64_t scenario_hash(const Scenario& s) { return io::content_hash(io::write_scenario(s)); }
 
 // The run folder's series: time series, probes, VTK snapshots and the .pvd collection.
 class RunWriter {
@@ -78,12 +83,13 @@ class RunWriter {
   }
 
   // Resumed run: the series are cut back to where the checkpoint was taken (a run killed
-  // after it may have written more) and continue from there.
-  RunWriter(const std::string& dir, const Simulation& sim, const std::vector<std::uint64_t>& sizes,
-            std::vector<std::pair<double, std::string>> frames)
-      : dir_(dir), frames_(std::move(frames)) {
+  // after it may have written more) and continue from there. `latest_usable`: the run
+  // resumed from checkpoint.bin (false: from the previous one, which the next checkpoint
+  // then keeps).
+  RunWriter(const std::string& dir, const Simulation& sim, RunPosition position, bool latest_usable)
+      : dir_(dir), frames_(std::move(position.frames)), latest_usable_(latest_usable) {
     const auto files = series_files(sim.scenario());
-    for (std::size_t k = 0; k < files.size(); ++k) fs::resize_file(path(files[k]), sizes[k]);
+    for (std::size_t k = 0; k < files.size(); ++k) fs::resize_file(path(files[k]), position.sizes[k]);
     if (sim.scenario().threshing.enabled) {
       monitor_ = std::make_unique<thresh::ThreshingMonitor>(sim.scenario());
       threshing_.open(path("threshing.csv"), std::ios::app);
@@ -177,12 +183,11 @@ class RunWriter {
     traces_.flush();
   }
 
-  // Atomic checkpoint: state and the output positions it corresponds to.
+  // Atomic checkpoint: state and the output positions it corresponds to, sealed with a
+  // header and checksums (io/checkpoint_file.hpp); the one it replaces is kept beside it.
   void checkpoint(const Simulation& sim) {
     write_breaks(sim);
     std::ostringstream out(std::ios::binary);
-    io::write_pod(out, checkpoint_magic);
-    io::write_string(out, io::write_scenario(sim.scenario()));
     const auto files = series_files(sim.scenario());
     io::write_pod(out, static_cast<std::uint64_t>(files.size()));
     for (const auto& f : files) io::write_pod(out, static_cast<std::uint64_t>(fs::file_size(path(f))));
@@ -192,15 +197,15 @@ class RunWriter {
       io::write_string(out, file);
     }
     sim.write_state(out);
-    io::write_file_atomic(path("checkpoint.bin"), out.str());
+    if (!scenario_hash_) scenario_hash_ = scenario_hash(sim.scenario());
+    io::write_checkpoint_file(dir_, io::seal_checkpoint(out.str(), *scenario_hash_, sim.step_count(), sim.time()), latest_usable_);
+    latest_usable_ = true;
   }
 
   std::uint64_t records() const { return records_; }
   const thresh::ThreshingMonitor* monitor() const { return monitor_.get(); }
   std::string last_snapshot() const { return frames_.empty() ? "" : frames_.back().second; }
   std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
-
-  static constexpr std::uint64_t checkpoint_magic = 0x31544b4f48434c46ULL;
 
  private:
   std::string dir_;
@@ -242,6 +247,8 @@ class RunWriter {
   std::vector<std::string> parts_;  // file prefixes of the machine parts' VTK series
   std::vector<std::pair<double, std::string>> frames_;
   std::uint64_t records_ = 0;
+  bool latest_usable_ = true;  // checkpoint.bin, if there, is good: keep it as the previous one
+  std::optional<std::uint64_t> scenario_hash_;
 };
 
 struct RunSetup {
@@ -266,51 +273,74 @@ RunResult run_scenario(Scenario scenario, const RunOptions& options) {
   return run_loop(scenario, options, std::move(setup));
 }
 
+RunPosition restore_checkpoint(std::string_view bytes, Simulation& sim) {
+  const io::CheckpointHeader header = io::open_checkpoint(bytes, scenario_hash(sim.scenario()));
+  std::istringstream in(std::string(bytes.substr(io::checkpoint_header_bytes)), std::ios::binary);
+  RunPosition position;
+  const auto files = RunWriter::series_files(sim.scenario());
+  if (io::read_count(in, sizeof(std::uint64_t), "output series") != files.size()) {
+    throw std::runtime_error("it lists another set of output series");
+  }
+  position.sizes.resize(files.size());
+  for (auto& size : position.sizes) io::read_pod(in, size);
+  // A frame takes at least its time and its name's length.
+  position.frames.resize(io::read_count(in, sizeof(double) + sizeof(std::uint64_t), "VTK frame"));
+  for (auto& [t, file] : position.frames) {
+    io::read_pod(in, t);
+    io::read_string(in, file);
+  }
+  sim.read_state(in);
+  if (io::remaining_bytes(in) != 0) throw std::runtime_error("checkpoint is damaged (bytes after the state)");
+  if (sim.step_count() != header.step) throw std::runtime_error("checkpoint is damaged (its header and its state disagree on the step)");
+  return position;
+}
+
 RunResult resume_run(const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const fs::path dir = options.out_dir;
-  const fs::path checkpoint = dir / "checkpoint.bin";
+  const fs::path latest = dir / io::latest_checkpoint_name, previous = dir / io::previous_checkpoint_name;
   if (!fs::exists(dir / "scenario.resolved.yaml")) {
     throw InputError(fmt::format("--resume {}: no scenario.resolved.yaml there; is this a flail run folder?", dir.string()));
   }
-  if (!fs::exists(checkpoint)) {
+  if (!fs::exists(latest) && !fs::exists(previous)) {
     throw InputError(fmt::format("--resume {}: no checkpoint.bin there (set output.checkpoint_every > 0 to write checkpoints)", dir.string()));
   }
   Scenario scenario = io::read_scenario_file((dir / "scenario.resolved.yaml").string());
+  // The latest checkpoint, else the one before it. Nothing in the folder changes until one
+  // has been read and checked in full.
   RunSetup setup;
-  setup.sim = std::make_unique<Simulation>(scenario);
-  std::ifstream in(checkpoint, std::ios::binary);
-  try {
-    std::uint64_t magic = 0, frame_count = 0, series_count = 0;
-    io::read_pod(in, magic);
-    if (magic != RunWriter::checkpoint_magic) throw std::runtime_error("not a flail checkpoint");
-    std::string resolved;
-    io::read_string(in, resolved);
-    if (resolved != io::write_scenario(setup.sim->scenario())) {
-      throw std::runtime_error("it was written for another scenario than scenario.resolved.yaml");
+  RunPosition position;
+  std::string refusals[2];  // why the latest, then the previous one, could not be used
+  int used = -1;
+  for (int k = 0; k < 2 && used < 0; ++k) {
+    const fs::path& file = k == 0 ? latest : previous;
+    if (!fs::exists(file)) {
+      refusals[k] = k == 0 ? fmt::format("{} is missing", file.string())
+                           : "there is no previous checkpoint (checkpoint.previous.bin) to fall back to";
+      continue;
     }
-    const auto files = RunWriter::series_files(scenario);
-    io::read_pod(in, series_count);
-    if (series_count != files.size()) throw std::runtime_error("it lists another set of output series");
-    std::vector<std::uint64_t> sizes(files.size());
-    for (auto& size : sizes) io::read_pod(in, size);
-    io::read_pod(in, frame_count);
-    std::vector<std::pair<double, std::string>> frames(frame_count);
-    for (auto& [t, file] : frames) {
-      io::read_pod(in, t);
-      io::read_string(in, file);
-    }
-    setup.sim->read_state(in);
-    for (std::size_t k = 0; k < sizes.size(); ++k) {
-      if (!fs::exists(dir / files[k]) || fs::file_size(dir / files[k]) < sizes[k]) {
-        throw std::runtime_error(fmt::format("{} is shorter than when the checkpoint was written", files[k]));
+    setup.sim = std::make_unique<Simulation>(scenario);
+    try {
+      position = restore_checkpoint(io::read_checkpoint_file(file), *setup.sim);
+      const auto files = RunWriter::series_files(scenario);
+      for (std::size_t f = 0; f < files.size(); ++f) {
+        if (!fs::exists(dir / files[f]) || fs::file_size(dir / files[f]) < position.sizes[f]) {
+          throw std::runtime_error(fmt::format("{} is shorter than when the checkpoint was written", files[f]));
+        }
       }
+      used = k;
+    } catch (const std::exception& e) {
+      refusals[k] = fmt::format("cannot use {}{}: {}", k == 0 ? "" : "the previous checkpoint ", file.string(), e.what());
     }
-    setup.writer = std::make_unique<RunWriter>(dir.string(), *setup.sim, sizes, std::move(frames));
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const InputError*>(&e)) throw;
-    throw InputError(fmt::format("--resume {}: cannot use {}: {}", dir.string(), checkpoint.string(), e.what()));
   }
+  if (used < 0) {
+    throw InputError(fmt::format("--resume {}: {}; {}. The run folder is left as it was", dir.string(), refusals[0], refusals[1]));
+  }
+  if (used == 1) {
+    fmt::print(stderr, "flail: warning: --resume {}: {}; resuming from the previous checkpoint {} (step {}, t = {:.6g} s)\n",
+               dir.string(), refusals[0], previous.string(), setup.sim->step_count(), setup.sim->time());
+  }
+  setup.writer = std::make_unique<RunWriter>(dir.string(), *setup.sim, std::move(position), used == 0);
   setup.resumed = true;
   return run_loop(scenario, options, std::move(setup));
 }
@@ -439,7 +469,7 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
 
   const EnergyReport e = sim.energy();
   nlohmann::ordered_json summary;
-  summary["flail_version"] = "0.1.0";
+  summary["flail_version"] = flail_version;
   summary["scenario"] = scenario.name;
   summary["status"] = status;
   if (!result.message.empty()) summary["message"] = result.message;

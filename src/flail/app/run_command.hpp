@@ -3,8 +3,15 @@
 // summary.json, timeseries.csv, probes.csv and VTK snapshots with a .pvd series.
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "flail/sim/scenario.hpp"
+
+namespace flail {
+class Simulation;
+}
 
 namespace flail::app {
 
@@ -28,7 +35,22 @@ struct RunResult {
 RunResult run_scenario(Scenario scenario, const RunOptions& options);
 
 // `flail run --resume DIR`: reads DIR/scenario.resolved.yaml and DIR/checkpoint.bin and
-// continues; the output series continue without duplicate or missing frames.
+// continues; the output series continue without duplicate or missing frames. A latest
+// checkpoint that cannot be used (damaged, truncated, foreign, missing) falls back to
+// DIR/checkpoint.previous.bin with a warning; when neither can be used, InputError (exit 2)
+// names the files and what is wrong, and the folder is left as it was.
 RunResult resume_run(const RunOptions& options);
+
+// What a checkpoint holds besides the simulation: the output series' sizes and the VTK frames
+// written up to it.
+struct RunPosition {
+  std::vector<std::uint64_t> sizes;                    // RunWriter::series_files order
+  std::vector<std::pair<double, std::string>> frames;  // time, file under the run folder
+};
+
+// Reads a checkpoint file's bytes into `sim`, a fresh simulation of the run's scenario: the
+// header and checksums (io::open_checkpoint), then the state, every count bounded by the
+// bytes that remain. Throws std::runtime_error saying what is wrong; writes nothing.
+RunPosition restore_checkpoint(std::string_view bytes, Simulation& sim);
 
 }  // namespace flail::app

@@ -103,6 +103,7 @@ RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const fs::path
   // checkpoint, and the VTK folder when no snapshots were asked for, would only take space.
   std::error_code ec;
   fs::remove(dir / "checkpoint.bin", ec);
+  fs::remove(dir / "checkpoint.previous.bin", ec);
   if (!spec.threshing.vtk && fs::is_directory(dir / "vtk") && fs::is_empty(dir / "vtk")) fs::remove(dir / "vtk", ec);
   if (r.exit_code == exit_diverged) throw DivergenceError(r.message);
   if (r.exit_code != 0) throw std::runtime_error(fmt::format("the threshing run ended with exit code {}: {}", r.exit_code, r.message));

@@ -1,6 +1,9 @@
 #pragma once
 // Little helpers to write and read plain data and vectors of plain data to a binary stream
-// (checkpoints). Reads check the stream and throw on a short or corrupt file.
+// (checkpoints). Reads check the stream and throw on a short or corrupt file; a count read
+// from the stream is checked against the bytes that remain before anything is allocated, so
+// a damaged count can neither allocate gigabytes nor loop for long. The stream must be
+// seekable (checkpoints are read from memory, see checkpoint_file.hpp).
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -32,6 +35,28 @@ void read_pod(std::istream& in, T& value) {
   if (!in) throw std::runtime_error("checkpoint is truncated");
 }
 
+// Bytes left to read in a seekable stream.
+inline std::uint64_t remaining_bytes(std::istream& in) {
+  const std::istream::pos_type here = in.tellg();
+  if (here == std::istream::pos_type(-1)) throw std::runtime_error("checkpoint stream is not seekable");
+  in.seekg(0, std::ios::end);
+  const std::istream::pos_type end = in.tellg();
+  in.seekg(here);
+  return static_cast<std::uint64_t>(end - here);
+}
+
+// A count of items that take at least `bytes_per_item` bytes each in the stream: refused
+// when the stream cannot hold that many (a damaged count), before the caller allocates.
+inline std::uint64_t read_count(std::istream& in, std::uint64_t bytes_per_item, const char* what) {
+  std::uint64_t n = 0;
+  read_pod(in, n);
+  if (bytes_per_item > 0 && n > remaining_bytes(in) / bytes_per_item) {
+    throw std::runtime_error(std::string("checkpoint is damaged (") + what + " count " + std::to_string(n) +
+                             " exceeds the bytes that remain)");
+  }
+  return n;
+}
+
 template <class T>
 void write_vector(std::ostream& out, const std::vector<T>& v) {
   static_assert(raw_bytes<T>);
@@ -41,9 +66,8 @@ void write_vector(std::ostream& out, const std::vector<T>& v) {
 
 template <class T>
 void read_vector(std::istream& in, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  read_pod(in, n);
-  if (n > (std::uint64_t{1} << 40) / sizeof(T)) throw std::runtime_error("checkpoint is corrupt (array size)");
+  static_assert(raw_bytes<T>);
+  const std::uint64_t n = read_count(in, sizeof(T), "array");
   v.resize(n);
   in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
   if (!in) throw std::runtime_error("checkpoint is truncated");
@@ -55,9 +79,7 @@ inline void write_string(std::ostream& out, const std::string& s) {
 }
 
 inline void read_string(std::istream& in, std::string& s) {
-  std::uint64_t n = 0;
-  read_pod(in, n);
-  if (n > (1u << 30)) throw std::runtime_error("checkpoint is corrupt (string size)");
+  const std::uint64_t n = read_count(in, 1, "string");
   s.resize(n);
   in.read(s.data(), static_cast<std::streamsize>(n));
   if (!in) throw std::runtime_error("checkpoint is truncated");

@@ -1,0 +1,132 @@
+#include "flail/io/checkpoint_file.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include <fmt/format.h>
+#include <xxhash.h>
+
+#include "flail/core/version.hpp"
+#include "flail/io/vtk.hpp"
+
+namespace fs = std::filesystem;
+
+namespace flail::io {
+
+static_assert(std::endian::native == std::endian::little, "checkpoints are little-endian");
+
+namespace {
+
+constexpr std::string_view magic = "FLAILCKP";
+// Version 2 and older: a bare uint64 magic ("FLCHOKT1" in the file), no header, no checksum.
+constexpr std::string_view old_magic = "FLCHOKT1";
+constexpr std::size_t version_bytes = 16;
+constexpr std::size_t header_hash_offset = 72;
+
+template <class T>
+void put(std::string& out, std::size_t offset, const T& value) {
+  std::memcpy(out.data() + offset, &value, sizeof(T));
+}
+
+template <class T>
+T get(std::string_view in, std::size_t offset) {
+  T value;
+  std::memcpy(&value, in.data() + offset, sizeof(T));
+  return value;
+}
+
+std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
+
+}  // namespace
+
+std::uint64_t content_hash(std::string_view bytes) { return XXH3_64bits(bytes.data(), bytes.size()); }
+
+std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_hash, std::uint64_t step, double time) {
+  std::string out(checkpoint_header_bytes, '\0');
+  out.replace(0, magic.size(), magic);
+  put(out, 8, checkpoint_format_version);
+  put(out, 12, static_cast<std::uint32_t>(checkpoint_header_bytes));
+  const std::string_view version = flail_version;
+  out.replace(16, std::min(version.size(), version_bytes - 1), version.substr(0, version_bytes - 1));
+  put(out, 32, scenario_hash);
+  put(out, 40, step);
+  put(out, 48, time);
+  put(out, 56, static_cast<std::uint64_t>(payload.size()));
+  put(out, 64, content_hash(payload));
+  put(out, header_hash_offset, content_hash(std::string_view(out).substr(0, header_hash_offset)));
+  out.append(payload);
+  return out;
+}
+
+CheckpointHeader open_checkpoint(std::string_view bytes, std::uint64_t scenario_hash) {
+  if (bytes.substr(0, old_magic.size()) == old_magic) {
+    throw CheckpointError("it was written by an older flail (checkpoint format 2, without header or checksum); this flail "
+                          "reads format 3 only: start the run again");
+  }
+  if (bytes.size() < checkpoint_header_bytes) {
+    const std::size_t k = std::min(bytes.size(), magic.size());
+    if (k > 0 && bytes.substr(0, k) == magic.substr(0, k)) {
+      throw CheckpointError(fmt::format("it is truncated: {} bytes, shorter than the {}-byte header", bytes.size(), checkpoint_header_bytes));
+    }
+    throw CheckpointError(fmt::format("it is not a flail checkpoint ({} bytes, no '{}' header)", bytes.size(), magic));
+  }
+  if (bytes.substr(0, magic.size()) != magic) throw CheckpointError(fmt::format("it is not a flail checkpoint (no '{}' header)", magic));
+  if (get<std::uint64_t>(bytes, header_hash_offset) != content_hash(bytes.substr(0, header_hash_offset))) {
+    throw CheckpointError("its header is damaged (header checksum mismatch)");
+  }
+  CheckpointHeader h;
+  h.format_version = get<std::uint32_t>(bytes, 8);
+  if (h.format_version != checkpoint_format_version || get<std::uint32_t>(bytes, 12) != checkpoint_header_bytes) {
+    throw CheckpointError(fmt::format("it has checkpoint format version {}; this flail reads version {}", h.format_version,
+                                      checkpoint_format_version));
+  }
+  const std::string_view version = bytes.substr(16, version_bytes);
+  h.flail_version = std::string(version.substr(0, version.find('\0')));
+  h.scenario_hash = get<std::uint64_t>(bytes, 32);
+  h.step = get<std::uint64_t>(bytes, 40);
+  h.time = get<double>(bytes, 48);
+  h.payload_size = get<std::uint64_t>(bytes, 56);
+  h.payload_hash = get<std::uint64_t>(bytes, 64);
+  const std::uint64_t held = bytes.size() - checkpoint_header_bytes;
+  if (held < h.payload_size) {
+    throw CheckpointError(fmt::format("it is truncated: the header announces {} bytes of state, the file holds {}", h.payload_size, held));
+  }
+  if (held > h.payload_size) {
+    throw CheckpointError(fmt::format("it has {} bytes more than the header announces (appended to?)", held - h.payload_size));
+  }
+  const std::uint64_t actual = content_hash(bytes.substr(checkpoint_header_bytes));
+  if (actual != h.payload_hash) {
+    throw CheckpointError(fmt::format("its state is damaged (checksum {} in the header, {} over the {} bytes of state)",
+                                      hex(h.payload_hash), hex(actual), h.payload_size));
+  }
+  if (h.flail_version != flail_version) {
+    throw CheckpointError(fmt::format("it was written by flail {}; this is flail {}", h.flail_version, flail_version));
+  }
+  if (h.scenario_hash != scenario_hash) {
+    throw CheckpointError("it was written for another scenario than the folder's scenario.resolved.yaml (from another run?)");
+  }
+  return h;
+}
+
+void write_checkpoint_file(const fs::path& dir, const std::string& bytes, bool keep_latest) {
+  const fs::path latest = dir / latest_checkpoint_name;
+  const fs::path tmp = dir / (std::string(latest_checkpoint_name) + ".tmp");
+  // The new file complete and on disk before either rename.
+  write_file_atomic(tmp.string(), bytes);
+  if (keep_latest && fs::exists(latest)) fs::rename(latest, dir / previous_checkpoint_name);
+  fs::rename(tmp, latest);
+}
+
+std::string read_checkpoint_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CheckpointError(fmt::format("it cannot be opened: {}", std::strerror(errno)));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw CheckpointError("it cannot be read");
+  return bytes;
+}
+
+}  // namespace flail::io
