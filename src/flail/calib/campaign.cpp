@@ -300,7 +300,7 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   for (const auto& m : r.physics.materials) materials.insert(m.name);
   for (const auto& m : specimen.materials) materials.insert(m.name);
   auto interaction_known = [&](const std::string& a, const std::string& b) {
-    auto in = [&](const std::vector<InteractionSpec>& v) { return std::any_of(v.begin(), v.end(), [&](const InteractionSpec& i) { return same_pair(i, a, b); }); };
+    auto in = [&](const std::vector<InteractionSpec>& v) { return std::any_of(v.begin(), v.end(), [&a = a, &b = b](const InteractionSpec& i) { return same_pair(i, a, b); }); };
     return in(r.physics.interactions) || in(specimen.interactions);
   };
 
@@ -479,10 +479,10 @@ RigSpec rig_at(const Campaign& c, const std::vector<double>& actual, double cond
       r.threshing.drum_speed_rpm = actual[j];
     } else if (f.is_interaction()) {
       for (const auto& [a, b] : f.pairs) {
-        auto it = std::find_if(r.physics.interactions.begin(), r.physics.interactions.end(), [&](const InteractionSpec& i) { return same_pair(i, a, b); });
+        auto it = std::find_if(r.physics.interactions.begin(), r.physics.interactions.end(), [&a = a, &b = b](const InteractionSpec& i) { return same_pair(i, a, b); });
         if (it == r.physics.interactions.end()) {
           load_defaults();
-          auto s = std::find_if(specimen.interactions.begin(), specimen.interactions.end(), [&](const InteractionSpec& i) { return same_pair(i, a, b); });
+          auto s = std::find_if(specimen.interactions.begin(), specimen.interactions.end(), [&a = a, &b = b](const InteractionSpec& i) { return same_pair(i, a, b); });
           if (s == specimen.interactions.end()) throw InputError(fmt::format("{}: factor '{}': interaction {} is not defined", c.file, f.name, pair_name(a, b)));
           r.physics.interactions.push_back(*s);
           it = r.physics.interactions.end() - 1;

@@ -77,7 +77,7 @@ Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed) {
     else it->values = i.values;
   }
   for (const auto& [name, stress] : spec.physics.bond_strengths) {
-    auto it = std::find_if(s.bond_types.begin(), s.bond_types.end(), [&](const auto& b) { return b.name == name; });
+    auto it = std::find_if(s.bond_types.begin(), s.bond_types.end(), [&name = name](const auto& b) { return b.name == name; });
     if (it == s.bond_types.end()) throw InputError(fmt::format("{}: the scenario has no bond type '{}'", t.scenario, name));
     it->critical_normal_stress = stress;
     it->critical_shear_stress = stress;

@@ -4,6 +4,8 @@
 // T = Lanes (two items, one per lane) performs the same IEEE operations in the same order
 // either way (the build contracts nothing: -ffp-contract=off), so an item's result is bitwise
 // the same whichever way, and beside whichever partner, it is computed.
+#include <emmintrin.h>
+
 #include <cmath>
 
 #include "flail/core/types.hpp"
@@ -13,10 +15,22 @@ namespace flail::simd {
 using Lanes = double __attribute__((vector_size(16)));
 
 inline double lane_sqrt(double x) { return std::sqrt(x); }
-inline Lanes lane_sqrt(Lanes x) { return __builtin_ia32_sqrtpd(x); }
+// The SSE2 intrinsics (sqrtpd, andnpd) compile with GCC and clang alike (the sanitizer builds).
+inline Lanes lane_sqrt(Lanes x) { return (Lanes)_mm_sqrt_pd((__m128d)x); }
 inline double lane_abs(double x) { return std::abs(x); }
-inline Lanes lane_abs(Lanes x) { return __builtin_ia32_andnpd(Lanes{-0.0, -0.0}, x); }  // clears the sign
+inline Lanes lane_abs(Lanes x) { return (Lanes)_mm_andnot_pd(_mm_set1_pd(-0.0), (__m128d)x); }  // clears the sign
 template <class T> inline T splat(double x) { return T{} + x; }
+// {a b}[I], {a b}[J] (0, 1: a's lanes; 2, 3: b's), GCC's __builtin_shuffle or clang's
+// __builtin_shufflevector: one shufpd / unpck either way.
+template <int I, int J>
+inline Lanes shuffle(Lanes a, Lanes b) {
+#if defined(__clang__)
+  return __builtin_shufflevector(a, b, I, J);
+#else
+  using Pick = long long __attribute__((vector_size(16)));
+  return __builtin_shuffle(a, b, Pick{I, J});
+#endif
+}
 template <class M>
 inline double lane_select(M m, double a, double b) { return m ? a : b; }
 template <class M>

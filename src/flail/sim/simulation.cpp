@@ -1201,7 +1201,6 @@ void Simulation::step() {
     // and each coordinate gets the same IEEE operations in the same order as in one(), so the
     // results are bitwise those of one() whichever particles are paired.
     using simd::Lanes;
-    using Pick = long long __attribute__((vector_size(16)));
     auto load = [](const double* a) {
       Lanes r;
       std::memcpy(&r, a, sizeof r);
@@ -1227,8 +1226,8 @@ void Simulation::step() {
       double* W = ws[i].data();
       double* F = fs[i].data();
       double* T = ts[i].data();
-      const Lanes m = load(im + i), m0 = __builtin_shuffle(m, Pick{0, 0}), m2 = __builtin_shuffle(m, Pick{1, 1});
-      const Lanes s = k2 * load(ii + i), s0 = __builtin_shuffle(s, Pick{0, 0}), s2 = __builtin_shuffle(s, Pick{1, 1});
+      const Lanes m = load(im + i), m0 = simd::shuffle<0, 0>(m, m), m2 = simd::shuffle<1, 1>(m, m);
+      const Lanes s = k2 * load(ii + i), s0 = simd::shuffle<0, 0>(s, s), s2 = simd::shuffle<1, 1>(s, s);
       const Lanes v0 = load(V) + k2 * (m0 * load(F) + g0);
       const Lanes v1 = load(V + 2) + k2 * (m * load(F + 2) + g1);
       const Lanes v2 = load(V + 4) + k2 * (m2 * load(F + 4) + g2);
@@ -1243,8 +1242,7 @@ void Simulation::step() {
       // |v - u|^2 of both as (x^2 + y^2) + z^2, as squaredNorm() sums a Vec3.
       const Lanes e0 = v0 - u0, e1 = v1 - u1, e2 = v2 - u2;
       const Lanes sq0 = e0 * e0, sq1 = e1 * e1, sq2 = e2 * e2;
-      const Lanes sq = (__builtin_shuffle(sq0, sq1, Pick{0, 3}) + __builtin_shuffle(sq0, sq2, Pick{1, 2})) +
-                       __builtin_shuffle(sq1, sq2, Pick{0, 3});
+      const Lanes sq = (simd::shuffle<0, 3>(sq0, sq1) + simd::shuffle<1, 2>(sq0, sq2)) + simd::shuffle<0, 3>(sq1, sq2);
       fastest2 = fastest2 < sq ? sq : fastest2;
       check += ((x0 + x1) + (x2 + v0)) + ((v1 + v2) + (w0 + (w1 + w2)));
     }
