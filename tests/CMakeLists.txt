@@ -8,7 +8,9 @@ function(flail_test name)
                              FLAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Passive waiting: ctest runs tests side by side, and spinning OpenMP threads of one test
   # would take the cores from the others (README "Threads on a busy machine").
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive)
+  # Labelled by folder (unit_tests: unit): the sanitizer presets pick tests by label.
+  string(REGEX REPLACE "_tests$" "" label ${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive LABELS ${label})
 endfunction()
 
 flail_test(unit_tests unit/test_material.cpp unit/test_hertz_mindlin.cpp unit/test_rolling.cpp

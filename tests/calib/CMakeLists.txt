@@ -6,4 +6,4 @@ add_executable(calib_tests test_rigs.cpp test_repose.cpp test_parts.cpp test_cam
 target_link_libraries(calib_tests PRIVATE flail_calib GTest::gtest_main flail_warnings)
 target_compile_definitions(calib_tests PRIVATE FLAIL_BINARY="$<TARGET_FILE:flail>" FLAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(calib_tests flail)
-gtest_discover_tests(calib_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
+gtest_discover_tests(calib_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive LABELS calib)

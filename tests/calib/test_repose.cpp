@@ -91,3 +91,18 @@ TEST(Repose, AsymmetricPileGivesEachFlankItsOwnAngle) {
 TEST(Repose, RefusesEmptyInput) {
   EXPECT_THROW((void)measure_repose({}, {}, ReposeOptions{}), InputError);
 }
+
+// Found by fuzz_repose (fuzz/corpus/repose/huge-pile-int-overflow): a pile 1e220 pixels wide
+// overflowed the image's int width, and then the radial bins' count (undefined behaviour);
+// both are refused before any cast, as are NaN positions.
+TEST(Repose, HugePilesAndNanPositionsAreRefusedBeforeAnyCast) {
+  const std::vector<Vec3> wide{Vec3(0, 0, 0.001), Vec3(1e200, 0, 0.001)};
+  const std::vector<double> radii{0.001, 0.001};
+  EXPECT_THROW((void)measure_repose(wide, radii, ReposeOptions{}), InputError);
+  ReposeOptions o;
+  o.radial_bin = 1e-300;
+  const std::vector<Vec3> pile{Vec3(0, 0, 0.001), Vec3(0.002, 0, 0.001), Vec3(0.001, 0, 0.003)};
+  EXPECT_THROW((void)measure_repose(pile, std::vector<double>(3, 0.001), o), InputError);
+  const std::vector<Vec3> nan{Vec3(0, 0, 0.001), Vec3(std::nan(""), 0, 0.001)};
+  EXPECT_THROW((void)measure_repose(nan, radii, ReposeOptions{}), InputError);
+}

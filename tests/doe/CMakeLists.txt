@@ -13,7 +13,7 @@ add_executable(flail_doe_tests
 target_compile_definitions(flail_doe_tests PRIVATE
   FLAIL_DOE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 target_link_libraries(flail_doe_tests PRIVATE flail_doe GTest::gtest_main flail_warnings)
-gtest_discover_tests(flail_doe_tests DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(flail_doe_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS doe)
 
 # The `doe` command (library flail_doe_cmd, apps/flail) driven on its own.
 add_executable(flail_doe_cli doe_cli_main.cpp)
@@ -23,4 +23,4 @@ add_executable(flail_doe_cli_tests test_cli.cpp)
 target_compile_definitions(flail_doe_cli_tests PRIVATE
   FLAIL_DOE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 target_link_libraries(flail_doe_cli_tests PRIVATE flail_doe_cmd GTest::gtest_main flail_warnings)
-gtest_discover_tests(flail_doe_cli_tests DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(flail_doe_cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS doe)

@@ -213,3 +213,15 @@ TEST(Stl, UnreadableFileIsRefusedNamingIt) {
   EXPECT_NE(m.find("cannot open"), std::string::npos) << m;
   EXPECT_THROW(read_stl(temp_file("x.stl"), {.unit_scale = 0.0}), InputError);
 }
+
+// Found by fuzz_stl (fuzz/corpus/stl/huge-coordinate-weld-overflow): a binary file with a
+// vertex at -1.8e35 mm overflowed the welding's cell index (undefined behaviour). A vertex
+// beyond 1000 km is refused, naming the file, the facet and the vertex; the cell index of
+// merge_vertices saturates instead of overflowing.
+TEST(Stl, CoordinatesBeyondAThousandKilometresAreRefused) {
+  const std::string bytes = read_bytes(fs::path(FLAIL_SOURCE_DIR) / "fuzz/corpus/stl/huge-coordinate-weld-overflow");
+  const std::string m = message_of([&] { (void)parse_stl(bytes, "far.stl", {.unit_scale = 0.001}); });
+  EXPECT_NE(m.find("far.stl: facet 0: vertex 2 lies 1.77e+32 m from the origin"), std::string::npos) << m;
+  TriangleMesh far("far", {Vec3(1e300, 0, 0), Vec3(1e300, 1, 0), Vec3(1e300, 0, 1)}, {{0, 1, 2}});
+  EXPECT_EQ(merge_vertices(far, 1e-9).vertex_count(), 3u);
+}

@@ -10,4 +10,4 @@ add_executable(plant_tests test_plant.cpp test_template.cpp test_plant_cli.cpp t
 target_link_libraries(plant_tests PRIVATE flail_core GTest::gtest_main flail_warnings)
 target_compile_definitions(plant_tests PRIVATE FLAIL_PLANT_CLI="$<TARGET_FILE:flail_plant_cli>")
 add_dependencies(plant_tests flail_plant_cli)
-gtest_discover_tests(plant_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+gtest_discover_tests(plant_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive LABELS plant)

@@ -44,6 +44,9 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
   BinaryImage& img = m.image;
   double xmin = 1e300, xmax = -1e300, zmax = -1e300;
   for (std::size_t i = 0; i < positions.size(); ++i) {
+    if (!positions[i].allFinite() || !std::isfinite(radii[i]) || !(radii[i] >= 0.0)) {
+      throw InputError(fmt::format("repose: particle {} has a NaN or infinite position or an invalid radius", i));
+    }
     xmin = std::min(xmin, positions[i].x() - radii[i]);
     xmax = std::max(xmax, positions[i].x() + radii[i]);
     zmax = std::max(zmax, positions[i].z() + radii[i]);
@@ -52,9 +55,11 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
   img.pixel = o.pixel_size;
   img.x0 = xmin - 2 * o.pixel_size;
   img.z0 = o.floor;
-  img.width = static_cast<int>(std::ceil((xmax - img.x0) / o.pixel_size)) + 2;
-  img.height = static_cast<int>(std::ceil((zmax - img.z0) / o.pixel_size)) + 2;
-  if (static_cast<double>(img.width) * img.height > 4e8) throw InputError("repose: image too large; increase the pixel size");
+  // In doubles first: a pile far larger than the pixel would overflow an int.
+  const double columns = std::ceil((xmax - img.x0) / o.pixel_size) + 2, rows = std::ceil((zmax - img.z0) / o.pixel_size) + 2;
+  if (!(columns * rows <= 4e8)) throw InputError("repose: image too large; increase the pixel size");
+  img.width = static_cast<int>(columns);
+  img.height = static_cast<int>(rows);
   img.pixels.assign(static_cast<std::size_t>(img.width) * img.height, 0);
 
   // Binarise: a pixel is occupied when its centre lies inside a particle's projected disc.
@@ -128,8 +133,9 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
   const double bin = o.radial_bin > 0.0 ? o.radial_bin : 2.0 * mean_radius;
   double rho_max = 0.0;
   for (const auto& p : positions) rho_max = std::max(rho_max, std::hypot(p.x() - centroid.x(), p.y() - centroid.y()));
-  const int bins = static_cast<int>(rho_max / bin) + 1;
   const int sectors = std::max(1, o.sectors);
+  if (!(rho_max / bin * sectors <= 1e8)) throw InputError("repose: too many radial bins; increase the radial bin");
+  const int bins = static_cast<int>(rho_max / bin) + 1;
   std::vector<double> top(static_cast<std::size_t>(bins) * sectors, -1e300), top_rho(top.size(), 0.0);
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const double dx = positions[i].x() - centroid.x(), dy = positions[i].y() - centroid.y();

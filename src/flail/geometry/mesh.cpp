@@ -250,7 +250,10 @@ TriangleMesh merge_vertices(const TriangleMesh& mesh, double tolerance) {
         std::memcpy(&bits, &x, sizeof bits);
         c[static_cast<std::size_t>(a)] = bits;
       } else {
-        c[static_cast<std::size_t>(a)] = static_cast<std::int64_t>(std::floor(x / tolerance));
+        // Clamped: a coordinate beyond 2^62 tolerances would overflow the cell index (such
+        // vertices share the edge cells, where the distance test still decides).
+        const double cell = std::clamp(std::floor(x / tolerance), -0x1p62, 0x1p62);
+        c[static_cast<std::size_t>(a)] = static_cast<std::int64_t>(cell);
       }
     }
     return c;

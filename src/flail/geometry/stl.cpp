@@ -22,6 +22,9 @@ namespace {
 constexpr std::size_t binary_header_bytes = 80;
 constexpr std::size_t binary_preamble_bytes = 84;  // header + uint32 facet count
 constexpr std::size_t binary_facet_bytes = 50;     // 12 float32 + uint16 attribute
+// Coordinates beyond 1000 km (after scaling) are a wrong unit or a damaged file; welding and
+// the triangle grid could not resolve them anyway.
+constexpr double max_coordinate = 1e6;
 
 std::string display(const std::filesystem::path& file) { return file.string(); }
 
@@ -73,6 +76,14 @@ void check_corners(const std::filesystem::path& file, std::size_t facet, const s
       const Vec3& p = v[static_cast<std::size_t>(k)];
       throw InputError(fmt::format("{}{}: facet {}: vertex {} has a NaN or infinite coordinate ({}, {}, {})",
                                    display(file), where, facet, k + 1, p.x(), p.y(), p.z()));
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& p = v[static_cast<std::size_t>(k)];
+    if (p.cwiseAbs().maxCoeff() > max_coordinate) {
+      throw InputError(fmt::format("{}{}: facet {}: vertex {} lies {:.3g} m from the origin, beyond the {:.0g} m a machine part "
+                                   "can reach (check the unit scale)",
+                                   display(file), where, facet, k + 1, p.cwiseAbs().maxCoeff(), max_coordinate));
     }
   }
   if (is_degenerate_triangle(v[0], v[1], v[2])) {
@@ -224,22 +235,25 @@ Facets parse_ascii(const std::filesystem::path& file, std::string_view data, dou
 }  // namespace
 
 TriangleMesh read_stl(const std::filesystem::path& file, const StlReadOptions& options) {
-  if (!(options.unit_scale > 0.0) || !std::isfinite(options.unit_scale)) {
-    throw InputError(fmt::format("{}: STL unit scale must be positive, got {}", display(file), options.unit_scale));
-  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     throw InputError(fmt::format("{}: cannot open STL file: {}", display(file), std::strerror(errno)));
   }
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(fmt::format("{}: cannot read STL file", display(file)));
+  return parse_stl(data, file, options);
+}
 
+TriangleMesh parse_stl(std::string_view data, const std::filesystem::path& file, const StlReadOptions& options) {
+  if (!(options.unit_scale > 0.0) || !std::isfinite(options.unit_scale)) {
+    throw InputError(fmt::format("{}: STL unit scale must be positive, got {}", display(file), options.unit_scale));
+  }
   bool binary = !begins_with_solid(data);
   if (!binary && data.size() >= binary_preamble_bytes) {
     const std::uint64_t declared = read_le32(data.data() + binary_header_bytes);
     if (data.size() == binary_preamble_bytes + binary_facet_bytes * declared) binary = true;
     const std::size_t probe = std::min<std::size_t>(data.size(), 4096);
-    if (!looks_like_text(std::string_view(data).substr(0, probe))) binary = true;
+    if (!looks_like_text(data.substr(0, probe))) binary = true;
   }
   Facets facets = binary ? parse_binary(file, data, options.unit_scale)
                          : parse_ascii(file, data, options.unit_scale);

@@ -18,8 +18,10 @@
 // Refusals (InputError, exit code 2), each message naming the file and, where there is one,
 // the facet (counted from 0) and for ASCII the line: unreadable file, binary file shorter
 // than its header's facet count says, ASCII facet with a missing or non-numeric value or a
-// missing keyword, NaN or infinite coordinates, zero-area facets, no facets at all.
+// missing keyword, NaN or infinite coordinates, coordinates beyond 1000 km (after scaling),
+// zero-area facets, no facets at all.
 #include <filesystem>
+#include <string_view>
 
 #include "flail/geometry/mesh.hpp"
 
@@ -42,6 +44,8 @@ enum class StlFormat { binary, ascii };
 // Reads, scales, checks and welds. The mesh is named after the file's stem. The facet order
 // of the file is kept, so triangle t is facet t of the file.
 TriangleMesh read_stl(const std::filesystem::path& file, const StlReadOptions& options = {});
+// The same on bytes already in memory; `file` names them in messages and names the mesh.
+TriangleMesh parse_stl(std::string_view data, const std::filesystem::path& file, const StlReadOptions& options = {});
 
 // Writes the mesh's triangles, coordinates divided by unit_scale (metres per file unit, as for
 // reading). Binary stores float32 (exact for float-representable coordinates); ASCII prints
