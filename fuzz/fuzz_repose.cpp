@@ -22,6 +22,12 @@ class Doubles {
     at_ += sizeof v;
     return v;
   }
+  std::uint64_t next_bits() {
+    std::uint64_t v = 0;
+    if (at_ + sizeof v <= size_) std::memcpy(&v, data_ + at_, sizeof v);
+    at_ += sizeof v;
+    return v;
+  }
   std::size_t left() const { return at_ < size_ ? (size_ - at_) / sizeof(double) : 0; }
 
  private:
@@ -40,7 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.floor = in.next();
   o.lower_fraction = in.next();
   o.upper_fraction = in.next();
-  o.sectors = static_cast<int>(static_cast<std::uint64_t>(in.next() * 1e3) % 3600 + 1);
+  o.sectors = static_cast<int>(in.next_bits() % 3600 + 1);
   o.radial_bin = in.next();
   if (!(o.pixel_size > 0.0) || !(o.radial_bin >= 0.0)) return 0;
   if (!(o.lower_fraction >= 0.0 && o.lower_fraction < o.upper_fraction && o.upper_fraction <= 1.0)) return 0;

@@ -112,7 +112,7 @@ void add_checkpoint_seeds(Corpus& c) {
 
 // Options, then a cone of spheres on the floor.
 void add_repose_seeds(Corpus& c) {
-  std::vector<double> v{0.5e-3, 0.0, 0.2, 0.8, 0.036, 0.0};
+  std::vector<double> v{0.5e-3, 0.0, 0.2, 0.8, 0.0, 0.0};
   for (int i = 0; i < 200; ++i) {
     const double r = 0.001, a = 0.1 * i, d = 0.0002 * i;
     v.insert(v.end(), {d * std::cos(a), d * std::sin(a), std::max(r, 0.03 - 0.6 * d), r});

@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 #include "flail/io/checkpoint_file.hpp"
@@ -76,6 +77,24 @@ std::uint64_t get_u64(const std::string& bytes, std::size_t offset) {
   return v;
 }
 
+// Where the state's index-by-id array (20 uint32 holding a permutation of 0..19, after its
+// count) begins; npos if not found.
+std::size_t index_by_id_at(const std::string& payload) {
+  for (std::size_t at = 0; at + 8 + 80 <= payload.size(); ++at) {
+    if (get_u64(payload, at) != 20) continue;
+    std::vector<bool> seen(20, false);
+    bool permutation = true;
+    for (std::size_t k = 0; k < 20 && permutation; ++k) {
+      std::uint32_t v = 0;
+      std::memcpy(&v, payload.data() + at + 8 + 4 * k, 4);
+      permutation = v < 20 && !seen[v];
+      if (permutation) seen[v] = true;
+    }
+    if (permutation) return at + 8;
+  }
+  return std::string::npos;
+}
+
 // The state's layout in the payload of this scenario (5 output series, no VTK frames): the
 // series count and sizes, the frame count, then Simulation::write_state (magic, particle
 // count, dt, steps, time, two flags, two bounds, the reference velocity, the factory and
@@ -101,6 +120,8 @@ TEST(Checkpoint, EveryClassOfDamageIsRefusedAndTheFolderIsUntouched) {
   ASSERT_EQ(get_u64(payload, frame_count_at), 0u);     // no VTK frames
   ASSERT_EQ(get_u64(payload, particle_count_at), 20u);
   ASSERT_EQ(get_u64(payload, first_field_at), 20u);    // the first particle field's count
+  const std::size_t index_at = index_by_id_at(payload);
+  ASSERT_NE(index_at, std::string::npos);
   const fs::path foreign = stopped_run(dir, "other", 4, 0);
 
   struct Case {
@@ -131,6 +152,8 @@ TEST(Checkpoint, EveryClassOfDamageIsRefusedAndTheFolderIsUntouched) {
        "checkpoint holds 21 particles"},
       {"resealed array count", [&] { return resealed(original, [](std::string& p) { put_u64(p, first_field_at, 1ull << 61); }); },
        "array count 2305843009213693952 exceeds the bytes that remain"},
+      {"resealed particle index", [&] { return resealed(original, [&](std::string& p) { std::memset(p.data() + index_at, 0x7f, 4); }); },
+       "checkpoint is damaged (particle index)"},
       {"resealed short state", [&] { return resealed(original, [](std::string& p) { p.resize(p.size() - 9); }); },
        "checkpoint is"},
       {"truncated header", [&] { return original.substr(0, 50); }, "is truncated: 50 bytes, shorter than the 80-byte header"},

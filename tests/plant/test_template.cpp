@@ -63,6 +63,9 @@ TEST(PlantTemplate, ReaderErrorsNameFileAndField) {
   };
   EXPECT_EQ(error_of(good.dump()), "");
   EXPECT_NE(error_of("{ not json").find("plants/p.json: not valid JSON"), std::string::npos);
+  // Found by fuzz_template (fuzz/corpus/template/number-overflow): a number beyond a double
+  // escaped the reader as nlohmann's out_of_range (exit 1, "internal error").
+  EXPECT_NE(error_of(R"({"format": 1e99999})").find("plants/p.json: not valid JSON"), std::string::npos);
   EXPECT_NE(with([](auto& j) { j["format_version"] = 9; }).find("plants/p.json: format_version:"), std::string::npos);
   EXPECT_NE(with([](auto& j) { j.erase("bonds"); }).find("plants/p.json: bonds: missing"), std::string::npos);
   EXPECT_NE(with([](auto& j) { j["spheres"][7]["radius_m"] = -1.0; }).find("plants/p.json: spheres[7].radius_m: expected a number > 0"),

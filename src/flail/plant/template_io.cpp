@@ -140,7 +140,7 @@ PlantTemplate read_template_json(const std::string& text, const std::string& sou
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number too large
     throw InputError(fmt::format("{}: not valid JSON: {}", source, e.what()));
   }
   if (!j.is_object()) r.fail("(top level)", "expected an object");

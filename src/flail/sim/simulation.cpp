@@ -1857,8 +1857,15 @@ void Simulation::read_state(std::istream& in) {
     io::read_pod(in, st.bending_moment);
   }
   io::read_vector(in, bond_breaks_);
+  // Indices from the file are used to index the store: each in range (or the absent mark).
+  constexpr Index absent = std::numeric_limits<Index>::max();
+  if (owned > count) throw std::runtime_error("checkpoint is damaged (owned particles)");
+  for (const Index i : index_by_id_) {
+    if (i != absent && i >= count) throw std::runtime_error("checkpoint is damaged (particle index)");
+  }
   for (std::size_t k = 0; k < bond_count; ++k) {
-    if (bonds_.id_a[k] >= index_by_id_.size() || bonds_.id_b[k] >= index_by_id_.size() || bonds_.type[k] >= bond_types_.size()) {
+    if (bonds_.id_a[k] >= index_by_id_.size() || bonds_.id_b[k] >= index_by_id_.size() || bonds_.type[k] >= bond_types_.size() ||
+        index_by_id_[bonds_.id_a[k]] == absent || index_by_id_[bonds_.id_b[k]] == absent) {
       throw std::runtime_error("checkpoint is damaged (bond ids)");
     }
   }
