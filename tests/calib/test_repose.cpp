@@ -105,4 +105,8 @@ TEST(Repose, HugePilesAndNanPositionsAreRefusedBeforeAnyCast) {
   EXPECT_THROW((void)measure_repose(pile, std::vector<double>(3, 0.001), o), InputError);
   const std::vector<Vec3> nan{Vec3(0, 0, 0.001), Vec3(std::nan(""), 0, 0.001)};
   EXPECT_THROW((void)measure_repose(nan, radii, ReposeOptions{}), InputError);
+  // fuzz/corpus/repose/pile-covers-no-pixel: particles far smaller than a pixel left the image
+  // empty, and the peak column -1 was read from the boundary (out of bounds).
+  const std::vector<double> specks(3, 1e-7);
+  EXPECT_THROW((void)measure_repose(pile, specks, ReposeOptions{}), InputError);
 }

@@ -89,6 +89,8 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
     }
     if (m.boundary[c] >= 0 && (peak < 0 || m.boundary[c] > m.boundary[peak])) peak = c;
   }
+  // Particles smaller than a pixel can cover no pixel centre: there is no pile to measure.
+  if (peak < 0) throw InputError("repose: the pile covers no pixel of the side view; decrease the pixel size");
   // The peak of a flat top: the middle of the highest run of columns.
   int peak_end = peak;
   while (peak_end + 1 < img.width && m.boundary[peak_end + 1] == m.boundary[peak]) ++peak_end;
