@@ -109,4 +109,9 @@ TEST(Repose, HugePilesAndNanPositionsAreRefusedBeforeAnyCast) {
   // empty, and the peak column -1 was read from the boundary (out of bounds).
   const std::vector<double> specks(3, 1e-7);
   EXPECT_THROW((void)measure_repose(pile, specks, ReposeOptions{}), InputError);
+  // fuzz/corpus/repose/particle-far-below-floor: a pixel row 1e294 below the floor overflowed
+  // an int; the rows are clamped first and the pile above is measured as before.
+  std::vector<Vec3> sunk = pile;
+  sunk.emplace_back(0.001, 0, -1e290);
+  EXPECT_NO_THROW((void)measure_repose(sunk, std::vector<double>(4, 0.001), ReposeOptions{}));
 }

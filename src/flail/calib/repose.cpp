@@ -63,16 +63,18 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
   img.pixels.assign(static_cast<std::size_t>(img.width) * img.height, 0);
 
   // Binarise: a pixel is occupied when its centre lies inside a particle's projected disc.
+  // Pixel indices are clamped in doubles first: a particle far below the floor is no int away.
+  auto index = [](double v, int size) { return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(size))); };
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const double r = radii[i], x = positions[i].x(), z = positions[i].z();
-    const int c0 = std::max(0, static_cast<int>(std::floor((x - r - img.x0) / img.pixel)));
-    const int c1 = std::min(img.width - 1, static_cast<int>(std::ceil((x + r - img.x0) / img.pixel)));
+    const int c0 = std::max(0, index(std::floor((x - r - img.x0) / img.pixel), img.width));
+    const int c1 = std::min(img.width - 1, index(std::ceil((x + r - img.x0) / img.pixel), img.width));
     for (int c = c0; c <= c1; ++c) {
       const double dx = img.column_x(c) - x;
       if (dx * dx > r * r) continue;
       const double h = std::sqrt(r * r - dx * dx);
-      const int r0 = std::max(0, static_cast<int>(std::ceil((z - h - img.z0) / img.pixel - 0.5)));
-      const int r1 = std::min(img.height - 1, static_cast<int>(std::floor((z + h - img.z0) / img.pixel - 0.5)));
+      const int r0 = std::max(0, index(std::ceil((z - h - img.z0) / img.pixel - 0.5), img.height));
+      const int r1 = std::min(img.height - 1, index(std::floor((z + h - img.z0) / img.pixel - 0.5), img.height));
       for (int row = r0; row <= r1; ++row) img.pixels[static_cast<std::size_t>(row) * img.width + c] = 1;
     }
   }
