@@ -11,6 +11,7 @@ endif()
 
 option(FLAIL_BUILD_TESTS "Build the test suite" ON)
 option(FLAIL_BUILD_BENCH "Build the benchmarks" ON)
+option(FLAIL_BUILD_FUZZ "Build the libFuzzer harnesses (clang; the sanitize preset)" OFF)
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -21,6 +22,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED)
 find_package(PNG REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checkpoint checksums
 
 # Warnings for our own code only.
 add_library(flail_warnings INTERFACE)
@@ -43,4 +46,7 @@ endif()
 if(FLAIL_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(FLAIL_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -8,7 +8,9 @@ function(flail_test name)
                              FLAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Passive waiting: ctest runs tests side by side, and spinning OpenMP threads of one test
   # would take the cores from the others (README "Threads on a busy machine").
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive)
+  # Labelled by folder (unit_tests: unit): the sanitizer presets pick tests by label.
+  string(REGEX REPLACE "_tests$" "" label ${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive LABELS ${label})
 endfunction()
 
 flail_test(unit_tests unit/test_material.cpp unit/test_hertz_mindlin.cpp unit/test_rolling.cpp
@@ -16,7 +18,7 @@ flail_test(unit_tests unit/test_material.cpp unit/test_hertz_mindlin.cpp unit/te
 flail_test(verification_tests verification/test_impact.cpp verification/test_rolling_sliding.cpp
            verification/test_energy.cpp verification/test_determinism.cpp verification/test_meshes.cpp verification/test_rigid_loop.cpp
            verification/test_bonds_loop.cpp verification/test_stability.cpp verification/test_rebuild.cpp)
-flail_test(cli_tests cli/test_cli.cpp)
+flail_test(cli_tests cli/test_cli.cpp cli/test_checkpoint.cpp)
 add_dependencies(cli_tests flail)
 flail_test(thresh_tests thresh/test_threshing.cpp)
 add_dependencies(thresh_tests flail)

@@ -44,6 +44,9 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
   BinaryImage& img = m.image;
   double xmin = 1e300, xmax = -1e300, zmax = -1e300;
   for (std::size_t i = 0; i < positions.size(); ++i) {
+    if (!positions[i].allFinite() || !std::isfinite(radii[i]) || !(radii[i] >= 0.0)) {
+      throw InputError(fmt::format("repose: particle {} has a NaN or infinite position or an invalid radius", i));
+    }
     xmin = std::min(xmin, positions[i].x() - radii[i]);
     xmax = std::max(xmax, positions[i].x() + radii[i]);
     zmax = std::max(zmax, positions[i].z() + radii[i]);
@@ -52,22 +55,26 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
   img.pixel = o.pixel_size;
   img.x0 = xmin - 2 * o.pixel_size;
   img.z0 = o.floor;
-  img.width = static_cast<int>(std::ceil((xmax - img.x0) / o.pixel_size)) + 2;
-  img.height = static_cast<int>(std::ceil((zmax - img.z0) / o.pixel_size)) + 2;
-  if (static_cast<double>(img.width) * img.height > 4e8) throw InputError("repose: image too large; increase the pixel size");
+  // In doubles first: a pile far larger than the pixel would overflow an int.
+  const double columns = std::ceil((xmax - img.x0) / o.pixel_size) + 2, rows = std::ceil((zmax - img.z0) / o.pixel_size) + 2;
+  if (!(columns * rows <= 4e8)) throw InputError("repose: image too large; increase the pixel size");
+  img.width = static_cast<int>(columns);
+  img.height = static_cast<int>(rows);
   img.pixels.assign(static_cast<std::size_t>(img.width) * img.height, 0);
 
   // Binarise: a pixel is occupied when its centre lies inside a particle's projected disc.
+  // Pixel indices are clamped in doubles first: a particle far below the floor is no int away.
+  auto index = [](double v, int size) { return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(size))); };
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const double r = radii[i], x = positions[i].x(), z = positions[i].z();
-    const int c0 = std::max(0, static_cast<int>(std::floor((x - r - img.x0) / img.pixel)));
-    const int c1 = std::min(img.width - 1, static_cast<int>(std::ceil((x + r - img.x0) / img.pixel)));
+    const int c0 = std::max(0, index(std::floor((x - r - img.x0) / img.pixel), img.width));
+    const int c1 = std::min(img.width - 1, index(std::ceil((x + r - img.x0) / img.pixel), img.width));
     for (int c = c0; c <= c1; ++c) {
       const double dx = img.column_x(c) - x;
       if (dx * dx > r * r) continue;
       const double h = std::sqrt(r * r - dx * dx);
-      const int r0 = std::max(0, static_cast<int>(std::ceil((z - h - img.z0) / img.pixel - 0.5)));
-      const int r1 = std::min(img.height - 1, static_cast<int>(std::floor((z + h - img.z0) / img.pixel - 0.5)));
+      const int r0 = std::max(0, index(std::ceil((z - h - img.z0) / img.pixel - 0.5), img.height));
+      const int r1 = std::min(img.height - 1, index(std::floor((z + h - img.z0) / img.pixel - 0.5), img.height));
       for (int row = r0; row <= r1; ++row) img.pixels[static_cast<std::size_t>(row) * img.width + c] = 1;
     }
   }
@@ -84,6 +91,8 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
     }
     if (m.boundary[c] >= 0 && (peak < 0 || m.boundary[c] > m.boundary[peak])) peak = c;
   }
+  // Particles smaller than a pixel can cover no pixel centre: there is no pile to measure.
+  if (peak < 0) throw InputError("repose: the pile covers no pixel of the side view; decrease the pixel size");
   // The peak of a flat top: the middle of the highest run of columns.
   int peak_end = peak;
   while (peak_end + 1 < img.width && m.boundary[peak_end + 1] == m.boundary[peak]) ++peak_end;
@@ -128,8 +137,9 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
   const double bin = o.radial_bin > 0.0 ? o.radial_bin : 2.0 * mean_radius;
   double rho_max = 0.0;
   for (const auto& p : positions) rho_max = std::max(rho_max, std::hypot(p.x() - centroid.x(), p.y() - centroid.y()));
-  const int bins = static_cast<int>(rho_max / bin) + 1;
   const int sectors = std::max(1, o.sectors);
+  if (!(rho_max / bin * sectors <= 1e8)) throw InputError("repose: too many radial bins; increase the radial bin");
+  const int bins = static_cast<int>(rho_max / bin) + 1;
   std::vector<double> top(static_cast<std::size_t>(bins) * sectors, -1e300), top_rho(top.size(), 0.0);
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const double dx = positions[i].x() - centroid.x(), dy = positions[i].y() - centroid.y();

@@ -84,7 +84,7 @@ Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed) {
     else it->values = i.values;
   }
   for (const auto& [name, stress] : spec.physics.bond_strengths) {
-    auto it = std::find_if(s.bond_types.begin(), s.bond_types.end(), [&](const auto& b) { return b.name == name; });
+    auto it = std::find_if(s.bond_types.begin(), s.bond_types.end(), [&name = name](const auto& b) { return b.name == name; });
     if (it == s.bond_types.end()) throw InputError(fmt::format("{}: the scenario has no bond type '{}'", t.scenario, name));
     it->critical_normal_stress = stress;
     it->critical_shear_stress = stress;
@@ -110,6 +110,7 @@ RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const fs::path
   // checkpoint, and the VTK folder when no snapshots were asked for, would only take space.
   std::error_code ec;
   fs::remove(dir / "checkpoint.bin", ec);
+  fs::remove(dir / "checkpoint.previous.bin", ec);
   if (!spec.threshing.vtk && fs::is_directory(dir / "vtk") && fs::is_empty(dir / "vtk")) fs::remove(dir / "vtk", ec);
   if (r.exit_code == exit_diverged) throw DivergenceError(r.message);
   if (r.exit_code != 0) throw std::runtime_error(fmt::format("the threshing run ended with exit code {}: {}", r.exit_code, r.message));
