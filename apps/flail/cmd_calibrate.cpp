@@ -9,6 +9,7 @@
 #include "flail/calib/campaign.hpp"
 #include "flail/calib/runner.hpp"
 #include "flail/calib/share.hpp"
+#include "flail/calib/study.hpp"
 #include "flail/core/error.hpp"
 #include "flail/io/scenario_io.hpp"
 
@@ -54,6 +55,41 @@ void add_calibrate_command(CLI::App& app) {
       throw CLI::RuntimeError(exit_bad_input);
     } catch (const std::filesystem::filesystem_error& e) {
       std::cerr << "flail calibrate: error: " << e.what() << "\n";
+      throw CLI::RuntimeError(exit_bad_input);
+    }
+  });
+}
+
+void add_study_command(CLI::App& app) {
+  struct StudyCli {
+    std::string file;
+    calib::StudyOptions run;
+  };
+  auto options = std::make_shared<StudyCli>();
+  auto* cmd = app.add_subcommand("study", "Run the study's chain of calibration campaigns in order, each feeding its calibrated values "
+                                          "to the next, and write one report beside the seed paper's tables (docs/study.md)");
+  cmd->add_option("study", options->file, "Study YAML file (scenarios/study/study.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", options->run.out_dir, "Study folder: one campaign folder per step, report.md, report.json (resumed when there)");
+  cmd->add_option("--scale", options->run.scale, "reduced (the documented reduced sizes, default) or full (the study's sizes, for a bigger machine)")
+      ->check(CLI::IsMember({"reduced", "full"}));
+  cmd->add_option("--jobs,-j", options->run.jobs, "Runs at once in this process (default: all hardware threads)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--step", options->run.only, "Run only these steps (the others' earlier results are read and fed forward)");
+  cmd->add_flag("--quiet,-q", options->run.quiet, "No progress lines");
+  cmd->add_option("--stop-after-runs", options->run.stop_after_runs, "Stop each campaign after this many new runs (continue by running again)");
+  cmd->footer("Exit codes: 0 success (also when stopped: the message says so), 2 bad input (study or campaign files, options, folders).");
+  cmd->callback([options] {
+    try {
+      const calib::Study study = calib::read_study_file(options->file);
+      if (options->run.out_dir.empty()) options->run.out_dir = "runs/study/" + study.name;
+      auto comm = calib::open_communicator();
+      const calib::StudyOutcome out = calib::run_study(study, options->run, *comm);
+      if (comm->rank() == 0) fmt::print("flail study: {}\n", out.message);
+      if (out.exit_code != 0) throw CLI::RuntimeError(out.exit_code);
+    } catch (const InputError& e) {
+      std::cerr << "flail study: error: " << e.what() << "\n";
+      throw CLI::RuntimeError(exit_bad_input);
+    } catch (const std::filesystem::filesystem_error& e) {
+      std::cerr << "flail study: error: " << e.what() << "\n";
       throw CLI::RuntimeError(exit_bad_input);
     }
   });

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   flail::cli::add_doe_command(app);
   flail::cli::add_plant_command(app);
   flail::cli::add_calibrate_command(app);
+  flail::cli::add_study_command(app);
 
   try {
     app.parse(argc, argv);

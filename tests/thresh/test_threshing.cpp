@@ -287,6 +287,35 @@ TEST(ThreshingRun, CiScenarioEndToEndWithEveryReportSection) {
   fs::remove_all(dir);
 }
 
+TEST(ThreshingRun, StopWhenClearEndsTheRunAtTheFirstOutputWithNoGrainInTheDrum) {
+  // The plant is fed at rest (speed 0): it lies on the chute, in front of the inlet, so from
+  // the first output on every plant is fed and no grain is in the drum. With
+  // threshing.stop_when_clear the run ends there, well before time.duration_s; without it,
+  // it runs its whole time.
+  for (const bool stop : {true, false}) {
+    const fs::path dir = fs::temp_directory_path() / fmt::format("flail_thresh_clear_{}_{}", ::getpid(), stop);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string text = ci_text({{"speed_m_s: 8", "speed_m_s: 0"},
+                                      {"  track_interval_s: 0.00025", fmt::format("  stop_when_clear: {}\n  track_interval_s: 0.00025", stop)},
+                                      {"output: {interval_s: 0.001, vtk: true}", "output: {interval_s: 0.001, vtk: false}"}});
+    std::ofstream(dir / "clear.yaml") << text;
+    const std::string cmd = fmt::format("{} run -q {} --out {} 2>&1", FLAIL_BINARY, (dir / "clear.yaml").string(), (dir / "run").string());
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const auto summary = nlohmann::json::parse(read_text(dir / "run" / "summary.json"));
+    EXPECT_EQ(summary["status"], "completed");
+    EXPECT_EQ(summary["threshing"]["grains"]["in_drum"]["count"], 0);
+    const double t = summary["simulated_time_s"].get<double>();
+    if (stop) {
+      EXPECT_LT(t, 0.0015) << "the run should end at the first output (1 ms)";
+      EXPECT_NE(summary["message"].get<std::string>().find("passed the drum"), std::string::npos);
+    } else {
+      EXPECT_GT(t, 0.0039);
+    }
+    fs::remove_all(dir);
+  }
+}
+
 TEST(ThreshingRun, PaperScaleScenarioStartsAndPrintsItsSize) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("flail_thresh_paper_{}", ::getpid());
   fs::remove_all(dir);

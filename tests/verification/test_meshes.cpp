@@ -235,7 +235,8 @@ particles:
     ++checked;
   }
   EXPECT_GT(touched, 200u);  // the paddle hits spheres
-  // Built more often than the neighbour list: the paddle's motion alone forces builds.
-  EXPECT_GT(sim.mesh_near_list_builds(), sim.neighbours().rebuild_count() + 10);
+  // The paddle's motion alone forces builds (hundreds in 4 000 steps); the rows follow the
+  // particles through the neighbour list's reorderings instead of being built again.
+  EXPECT_GT(sim.mesh_near_list_builds(), 300u);
   EXPECT_EQ(checked, 1000u);
 }

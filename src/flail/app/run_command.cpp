@@ -150,9 +150,13 @@ class RunWriter {
     bonds_.flush();
     write_breaks(sim);
     if (monitor_) {
-      threshing_ << monitor_->series_row(monitor_->measure(sim));
+      const thresh::ThreshingState state = monitor_->measure(sim);
+      threshing_ << monitor_->series_row(state);
       threshing_.flush();
       record_tracks(sim);
+      const auto& t = sim.scenario().threshing;
+      drum_clear_ = state.plants_fed == t.plants && state.grains_fed > 0 &&
+                    state.grains.count[static_cast<std::size_t>(thresh::Place::drum)] == 0;
     }
     if (sim.scenario().write_vtk && sim.uses_bonds()) write_bond_vtk(sim, frames_.size());
     if (sim.scenario().write_vtk) {
@@ -242,6 +246,12 @@ class RunWriter {
   }
 
   std::ofstream series_, probes_, loads_, bonds_, breaks_, threshing_, traces_;
+  bool drum_clear_ = false;  // threshing: at the last output every plant was fed and no grain was left in the drum
+
+ public:
+  bool drum_clear() const { return drum_clear_; }
+
+ private:
   std::unique_ptr<thresh::ThreshingMonitor> monitor_;
   std::size_t breaks_written_ = 0;
   std::vector<std::string> parts_;  // file prefixes of the machine parts' VTK series
@@ -424,6 +434,7 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
   std::string status = "completed";
+  bool cleared = false;  // threshing.stop_when_clear ended the run
   bool estimated = false;
   try {
     if (!setup.resumed) writer.record(sim);
@@ -457,9 +468,15 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
         writer.record_tracks(sim);
       }
       const bool due = scenario.checkpoint_every > 0 && at_output && writer.records() % scenario.checkpoint_every == 0;
-      if (due || sim.step_count() == stop_at) writer.checkpoint(sim);
+      const bool clear = at_output && scenario.threshing.stop_when_clear && writer.drum_clear();
+      if (due || sim.step_count() == stop_at || clear) writer.checkpoint(sim);
+      if (clear) {
+        cleared = true;
+        result.message = fmt::format("the crop has passed the drum at t = {:.4g} s (threshing.stop_when_clear)", sim.time());
+        break;
+      }
     }
-    if (stop_at < total_steps) status = "stopped";
+    if (stop_at < total_steps && !cleared) status = "stopped";
     if (!options.quiet) progress.finish(sim.time());
   } catch (const DivergenceError& e) {
     status = "diverged";

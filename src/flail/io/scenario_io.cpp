@@ -399,6 +399,7 @@ ThreshingSpec read_threshing(const YamlMap& root) {
   t.cone_angle_deg = feed.number("cone_angle_deg", 10.0, Range::closed(0.0, 90.0));
   feed.reject_unknown_keys();
   t.track_interval = m.number("track_interval_s", 0.0, Range::non_negative());
+  t.stop_when_clear = m.boolean("stop_when_clear", false);
   for (const auto& k : m.list_of_maps("track")) {
     ThreshingTrack tr;
     tr.plant = k.integer("plant", 0, 0, t.plants - 1);
@@ -463,6 +464,7 @@ void emit_threshing(YAML::Emitter& e, const ThreshingSpec& t) {
     << YAML::Key << "speed_m_s" << YAML::Value << t.feed_speed << YAML::Key << "start_s" << YAML::Value << t.feed_start << YAML::Key
     << "orientation" << YAML::Value << t.orientation << YAML::Key << "cone_angle_deg" << YAML::Value << t.cone_angle_deg << YAML::EndMap;
   e << YAML::Key << "track_interval_s" << YAML::Value << t.track_interval;
+  e << YAML::Key << "stop_when_clear" << YAML::Value << t.stop_when_clear;
   e << YAML::Key << "track" << YAML::Value << YAML::BeginSeq;
   for (const auto& k : t.track) {
     e << YAML::BeginMap << YAML::Key << "plant" << YAML::Value << k.plant << YAML::Key << k.organ << YAML::Value << k.spikelet;

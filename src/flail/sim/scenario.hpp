@@ -230,6 +230,9 @@ struct ThreshingSpec {
   std::string orientation = "aligned";  // aligned (ear first along +x) | cone
   double cone_angle_deg = 10.0;
   std::vector<ThreshingTrack> track;  // empty: defaults (docs/threshing.md)
+  // End the run at the first output at which every plant has been fed and no grain is left
+  // in the drum (the crop has passed the device), even before time.duration_s.
+  bool stop_when_clear = false;
   double track_interval = 0.0;        // s between rows of tracked.csv; 0: the output interval
 };
 

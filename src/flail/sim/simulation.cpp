@@ -575,7 +575,31 @@ void Simulation::rebuild_lists() {
   reference_velocity_ = box_centre(particles_.velocity);
   near_valid_ = false;  // new rows
   const std::size_t n = particles_.size();
-  mesh_near_.row_offset.clear();  // the particles were reordered: built again before the next mesh pass
+  // The mesh near-list rows follow their particles to the new order (reordering moves no
+  // particle, so the list stays valid as long as its bounds say; the rows keep their order,
+  // so the mesh pass finds the same contacts in the same order). With particles inserted
+  // since its build it is built again before the next mesh pass.
+  if (mesh_near_.row_offset.size() == n + 1 && order.size() == n) {
+    MeshNearList& near = mesh_near_;
+    std::vector<std::uint32_t> row(n + 1, 0);
+    std::vector<std::uint16_t> mesh(near.mesh.size());
+    std::vector<std::uint32_t> triangle(near.triangle.size());
+    std::vector<Vec3> at_build(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Index oi = order[i];
+      const std::uint32_t from = near.row_offset[oi], to = near.row_offset[oi + 1];
+      std::copy(near.mesh.begin() + from, near.mesh.begin() + to, mesh.begin() + row[i]);
+      std::copy(near.triangle.begin() + from, near.triangle.begin() + to, triangle.begin() + row[i]);
+      row[i + 1] = row[i] + (to - from);
+      at_build[i] = near.position_at_build[oi];
+    }
+    near.row_offset = std::move(row);
+    near.mesh = std::move(mesh);
+    near.triangle = std::move(triangle);
+    near.position_at_build = std::move(at_build);
+  } else {
+    mesh_near_.row_offset.clear();  // built again before the next mesh pass
+  }
 
   // Mesh contact rows follow their particles to the new order.
   if (mesh_contacts_.row_offset.size() == n + 1) {

@@ -1,0 +1,337 @@
+#include "flail/calib/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "flail/calib/campaign.hpp"
+#include "flail/core/error.hpp"
+#include "flail/io/vtk.hpp"
+#include "flail/io/yaml_reader.hpp"
+
+namespace flail::calib {
+
+namespace fs = std::filesystem;
+using io::Range;
+using io::YamlMap;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("cannot read {}", path));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool same_pair(const std::pair<std::string, std::string>& p, const std::string& a, const std::string& b) {
+  return (p.first == a && p.second == b) || (p.first == b && p.second == a);
+}
+
+std::size_t factor_index(const Campaign& c, const std::string& name) {
+  for (std::size_t f = 0; f < c.factors.size(); ++f)
+    if (c.factors[f].name == name) return f;
+  return c.factors.size();
+}
+
+// Significant digits for people: 4, without the noise of a double's last bits.
+std::string num(double v) {
+  if (!std::isfinite(v)) return "—";
+  return fmt::format("{:.4g}", v);
+}
+
+double jget(const nlohmann::json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return std::nan("");
+  return j[key].get<double>();
+}
+
+}  // namespace
+
+Study read_study_file(const std::string& path) {
+  const YamlMap root = io::load_yaml_file(path);
+  Study s;
+  s.file = path;
+  s.name = root.text("name");
+  const YamlMap scales = root.map("scales");
+  s.reduced_note = scales.text("reduced", "");
+  s.full_note = scales.text("full", "");
+  scales.reject_unknown_keys();
+  const fs::path base = fs::path(path).parent_path();
+  auto resolve = [&](const YamlMap& m, const std::string& key) {
+    fs::path p(m.text(key));
+    if (p.is_relative()) p = base / p;
+    p = fs::absolute(p).lexically_normal();
+    if (!fs::is_regular_file(p)) m.fail(key, fmt::format("cannot read the campaign file {}", p.string()));
+    return p.string();
+  };
+  for (const YamlMap& m : root.list_of_maps("steps")) {
+    StudyStep step;
+    step.name = m.text("name");
+    if (step.name.empty() || step.name.find_first_of("/\\ ") != std::string::npos)
+      m.fail("name", "expected a folder name (no spaces or slashes)");
+    for (const auto& other : s.steps)
+      if (other.name == step.name) m.fail("name", fmt::format("step '{}' is listed twice", step.name));
+    step.campaign = resolve(m, "campaign");
+    if (m.has("full")) step.full = resolve(m, "full");
+    step.note = m.text("note", "");
+    Campaign c;
+    try {
+      c = read_campaign_file(step.campaign);
+      if (!step.full.empty()) read_campaign_file(step.full);
+    } catch (const InputError& e) {
+      m.fail("campaign", e.what());
+    }
+    for (const YamlMap& f : m.list_of_maps("feed")) {
+      StudyFeed feed;
+      feed.factor = f.text("factor");
+      if (factor_index(c, feed.factor) == c.factors.size())
+        f.fail("factor", fmt::format("campaign {} has no factor '{}'", step.campaign, feed.factor));
+      feed.parameter = f.choice("parameter", "", {"restitution", "static_friction", "rolling_friction"});
+      for (const auto& pair : f.list_of_text_lists("pairs")) {
+        if (pair.size() != 2) f.fail("pairs", "expected pairs of two material names");
+        feed.pairs.emplace_back(pair[0], pair[1]);
+      }
+      if (feed.pairs.empty()) f.fail("pairs", "required: the interactions the calibrated value goes to, e.g. [[glume, steel]]");
+      f.reject_unknown_keys();
+      step.feeds.push_back(feed);
+    }
+    m.reject_unknown_keys();
+    s.steps.push_back(step);
+  }
+  if (s.steps.empty()) root.fail("steps", "required: the campaigns of the study, in order");
+  root.reject_unknown_keys();
+  return s;
+}
+
+std::string apply_feeds(const std::string& campaign_text, const std::vector<std::pair<StudyFeed, double>>& fed) {
+  if (fed.empty()) return campaign_text;
+  YAML::Node root = YAML::Load(campaign_text);
+  YAML::Node interactions = root["interactions"];
+  std::string header = "# Written by flail study: the campaign file with these values fed from the steps before it:\n";
+  bool any = false;
+  for (const auto& [feed, value] : fed) {
+    for (const auto& [a, b] : feed.pairs) {
+      if (!interactions || !interactions.IsSequence()) continue;
+      for (YAML::Node it : interactions) {
+        const YAML::Node m = it["materials"];
+        if (!m || !m.IsSequence() || m.size() != 2) continue;
+        if (!same_pair({m[0].as<std::string>(), m[1].as<std::string>()}, a, b)) continue;
+        it[feed.parameter] = value;
+        header += fmt::format("#   {} {}-{} = {} (factor {})\n", feed.parameter, a, b, value, feed.factor);
+        any = true;
+      }
+    }
+  }
+  if (!any) return campaign_text;
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << root;
+  return header + e.c_str() + "\n";
+}
+
+namespace {
+
+struct StepRecord {
+  const StudyStep* step = nullptr;
+  std::string file;
+  std::string status = "not run";  // complete | incomplete | not run
+  std::string message;
+  Campaign campaign;
+  nlohmann::json report;           // the campaign's report.json
+  std::vector<std::pair<StudyFeed, double>> fed_in;   // what this step was given
+  std::vector<std::pair<StudyFeed, double>> fed_out;  // what it gave
+};
+
+std::string design_table(const StepRecord& r) {
+  const Campaign& c = r.campaign;
+  const nlohmann::json& j = r.report;
+  std::string out;
+  const bool error_pct = c.design.type == "ccd" && c.analysis.rsm_response == "relative_error_pct";
+  const std::string what = error_pct ? "Y = relative error of the mean angle (%)" : c.response;
+  out += fmt::format("| point |");
+  for (const auto& f : c.factors) out += fmt::format(" {} |", f.name);
+  out += fmt::format(" flail {} | sd | study ({}) | flail − study |\n|---|", what, c.study.source.empty() ? "—" : c.study.source);
+  for (std::size_t f = 0; f < c.factors.size(); ++f) out += "---|";
+  out += "---|---|---|---|\n";
+  const auto& points = j.contains("points") ? j["points"] : nlohmann::json::array();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto& p = points[k];
+    const double flail = error_pct ? jget(p, "relative_error_pct") : jget(p, "mean");
+    const double study = k < c.study.responses.size() ? c.study.responses[k] : std::nan("");
+    out += fmt::format("| {} |", p.value("label", std::to_string(k + 1)));
+    for (std::size_t f = 0; f < c.factors.size(); ++f)
+      out += fmt::format(" {} |", num(p.contains("actual") && f < p["actual"].size() ? p["actual"][f].get<double>() : std::nan("")));
+    out += fmt::format(" {} | {} | {} | {} |\n", num(flail), num(error_pct ? std::nan("") : jget(p, "sd")), num(study), num(flail - study));
+  }
+  return out;
+}
+
+std::string calibration_table(const StepRecord& r) {
+  const Campaign& c = r.campaign;
+  const nlohmann::json& j = r.report;
+  std::string out = "| factor | flail | study | flail − study |\n|---|---|---|---|\n";
+  const bool have = j.contains("calibrated") && j["calibrated"].is_array();
+  for (std::size_t f = 0; f < c.factors.size(); ++f) {
+    const double flail = have && f < j["calibrated"].size() && j["calibrated"][f].is_number() ? j["calibrated"][f].get<double>() : std::nan("");
+    const double study = f < c.study.calibrated.size() ? c.study.calibrated[f] : std::nan("");
+    out += fmt::format("| {} | {} | {} | {} |\n", c.factors[f].name, num(flail), num(study), num(flail - study));
+  }
+  return out;
+}
+
+}  // namespace
+
+StudyOutcome run_study(const Study& study, const StudyOptions& options, Communicator& comm) {
+  StudyOutcome outcome;
+  if (options.scale != "reduced" && options.scale != "full")
+    throw InputError(fmt::format("--scale {}: expected reduced or full", options.scale));
+  for (const auto& name : options.only) {
+    bool known = false;
+    for (const auto& s : study.steps) known = known || s.name == name;
+    if (!known) throw InputError(fmt::format("--step {}: the study has no such step", name));
+  }
+  const fs::path out = options.out_dir;
+  fs::create_directories(out);
+  if (comm.rank() == 0) io::write_file_atomic((out / "study.yaml").string(), read_text(study.file));
+  std::vector<StepRecord> records;
+  std::vector<std::pair<StudyFeed, double>> fed;
+  bool stopped = false;
+  for (const StudyStep& step : study.steps) {
+    StepRecord r;
+    r.step = &step;
+    r.file = options.scale == "full" && !step.full.empty() ? step.full : step.campaign;
+    const bool wanted = options.only.empty() || std::find(options.only.begin(), options.only.end(), step.name) != options.only.end();
+    const std::string text = read_text(r.file);
+    std::vector<std::pair<StudyFeed, double>> applicable;
+    const Campaign plain = read_campaign_string(text, r.file);
+    for (const auto& f : fed) {
+      bool present = false;
+      for (const auto& it : plain.rig.physics.interactions)
+        for (const auto& [a, b] : f.first.pairs) present = present || same_pair({it.material_a, it.material_b}, a, b);
+      if (present) applicable.push_back(f);
+    }
+    r.fed_in = applicable;
+    r.campaign = read_campaign_string(apply_feeds(text, applicable), r.file);
+    const fs::path dir = out / step.name;
+    if (!stopped && wanted) {
+      CampaignOptions co;
+      co.out_dir = dir.string();
+      co.jobs = options.jobs;
+      co.quiet = options.quiet;
+      co.stop_after_runs = options.stop_after_runs;
+      if (!options.quiet && comm.rank() == 0) fmt::print("flail study: step '{}' ({})\n", step.name, fs::path(r.file).filename().string());
+      const CampaignOutcome co_out = run_campaign(r.campaign, co, comm);
+      if (co_out.exit_code != 0) {
+        outcome.exit_code = co_out.exit_code;
+        outcome.message = fmt::format("step '{}': {}", step.name, co_out.message);
+        return outcome;
+      }
+      r.status = co_out.complete ? "complete" : "incomplete";
+      r.message = co_out.message;
+      if (!co_out.complete) stopped = true;
+    } else if (fs::exists(dir / "report.json")) {
+      r.status = "complete (earlier run)";
+    }
+    if (fs::exists(dir / "report.json")) {
+      try {
+        r.report = nlohmann::json::parse(read_text((dir / "report.json").string()));
+      } catch (const nlohmann::json::exception&) {
+        r.report = nlohmann::json::object();
+      }
+    }
+    if (r.status.rfind("complete", 0) == 0 && r.report.contains("calibrated") && r.report["calibrated"].is_array()) {
+      for (const StudyFeed& feed : step.feeds) {
+        const std::size_t f = factor_index(r.campaign, feed.factor);
+        if (f >= r.report["calibrated"].size() || !r.report["calibrated"][f].is_number()) continue;
+        const double value = r.report["calibrated"][f].get<double>();
+        r.fed_out.emplace_back(feed, value);
+        // A later feed of the same parameter and pairs replaces an earlier one.
+        std::erase_if(fed, [&](const auto& x) { return x.first.parameter == feed.parameter && x.first.pairs == feed.pairs; });
+        fed.emplace_back(feed, value);
+      }
+    }
+    records.push_back(std::move(r));
+  }
+  outcome.complete = !stopped && options.only.empty();
+  if (comm.rank() != 0) return outcome;
+
+  // The report: every step's tables beside the study's.
+  std::string md = fmt::format("# Study `{}`\n\nStudy file `{}`, scale **{}**{}. Each step is a calibration campaign in its own folder; "
+                               "its calibrated values are fed into the interactions of the steps after it.\n\n",
+                               study.name, fs::path(study.file).filename().string(), options.scale,
+                               options.scale == "full" ? (study.full_note.empty() ? "" : ": " + study.full_note)
+                                                       : (study.reduced_note.empty() ? "" : ": " + study.reduced_note));
+  nlohmann::json j;
+  j["study"] = study.name;
+  j["scale"] = options.scale;
+  j["steps"] = nlohmann::json::array();
+  md += "| step | campaign | status | calibrated (flail) | study |\n|---|---|---|---|---|\n";
+  for (const auto& r : records) {
+    std::string cal = "—", paper = "—";
+    if (r.report.contains("calibrated") && r.report["calibrated"].is_array() && !r.report["calibrated"].empty()) {
+      cal.clear();
+      for (std::size_t f = 0; f < r.report["calibrated"].size(); ++f)
+        cal += (f ? ", " : "") + num(r.report["calibrated"][f].is_number() ? r.report["calibrated"][f].get<double>() : std::nan(""));
+    }
+    if (!r.campaign.study.calibrated.empty()) {
+      paper.clear();
+      for (std::size_t f = 0; f < r.campaign.study.calibrated.size(); ++f) paper += (f ? ", " : "") + num(r.campaign.study.calibrated[f]);
+    }
+    md += fmt::format("| [{}]({}/report.md) | `{}` | {} | {} | {} |\n", r.step->name, r.step->name, fs::path(r.file).filename().string(),
+                      r.status, cal, paper);
+  }
+  for (const auto& r : records) {
+    const Campaign& c = r.campaign;
+    md += fmt::format("\n## {}\n\n", r.step->name);
+    if (!r.step->note.empty()) md += r.step->note + "\n\n";
+    md += fmt::format("Campaign `{}` (rig {}, response `{}`, target {} {}); folder [{}/]({}/report.md); status {}.\n\n",
+                      fs::path(r.file).filename().string(), c.rig.rig, c.response, num(c.target), c.target_quantity, r.step->name,
+                      r.step->name, r.status);
+    if (!r.fed_in.empty()) {
+      md += "Values fed from the steps before: ";
+      for (std::size_t k = 0; k < r.fed_in.size(); ++k)
+        md += fmt::format("{}{} {}–{} = {}", k ? "; " : "", r.fed_in[k].first.parameter, r.fed_in[k].first.pairs.front().first,
+                          r.fed_in[k].first.pairs.front().second, num(r.fed_in[k].second));
+      md += ".\n\n";
+    }
+    nlohmann::json sj;
+    sj["name"] = r.step->name;
+    sj["campaign"] = fs::path(r.file).filename().string();
+    sj["status"] = r.status;
+    sj["report"] = r.report;
+    nlohmann::json fin = nlohmann::json::array();
+    for (const auto& [feed, value] : r.fed_in) fin.push_back({{"factor", feed.factor}, {"parameter", feed.parameter}, {"value", value}});
+    sj["fed_in"] = fin;
+    j["steps"].push_back(sj);
+    if (r.report.empty()) {
+      md += "Not run yet.\n";
+      continue;
+    }
+    md += design_table(r) + "\n";
+    md += calibration_table(r) + "\n";
+    const auto& v = r.report.contains("verification") ? r.report["verification"] : nlohmann::json();
+    if (v.is_object()) {
+      md += fmt::format("Verification: flail {} ± {} over {} repeats, relative error to the target {} %; the study: {} ({} %).\n",
+                        num(jget(v, "mean")), num(jget(v, "sd")), v.value("n", 0), num(jget(v, "relative_error_pct")),
+                        num(c.study.verification), num(c.study.verification_error_pct));
+    } else {
+      md += "No verification (nothing calibrated).\n";
+    }
+  }
+  md += "\n`report.json` holds the same numbers and each campaign's own report.json; every campaign folder holds its "
+        "`campaign.yaml` (the text that ran, with the fed values), `results.csv` and the runs.\n";
+  io::write_file_atomic((out / "report.md").string(), md);
+  io::write_file_atomic((out / "report.json").string(), j.dump(2) + "\n");
+  outcome.message = outcome.complete ? fmt::format("study '{}' complete: {}", study.name, (out / "report.md").string())
+                                     : fmt::format("study '{}' stopped; run the same command to continue: {}", study.name,
+                                                   (out / "report.md").string());
+  return outcome;
+}
+
+}  // namespace flail::calib
