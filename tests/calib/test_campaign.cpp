@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <ostream>
 #include <sstream>
 
@@ -331,5 +333,31 @@ TEST(CalibrateCli, PrintedRigScenarioRunsWithFlailRun) {
   const Cli run = flail_cli(fmt::format("run {} --out {} --quiet", (dir / "rig.yaml").string(), (dir / "run").string()), dir / "log.txt");
   EXPECT_EQ(run.code, 0) << run.output;
   EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));
+  fs::remove_all(dir);
+}
+
+TEST(CampaignDesign, CentrePointsAreReplicatesWithSeedsOfTheirOwn) {
+  // A CCD's centre points repeat one set of values: each recurrence runs with other seeds
+  // (identical runs would leave the ANOVA no pure error); distinct points share the seeds.
+  std::string text = read_text(std::string(FLAIL_SOURCE_DIR) + "/scenarios/calibration/ci/accumulation-ccd-ci.yaml");
+  const auto at = text.find("centre_points: 1");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 16, "centre_points: 3");
+  const fs::path dir = scratch("centre");
+  fs::create_directories(dir);
+  std::ofstream(dir / "c.yaml") << text;
+  const Campaign c = read_campaign_file((dir / "c.yaml").string());
+  const std::vector<flail::calib::RunRecord> runs = flail::calib::design_runs(c);
+  ASSERT_EQ(runs.size(), c.design.points.size() * static_cast<std::size_t>(c.repeats));
+  std::map<std::vector<double>, std::set<std::uint64_t>> seeds;
+  for (const auto& r : runs) EXPECT_TRUE(seeds[r.actual].insert(r.seed).second) << "two runs of the same values with seed " << r.seed;
+  std::size_t most = 0;
+  for (const auto& [values, s] : seeds) most = std::max(most, s.size());
+  EXPECT_EQ(most, 3u * static_cast<std::size_t>(c.repeats));  // the centre
+  EXPECT_EQ(seeds.size(), c.design.points.size() - 2);         // the other points once each
+  EXPECT_EQ(runs.front().seed, c.seeds.front());  // a first occurrence keeps the campaign's seeds
+  std::set<std::uint64_t> all;
+  for (const auto& [values, s] : seeds) all.insert(s.begin(), s.end());
+  EXPECT_EQ(*all.rbegin(), c.seeds.back() + 20000);
   fs::remove_all(dir);
 }

@@ -105,3 +105,16 @@ TEST(StudyRunner, BadStudyFilesAreRefusedWithFileLineAndKeyBeforeAnythingRuns) {
   }
   fs::remove_all(dir);
 }
+
+TEST(StudyRunner, TheStudyFileAndItsFullScaleCampaignsAreValid) {
+  // scenarios/study/study.yaml: every campaign of both scales is read and every feed's factor
+  // and pairs checked against the campaigns after it (read_study_file does it before a run).
+  const flail::calib::Study s = flail::calib::read_study_file(std::string(FLAIL_SOURCE_DIR) + "/scenarios/study/study.yaml");
+  ASSERT_EQ(s.steps.size(), 6u);
+  EXPECT_EQ(s.steps.front().name, "bounce");
+  EXPECT_EQ(s.steps.back().name, "threshing-glume-bond");
+  for (const auto& step : s.steps) {
+    EXPECT_NO_THROW((void)flail::calib::read_campaign_file(step.campaign)) << step.campaign;
+    if (!step.full.empty()) EXPECT_NO_THROW((void)flail::calib::read_campaign_file(step.full)) << step.full;
+  }
+}

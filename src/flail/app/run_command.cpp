@@ -524,7 +524,11 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   summary["neighbour_rebuilds"] = sim.neighbours().rebuild_count();
   summary["solver_memory_bytes"] = sim.memory_bytes();
   summary["last_snapshot"] = writer.last_snapshot();
-  if (writer.monitor()) summary["threshing"] = writer.monitor()->summary(sim);
+  if (writer.monitor()) {
+    summary["threshing"] = writer.monitor()->summary(sim);
+    // Every plant fed and no grain left in the drum at the last output: the rates are final.
+    summary["threshing"]["crop_passed_drum"] = writer.drum_clear();
+  }
   io::write_file_atomic(writer.path("summary.json"), summary.dump(2) + "\n");
   if (writer.monitor()) {
     writer.monitor()->write_report(options.out_dir, sim, summary);

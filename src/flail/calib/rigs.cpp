@@ -449,7 +449,8 @@ std::vector<std::string> rig_outputs(const std::string& rig) {
   if (rig == "accumulation") return {"repose_angle_deg", "left_angle_deg", "right_angle_deg", "surface_fit_angle_deg", "pile_height_mm"};
   if (rig == "threshing")
     return {"non_threshing_rate_pct", "attached_to_rachis_pct", "free_grains_pct", "through_concave_pct", "straw_outlet_pct",
-            "in_drum_pct",           "seam_breaks",            "grains_fed",      "mean_drum_power_w",   "simulated_time_s"};
+            "in_drum_pct",           "seam_breaks",            "grains_fed",      "mean_drum_power_w",   "simulated_time_s",
+            "crop_passed_drum"};
   throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", rig));
 }
 

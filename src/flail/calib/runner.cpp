@@ -270,7 +270,12 @@ class Executor {
 
 std::vector<RunRecord> design_items(const Campaign& c) {
   std::vector<RunRecord> items;
-  for (std::size_t p = 0; p < c.design.points.size(); ++p)
+  for (std::size_t p = 0; p < c.design.points.size(); ++p) {
+    // A point that repeats an earlier point's values (a CCD's centre points) is a replicate:
+    // its k-th recurrence runs with the seeds moved by 10 000 k, so that the replicates
+    // differ as repeated bench runs do (identical runs would give the ANOVA no pure error).
+    std::uint64_t recurrence = 0;
+    for (std::size_t q = 0; q < p; ++q) recurrence += c.design.points[q].actual == c.design.points[p].actual ? 1 : 0;
     for (int r = 0; r < c.repeats; ++r) {
       RunRecord x;
       x.phase = "design";
@@ -278,11 +283,12 @@ std::vector<RunRecord> design_items(const Campaign& c) {
       x.label = c.design.points[p].label;
       x.actual = c.design.points[p].actual;
       x.repeat = r;
-      x.seed = c.seeds[static_cast<std::size_t>(r)];
+      x.seed = c.seeds[static_cast<std::size_t>(r)] + 10000 * recurrence;
       if (c.sweep.any()) x.condition = c.sweep.base;
       x.folder = folder_name(c, x.phase, p, r, x.condition);
       items.push_back(x);
     }
+  }
   return items;
 }
 
@@ -340,6 +346,8 @@ void prepare_folder(const Campaign& c, const CampaignOptions& o) {
 }
 
 }  // namespace
+
+std::vector<RunRecord> design_runs(const Campaign& campaign) { return design_items(campaign); }
 
 CampaignOutcome run_campaign(const Campaign& c, const CampaignOptions& o, Communicator& comm) {
   CampaignOutcome outcome;

@@ -54,6 +54,11 @@ struct CampaignOutcome {
 // Returns exit code 0 (also when stopped early: message says so), 2 bad input.
 CampaignOutcome run_campaign(const Campaign& campaign, const CampaignOptions& options, Communicator& comm);
 
+// The design's runs in order (point by point, the repeats of each), with their seeds and
+// folders: a point that repeats an earlier one's values (a CCD's centre points) runs with
+// the seeds moved by 10 000 per recurrence.
+std::vector<RunRecord> design_runs(const Campaign& campaign);
+
 // results.csv of the records (design rows, then verification rows).
 std::string results_csv(const Campaign& campaign, const std::vector<RunRecord>& design,
                         const std::vector<RunRecord>& verification);

@@ -136,7 +136,8 @@ RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const fs::path
                 {"seam_breaks", breaks.contains("half_glume_half_glume") ? breaks["half_glume_half_glume"].get<double>() : 0.0},
                 {"grains_fed", fed},
                 {"mean_drum_power_w", power.empty() ? std::nan("") : power_sum / static_cast<double>(power.size())},
-                {"simulated_time_s", summary.at("simulated_time_s").get<double>()}};
+                {"simulated_time_s", summary.at("simulated_time_s").get<double>()},
+                {"crop_passed_drum", t.value("crop_passed_drum", false) ? 1.0 : 0.0}};
   if (fed == 0) out.note = "no plant was fed before the run ended (rates undefined)";
   // The response over time (the rest of the series: threshing.csv in the same folder).
   const std::vector<double> plants = series.numeric_column("plants_fed"), grains_fed = series.numeric_column("grains_fed"),
