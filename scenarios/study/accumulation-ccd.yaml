@@ -4,15 +4,15 @@
 # at Table 6's levels, 8 factorial + 6 axial + 9 centre points in Table 7's order; the
 # response surface is fitted to Y = relative error (%) of the angle to the measured
 # 22.86 deg, ANOVA, optimum (least Y within the alpha sphere), verification at the optimum.
-# Reduced scale (docs/study.md §4): one run per design point (the study's nine centre points
-# give the repeat scatter) and three verification repeats, instead of five repeats each.
+# Reduced scale (docs/study.md §4): the pile of 200 half glumes, one run per design point (the study's nine centre points
+# give the repeat scatter) and two verification repeats, instead of five repeats each.
 name: study-accumulation-ccd
 rig: accumulation
 specimen: {kind: half_glume, fidelity: coarse}
 settings:
   method: cylinder
-  specimens: 300
-  cylinder_radius_mm: 12
+  specimens: 200
+  cylinder_radius_mm: 10
   cylinder_height_mm: 300
   fill: members
   phases: adaptive
@@ -43,7 +43,7 @@ seed: 1
 response: repose_angle_deg
 target: {value: 22.86, quantity: glume_glume_repose_angle}
 analysis: {rsm_response: relative_error_pct, goal: minimise, region: sphere}
-verification: {repeats: 3}
+verification: {repeats: 2}
 study:
   source: Table 7
   responses: [2.95, 2.01, 1.57, 3.76, 1.43, 2.16, 3.22, 3.32, 0.90, 1.28, 0.39, 3.23, 0.41, 1.57, 1.49, 2.45, 0.70, 1.49, 2.45, 0.70, 0.70, 1.49, 0.70]

@@ -6,7 +6,8 @@
 #   accumulation-steepest-ascent (Table 5): the region of the glume-glume parameters
 #   accumulation-ccd (Tables 6-7, 3.2.3) -> glume-glume restitution, static, rolling friction
 #   threshing-glume-bond (§4): the seam strength for the bench's 8.25 % non-threshing rate,
-#                               verified at 500, 600 and 700 r/min
+#                               verified at 500, 600 and 700 r/min (glume-steel fed; glume-glume
+#                               the study's, see the campaign file)
 #
 #   flail study scenarios/study/study.yaml --out runs/study-chain --jobs 2              # reduced
 #   flail study scenarios/study/study.yaml --out runs/study-full --scale full --jobs 32  # the study's sizes
@@ -16,9 +17,10 @@ name: study
 scales:
   reduced: >-
     the study's designs and levels; the bounce, incline and threshing rigs as in the files; the
-    accumulation piles of 300 coarse half glumes (the study gives no count), one run per CCD
-    point and three verification repeats (the study: five repeats each); threshing on 3
-    plants with two seeds per strength (the bench: a continuous 12 kg/s feed).
+    accumulation piles of 200 coarse half glumes in a cylinder of radius 10 mm (the study gives
+    no count), one run per steepest-ascent group and per CCD point and two verification
+    repeats (the study: five repeats each); threshing on 3
+    plants with one seed per strength and per speed (the bench: a continuous 12 kg/s feed).
   full: >-
     five repeats of every accumulation point on piles of 1000 coarse half glumes in a
     cylinder of radius 20 mm, and threshing on the 20 plants of

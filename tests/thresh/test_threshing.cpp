@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -257,6 +258,10 @@ TEST(ThreshingRun, CiScenarioEndToEndWithEveryReportSection) {
                               "## Drum torque and power", "## Velocity traces", "## Bond breaks", "## Files"}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
   }
+  // Numbers rounded to meaningful digits: no run of 7 or more decimals (0.020000000000000018).
+  std::smatch long_number;
+  EXPECT_FALSE(std::regex_search(report, long_number, std::regex("[0-9]\\.[0-9]{7,}"))) << long_number.str();
+  EXPECT_NE(report.find("| concave_clearance_m | 0.02 |"), std::string::npos) << report;
   for (const char* f : {"threshing.csv", "tracked.csv", "bond_breaks.csv", "mesh_forces.csv", "particles.pvd", "scenario.resolved.yaml"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }

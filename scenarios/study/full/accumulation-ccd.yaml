@@ -1,13 +1,10 @@
-# The study's full scale of ../accumulation-ccd.yaml (scenarios/study/study.yaml --scale full; a bigger machine):
-# the same campaign with the sizes and repeats of the study.yaml 'full' note. The comments below
-# are the reduced file's.
 # The study's central composite design for the glume-glume parameters (seed paper §3.2.2 (2),
 # Tables 6-7, 3.2.3) with flail's study model (docs/study.md) on the pile of
 # accumulation-steepest-ascent.yaml: three glume-glume factors coded -1.682, -1, 0, 1, 1.682
 # at Table 6's levels, 8 factorial + 6 axial + 9 centre points in Table 7's order; the
 # response surface is fitted to Y = relative error (%) of the angle to the measured
 # 22.86 deg, ANOVA, optimum (least Y within the alpha sphere), verification at the optimum.
-# Reduced scale (docs/study.md §4): one run per design point (the study's nine centre points
+# Reduced scale (docs/study.md §4): the pile of 200 half glumes, one run per design point (the study's nine centre points
 # give the repeat scatter) and three verification repeats, instead of five repeats each.
 name: study-full-accumulation-ccd
 rig: accumulation

@@ -1,15 +1,14 @@
-# The study's full scale of ../accumulation-steepest-ascent.yaml (scenarios/study/study.yaml --scale full; a bigger machine):
-# the same campaign with the sizes and repeats of the study.yaml 'full' note. The comments below
-# are the reduced file's.
 # The study's steepest ascent for the glume-glume parameters (seed paper §3.2.2 (1), Table 5)
 # with flail's study model (docs/study.md): coarse half glumes (grain peeled; 60 rigid
-# spheres each) fill a Q235 cylinder (radius 12 mm) by exact random insertion, settle, the
+# spheres each) fill a Q235 cylinder (radius 10 mm) by exact random insertion, settle, the
 # cylinder is lifted at 50 mm/s only until it clears the pile, and the angle of repose is
 # measured on the binary side view once the pile is at rest. Five groups A-E from
-# (0.20, 0.85, 0.055) by (0.05, 0.05, 0.005), five repeats; Y = relative error to the
-# measured 22.86 deg. Reduced scale (docs/study.md §4): 300 half glumes of coarse fidelity
-# (the study gives no count) in a column tall enough (about 90 mm settled, 7 cylinder radii) to
-# collapse into a cone; the glume-steel values are flail's calibrated ones.
+# (0.20, 0.85, 0.055) by (0.05, 0.05, 0.005); Y = relative error to the measured 22.86 deg.
+# Reduced scale (docs/study.md §4): 200 half glumes of coarse fidelity (the study gives no
+# count) in a column tall enough to collapse into a cone about 21 mm high, one run per group
+# (the study: five repeats; full/accumulation-steepest-ascent.yaml). The glume-steel values
+# are fed by the study chain (scenarios/study/study.yaml); those here are flail's calibrated
+# ones rounded.
 name: study-full-accumulation-steepest-ascent
 rig: accumulation
 specimen: {kind: half_glume, fidelity: coarse}

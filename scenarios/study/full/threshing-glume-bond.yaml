@@ -19,15 +19,17 @@ settings:
   plants: 20
   drum_speed_rpm: 600
   threads: 1
-# The glume's contact parameters: the study chain feeds its calibrated values into these
-# (scenarios/study/study.yaml); the values here are the study's.
+# The glume-steel contact: the study chain feeds its calibrated values into it
+# (scenarios/study/study.yaml); the values here are the study's. The glume-glume contact stays
+# the study's calibrated one (0.232, 0.966, 0.059: the plant's default): flail's reduced
+# accumulation piles stand steeper than the study's at every CCD point (docs/study.md §3.4), so
+# their optimum is not fed into the drum.
 interactions:
   - {materials: [glume, steel], restitution: 0.488, static_friction: 0.625, rolling_friction: 0.048}
-  - {materials: [glume, glume], restitution: 0.232, static_friction: 0.966, rolling_friction: 0.059}
 factors:
   - {name: seam_strength_pa, parameter: bond_critical_stress_pa, bond_types: [half_glume_half_glume]}
 # Log-spaced over the climb measured with this model (63 kPa: every seam broke; 200 kPa: 87 %
-# unthreshed; docs/study.md §3.5), two seeds (feed placement and turn) per level.
+# unthreshed; docs/study.md §3.5), three seeds (feed placement and turn) per level.
 design: {type: levels, levels: [5.0e4, 7.0e4, 1.0e5, 1.4e5, 2.0e5, 2.8e5]}
 repeats: 3
 seed: 1

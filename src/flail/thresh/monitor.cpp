@@ -342,6 +342,18 @@ nlohmann::ordered_json ThreshingMonitor::summary(const Simulation& sim) const {
   return j;
 }
 
+namespace {
+
+// A value of the summary as a report shows it: integers as they are, other numbers to
+// 4 significant digits (0.020000000000000018 -> 0.02), the rest as JSON.
+std::string report_value(const nlohmann::ordered_json& v) {
+  if (v.is_number_float()) return fmt::format("{:.4g}", v.get<double>());
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
+
+}  // namespace
+
 void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simulation& sim, const nlohmann::ordered_json& run) const {
   const nlohmann::ordered_json s = run.contains("threshing") ? run["threshing"] : summary(sim);
   const doe::CsvTable series = doe::read_csv(dir / "threshing.csv");
@@ -404,14 +416,14 @@ void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simu
   md += fmt::format("Run folder `{}`; status **{}**; simulated {:.4g} s of {:.4g} s.\n\n", dir.string(), run.value("status", "?"),
                     run.value("simulated_time_s", 0.0), scenario_->duration);
   md += "## Device\n\n| quantity | value |\n|---|---|\n";
-  for (const auto& [k, v] : s["device"].items()) md += fmt::format("| {} | {} |\n", k, v.dump());
+  for (const auto& [k, v] : s["device"].items()) md += fmt::format("| {} | {} |\n", k, report_value(v));
   md += fmt::format("\nDrum {:.0f} mm long, {} tooth columns x {} teeth; concave from {:g} deg over {:g} deg; feed chute {:.0f} mm.\n\n",
                     1e3 * scenario_->threshing.length, scenario_->threshing.tooth_columns, scenario_->threshing.teeth_per_column,
                     scenario_->threshing.concave_start_deg, scenario_->threshing.concave_wrap_deg, 1e3 * scenario_->threshing.chute_length);
   md += "## Run\n\n| quantity | value |\n|---|---|\n";
   for (const char* k : {"particles", "steps", "time_step_s", "rayleigh_time_step_s", "bond_time_step_s", "simulated_time_s", "wall_time_s", "threads",
                         "particle_steps_per_second", "intact_bonds", "bond_breaks"}) {
-    if (run.contains(k)) md += fmt::format("| {} | {} |\n", k, run[k].dump());
+    if (run.contains(k)) md += fmt::format("| {} | {} |\n", k, report_value(run[k]));
   }
   md += fmt::format("| plants fed | {} of {} |\n\n", s["plants_fed"].get<std::size_t>(), scenario_->threshing.plants);
   md += "## Non-threshing rate\n\n";
