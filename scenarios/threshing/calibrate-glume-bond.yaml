@@ -11,9 +11,10 @@
 # first pass over the concave); the non-threshing rate is measured at the end of each run.
 # 8 strengths + 3 drum speeds x 3 repeats at the calibrated strength = 17 runs. One run is
 # about 4.8e9 particle-steps (65 905 steps at 40 % of the Rayleigh step): 6 min 5 s on 2
-# cores (measured), so about 1 h 45 min for the campaign on 2 cores; with `threads: 2`
-# and --jobs 8 on a 16-core workstation the 8 design runs go in parallel, then the 9
-# verification runs: about 30 min. A run that diverges is reported `diverged` and left out
+# cores (measured), so about 1 h 45 min for the campaign on 2 cores (estimated: 17 x that
+# run; the campaign has not been run); with `threads: 2` and --jobs 8 on a 16-core
+# workstation the 8 design runs go in parallel, then the 9 verification runs (time not
+# measured). A run that diverges is reported `diverged` and left out
 # of the fit.
 # More plants or a longer run (settings: plants, duration_s) bring the rate closer to the
 # bench's 100 plants threshed to the end; more repeats (the study: 5) give its spread.

@@ -41,8 +41,9 @@ threshing:
 # so that the bonds' critical time step stays well above the contact one (physics.md §3.10).
 # half_glume_half_glume is the bond whose survival means "not threshed": its strength is
 # the quantity scenarios/threshing/calibrate-glume-bond.yaml calibrates. It stays the 1 MPa
-# placeholder here: the 56 kPa of workstation.yaml was calibrated on coarse rigid half
-# glumes, whose seam bonds have a bonded disk of 0.48 mm radius; a full plant's are 0.22 mm
+# placeholder here: the 63.3 kPa (6.33e4 Pa) of workstation.yaml was calibrated on coarse
+# rigid half glumes (calibrate-glume-bond-reduced.yaml, docs/calibration.md §8.10), whose
+# seam bonds have a bonded disk of 0.48 mm radius; a full plant's are 0.22 mm
 # (a fifth of the area), so the same stress is a fifth of the force, and the strength must be
 # calibrated at this fidelity (settings: scenario: paper.yaml in a copy of the campaign).
 bond_types:
