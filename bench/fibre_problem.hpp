@@ -24,6 +24,7 @@
 #include "flail/core/rng.hpp"
 #include "flail/material/material.hpp"
 #include "flail/sim/scenario.hpp"
+#include "lammps_granular.hpp"
 
 namespace flail::bench {
 
@@ -158,26 +159,9 @@ struct FibreProblem {
 
   // --- LAMMPS (Debian 20220106: no BPM bond styles) -------------------------------------
 
-  // Tsuji damping coefficient alpha(e) of LAMMPS pair granular (`damping tsuji`):
-  // eta_n = alpha sqrt(m* k_n), k_n = 4/3 E* a.
-  static double tsuji_alpha(double e) {
-    return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) + 27.467 * std::pow(e, 4) -
-           18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
-  }
-  // flail's normal damping 2 sqrt(5/6)|beta| sqrt(Sn m*), Sn = 2 E* a = 3/2 k_n, written as
-  // alpha sqrt(m* k_n): alpha = 2 sqrt(5/6) |beta| sqrt(3/2).
-  double flail_alpha() const { return damping_factor_from_restitution(restitution) * std::sqrt(1.5); }
-  // The `e` to give LAMMPS' tsuji damping so that its alpha equals flail's (bisection;
-  // alpha is decreasing on (0, 1)).
-  double lammps_tsuji_restitution() const {
-    const double target = flail_alpha();
-    double lo = 1e-3, hi = 1.0 - 1e-9;
-    for (int k = 0; k < 200; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (tsuji_alpha(mid) > target ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
-  }
+  // The tsuji damping of LAMMPS that matches flail's normal damping (lammps_granular.hpp).
+  double flail_alpha() const { return flail_tsuji_alpha(restitution); }
+  double lammps_tsuji_restitution() const { return bench::lammps_tsuji_restitution(restitution); }
   // LAMMPS mindlin tangential damping is x_t eta_n; flail's is 2 sqrt(5/6)|beta| sqrt(St m*)
   // with St = 8 G* a, so x_t = sqrt(St / Sn) = sqrt(4 G* / E*).
   double lammps_tangential_damping_ratio() const {
