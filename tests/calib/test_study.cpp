@@ -65,6 +65,14 @@ TEST(StudyRunner, EachStepGetsTheCalibratedValuesOfTheStepsBeforeItAndTheChainRe
   ASSERT_EQ(run_flail(fmt::format("study {} --out {} --jobs 2", ci_study, dir.string()), log), 0);
   EXPECT_NE(read_text(log).find("0 to run"), std::string::npos) << read_text(log);
   EXPECT_EQ(read_text(dir / "report.md"), report);
+  // One step run: the others are read from their folders (complete), and a folder whose
+  // campaign text is not the chain's any more is reported stale, not complete.
+  ASSERT_EQ(run_flail(fmt::format("study {} --out {} --step bounce", ci_study, dir.string()), log), 0) << read_text(log);
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir / "report.json"))["steps"][1]["status"], "complete");
+  std::ofstream(dir / "incline-sliding" / "campaign.yaml", std::ios::app) << "# edited\n";
+  ASSERT_EQ(run_flail(fmt::format("study {} --out {} --step bounce", ci_study, dir.string()), log), 0) << read_text(log);
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir / "report.json"))["steps"][1]["status"], "stale");
+  EXPECT_NE(read_text(dir / "report.md").find("Stale: its campaign.yaml is not the text this chain runs now"), std::string::npos);
   fs::remove_all(dir);
 }
 

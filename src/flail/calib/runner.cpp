@@ -160,6 +160,7 @@ class Executor {
     if (!o_.quiet && comm_.rank() == 0 && !items.empty())
       fmt::print("flail calibrate: {} {} runs: {} done before, {} to run on {} process{}\n", items.size(), items.front().phase,
                  items.size() - pending.size(), pending.size(), comm_.size(), comm_.size() > 1 ? "es" : "");
+    std::fflush(stdout);
 
     // Default: the hardware threads, shared by the ranks on this machine.
     int local_ranks = 1;

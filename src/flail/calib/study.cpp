@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -59,8 +60,13 @@ Study read_study_file(const std::string& path) {
   s.file = path;
   s.name = root.text("name");
   const YamlMap scales = root.map("scales");
-  s.reduced_note = scales.text("reduced", "");
-  s.full_note = scales.text("full", "");
+  // The report ends the note's sentence itself.
+  auto sentence = [](std::string t) {
+    while (!t.empty() && (t.back() == '.' || t.back() == ' ' || t.back() == '\n')) t.pop_back();
+    return t;
+  };
+  s.reduced_note = sentence(scales.text("reduced", ""));
+  s.full_note = sentence(scales.text("full", ""));
   scales.reject_unknown_keys();
   const fs::path base = fs::path(path).parent_path();
   auto resolve = [&](const YamlMap& m, const std::string& key) {
@@ -140,7 +146,7 @@ namespace {
 struct StepRecord {
   const StudyStep* step = nullptr;
   std::string file;
-  std::string status = "not run";  // complete | incomplete | not run
+  std::string status = "not run";  // complete | incomplete | stale | not run
   std::string message;
   Campaign campaign;
   nlohmann::json report;           // the campaign's report.json
@@ -225,7 +231,10 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
       co.jobs = options.jobs;
       co.quiet = options.quiet;
       co.stop_after_runs = options.stop_after_runs;
-      if (!options.quiet && comm.rank() == 0) fmt::print("flail study: step '{}' ({})\n", step.name, fs::path(r.file).filename().string());
+      if (!options.quiet && comm.rank() == 0) {
+        fmt::print("flail study: step '{}' ({})\n", step.name, fs::path(r.file).filename().string());
+        std::fflush(stdout);
+      }
       const CampaignOutcome co_out = run_campaign(r.campaign, co, comm);
       if (co_out.exit_code != 0) {
         outcome.exit_code = co_out.exit_code;
@@ -235,10 +244,25 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
       r.status = co_out.complete ? "complete" : "incomplete";
       r.message = co_out.message;
       if (!co_out.complete) stopped = true;
-    } else if (fs::exists(dir / "report.json")) {
-      r.status = "complete (earlier run)";
+    } else if (fs::exists(dir / "campaign.yaml")) {
+      // Not run by this command: what its folder holds. A campaign writes report.json when it
+      // completes; a folder of another campaign text (other fed values) is stale.
+      if (read_text(dir / "campaign.yaml") != r.campaign.text) {
+        r.status = "stale";
+        r.message = "its campaign.yaml is not the text this chain runs now (the values fed to it changed); delete the folder and run the step";
+      } else if (fs::exists(dir / "report.json")) {
+        r.status = "complete";
+      } else {
+        std::size_t done = 0;
+        std::error_code ec;
+        if (fs::is_directory(dir / "runs"))
+          for (const auto& e : fs::directory_iterator(dir / "runs", ec)) done += fs::exists(e.path() / "result.json") ? 1 : 0;
+        r.status = "incomplete";
+        r.message = fmt::format("{} of {} design runs done", std::min<std::size_t>(done, r.campaign.design.points.size() * static_cast<std::size_t>(r.campaign.repeats)),
+                                r.campaign.design.points.size() * static_cast<std::size_t>(r.campaign.repeats));
+      }
     }
-    if (fs::exists(dir / "report.json")) {
+    if (r.status != "stale" && fs::exists(dir / "report.json")) {
       try {
         r.report = nlohmann::json::parse(read_text((dir / "report.json").string()));
       } catch (const nlohmann::json::exception&) {
@@ -284,7 +308,7 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
       for (std::size_t f = 0; f < r.campaign.study.calibrated.size(); ++f) paper += (f ? ", " : "") + num(r.campaign.study.calibrated[f]);
     }
     md += fmt::format("| [{}]({}/report.md) | `{}` | {} | {} | {} |\n", r.step->name, r.step->name, fs::path(r.file).filename().string(),
-                      r.status, cal, paper);
+                      r.status == "incomplete" && !r.message.empty() ? "incomplete (" + r.message + ")" : r.status, cal, paper);
   }
   for (const auto& r : records) {
     const Campaign& c = r.campaign;
@@ -309,8 +333,9 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
     for (const auto& [feed, value] : r.fed_in) fin.push_back({{"factor", feed.factor}, {"parameter", feed.parameter}, {"value", value}});
     sj["fed_in"] = fin;
     j["steps"].push_back(sj);
+    if (!r.message.empty() && r.status != "complete") sj["message"] = r.message;
     if (r.report.empty()) {
-      md += "Not run yet.\n";
+      md += r.status == "not run" ? std::string("Not run yet.\n") : fmt::format("{}: {}.\n", r.status == "stale" ? "Stale" : "Incomplete", r.message);
       continue;
     }
     md += design_table(r) + "\n";

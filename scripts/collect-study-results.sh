@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Copies what a study run measured into docs/results/study/ (docs/study.md): the study's
+# report.md and report.json, and per step the campaign text that ran (with its fed values),
+# results.csv, report.md, report.json, figures/, each run's result.json (and pile.png), and
+# the resolved scenario of the step's first run (first-run.scenario.yaml: the exact rig
+# scenario; the others differ only in the factor values and seed of results.csv). No VTK, no
+# traces.
+#
+#   bash scripts/collect-study-results.sh [STUDY_OUT=runs/study-chain] [DEST=docs/results/study]
+set -Eeuo pipefail
+cd "$(dirname "$0")/.."
+src=${1:-runs/study-chain}
+dest=${2:-docs/results/study}
+[[ -f $src/report.json ]] || { echo "collect-study-results: $src/report.json is missing (run flail study first)" >&2; exit 2; }
+mkdir -p "$dest"
+cp "$src/report.md" "$src/report.json" "$dest/"
+for step in "$src"/*/; do
+  name=$(basename "$step")
+  [[ -f $step/campaign.yaml ]] || continue
+  mkdir -p "$dest/$name"
+  for f in campaign.yaml scenario.yaml results.csv report.md report.json; do [[ -f $step/$f ]] && cp "$step/$f" "$dest/$name/"; done
+  [[ -d $step/figures ]] && { rm -rf "$dest/$name/figures"; cp -r "$step/figures" "$dest/$name/"; }
+  first=$(ls -d "$step"/runs/*/ 2>/dev/null | head -1 || true)
+  [[ -n $first && -f $first/scenario.resolved.yaml ]] && cp "$first/scenario.resolved.yaml" "$dest/$name/first-run.scenario.yaml"
+  if [[ -d $step/runs ]]; then
+    for run in "$step"/runs/*/; do
+      r=$(basename "$run")
+      mkdir -p "$dest/$name/runs/$r"
+      for f in result.json pile.png; do [[ -f $run/$f ]] && cp "$run/$f" "$dest/$name/runs/$r/"; done
+    done
+  fi
+done
+echo "collect-study-results: $src -> $dest ($(du -sh "$dest" | cut -f1))"
