@@ -1,0 +1,128 @@
+// The committed study results (docs/results/study/, docs/study.md): the report is complete
+// (every step of scenarios/study/study.yaml is there, and a step that did not finish says so
+// in the folder's README) and consistent with the committed CSVs (each point's mean, n and
+// sd recomputed from results.csv; the verification; each calibrated value fed to the later
+// steps' campaign texts; the tables of report.md carry the same numbers at 4 digits).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "flail/calib/campaign.hpp"
+#include "flail/calib/study.hpp"
+#include "flail/doe/csv.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path results = fs::path(FLAIL_SOURCE_DIR) / "docs" / "results" / "study";
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Stats {
+  double mean = 0, sd = 0;
+  std::size_t n = 0;
+};
+
+Stats stats(const std::vector<double>& v) {
+  Stats s;
+  s.n = v.size();
+  for (double x : v) s.mean += x / static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return s;
+}
+
+void expect_close(double a, double b, const std::string& what) {
+  EXPECT_NEAR(a, b, 1e-9 * std::max(1.0, std::abs(b))) << what;
+}
+
+}  // namespace
+
+TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommittedCsv) {
+  ASSERT_TRUE(fs::exists(results / "report.json")) << "docs/results/study/report.json is missing";
+  const flail::calib::Study study = flail::calib::read_study_file(std::string(FLAIL_SOURCE_DIR) + "/scenarios/study/study.yaml");
+  const auto report = nlohmann::json::parse(read_text(results / "report.json"));
+  const std::string report_md = read_text(results / "report.md");
+  const std::string readme = read_text(results / "README.md");
+  EXPECT_NE(readme.find("flail study scenarios/study/study.yaml"), std::string::npos) << "the README names the command";
+  ASSERT_EQ(report["steps"].size(), study.steps.size());
+  std::map<std::string, double> calibrated;  // "parameter a-b" -> value, as the steps go
+  std::size_t complete = 0;
+  for (std::size_t k = 0; k < study.steps.size(); ++k) {
+    const auto& step = report["steps"][k];
+    const std::string name = study.steps[k].name;
+    ASSERT_EQ(step["name"].get<std::string>(), name);
+    if (step["status"] != "complete") {
+      // An unfinished step is said to be so.
+      EXPECT_NE(readme.find(name), std::string::npos) << name << " is not complete and the README does not say what ran";
+      continue;
+    }
+    ++complete;
+    const fs::path dir = results / name;
+    for (const char* f : {"campaign.yaml", "results.csv", "report.md", "report.json"}) EXPECT_TRUE(fs::exists(dir / f)) << name << "/" << f;
+    // The campaign that ran reads back, and carries the values fed from the steps before.
+    const flail::calib::Campaign c = flail::calib::read_campaign_string(read_text(dir / "campaign.yaml"), study.steps[k].campaign);
+    for (const auto& fed : step["fed_in"]) {
+      const std::string key = fed["parameter"].get<std::string>();
+      bool found = false;
+      for (const auto& [pk, value] : calibrated)
+        if (pk.rfind(key + " ", 0) == 0 && value == fed["value"].get<double>()) found = true;
+      EXPECT_TRUE(found) << name << ": fed " << key << " = " << fed["value"] << " is no earlier step's calibrated value";
+    }
+    // Every point's mean, n and sd recomputed from results.csv.
+    const flail::doe::CsvTable csv = flail::doe::read_csv(dir / "results.csv");
+    const std::size_t phase = csv.column_index("phase"), point = csv.column_index("point"), status = csv.column_index("status"),
+                      response = csv.column_index(c.response);
+    std::map<std::size_t, std::vector<double>> by_point;
+    std::vector<double> verification;
+    for (const auto& row : csv.rows) {
+      if (row[status] != "ok") continue;
+      if (row[phase] == "design") by_point[std::stoul(row[point])].push_back(std::stod(row[response]));
+      if (row[phase] == "verification") verification.push_back(std::stod(row[response]));
+    }
+    const auto& r = step["report"];
+    ASSERT_EQ(r["points"].size(), c.design.points.size()) << name;
+    for (std::size_t p = 0; p < c.design.points.size(); ++p) {
+      const Stats s = stats(by_point[p + 1]);
+      const auto& jp = r["points"][p];
+      EXPECT_EQ(jp["n"].get<std::size_t>(), s.n) << name << " point " << p + 1;
+      EXPECT_EQ(s.n, static_cast<std::size_t>(c.repeats)) << name << " point " << p + 1 << ": every repeat ran";
+      expect_close(jp["mean"].get<double>(), s.mean, fmt::format("{} point {} mean", name, p + 1));
+      if (s.n > 1) expect_close(jp["sd"].get<double>(), s.sd, fmt::format("{} point {} sd", name, p + 1));
+      // The study report's table shows the mean at 4 significant digits.
+      EXPECT_NE(report_md.find(fmt::format("| {:.4g} |", s.mean)), std::string::npos) << name << " point " << p + 1 << " mean " << s.mean;
+    }
+    if (!verification.empty()) {
+      ASSERT_TRUE(r.contains("verification") && !r["verification"].is_null()) << name;
+      const Stats v = stats(verification);
+      EXPECT_EQ(r["verification"]["n"].get<std::size_t>(), v.n) << name;
+      expect_close(r["verification"]["mean"].get<double>(), v.mean, name + " verification mean");
+    }
+    // What it calibrated, for the steps after it.
+    if (r.contains("calibrated") && r["calibrated"].is_array())
+      for (std::size_t f = 0; f < r["calibrated"].size() && f < c.factors.size(); ++f)
+        for (const auto& feed : study.steps[k].feeds)
+          if (feed.factor == c.factors[f].name)
+            calibrated[feed.parameter + " " + feed.pairs.front().first + "-" + feed.pairs.front().second] = r["calibrated"][f].get<double>();
+    EXPECT_NE(report_md.find("## " + name), std::string::npos) << name;
+  }
+  EXPECT_GE(complete, 3u) << "Tables 2-4 at least";
+}
