@@ -292,11 +292,33 @@ TEST(ThreshingRun, CiScenarioEndToEndWithEveryReportSection) {
   fs::remove_all(dir);
 }
 
-TEST(ThreshingRun, StopWhenClearEndsTheRunAtTheFirstOutputWithNoGrainInTheDrum) {
-  // The plant is fed at rest (speed 0): it lies on the chute, in front of the inlet, so from
-  // the first output on every plant is fed and no grain is in the drum. With
-  // threshing.stop_when_clear the run ends there, well before time.duration_s; without it,
-  // it runs its whole time.
+TEST(ThreshingState, TheCropHasPassedTheDrumOnlyWhenEveryGrainIsThroughTheConcaveOrOut) {
+  flail::thresh::ThreshingState s;
+  s.plants_fed = 3;
+  s.grains_fed = 84;
+  auto at = [&](flail::thresh::Place p) -> std::size_t& { return s.grains.count[static_cast<std::size_t>(p)]; };
+  at(flail::thresh::Place::concave) = 4;
+  at(flail::thresh::Place::outlet) = 80;
+  EXPECT_TRUE(s.crop_passed(3));
+  EXPECT_FALSE(s.crop_passed(4)) << "a plant not fed yet";
+  at(flail::thresh::Place::outlet) = 79;
+  at(flail::thresh::Place::drum) = 1;
+  EXPECT_FALSE(s.crop_passed(3)) << "a grain in the drum";
+  at(flail::thresh::Place::drum) = 0;
+  at(flail::thresh::Place::inlet) = 1;
+  EXPECT_FALSE(s.crop_passed(3)) << "a grain in front of the drum (on the chute, or thrown back out)";
+  flail::thresh::ThreshingState none;
+  none.plants_fed = 3;
+  EXPECT_FALSE(none.crop_passed(3)) << "no grain fed";
+}
+
+TEST(ThreshingRun, StopWhenClearDoesNotEndTheRunWhileTheCropIsStillOnTheChute) {
+  // The plant is fed at rest (speed 0): it lies on the chute in front of the inlet, every plant
+  // is fed and no grain is in the drum, but the crop has not passed it: with
+  // threshing.stop_when_clear the run goes on to time.duration_s like one without, and says
+  // the crop did not pass (crop_passed_drum false). The stopping itself: RunWriter calls
+  // ThreshingState::crop_passed at each output (test above); the study's threshing campaign
+  // (docs/results/study) ends its runs this way.
   for (const bool stop : {true, false}) {
     const fs::path dir = fs::temp_directory_path() / fmt::format("flail_thresh_clear_{}_{}", ::getpid(), stop);
     fs::remove_all(dir);
@@ -310,13 +332,10 @@ TEST(ThreshingRun, StopWhenClearEndsTheRunAtTheFirstOutputWithNoGrainInTheDrum) 
     const auto summary = nlohmann::json::parse(read_text(dir / "run" / "summary.json"));
     EXPECT_EQ(summary["status"], "completed");
     EXPECT_EQ(summary["threshing"]["grains"]["in_drum"]["count"], 0);
-    const double t = summary["simulated_time_s"].get<double>();
-    if (stop) {
-      EXPECT_LT(t, 0.0015) << "the run should end at the first output (1 ms)";
-      EXPECT_NE(summary["message"].get<std::string>().find("passed the drum"), std::string::npos);
-    } else {
-      EXPECT_GT(t, 0.0039);
-    }
+    EXPECT_GT(summary["threshing"]["grains"]["inlet"]["count"].get<int>(), 0);
+    EXPECT_EQ(summary["threshing"]["crop_passed_drum"], false);
+    EXPECT_GT(summary["simulated_time_s"].get<double>(), 0.0039);
+    EXPECT_FALSE(summary.contains("message")) << summary["message"];
     fs::remove_all(dir);
   }
 }

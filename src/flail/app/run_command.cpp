@@ -154,9 +154,7 @@ class RunWriter {
       threshing_ << monitor_->series_row(state);
       threshing_.flush();
       record_tracks(sim);
-      const auto& t = sim.scenario().threshing;
-      drum_clear_ = state.plants_fed == t.plants && state.grains_fed > 0 &&
-                    state.grains.count[static_cast<std::size_t>(thresh::Place::drum)] == 0;
+      drum_clear_ = state.crop_passed(sim.scenario().threshing.plants);
     }
     if (sim.scenario().write_vtk && sim.uses_bonds()) write_bond_vtk(sim, frames_.size());
     if (sim.scenario().write_vtk) {
@@ -246,7 +244,7 @@ class RunWriter {
   }
 
   std::ofstream series_, probes_, loads_, bonds_, breaks_, threshing_, traces_;
-  bool drum_clear_ = false;  // threshing: at the last output every plant was fed and no grain was left in the drum
+  bool drum_clear_ = false;  // threshing: at the last output the crop had passed the drum (ThreshingState::crop_passed)
 
  public:
   bool drum_clear() const { return drum_clear_; }

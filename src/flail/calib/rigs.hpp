@@ -178,7 +178,8 @@ struct InclineResult {
 };
 InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr,
                           std::string* scenario_yaml = nullptr, const std::filesystem::path& folder = {});
-// One fixed-angle run (plate tilted from start_angle to `angle`, then held): the largest
+// One fixed-angle run (gravity tilted from start_angle to `angle`, then held; the plate stays
+// level, which is the same problem in the plate's frame): the largest
 // displacement of any specimen relative to the plate after the settling time (m).
 double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle);
 

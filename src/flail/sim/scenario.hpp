@@ -269,7 +269,7 @@ struct Scenario {
   std::vector<InteractionSpec> interactions;
   contact::RollingModel rolling_model = contact::RollingModel::standard;
   double rolling_damping_ratio = 0.3;  // type C viscous damping ratio eta_r
-  // The mass m* that damps a contact of a rigid body's member sphere (docs/rigid-contacts.md):
+  // The mass m* that damps a contact of a rigid body's member sphere (docs/calibration.md §3, contact.member_damping):
   // contact_point: the mass the body opposes at the contact point, 1/M + (r x n)^T I^-1 (r x n);
   // body: the body's mass M (LIGGGHTS' multisphere, EDEM's multi-sphere particles);
   // shared: contact_point times the contact's share S / (n^T K n) of the body's normal

@@ -35,6 +35,13 @@ struct ThreshingState {
   double drum_torque = 0.0;            // N m about the drum axis (load on the drum)
   double drum_power = 0.0;             // W the drum puts in
   double non_threshing_rate() const { return grains_fed ? static_cast<double>(unthreshed) / static_cast<double>(grains_fed) : 0.0; }
+  // The crop has passed the drum (threshing.stop_when_clear): every plant fed, grains fed, and
+  // every grain either through the concave or out at the straw outlet: none in the drum and
+  // none in front of it (on the chute still, or thrown back out of the inlet).
+  bool crop_passed(std::size_t plants) const {
+    return plants_fed == plants && grains_fed > 0 && grains.count[static_cast<std::size_t>(Place::drum)] == 0 &&
+           grains.count[static_cast<std::size_t>(Place::inlet)] == 0;
+  }
 };
 
 class ThreshingMonitor {
