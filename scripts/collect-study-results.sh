@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Copies what a study run measured into docs/results/study/ (docs/study.md): the study's
 # report.md and report.json, and per step the campaign text that ran (with its fed values),
-# results.csv, report.md, report.json, figures/, each run's result.json (and pile.png), and
+# results.csv, report.md, report.json, figures/, each run's result.json (and pile.png; a
+# threshing run's summary.json, report.md and PNG figures), and
 # the resolved scenario of the step's first run (first-run.scenario.yaml: the exact rig
 # scenario; the others differ only in the factor values and seed of results.csv). No VTK, no
 # traces.
@@ -27,6 +28,12 @@ for step in "$src"/*/; do
       r=$(basename "$run")
       mkdir -p "$dest/$name/runs/$r"
       for f in result.json pile.png; do [[ -f $run/$f ]] && cp "$run/$f" "$dest/$name/runs/$r/"; done
+      # A threshing run's own report: summary, report.md and its figures (non-threshing rate
+      # over time, grains per receiving bin, drum torque and power, velocity traces).
+      if [[ -f $run/report.md && -f $run/summary.json ]]; then
+        cp "$run/report.md" "$run/summary.json" "$dest/$name/runs/$r/"
+        for png in "$run"/*.png; do [[ -f $png ]] && cp "$png" "$dest/$name/runs/$r/"; done
+      fi
     done
   fi
 done

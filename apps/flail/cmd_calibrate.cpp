@@ -73,24 +73,32 @@ void add_study_command(CLI::App& app) {
   cmd->add_option("--scale", options->run.scale, "reduced (the documented reduced sizes, default) or full (the study's sizes, for a bigger machine)")
       ->check(CLI::IsMember({"reduced", "full"}));
   cmd->add_option("--jobs,-j", options->run.jobs, "Runs at once in this process (default: all hardware threads)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--step", options->run.only, "Run only these steps (the others' earlier results are read and fed forward)");
+  cmd->add_option("--step", options->run.only, "Run only these steps (the others' earlier results are read and fed forward; a step fed by one not complete is refused; give the study file before --step)");
   cmd->add_flag("--quiet,-q", options->run.quiet, "No progress lines");
   cmd->add_option("--stop-after-runs", options->run.stop_after_runs, "Stop each campaign after this many new runs (continue by running again)");
   cmd->footer("Exit codes: 0 success (also when stopped: the message says so), 2 bad input (study or campaign files, options, folders).");
   cmd->callback([options] {
     try {
       const calib::Study study = calib::read_study_file(options->file);
-      if (options->run.out_dir.empty()) options->run.out_dir = "runs/study/" + study.name;
+      if (options->run.out_dir.empty()) options->run.out_dir = "runs/study/" + study.name + (options->run.scale == "full" ? "-full" : "");
       auto comm = calib::open_communicator();
       const calib::StudyOutcome out = calib::run_study(study, options->run, *comm);
+      if (out.exit_code != 0) {
+        if (comm->rank() == 0) std::cerr << "flail study: error: " << out.message << "\n";
+        throw CLI::RuntimeError(out.exit_code);
+      }
       if (comm->rank() == 0) fmt::print("flail study: {}\n", out.message);
-      if (out.exit_code != 0) throw CLI::RuntimeError(out.exit_code);
     } catch (const InputError& e) {
       std::cerr << "flail study: error: " << e.what() << "\n";
       throw CLI::RuntimeError(exit_bad_input);
     } catch (const std::filesystem::filesystem_error& e) {
       std::cerr << "flail study: error: " << e.what() << "\n";
       throw CLI::RuntimeError(exit_bad_input);
+    } catch (const CLI::RuntimeError&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::cerr << "flail study: error: " << e.what() << "\n";
+      throw CLI::RuntimeError(1);
     }
   });
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -343,7 +345,7 @@ TEST(CampaignDesign, CentrePointsAreReplicatesWithSeedsOfTheirOwn) {
   const auto at = text.find("centre_points: 1");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 16, "centre_points: 3");
-  const fs::path dir = scratch("centre");
+  const fs::path dir = scratch(fmt::format("centre_{}", ::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "c.yaml") << text;
   const Campaign c = read_campaign_file((dir / "c.yaml").string());

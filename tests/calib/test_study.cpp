@@ -41,6 +41,13 @@ const std::string ci_study = std::string(FLAIL_SOURCE_DIR) + "/scenarios/study/c
 TEST(StudyRunner, EachStepGetsTheCalibratedValuesOfTheStepsBeforeItAndTheChainResumes) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("flail_study_ci_{}", ::getpid());
   fs::remove_all(dir);
+  // A step fed by one that has not run is refused (it would run on its file's values).
+  ASSERT_EQ(run_flail(fmt::format("study {} --out {} --step incline-sliding", ci_study, dir.string()), dir.string() + ".log"), 2);
+  EXPECT_NE(read_text(dir.string() + ".log").find("takes the calibrated glume-steel values of step 'bounce', which is not complete"),
+            std::string::npos)
+      << read_text(dir.string() + ".log");
+  EXPECT_FALSE(fs::exists(dir / "incline-sliding"));
+  fs::remove_all(dir);
   ASSERT_EQ(run_flail(fmt::format("study {} --out {} --jobs 2", ci_study, dir.string()), dir.string() + ".log"), 0) << read_text(dir.string() + ".log");
   // The bounce step calibrated the restitution; the incline campaign that ran holds it in its
   // glume-steel interaction, to every digit.
@@ -63,7 +70,12 @@ TEST(StudyRunner, EachStepGetsTheCalibratedValuesOfTheStepsBeforeItAndTheChainRe
   // Resumed: nothing runs again, the same report.
   const std::string log = dir.string() + ".resume.log";
   ASSERT_EQ(run_flail(fmt::format("study {} --out {} --jobs 2", ci_study, dir.string()), log), 0);
-  EXPECT_NE(read_text(log).find("0 to run"), std::string::npos) << read_text(log);
+  {
+    const std::string text = read_text(log);
+    std::size_t resumed = 0;
+    for (auto p = text.find("done before, 0 to run"); p != std::string::npos; p = text.find("done before, 0 to run", p + 1)) ++resumed;
+    EXPECT_EQ(resumed, 4u) << "both steps' design and verification runs found done: " << text;
+  }
   EXPECT_EQ(read_text(dir / "report.md"), report);
   // One step run: the others are read from their folders (complete), and a folder whose
   // campaign text is not the chain's any more is reported stale, not complete.
@@ -73,6 +85,10 @@ TEST(StudyRunner, EachStepGetsTheCalibratedValuesOfTheStepsBeforeItAndTheChainRe
   ASSERT_EQ(run_flail(fmt::format("study {} --out {} --step bounce", ci_study, dir.string()), log), 0) << read_text(log);
   EXPECT_EQ(nlohmann::json::parse(read_text(dir / "report.json"))["steps"][1]["status"], "stale");
   EXPECT_NE(read_text(dir / "report.md").find("Stale: its campaign.yaml is not the text this chain runs now"), std::string::npos);
+  // Running that step now is refused with what to do; its folder is kept as it is.
+  EXPECT_EQ(run_flail(fmt::format("study {} --out {} --step incline-sliding", ci_study, dir.string()), log), 2);
+  EXPECT_NE(read_text(log).find("delete that folder to run the step again"), std::string::npos) << read_text(log);
+  EXPECT_NE(read_text(dir / "incline-sliding" / "campaign.yaml").find("# edited"), std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -100,7 +116,8 @@ TEST(StudyRunner, BadStudyFilesAreRefusedWithFileLineAndKeyBeforeAnythingRuns) {
   for (const Case& c : std::vector<Case>{{"factor: x1_restitution", "factor: x9_restitution", "has no factor 'x9_restitution'"},
                                          {"parameter: restitution", "parameter: stiffness", "parameter"},
                                          {"campaign: ../../calibration/ci/bounce-restitution-ci.yaml", "campaign: missing.yaml", "cannot read the campaign file"},
-                                         {"name: incline-sliding", "name: bounce", "listed twice"}}) {
+                                         {"name: incline-sliding", "name: bounce", "listed twice"},
+                                         {"pairs: [[glume, steel]]}", "pairs: [[glume, stel]]}", "does not vary the pair glume-stel"}}) {
     const std::string file = write(c.from, c.to);
     const fs::path out = dir / "out";
     const std::string log = (dir / "log").string();

@@ -248,6 +248,12 @@ class RunWriter {
 
  public:
   bool drum_clear() const { return drum_clear_; }
+  // After a resume: whether the restored state had the crop past the drum (the run that wrote
+  // the checkpoint stopped there, or would have at this output).
+  bool measure_drum_clear(const Simulation& sim) {
+    if (monitor_) drum_clear_ = monitor_->measure(sim).crop_passed(sim.scenario().threshing.plants);
+    return drum_clear_;
+  }
 
  private:
   std::unique_ptr<thresh::ThreshingMonitor> monitor_;
@@ -436,7 +442,14 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   bool estimated = false;
   try {
     if (!setup.resumed) writer.record(sim);
-    while (sim.step_count() < stop_at) {
+    // Resumed from the checkpoint of an output at which the crop had passed the drum (the run
+    // was stopped after writing it): it ends there, as the uninterrupted run did.
+    if (setup.resumed && scenario.threshing.stop_when_clear && sim.step_count() % steps_per_output == 0 && sim.step_count() > 0 &&
+        writer.measure_drum_clear(sim)) {
+      cleared = true;
+      result.message = fmt::format("the crop has passed the drum at t = {:.4g} s (threshing.stop_when_clear)", sim.time());
+    }
+    while (!cleared && sim.step_count() < stop_at) {
       const std::uint64_t chunk = std::min(next_sample(sim.step_count()), stop_at) - sim.step_count();
       for (std::uint64_t s = 0; s < chunk; ++s) {
         sim.step();

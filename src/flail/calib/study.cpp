@@ -89,9 +89,13 @@ Study read_study_file(const std::string& path) {
     Campaign c;
     try {
       c = read_campaign_file(step.campaign);
-      if (!step.full.empty()) read_campaign_file(step.full);
     } catch (const InputError& e) {
       m.fail("campaign", e.what());
+    }
+    try {
+      if (!step.full.empty()) (void)read_campaign_file(step.full);
+    } catch (const InputError& e) {
+      m.fail("full", e.what());
     }
     for (const YamlMap& f : m.list_of_maps("feed")) {
       StudyFeed feed;
@@ -104,6 +108,16 @@ Study read_study_file(const std::string& path) {
         feed.pairs.emplace_back(pair[0], pair[1]);
       }
       if (feed.pairs.empty()) f.fail("pairs", "required: the interactions the calibrated value goes to, e.g. [[glume, steel]]");
+      // What is fed is what the campaign calibrates: the factor's parameter of the factor's
+      // pairs (a typo in a pair would otherwise feed nothing, silently).
+      const FactorSpec& factor = c.factors[factor_index(c, feed.factor)];
+      if (feed.parameter != factor.parameter)
+        f.fail("parameter", fmt::format("factor '{}' of {} varies {}, not {}", feed.factor, step.campaign, factor.parameter, feed.parameter));
+      for (const auto& [a, b] : feed.pairs) {
+        bool calibrated = false;
+        for (const auto& fp : factor.pairs) calibrated = calibrated || same_pair(fp, a, b);
+        if (!calibrated) f.fail("pairs", fmt::format("factor '{}' of {} does not vary the pair {}-{}", feed.factor, step.campaign, a, b));
+      }
       f.reject_unknown_keys();
       step.feeds.push_back(feed);
     }
@@ -207,6 +221,8 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
   if (comm.rank() == 0) io::write_file_atomic((out / "study.yaml").string(), read_text(study.file));
   std::vector<StepRecord> records;
   std::vector<std::pair<StudyFeed, double>> fed;
+  // Steps before the current one that feed values but are not complete: their name and pairs.
+  std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> unfinished_feeders;
   bool stopped = false;
   for (const StudyStep& step : study.steps) {
     StepRecord r;
@@ -226,6 +242,26 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
     r.campaign = read_campaign_string(apply_feeds(text, applicable), r.file);
     const fs::path dir = out / step.name;
     if (!stopped && wanted) {
+      // A step runs only with the values of the steps before it that feed it: one not complete
+      // yet would leave this step with its file's values, and its folder stale once that one is.
+      for (const auto& [feeder, pairs] : unfinished_feeders)
+        for (const auto& [a, b] : pairs)
+          for (const auto& it : plain.rig.physics.interactions)
+            if (same_pair({it.material_a, it.material_b}, a, b)) {
+              outcome.exit_code = exit_bad_input;
+              outcome.message = fmt::format("step '{}' takes the calibrated {}-{} values of step '{}', which is not complete: run that step first "
+                                            "(--step {}) or the chain in order",
+                                            step.name, a, b, feeder, feeder);
+              return outcome;
+            }
+      if (fs::exists(dir / "campaign.yaml") && read_text(dir / "campaign.yaml") != r.campaign.text) {
+        outcome.exit_code = exit_bad_input;
+        outcome.message = fmt::format("step '{}': the folder {} holds this step run with other values (its campaign.yaml differs from the "
+                                      "text the chain runs now: the values fed to it changed, or its campaign file was edited); "
+                                      "delete that folder to run the step again",
+                                      step.name, dir.string());
+        return outcome;
+      }
       CampaignOptions co;
       co.out_dir = dir.string();
       co.jobs = options.jobs;
@@ -244,6 +280,7 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
       r.status = co_out.complete ? "complete" : "incomplete";
       r.message = co_out.message;
       if (!co_out.complete) stopped = true;
+      comm.barrier();  // rank 0 wrote report.json; every rank reads the calibrated values from it
     } else if (fs::exists(dir / "campaign.yaml")) {
       // Not run by this command: what its folder holds. A campaign writes report.json when it
       // completes; a folder of another campaign text (other fed values) is stale.
@@ -279,6 +316,11 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
         std::erase_if(fed, [&](const auto& x) { return x.first.parameter == feed.parameter && x.first.pairs == feed.pairs; });
         fed.emplace_back(feed, value);
       }
+    }
+    if (!step.feeds.empty() && r.status != "complete") {
+      std::vector<std::pair<std::string, std::string>> pairs;
+      for (const StudyFeed& feed : step.feeds) pairs.insert(pairs.end(), feed.pairs.begin(), feed.pairs.end());
+      unfinished_feeders.emplace_back(step.name, pairs);
     }
     records.push_back(std::move(r));
   }
@@ -332,8 +374,8 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
     nlohmann::json fin = nlohmann::json::array();
     for (const auto& [feed, value] : r.fed_in) fin.push_back({{"factor", feed.factor}, {"parameter", feed.parameter}, {"value", value}});
     sj["fed_in"] = fin;
-    j["steps"].push_back(sj);
     if (!r.message.empty() && r.status != "complete") sj["message"] = r.message;
+    j["steps"].push_back(sj);
     if (r.report.empty()) {
       md += r.status == "not run" ? std::string("Not run yet.\n") : fmt::format("{}: {}.\n", r.status == "stale" ? "Stale" : "Incomplete", r.message);
       continue;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -393,9 +394,16 @@ void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simu
   std::map<std::string, std::string> blocks;
   std::vector<std::string> order;
   const std::size_t tl = traces.column_index("label"), tt = traces.column_index("time_s"), ts = traces.column_index("speed_m_s");
+  // A trace with a gap (its object absent from some samples) is drawn with a break there,
+  // not a line across the gap: a blank line after a jump of more than 1.5 sampling intervals.
+  std::map<std::string, double> last_time;
+  double interval = scenario_->threshing.track_interval > 0.0 ? scenario_->threshing.track_interval : scenario_->output_interval;
   for (const auto& row : traces.rows) {
     const std::string& label = row[tl];
     if (!blocks.count(label)) order.push_back(label);
+    const double t = std::strtod(row[tt].c_str(), nullptr);
+    if (last_time.count(label) && interval > 0.0 && t - last_time[label] > 1.5 * interval) blocks[label] += "\n";
+    last_time[label] = t;
     blocks[label] += row[tt] + " " + row[ts] + "\n";
   }
   std::string trace_data, trace_plot = "plot ";
