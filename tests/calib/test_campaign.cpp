@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "flail/calib/campaign.hpp"
+#include "flail/calib/report.hpp"
 #include "flail/calib/runner.hpp"
 #include "flail/calib/share.hpp"
 #include "test_files.hpp"
@@ -362,4 +363,19 @@ TEST(CampaignDesign, CentrePointsAreReplicatesWithSeedsOfTheirOwn) {
   for (const auto& [values, s] : seeds) all.insert(s.begin(), s.end());
   EXPECT_EQ(*all.rbegin(), c.seeds.back() + 20000);
   fs::remove_all(dir);
+}
+
+TEST(CampaignAnalysis, APointWithoutAResponseIsNeverTheSteepestAscentsBest) {
+  // A group whose run measured no angle (NaN) has no relative error: the best point is the
+  // least error among the others (a NaN compared as "not worse" once made it the best, and
+  // then every later point beat it).
+  const Campaign c = read_campaign_file(std::string(FLAIL_SOURCE_DIR) + "/scenarios/calibration/ci/accumulation-steepest-ascent-ci.yaml");
+  ASSERT_EQ(c.design.points.size(), 3u);
+  std::vector<flail::calib::RunRecord> runs = flail::calib::design_runs(c);
+  ASSERT_EQ(runs.size(), 3u);
+  const double angle[3] = {23.0, std::nan(""), 30.0};  // A: 0.6 % from 22.86, C: none, E: 31 %
+  for (std::size_t k = 0; k < 3; ++k) runs[k].values = {{c.response, angle[k]}};
+  const flail::calib::CampaignAnalysis a = flail::calib::analyse(c, runs);
+  EXPECT_EQ(a.points[a.best_point].label, "A");
+  EXPECT_EQ(a.calibrated, c.design.points[0].actual);
 }

@@ -177,9 +177,13 @@ CampaignAnalysis analyse(const Campaign& c, const std::vector<RunRecord>& design
     }
   } else {
     a.method = type == "steepest_ascent" ? "steepest_ascent" : "best_point";
+    // The least relative error among the points that have one (a point whose runs all failed
+    // to give a response has none, NaN, and is never the best).
     std::size_t best = 0;
-    for (std::size_t i = 1; i < a.points.size(); ++i)
-      if (!(a.points[i].relative_error_pct >= a.points[best].relative_error_pct)) best = i;
+    for (std::size_t i = 1; i < a.points.size(); ++i) {
+      const double e = a.points[i].relative_error_pct, b = a.points[best].relative_error_pct;
+      if (std::isfinite(e) && (!std::isfinite(b) || e < b)) best = i;
+    }
     a.best_point = best;
     a.calibrated = a.points[best].actual;
   }
