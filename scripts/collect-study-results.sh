@@ -22,7 +22,11 @@ for step in "$src"/*/; do
   for f in campaign.yaml scenario.yaml results.csv report.md report.json; do [[ -f $step/$f ]] && cp "$step/$f" "$dest/$name/"; done
   [[ -d $step/figures ]] && { rm -rf "$dest/$name/figures"; cp -r "$step/figures" "$dest/$name/"; }
   first=$(ls -d "$step"/runs/*/ 2>/dev/null | head -1 || true)
-  [[ -n $first && -f $first/scenario.resolved.yaml ]] && cp "$first/scenario.resolved.yaml" "$dest/$name/first-run.scenario.yaml"
+  # (not for a rig whose scenario lists every sphere of a pile: megabytes that the campaign
+  # text and the run's seed reproduce exactly)
+  if [[ -n $first && -f $first/scenario.resolved.yaml && $(stat -c %s "$first/scenario.resolved.yaml") -lt 524288 ]]; then
+    cp "$first/scenario.resolved.yaml" "$dest/$name/first-run.scenario.yaml"
+  fi
   if [[ -d $step/runs ]]; then
     for run in "$step"/runs/*/; do
       r=$(basename "$run")

@@ -83,20 +83,39 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
     for (const auto& fed : step["fed_in"]) {
       const std::string key = fed["parameter"].get<std::string>();
       bool found = false;
-      for (const auto& [pk, value] : calibrated)
-        if (pk.rfind(key + " ", 0) == 0 && value == fed["value"].get<double>()) found = true;
+      for (const auto& [pk, value] : calibrated) {
+        if (pk.rfind(key + " ", 0) != 0 || value != fed["value"].get<double>()) continue;
+        found = true;
+        // ... and the campaign text that ran holds it in that pair's interaction.
+        const std::string pair = pk.substr(key.size() + 1);
+        bool held = false;
+        for (const auto& it : c.rig.physics.interactions) {
+          if (it.material_a + "-" + it.material_b != pair && it.material_b + "-" + it.material_a != pair) continue;
+          const double v = key == "restitution" ? it.values.restitution : key == "static_friction" ? it.values.static_friction : it.values.rolling_friction;
+          held = held || v == value;
+        }
+        EXPECT_TRUE(held) << name << "/campaign.yaml does not hold " << key << " " << pair << " = " << value;
+      }
       EXPECT_TRUE(found) << name << ": fed " << key << " = " << fed["value"] << " is no earlier step's calibrated value";
     }
     // Every point's mean, n and sd recomputed from results.csv.
     const flail::doe::CsvTable csv = flail::doe::read_csv(dir / "results.csv");
     const std::size_t phase = csv.column_index("phase"), point = csv.column_index("point"), status = csv.column_index("status"),
                       response = csv.column_index(c.response);
-    std::map<std::size_t, std::vector<double>> by_point;
+    std::map<std::size_t, std::vector<double>> by_point;  // the measured responses (ok and finite)
+    std::map<std::size_t, std::size_t> rows_of_point;     // every run of the point, measured or not
     std::vector<double> verification;
+    // The report's verification is at the design's condition (a sweep's other values are a
+    // table of their own).
+    const std::size_t condition = c.sweep.any() ? csv.column_index(c.sweep.name) : 0;
     for (const auto& row : csv.rows) {
+      if (row[phase] == "design") ++rows_of_point[std::stoul(row[point])];
+      if (row[phase] == "verification" && c.sweep.any() && std::stod(row[condition]) != c.sweep.base) continue;
       if (row[status] != "ok") continue;
-      if (row[phase] == "design") by_point[std::stoul(row[point])].push_back(std::stod(row[response]));
-      if (row[phase] == "verification") verification.push_back(std::stod(row[response]));
+      const double y = std::stod(row[response]);
+      if (!std::isfinite(y)) continue;
+      if (row[phase] == "design") by_point[std::stoul(row[point])].push_back(y);
+      if (row[phase] == "verification") verification.push_back(y);
     }
     const auto& r = step["report"];
     ASSERT_EQ(r["points"].size(), c.design.points.size()) << name;
@@ -104,7 +123,11 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
       const Stats s = stats(by_point[p + 1]);
       const auto& jp = r["points"][p];
       EXPECT_EQ(jp["n"].get<std::size_t>(), s.n) << name << " point " << p + 1;
-      EXPECT_EQ(s.n, static_cast<std::size_t>(c.repeats)) << name << " point " << p + 1 << ": every repeat ran";
+      EXPECT_EQ(rows_of_point[p + 1], static_cast<std::size_t>(c.repeats)) << name << " point " << p + 1 << ": every repeat ran";
+      if (s.n == 0) {
+        EXPECT_TRUE(jp["mean"].is_null()) << name << " point " << p + 1 << ": no response, no mean";
+        continue;
+      }
       expect_close(jp["mean"].get<double>(), s.mean, fmt::format("{} point {} mean", name, p + 1));
       if (s.n > 1) expect_close(jp["sd"].get<double>(), s.sd, fmt::format("{} point {} sd", name, p + 1));
       // The study report's table shows the mean at 4 significant digits.
