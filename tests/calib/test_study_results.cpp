@@ -130,8 +130,11 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
       }
       expect_close(jp["mean"].get<double>(), s.mean, fmt::format("{} point {} mean", name, p + 1));
       if (s.n > 1) expect_close(jp["sd"].get<double>(), s.sd, fmt::format("{} point {} sd", name, p + 1));
-      // The study report's table shows the mean at 4 significant digits.
-      EXPECT_NE(report_md.find(fmt::format("| {:.4g} |", s.mean)), std::string::npos) << name << " point " << p + 1 << " mean " << s.mean;
+      // The study report's table shows the mean at 4 significant digits (a CCD fitted to the
+      // relative error: that of the mean, Y = |mean - target| / target, in %).
+      const bool y = c.design.type == "ccd" && c.analysis.rsm_response == "relative_error_pct";
+      const double shown = y ? 100.0 * std::abs(s.mean - c.target) / c.target : s.mean;
+      EXPECT_NE(report_md.find(fmt::format("| {:.4g} |", shown)), std::string::npos) << name << " point " << p + 1 << " shows " << shown;
     }
     if (!verification.empty()) {
       ASSERT_TRUE(r.contains("verification") && !r["verification"].is_null()) << name;
