@@ -16,18 +16,14 @@
 
 #include "flail/calib/campaign.hpp"
 #include "flail/calib/study.hpp"
+#include "flail/calib/text_util.hpp"
 #include "flail/core/error.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using flail::calib::read_text;  // calib/text_util.hpp
 
 int run_flail(const std::string& args, const fs::path& log) {
   const int status = std::system(fmt::format("{} {} > {} 2>&1", FLAIL_BINARY, args, log.string()).c_str());

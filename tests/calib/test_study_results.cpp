@@ -18,6 +18,7 @@
 
 #include "flail/calib/campaign.hpp"
 #include "flail/calib/study.hpp"
+#include "flail/calib/text_util.hpp"
 #include "flail/doe/csv.hpp"
 
 namespace fs = std::filesystem;
@@ -26,12 +27,7 @@ namespace {
 
 const fs::path results = fs::path(FLAIL_SOURCE_DIR) / "docs" / "results" / "study";
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using flail::calib::read_text;  // calib/text_util.hpp
 
 struct Stats {
   double mean = 0, sd = 0;

@@ -1,5 +1,7 @@
 #include "flail/calib/study.hpp"
 
+#include "flail/calib/text_util.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -141,7 +143,7 @@ std::string apply_feeds(const std::string& campaign_text, const std::vector<std:
       for (YAML::Node it : interactions) {
         const YAML::Node m = it["materials"];
         if (!m || !m.IsSequence() || m.size() != 2) continue;
-        if (!same_pair({m[0].as<std::string>(), m[1].as<std::string>()}, a, b)) continue;
+        if (!same_pair(std::pair<std::string, std::string>{m[0].as<std::string>(), m[1].as<std::string>()}, a, b)) continue;
         it[feed.parameter] = value;
         header += fmt::format("#   {} {}-{} = {} (factor {})\n", feed.parameter, a, b, value, feed.factor);
         any = true;
@@ -235,7 +237,7 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
     for (const auto& f : fed) {
       bool present = false;
       for (const auto& it : plain.rig.physics.interactions)
-        for (const auto& [a, b] : f.first.pairs) present = present || same_pair({it.material_a, it.material_b}, a, b);
+        for (const auto& [a, b] : f.first.pairs) present = present || same_pair(it, a, b);
       if (present) applicable.push_back(f);
     }
     r.fed_in = applicable;
@@ -247,7 +249,7 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
       for (const auto& [feeder, pairs] : unfinished_feeders)
         for (const auto& [a, b] : pairs)
           for (const auto& it : plain.rig.physics.interactions)
-            if (same_pair({it.material_a, it.material_b}, a, b)) {
+            if (same_pair(it, a, b)) {
               outcome.exit_code = exit_bad_input;
               outcome.message = fmt::format("step '{}' takes the calibrated {}-{} values of step '{}', which is not complete: run that step first "
                                             "(--step {}) or the chain in order",
