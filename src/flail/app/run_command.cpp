@@ -445,10 +445,8 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
     // Resumed from the checkpoint of an output at which the crop had passed the drum (the run
     // was stopped after writing it): it ends there, as the uninterrupted run did.
     if (setup.resumed && scenario.threshing.stop_when_clear && sim.step_count() % steps_per_output == 0 && sim.step_count() > 0 &&
-        writer.measure_drum_clear(sim)) {
+        writer.measure_drum_clear(sim))
       cleared = true;
-      result.message = fmt::format("the crop has passed the drum at t = {:.4g} s (threshing.stop_when_clear)", sim.time());
-    }
     while (!cleared && sim.step_count() < stop_at) {
       const std::uint64_t chunk = std::min(next_sample(sim.step_count()), stop_at) - sim.step_count();
       for (std::uint64_t s = 0; s < chunk; ++s) {
@@ -483,10 +481,10 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
       if (due || sim.step_count() == stop_at || clear) writer.checkpoint(sim);
       if (clear) {
         cleared = true;
-        result.message = fmt::format("the crop has passed the drum at t = {:.4g} s (threshing.stop_when_clear)", sim.time());
         break;
       }
     }
+    if (cleared) result.message = fmt::format("the crop has passed the drum at t = {:.4g} s (threshing.stop_when_clear)", sim.time());
     if (stop_at < total_steps && !cleared) status = "stopped";
     if (!options.quiet) progress.finish(sim.time());
   } catch (const DivergenceError& e) {
