@@ -20,6 +20,7 @@ struct CalibrateOptions {
   std::string campaign;
   calib::CampaignOptions run;
   bool print_scenario = false;
+  bool reanalyse = false;
 };
 
 }  // namespace
@@ -35,6 +36,9 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--quiet,-q", options->run.quiet, "No progress lines");
   cmd->add_option("--stop-after-runs", options->run.stop_after_runs, "Stop after this many new runs per process (continue by running again)");
   cmd->add_flag("--print-scenario", options->print_scenario, "Print the scenario of the first run (the rig with its settings) and exit");
+  cmd->add_flag("--reanalyse", options->reanalyse,
+                "Run nothing: rewrite report.md, report.json and figures/ of the finished campaign in --out from its results.csv "
+                "(a committed result, its runs/ folders gone)");
   cmd->footer("Under MPI: mpirun -np K flail calibrate CAMPAIGN.yaml --out DIR (rank r takes every K-th pending run).\n"
               "Exit codes: 0 success (also when stopped early), 2 bad input (campaign, options, output folder).");
   cmd->callback([options] {
@@ -46,6 +50,11 @@ void add_calibrate_command(CLI::App& app) {
         return;
       }
       if (options->run.out_dir.empty()) options->run.out_dir = "runs/calibration/" + campaign.name;
+      if (options->reanalyse) {
+        const calib::CampaignOutcome out = calib::reanalyse_campaign(campaign, options->run.out_dir);
+        if (!options->run.quiet) fmt::print("flail calibrate: {}\n", out.message);
+        return;
+      }
       auto comm = calib::open_communicator();
       const calib::CampaignOutcome out = calib::run_campaign(campaign, options->run, *comm);
       if (comm->rank() == 0 && !options->run.quiet) fmt::print("flail calibrate: {}\n", out.message);

@@ -210,6 +210,44 @@ TEST(CampaignRunner, InterruptedAndResumedGivesTheSameResults) {
   fs::remove_all(dir);
 }
 
+TEST(CampaignRunner, ReanalysedFromResultsCsvAloneGivesTheSameReport) {
+  // A finished campaign's report rewritten from results.csv, its runs/ folders gone (what
+  // `flail calibrate --reanalyse` does with a committed result): the same report.json.
+  const fs::path dir = scratch("reanalyse");
+  const Campaign c = read_campaign_string(block_campaign, "block.yaml");
+  Communicator one;
+  CampaignOptions o;
+  o.quiet = true;
+  o.jobs = 2;
+  o.out_dir = (dir / "ran").string();
+  ASSERT_TRUE(run_campaign(c, o, one).complete);
+  fs::create_directories(dir / "copy");
+  const std::string csv = read_text(dir / "ran" / "results.csv");
+  write(dir / "copy" / "results.csv", csv);
+  const CampaignOutcome again = reanalyse_campaign(c, (dir / "copy").string());
+  ASSERT_TRUE(again.complete);
+  EXPECT_EQ(read_text(dir / "copy" / "report.json"), read_text(dir / "ran" / "report.json"));
+  EXPECT_EQ(read_text(dir / "copy" / "results.csv"), csv);  // not rewritten
+  EXPECT_FALSE(fs::exists(dir / "copy" / "runs"));
+  // A row of another campaign (a seed moved) and a missing row are refused, naming the file.
+  std::string moved = csv;
+  const std::size_t second_row = moved.find('\n', moved.find('\n') + 1) + 1;  // point 1, repeat 2
+  std::size_t seed_field = second_row;
+  for (int comma = 0; comma < 5; ++comma) seed_field = moved.find(',', seed_field) + 1;  // phase,point,label,x1,repeat,seed
+  moved.insert(seed_field, "9");
+  write(dir / "copy" / "results.csv", moved);
+  try {
+    (void)reanalyse_campaign(c, (dir / "copy").string());
+    ADD_FAILURE() << "a foreign row was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("results.csv"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run the campaign instead"), std::string::npos) << e.what();
+  }
+  write(dir / "copy" / "results.csv", "phase,point\ndesign,1\n");
+  EXPECT_THROW((void)reanalyse_campaign(c, (dir / "copy").string()), InputError);
+  fs::remove_all(dir);
+}
+
 TEST(CalibrateCli, BadCampaignExitsTwoAndTouchesNothing) {
   const fs::path dir = scratch("cli_bad");
   std::string bad = block_campaign;

@@ -104,6 +104,27 @@ TEST(InclineRig, TransverseCylinderRollsAtArctanRollingFriction) {
   EXPECT_NEAR(bisection.critical_angle / deg, tilting.critical_angle / deg, 0.15);
 }
 
+TEST(AccumulationRig, ASphereCarriedUpByTheCylinderDoesNotHoldTheLiftUp) {
+  // The lift ends when the cylinder's lower edge clears the pile's top. A glume wedged in the
+  // cylinder rises with it (issue #21: steepest-ascent group C, whose lift then ran to its end
+  // and whose pile image held the carried glume): it is not the pile's top. Edge at 30 mm,
+  // lift 50 mm/s; radii 1 mm.
+  ParticleStore p;
+  const double r = 1e-3, edge = 0.030, lift = 0.05;
+  p.add_sphere(0, 0, r, 500, Vec3(0, 0, 0.010), Vec3::Zero(), Vec3::Zero());             // the pile
+  p.add_sphere(1, 0, r, 500, Vec3(0, 0, 0.020), Vec3(0, 0, -0.2), Vec3::Zero());         // falling out of the cylinder
+  EXPECT_DOUBLE_EQ(pile_top(p, edge, lift), 0.021);
+  p.add_sphere(2, 0, r, 500, Vec3(0.005, 0, 0.045), Vec3(0, 0, lift), Vec3::Zero());     // carried: wholly above, rising
+  EXPECT_DOUBLE_EQ(pile_top(p, edge, lift), 0.021);
+  EXPECT_DOUBLE_EQ(pile_top(p, std::numeric_limits<double>::infinity(), lift), 0.046);  // no edge: every sphere
+  p.add_sphere(3, 0, r, 500, Vec3(0, 0, 0.040), Vec3::Zero(), Vec3::Zero());             // at rest above the edge: still inside
+  EXPECT_DOUBLE_EQ(pile_top(p, edge, lift), 0.041);
+  // The rule at its bounds: half the lift speed, and a sphere that straddles the edge.
+  EXPECT_FALSE(carried_by_cylinder(0.045, r, 0.5 * lift, edge, lift));
+  EXPECT_TRUE(carried_by_cylinder(0.045, r, 0.51 * lift, edge, lift));
+  EXPECT_FALSE(carried_by_cylinder(edge + 0.5 * r, r, lift, edge, lift));
+}
+
 TEST(AccumulationRig, LiftedCylinderLeavesAPileWithBothFlanksMeasured) {
   // A pile exists and is measured; the angle grows with rolling friction (no analytic target).
   auto angle = [](double mu_r, const std::filesystem::path& png_dir) {

@@ -46,6 +46,33 @@ TEST(Optimise, TargetIsHit) {
   for (const double v : o.coded) EXPECT_LE(std::abs(v), 1.0 + 1e-9);
 }
 
+TEST(Optimise, TargetIsTheReachingPointNearestTheCentre) {
+  // y = A + B: the points with y = 1 form the line A + B = 1, whose point nearest the
+  // centre is (0.5, 0.5). y = A^2 + B^2 = 0.25: the circle of radius 0.5, every point of it
+  // equally near. Tolerance 1e-6 on the coordinates (SLSQP converged to 1e-12).
+  ResponseSurface plane;
+  plane.factors = 2;
+  plane.terms = model_terms(2, ModelOrder::Linear);
+  plane.coefficients = {1, 1};
+  for (const Region region : {Region::Cube, Region::Sphere}) {
+    const auto o = optimise(plane, {Goal::Target, 1.0, region, 1.0});
+    EXPECT_NEAR(o.predicted, 1.0, 1e-6);
+    ASSERT_EQ(o.coded.size(), 2U);
+    EXPECT_NEAR(o.coded[0], 0.5, 1e-6);
+    EXPECT_NEAR(o.coded[1], 0.5, 1e-6);
+  }
+  ResponseSurface bowl;
+  bowl.factors = 2;
+  bowl.terms = model_terms(2, ModelOrder::Quadratic);
+  bowl.coefficients = {0, 0, 0, 1, 1};
+  const auto o = optimise(bowl, {Goal::Target, 0.25, Region::Cube, 1.0});
+  EXPECT_NEAR(o.predicted, 0.25, 1e-6);
+  EXPECT_NEAR(std::hypot(o.coded[0], o.coded[1]), 0.5, 1e-6);
+  // Out of reach (y <= 2 in the cube): the corner nearest the target, as before.
+  const auto far = optimise(plane, {Goal::Target, 5.0, Region::Cube, 1.0});
+  EXPECT_NEAR(far.predicted, 2.0, 1e-9);
+}
+
 TEST(Optimise, ToleranceRegionOfAParaboloid) {
   // y = A^2 + B^2: |y - 0| <= 0.25 is the disc of radius 0.5; with a fine grid the
   // fraction of the [-1,1]^2 square is pi 0.25 / 4 = 0.19635.

@@ -127,6 +127,25 @@ void fit_surface(const Campaign& c, CampaignAnalysis& a) {
   a.optimum_coded = opt.coded;
   a.optimum_predicted = opt.predicted;
   for (std::size_t j = 0; j < c.factors.size(); ++j) a.calibrated.push_back(actual_from_coded(c, j, opt.coded[j]));
+  if (target || c.analysis.rsm_response == "mean") return;
+  // The better-posed objective beside the study's: the mean response = target.
+  std::vector<double> means;
+  for (const auto& p : a.points)
+    if (p.n > 0) means.push_back(p.mean);
+  try {
+    a.mean_rsm = doe::fit_response_surface(coded, means, doe::ModelOrder::Quadratic);
+    doe::OptimiseOptions t = o;
+    t.goal = doe::Goal::Target;
+    const doe::Optimum hit = doe::optimise(a.mean_rsm->model, t);
+    a.target_coded = hit.coded;
+    a.target_predicted = hit.predicted;
+    for (std::size_t j = 0; j < c.factors.size(); ++j) a.target_actual.push_back(actual_from_coded(c, j, hit.coded[j]));
+    if (std::abs(hit.predicted - c.target) > 1e-6 * std::max(1.0, std::abs(c.target)))
+      a.target_note = fmt::format("the model of the means does not reach {} inside the region; the point nearest it", c.target);
+  } catch (const std::runtime_error& e) {
+    a.mean_rsm.reset();
+    a.target_note = fmt::format("no model of the means: {}", e.what());
+  }
 }
 
 }  // namespace
@@ -374,6 +393,27 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
     for (std::size_t k = 0; k < m.terms.size(); ++k) terms[m.terms[k].name] = m.coefficients[k];
     j["response_surface"] = {{"intercept", m.intercept}, {"coefficients", terms}, {"r2", st.r2}, {"adj_r2", st.adj_r2},
                              {"model_p", num(an.model.p)}, {"optimum_coded", a.optimum_coded}, {"optimum_predicted", a.optimum_predicted}};
+    if (a.mean_rsm) {
+      const auto& mm = a.mean_rsm->model;
+      md += fmt::format("**The other objective** (`goal: target`): the same quadratic model fitted to the point means of {}, solved for "
+                        "{} = {} (of the points where the model reaches it, the one nearest the design centre): coded ({}), actual ({}), "
+                        "predicted {}; R² = {}, model p = {}. ",
+                        c.response, c.response, g(c.target), join_g(a.target_coded, 4), join_g(a.target_actual, 4), g(a.target_predicted),
+                        g(a.mean_rsm->stats.r2), g(a.mean_rsm->anova.model.p));
+      md += a.target_note.empty() ? "" : fmt::format("({}.) ", a.target_note);
+      md += "Not verified by runs: the calibrated values above are the study's objective, the minimum of a quadratic fitted to "
+            "the relative error |Y|, a V-shaped function of the parameters (zero along a whole surface) that a quadratic "
+            "represents poorly.\n\n";
+      nlohmann::json mterms = nlohmann::json::object();
+      for (std::size_t k = 0; k < mm.terms.size(); ++k) mterms[mm.terms[k].name] = mm.coefficients[k];
+      j["response_surface"]["target_objective"] = {{"response", c.response}, {"target", c.target}, {"intercept", mm.intercept},
+                                                   {"coefficients", mterms}, {"r2", a.mean_rsm->stats.r2},
+                                                   {"model_p", num(a.mean_rsm->anova.model.p)}, {"coded", a.target_coded},
+                                                   {"actual", a.target_actual}, {"predicted", a.target_predicted},
+                                                   {"note", a.target_note}};
+    } else if (!a.target_note.empty()) {
+      md += fmt::format("**The other objective** (`goal: target`): {}.\n\n", a.target_note);
+    }
     std::vector<std::string> names;
     for (const auto& f : c.factors) names.push_back(f.name);
     const auto plots = doe::plot_contour_slices(m, names, c.design.alpha, c.analysis.rsm_response, figures);

@@ -44,6 +44,13 @@ struct CampaignAnalysis {
   std::vector<double> rsm_response;  // per point: what the surface was fitted to
   std::vector<double> optimum_coded;
   double optimum_predicted = 0.0;
+  // A surface fitted to relative errors and minimised (the study's objective): the other
+  // objective beside it, the quadratic model of the point means solved for mean = target
+  // (the solution nearest the design centre; doe::Goal::Target). Not verified by runs.
+  std::optional<doe::RsmFit> mean_rsm;
+  std::vector<double> target_coded, target_actual;
+  double target_predicted = 0.0;
+  std::string target_note;           // why there is none
   std::size_t best_point = 0;        // steepest ascent / best point
   std::vector<double> calibrated;    // actual per factor; empty: none
   std::string note;                  // why nothing was calibrated, etc.

@@ -615,6 +615,18 @@ InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* 
   return out;
 }
 
+bool carried_by_cylinder(double z, double radius, double vz, double edge, double lift_speed) {
+  return z - radius > edge && vz > 0.5 * lift_speed;
+}
+
+double pile_top(const ParticleStore& p, double edge, double lift_speed) {
+  double top = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!carried_by_cylinder(p.position[i].z(), p.radius[i], p.velocity[i].z(), edge, lift_speed))
+      top = std::max(top, p.position[i].z() + p.radius[i]);
+  return top;
+}
+
 ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
                                    const std::filesystem::path& folder, std::size_t* jammed) {
   const Specimen sp = make_specimen(spec.specimen);
@@ -636,12 +648,7 @@ ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std:
   int phase = 0;
   double lift_start = set.settle_time, lift_end = set.settle_time + set.cylinder_height / set.lift_speed, still_since = -1.0;
   const double fall_time = std::sqrt(2.0 * (cylinder ? set.cylinder_height : set.outlet_height + set.funnel_height) / s.gravity.norm());
-  auto highest_top = [&]() {
-    const auto& p = sim.particles();
-    double top = -1e300;
-    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
-    return top;
-  };
+  auto highest_top = [&](double edge = std::numeric_limits<double>::infinity()) { return pile_top(sim.particles(), edge, set.lift_speed); };
   if (trace_csv) *trace_csv = "time_s,phase,cylinder_lift_mm,highest_top_mm,kinetic_energy_j,rms_speed_mm_s\n";
   for (std::uint64_t k = 0; k < steps; ++k) {
     sim.step();
@@ -666,7 +673,8 @@ ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std:
         phase = 1;
       }
     } else if (phase == 1) {
-      const bool cleared = cylinder && adaptive && s.walls.back().mesh.base.z() + lift > highest_top() + set.lift_clearance;
+      const double edge = s.walls.back().mesh.base.z() + lift;
+      const bool cleared = cylinder && adaptive && edge > highest_top(edge) + set.lift_clearance;
       const double discharged = set.settle_time + set.discharge_time;
       if (cleared || (cylinder && t >= lift_end) || (!cylinder && t >= discharged)) {
         lift_end = t;
@@ -679,14 +687,19 @@ ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std:
   }
   if (scenario_yaml) *scenario_yaml = io::write_scenario(sim.scenario());  // with the lift as it ran
   write_final_state(sim, folder);
-  // The pile: every sphere (funnel: those below the outlet; the rest jammed in the funnel).
+  // The pile: every sphere (funnel: those below the outlet; the rest jammed in the funnel;
+  // cylinder: those not wholly above its lower edge, the rest carried off in it).
   const auto& p = sim.particles();
   const AccumulationSettings& a = spec.accumulation;
   std::vector<Vec3> positions;
   std::vector<double> radii;
   std::size_t held = 0;
+  const double final_lift = std::clamp(sim.time() - lift_start, 0.0, 1.5 * set.cylinder_height / set.lift_speed) * set.lift_speed;
+  const double final_edge = cylinder ? s.walls.back().mesh.base.z() + final_lift : 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (a.method == "funnel" && p.position[i].z() > a.image.floor + a.outlet_height) {
+    const bool in_funnel = a.method == "funnel" && p.position[i].z() > a.image.floor + a.outlet_height;
+    const bool carried = cylinder && final_lift > 0.0 && p.position[i].z() - p.radius[i] > final_edge;
+    if (in_funnel || carried) {
       ++held;
       continue;
     }
@@ -730,7 +743,9 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
                   {"pile_height_mm", m.height * 1e3}};
     if (!folder.empty()) write_repose_png(m, folder / "pile.png");
     if (std::isnan(m.mean_angle)) out.note = "no flank had 3 boundary columns between the height fractions (no pile?)";
-    if (jammed > 0) out.note += fmt::format("{}{} spheres stayed in the funnel (jammed?)", out.note.empty() ? "" : "; ", jammed);
+    if (jammed > 0)
+      out.note += fmt::format("{}{} spheres {} (jammed?) and are not part of the measured pile", out.note.empty() ? "" : "; ", jammed,
+                              spec.accumulation.method == "funnel" ? "stayed in the funnel" : "were carried off in the lifted cylinder");
   } else {
     throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", spec.rig));
   }

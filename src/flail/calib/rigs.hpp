@@ -16,6 +16,7 @@
 #include "flail/calib/repose.hpp"
 #include "flail/calib/specimen.hpp"
 #include "flail/contact/rolling_friction.hpp"
+#include "flail/particles/particle_store.hpp"
 #include "flail/sim/scenario.hpp"
 
 namespace flail::calib {
@@ -183,7 +184,16 @@ InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* 
 // displacement of any specimen relative to the plate after the settling time (m).
 double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle);
 
-// Funnel: spheres still above the outlet at the end are left out of the pile (`jammed`).
+// The lifted cylinder's rule for spheres it carries (a glume wedged against its wall): a sphere
+// wholly above the cylinder's lower edge `edge` and rising faster than half the lift speed is
+// carried, not part of the pile, so it neither holds the lift up nor enters the measurement.
+// A sphere at rest above the edge is still inside the cylinder and keeps the lift going.
+bool carried_by_cylinder(double z, double radius, double vz, double edge, double lift_speed);
+// The pile's highest point (z + radius) over the spheres that are not carried.
+double pile_top(const ParticleStore& p, double edge, double lift_speed);
+
+// Funnel: spheres still above the outlet at the end are left out of the pile (`jammed`);
+// cylinder: so are spheres wholly above its lower edge at the end (carried off in it).
 ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr,
                                    std::string* scenario_yaml = nullptr, const std::filesystem::path& folder = {},
                                    std::size_t* jammed = nullptr);

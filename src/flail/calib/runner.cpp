@@ -12,11 +12,13 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
 #include "flail/calib/report.hpp"
 #include "flail/core/error.hpp"
+#include "flail/doe/csv.hpp"
 #include "flail/io/scenario_io.hpp"
 #include "flail/io/vtk.hpp"
 #include "flail/sim/simulation.hpp"
@@ -409,6 +411,100 @@ CampaignOutcome run_campaign(const Campaign& c, const CampaignOptions& o, Commun
   if (comm.rank() == 0) write_report(c, analysis, outcome.design, outcome.verification, dir);
   outcome.complete = true;
   outcome.message = fmt::format("campaign '{}' complete: {}/results.csv, {}/report.md", c.name, o.out_dir, o.out_dir);
+  return outcome;
+}
+
+CampaignOutcome reanalyse_campaign(const Campaign& c, const std::string& dir) {
+  const fs::path file = fs::path(dir) / "results.csv";
+  if (!fs::exists(file)) throw InputError(fmt::format("{}: not found (--reanalyse reads a finished campaign's results.csv)", file.string()));
+  doe::CsvTable t;
+  try {
+    t = doe::read_csv(file);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+  const auto outputs = rig_outputs(c.rig.rig);
+  std::size_t col_phase = 0, col_repeat = 0, col_seed = 0, col_wall = 0, col_status = 0, col_note = 0, col_point = 0, col_label = 0,
+              col_condition = 0;
+  std::vector<std::size_t> col_factor, col_output;
+  try {
+    col_phase = t.column_index("phase"), col_point = t.column_index("point"), col_label = t.column_index("label");
+    col_repeat = t.column_index("repeat"), col_seed = t.column_index("seed"), col_wall = t.column_index("wall_time_s");
+    col_status = t.column_index("status"), col_note = t.column_index("note");
+    if (c.sweep.any()) col_condition = t.column_index(c.sweep.name);
+    for (const auto& f : c.factors) col_factor.push_back(t.column_index(f.name));
+    for (const auto& o : outputs) col_output.push_back(t.column_index(o));
+  } catch (const std::runtime_error& e) {
+    throw InputError(fmt::format("{}: not the results of campaign '{}' ({}): {}", file.string(), c.name, c.file, e.what()));
+  }
+  auto number = [&](std::size_t row, std::size_t col, const char* what) {
+    double v = 0.0;
+    const std::string& cell = t.rows[row][col];
+    if (cell == "nan") return std::nan("");
+    if (!doe::parse_number(cell, v))
+      throw InputError(fmt::format("{}:{}: column {} ({}): '{}' is not a number", file.string(), t.line[row], col + 1, what, cell));
+    return v;
+  };
+  std::vector<RunRecord> rows_design, rows_verification;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    RunRecord r;
+    r.phase = t.rows[i][col_phase];
+    if (r.phase != "design" && r.phase != "verification")
+      throw InputError(fmt::format("{}:{}: phase '{}' is not design or verification", file.string(), t.line[i], r.phase));
+    if (r.phase == "design") {
+      const double point = number(i, col_point, "point");
+      if (!(point >= 1.0) || point != std::floor(point))
+        throw InputError(fmt::format("{}:{}: point '{}' is not a design point number", file.string(), t.line[i], t.rows[i][col_point]));
+      r.point = static_cast<std::size_t>(point) - 1;
+    }
+    r.label = t.rows[i][col_label];
+    for (std::size_t j = 0; j < col_factor.size(); ++j) r.actual.push_back(number(i, col_factor[j], c.factors[j].name.c_str()));
+    if (c.sweep.any()) r.condition = number(i, col_condition, c.sweep.name.c_str());
+    r.repeat = static_cast<int>(number(i, col_repeat, "repeat")) - 1;
+    r.seed = static_cast<std::uint64_t>(number(i, col_seed, "seed"));
+    for (std::size_t j = 0; j < outputs.size(); ++j) r.values.emplace_back(outputs[j], number(i, col_output[j], outputs[j].c_str()));
+    r.wall_time = number(i, col_wall, "wall_time_s");
+    r.status = t.rows[i][col_status];
+    r.note = t.rows[i][col_note];
+    r.folder = folder_name(c, r.phase, r.point, r.repeat, r.condition);
+    (r.phase == "design" ? rows_design : rows_verification).push_back(r);
+  }
+  // Design: exactly the campaign's runs, in its order.
+  const std::vector<RunRecord> items = design_items(c);
+  CampaignOutcome outcome;
+  for (const RunRecord& item : items) {
+    const auto it = std::find_if(rows_design.begin(), rows_design.end(), [&](const RunRecord& r) { return same_run(r, item); });
+    if (it == rows_design.end())
+      throw InputError(fmt::format("{}: design point {} repeat {} (seed {}) of campaign '{}' is missing; run the campaign instead",
+                                   file.string(), item.point + 1, item.repeat + 1, item.seed, c.name));
+    outcome.design.push_back(*it);
+  }
+  if (rows_design.size() != items.size())
+    throw InputError(fmt::format("{}: {} design rows, the campaign '{}' has {} design runs (rows of another campaign?)", file.string(),
+                                 rows_design.size(), c.name, items.size()));
+  CampaignAnalysis analysis = analyse(c, outcome.design);
+  if (c.verify && !analysis.calibrated.empty()) {
+    const std::vector<RunRecord> wanted = verification_items(c, analysis.calibrated);
+    for (const RunRecord& item : wanted) {
+      const auto it = std::find_if(rows_verification.begin(), rows_verification.end(), [&](const RunRecord& r) {
+        if (r.repeat != item.repeat || r.seed != item.seed || !same_condition(r.condition, item.condition) || r.actual.size() != item.actual.size())
+          return false;
+        // results.csv holds the calibrated values as printed (shortest round trip): exact.
+        for (std::size_t j = 0; j < r.actual.size(); ++j)
+          if (std::abs(r.actual[j] - item.actual[j]) > 1e-12 * std::max(1.0, std::abs(item.actual[j]))) return false;
+        return true;
+      });
+      if (it == rows_verification.end())
+        throw InputError(fmt::format("{}: no verification run at the values this analysis calibrates ({}) repeat {} (seed {}); "
+                                     "the analysis moved the calibrated point: run the campaign instead",
+                                     file.string(), fmt::join(item.actual, ", "), item.repeat + 1, item.seed));
+      outcome.verification.push_back(*it);
+    }
+    add_verification(analysis, c, outcome.verification);
+  }
+  write_report(c, analysis, outcome.design, outcome.verification, fs::path(dir));
+  outcome.complete = true;
+  outcome.message = fmt::format("campaign '{}' re-analysed from {}: {}/report.md", c.name, file.string(), dir);
   return outcome;
 }
 

@@ -54,6 +54,14 @@ struct CampaignOutcome {
 // Returns exit code 0 (also when stopped early: message says so), 2 bad input.
 CampaignOutcome run_campaign(const Campaign& campaign, const CampaignOptions& options, Communicator& comm);
 
+// Rewrites report.md, report.json and figures/ of a finished campaign from its folder's
+// results.csv alone (no runs, no runs/ folders needed: a committed result re-analysed with
+// this version's statistics). Every row must be a run of this campaign (phase, point, repeat,
+// seed, factor values) and the design complete; the verification rows must be at the values
+// this analysis calibrates, else the campaign has to run again. results.csv is not written.
+// Throws InputError (naming results.csv:line) on anything else.
+CampaignOutcome reanalyse_campaign(const Campaign& campaign, const std::string& dir);
+
 // The design's runs in order (point by point, the repeats of each), with their seeds and
 // folders: a point that repeats an earlier one's values (a CCD's centre points) runs with
 // the seeds moved by 10 000 per recurrence.

@@ -54,6 +54,22 @@ double sphere_constraint(const std::vector<double>& x, std::vector<double>& grad
   return s - r * r;  // <= 0 inside
 }
 
+// Goal::Target, second stage: least ||x||^2 subject to yhat(x) = target.
+double squared_norm(const std::vector<double>& x, std::vector<double>& grad, void*) {
+  double s = 0.0;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    s += x[j] * x[j];
+    if (!grad.empty()) grad[j] = 2.0 * x[j];
+  }
+  return s;
+}
+
+double on_target(const std::vector<double>& x, std::vector<double>& grad, void* data) {
+  const auto& p = *static_cast<Problem*>(data);
+  if (!grad.empty()) grad = p.model->gradient(x);
+  return p.model->predict(x) - p.options->target;
+}
+
 }  // namespace
 
 Optimum optimise(const ResponseSurface& model, const OptimiseOptions& options) {
@@ -67,38 +83,66 @@ Optimum optimise(const ResponseSurface& model, const OptimiseOptions& options) {
   double radius = options.radius;
   Optimum best;
   double best_value = std::numeric_limits<double>::infinity();
-  for (std::size_t s = 0; s <= starts; ++s) {
-    std::vector<double> x(k, 0.0);  // s = 0: the design centre
-    if (s > 0)
-      for (std::size_t j = 0; j < k; ++j)
-        x[j] = 0.8 * radius * (2.0 * radical_inverse(s, kPrimes[j]) - 1.0);
-    if (options.region == Region::Sphere) {
-      double n2 = 0.0;
-      for (const double v : x) n2 += v * v;
-      if (n2 > 0.64 * radius * radius)
-        for (auto& v : x) v *= 0.8 * radius / std::sqrt(n2);
+  // One local search per start; `nearest` = the Target goal's second stage.
+  auto search = [&](bool nearest, auto&& accept) {
+    for (std::size_t s = 0; s <= starts; ++s) {
+      std::vector<double> x(k, 0.0);  // s = 0: the design centre
+      if (s > 0)
+        for (std::size_t j = 0; j < k; ++j) x[j] = 0.8 * radius * (2.0 * radical_inverse(s, kPrimes[j]) - 1.0);
+      if (options.region == Region::Sphere) {
+        double n2 = 0.0;
+        for (const double v : x) n2 += v * v;
+        if (n2 > 0.64 * radius * radius)
+          for (auto& v : x) v *= 0.8 * radius / std::sqrt(n2);
+      }
+      nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(k));
+      opt.set_lower_bounds(std::vector<double>(k, -radius));
+      opt.set_upper_bounds(std::vector<double>(k, radius));
+      if (nearest) {
+        opt.set_min_objective(squared_norm, nullptr);
+        opt.add_equality_constraint(on_target, &problem, 1e-10);
+      } else {
+        opt.set_min_objective(objective, &problem);
+      }
+      if (options.region == Region::Sphere) opt.add_inequality_constraint(sphere_constraint, &radius, 1e-12);
+      opt.set_xtol_abs(1e-12);
+      opt.set_ftol_abs(1e-15);
+      opt.set_maxeval(2000);
+      double value = 0.0;
+      try {
+        opt.optimize(x, value);
+      } catch (const nlopt::roundoff_limited&) {
+        // Converged as far as floating point allows; x holds the best point.
+        std::vector<double> unused;
+        value = nearest ? squared_norm(x, unused, nullptr) : objective(x, unused, &problem);
+      } catch (const std::exception&) {
+        continue;  // a failed local search: other starts remain
+      }
+      accept(x, value);
     }
-    nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(k));
-    opt.set_lower_bounds(std::vector<double>(k, -radius));
-    opt.set_upper_bounds(std::vector<double>(k, radius));
-    opt.set_min_objective(objective, &problem);
-    if (options.region == Region::Sphere) opt.add_inequality_constraint(sphere_constraint, &radius, 1e-12);
-    opt.set_xtol_abs(1e-12);
-    opt.set_ftol_abs(1e-15);
-    opt.set_maxeval(2000);
-    double value = 0.0;
-    try {
-      opt.optimize(x, value);
-    } catch (const nlopt::roundoff_limited&) {
-      // Converged as far as floating point allows; x holds the best point.
-      std::vector<double> unused;
-      value = objective(x, unused, &problem);
-    } catch (const std::exception&) {
-      continue;  // a failed local search: other starts remain
-    }
+  };
+  search(false, [&](const std::vector<double>& x, double value) {
     if (value < best_value) {
       best_value = value;
       best.coded = x;
+    }
+  });
+  if (options.goal == Goal::Target && !best.coded.empty()) {
+    // Reached (to a millionth of the target's scale): the reaching point nearest the centre.
+    const double tol = 1e-6 * std::max(1.0, std::abs(options.target));
+    if (std::sqrt(best_value) <= tol) {
+      std::vector<double> unused;
+      double least = squared_norm(best.coded, unused, nullptr);
+      search(true, [&](const std::vector<double>& x, double value) {
+        const double miss = std::abs(model.predict(x) - options.target);
+        double n2 = 0.0;
+        for (const double v : x) n2 += v * v;
+        const bool inside = options.region == Region::Cube || n2 <= radius * radius * (1.0 + 1e-9);
+        if (miss <= tol && inside && value < least) {
+          least = value;
+          best.coded = x;
+        }
+      });
     }
   }
   if (best.coded.empty()) throw std::runtime_error("optimise: every local search failed");

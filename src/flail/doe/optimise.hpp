@@ -15,7 +15,7 @@ enum class Region { Cube, Sphere };
 
 struct OptimiseOptions {
   Goal goal = Goal::Minimise;
-  double target = 0.0;  ///< for Goal::Target: minimise (yhat - target)^2
+  double target = 0.0;  ///< for Goal::Target: yhat = target, the solution nearest the design centre
   Region region = Region::Cube;
   double radius = 1.0;
   std::size_t starts = 0;  ///< local starts; 0 = max(27, 8 k)
@@ -28,7 +28,10 @@ struct Optimum {
 
 /// Multi-start SLSQP (NLopt LD_SLSQP, analytic gradient) from a deterministic start set:
 /// the centre plus the first `starts` points of a Halton sequence scaled to 0.8 radius.
-/// Returns the best local optimum found.
+/// Returns the best local optimum found. Goal::Target: where the model reaches the target
+/// inside the region, its solutions form a surface, so the one returned is the point of that
+/// surface nearest the design centre (least ||x|| subject to yhat(x) = target, the same
+/// starts); where it does not, the point of the region whose prediction is nearest the target.
 [[nodiscard]] Optimum optimise(const ResponseSurface& model, const OptimiseOptions& options);
 
 /// Where |yhat - target| <= tolerance, estimated on a regular grid with `grid` points per
