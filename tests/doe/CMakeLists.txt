@@ -9,6 +9,7 @@ add_executable(flail_doe_tests
   test_design.cpp
   test_optimise.cpp
   test_bayesopt.cpp
+  test_bootstrap.cpp
 )
 target_compile_definitions(flail_doe_tests PRIVATE
   FLAIL_DOE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")

@@ -226,6 +226,10 @@ TEST_P(ThreshingAccounting, UnbreakableGlumesGiveAllAndZeroStrengthNone) {
   EXPECT_EQ(none.unthreshed, 0u);
   EXPECT_DOUBLE_EQ(none.non_threshing_rate(), 0.0);
   EXPECT_EQ(none.attached_to_rachis, 28u);  // the other bonds hold
+  // Per plant (the bootstrap's clusters): the one plant holds every unthreshed grain.
+  EXPECT_EQ(strong.plant_index, std::vector<std::size_t>{0});
+  EXPECT_EQ(strong.unthreshed_by_plant, std::vector<std::size_t>{28});
+  EXPECT_EQ(none.unthreshed_by_plant, std::vector<std::size_t>{0});
   for (const auto* st : {&strong, &none}) {
     std::size_t grains = 0, glumes_counted = 0;
     for (int p = 0; p < thresh::place_count; ++p) {
@@ -252,6 +256,10 @@ TEST(ThreshingRun, CiScenarioEndToEndWithEveryReportSection) {
   std::size_t placed = 0;
   for (const char* p : {"in_drum", "through_concave", "straw_outlet", "inlet"}) placed += t["grains"][p]["count"].get<std::size_t>();
   EXPECT_EQ(placed, 28u);
+  ASSERT_EQ(t["per_plant"].size(), 1u);
+  EXPECT_EQ(t["per_plant"][0]["grains"], 28);
+  EXPECT_EQ(t["per_plant"][0]["unthreshed"], t["unthreshed_grains"]);
+  EXPECT_TRUE(t["non_threshing_rate_ci95"].is_null());  // one plant: no interval over plants
   EXPECT_EQ(t["tracked"].size(), 7u);
   const std::string report = read_text(dir / "report.md");
   for (const char* section : {"## Device", "## Run", "## Non-threshing rate", "## Where the grains went", "## Glumes and straw",

@@ -450,7 +450,7 @@ std::vector<std::string> rig_outputs(const std::string& rig) {
   if (rig == "threshing")
     return {"non_threshing_rate_pct", "attached_to_rachis_pct", "free_grains_pct", "through_concave_pct", "straw_outlet_pct",
             "in_drum_pct",           "seam_breaks",            "grains_fed",      "mean_drum_power_w",   "simulated_time_s",
-            "crop_passed_drum"};
+            "crop_passed_drum", "non_threshing_ci95_low_pct", "non_threshing_ci95_high_pct"};
   throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", rig));
 }
 

@@ -433,7 +433,9 @@ CampaignOutcome reanalyse_campaign(const Campaign& c, const std::string& dir) {
     col_status = t.column_index("status"), col_note = t.column_index("note");
     if (c.sweep.any()) col_condition = t.column_index(c.sweep.name);
     for (const auto& f : c.factors) col_factor.push_back(t.column_index(f.name));
-    for (const auto& o : outputs) col_output.push_back(t.column_index(o));
+    // An output this version added after the runs were made has no column: not measured (NaN).
+    for (const auto& o : outputs)
+      col_output.push_back(std::find(t.header.begin(), t.header.end(), o) != t.header.end() ? t.column_index(o) : t.header.size());
   } catch (const std::runtime_error& e) {
     throw InputError(fmt::format("{}: not the results of campaign '{}' ({}): {}", file.string(), c.name, c.file, e.what()));
   }
@@ -462,7 +464,8 @@ CampaignOutcome reanalyse_campaign(const Campaign& c, const std::string& dir) {
     if (c.sweep.any()) r.condition = number(i, col_condition, c.sweep.name.c_str());
     r.repeat = static_cast<int>(number(i, col_repeat, "repeat")) - 1;
     r.seed = static_cast<std::uint64_t>(number(i, col_seed, "seed"));
-    for (std::size_t j = 0; j < outputs.size(); ++j) r.values.emplace_back(outputs[j], number(i, col_output[j], outputs[j].c_str()));
+    for (std::size_t j = 0; j < outputs.size(); ++j)
+      r.values.emplace_back(outputs[j], col_output[j] < t.header.size() ? number(i, col_output[j], outputs[j].c_str()) : std::nan(""));
     r.wall_time = number(i, col_wall, "wall_time_s");
     r.status = t.rows[i][col_status];
     r.note = t.rows[i][col_note];

@@ -138,6 +138,10 @@ RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const fs::path
                 {"mean_drum_power_w", power.empty() ? std::nan("") : power_sum / static_cast<double>(power.size())},
                 {"simulated_time_s", summary.at("simulated_time_s").get<double>()},
                 {"crop_passed_drum", t.value("crop_passed_drum", false) ? 1.0 : 0.0}};
+  // The rate's 95 % bootstrap interval over this run's plants (summary.json; none for one plant).
+  const bool ci = t.contains("non_threshing_rate_ci95") && t["non_threshing_rate_ci95"].is_array();
+  out.values.emplace_back("non_threshing_ci95_low_pct", ci ? 100.0 * t["non_threshing_rate_ci95"][0].get<double>() : std::nan(""));
+  out.values.emplace_back("non_threshing_ci95_high_pct", ci ? 100.0 * t["non_threshing_rate_ci95"][1].get<double>() : std::nan(""));
   if (fed == 0) out.note = "no plant was fed before the run ended (rates undefined)";
   // The response over time (the rest of the series: threshing.csv in the same folder).
   const std::vector<double> plants = series.numeric_column("plants_fed"), grains_fed = series.numeric_column("grains_fed"),

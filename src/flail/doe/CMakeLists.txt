@@ -8,7 +8,8 @@ add_library(flail_doe STATIC
   bayesopt.cpp
   plot.cpp
   paper_report.cpp
-  json.cpp)
+  json.cpp
+  bootstrap.cpp)
 target_include_directories(flail_doe PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Debian ships the NLopt C library and the C++ wrapper as two CMake packages; nlopt.hpp is
 # header-only over the C API, so either target works.

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "flail/core/error.hpp"
+#include "flail/doe/bootstrap.hpp"
 #include "flail/doe/csv.hpp"
 #include "flail/doe/plot.hpp"
 #include "flail/io/vtk.hpp"
@@ -166,8 +167,11 @@ ThreshingState ThreshingMonitor::measure(const Simulation& sim) const {
   st.grains_fed = cs.size() * static_cast<std::size_t>(spikelets_);
   std::vector<int> seam, rachis, grain;
   bond_counts(sim, cs, seam, rachis, grain);
+  st.unthreshed_by_plant.assign(cs.size(), 0);
+  for (const auto& c : cs) st.plant_index.push_back(c.plant);
   for (std::size_t c = 0; c < seam.size(); ++c) {
     st.unthreshed += seam[c] > 0 ? 1 : 0;
+    st.unthreshed_by_plant[c / static_cast<std::size_t>(spikelets_)] += seam[c] > 0 ? 1 : 0;
     st.attached_to_rachis += rachis[c] > 0 ? 1 : 0;
     st.free_grains += grain[c] == 0 ? 1 : 0;
   }
@@ -277,6 +281,23 @@ nlohmann::ordered_json ThreshingMonitor::summary(const Simulation& sim) const {
   j["grains_fed"] = st.grains_fed;
   j["unthreshed_grains"] = st.unthreshed;
   j["non_threshing_rate"] = st.non_threshing_rate();
+  // The rate's 95 % interval over the plants of this run (percentile bootstrap, plants
+  // resampled, 4000 resamples, seed 1; doe/bootstrap.hpp); null with fewer than two plants.
+  {
+    std::vector<doe::Cluster> plants;
+    nlohmann::ordered_json per_plant = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < st.unthreshed_by_plant.size(); ++k) {
+      plants.push_back({static_cast<double>(st.unthreshed_by_plant[k]), static_cast<double>(spikelets_)});
+      per_plant.push_back({{"plant", st.plant_index[k]}, {"grains", spikelets_}, {"unthreshed", st.unthreshed_by_plant[k]}});
+    }
+    if (plants.size() >= 2) {
+      const doe::BootstrapInterval b = doe::bootstrap_ratio({plants});
+      j["non_threshing_rate_ci95"] = {b.low, b.high};
+    } else {
+      j["non_threshing_rate_ci95"] = nullptr;
+    }
+    j["per_plant"] = per_plant;
+  }
   j["attached_to_rachis"] = st.attached_to_rachis;
   j["free_grains"] = st.free_grains;
   auto fates = [&](const FateCounts& f) {

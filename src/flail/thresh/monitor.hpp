@@ -32,6 +32,9 @@ struct ThreshingState {
   std::size_t attached_to_rachis = 0;  // glume still bonded to the rachis
   std::size_t free_grains = 0;         // no glume-grain bond left
   FateCounts grains, half_glumes, straw;  // straw: stem and rachis spheres
+  // Per plant fed, in feed order: its index in the feed and its unthreshed grains (each plant
+  // carries grains_fed / plants_fed grains), for the bootstrap interval over plants.
+  std::vector<std::size_t> plant_index, unthreshed_by_plant;
   double drum_torque = 0.0;            // N m about the drum axis (load on the drum)
   double drum_power = 0.0;             // W the drum puts in
   double non_threshing_rate() const { return grains_fed ? static_cast<double>(unthreshed) / static_cast<double>(grains_fed) : 0.0; }
