@@ -82,7 +82,8 @@ void add_study_command(CLI::App& app) {
   cmd->add_option("--scale", options->run.scale, "reduced (the documented reduced sizes, default) or full (the study's sizes, for a bigger machine)")
       ->check(CLI::IsMember({"reduced", "full"}));
   cmd->add_option("--jobs,-j", options->run.jobs, "Runs at once in this process (default: all hardware threads)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--step", options->run.only, "Run only these steps (the others' earlier results are read and fed forward; a step fed by one not complete is refused; give the study file before --step)");
+  cmd->add_option("--step", options->run.only, "Run only this step (repeat the option for several: --step a --step b; the others' earlier results are read and fed forward; a step fed by one not complete is refused)")
+      ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("--quiet,-q", options->run.quiet, "No progress lines");
   cmd->add_option("--stop-after-runs", options->run.stop_after_runs, "Stop each campaign after this many new runs (continue by running again)");
   cmd->footer("Exit codes: 0 success (also when stopped: the message says so), 2 bad input (study or campaign files, options, folders).");

@@ -74,8 +74,9 @@ TEST(StudyRunner, EachStepGetsTheCalibratedValuesOfTheStepsBeforeItAndTheChainRe
   }
   EXPECT_EQ(read_text(dir / "report.md"), report);
   // One step run: the others are read from their folders (complete), and a folder whose
-  // campaign text is not the chain's any more is reported stale, not complete.
-  ASSERT_EQ(run_flail(fmt::format("study {} --out {} --step bounce", ci_study, dir.string()), log), 0) << read_text(log);
+  // campaign text is not the chain's any more is reported stale, not complete. (--step takes
+  // one name: the study file may follow it.)
+  ASSERT_EQ(run_flail(fmt::format("study --step bounce {} --out {}", ci_study, dir.string()), log), 0) << read_text(log);
   EXPECT_EQ(nlohmann::json::parse(read_text(dir / "report.json"))["steps"][1]["status"], "complete");
   std::ofstream(dir / "incline-sliding" / "campaign.yaml", std::ios::app) << "# edited\n";
   ASSERT_EQ(run_flail(fmt::format("study {} --out {} --step bounce", ci_study, dir.string()), log), 0) << read_text(log);
@@ -113,6 +114,8 @@ TEST(StudyRunner, BadStudyFilesAreRefusedWithFileLineAndKeyBeforeAnythingRuns) {
                                          {"parameter: restitution", "parameter: stiffness", "parameter"},
                                          {"campaign: ../../calibration/ci/bounce-restitution-ci.yaml", "campaign: missing.yaml", "cannot read the campaign file"},
                                          {"name: incline-sliding", "name: bounce", "listed twice"},
+                                         {"name: incline-sliding", "name: ..", "expected a folder name"},
+                                         {"name: incline-sliding", "name: a/b", "expected a folder name"},
                                          {"pairs: [[glume, steel]]}", "pairs: [[glume, stel]]}", "does not vary the pair glume-stel"}}) {
     const std::string file = write(c.from, c.to);
     const fs::path out = dir / "out";

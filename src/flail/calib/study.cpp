@@ -81,8 +81,12 @@ Study read_study_file(const std::string& path) {
   for (const YamlMap& m : root.list_of_maps("steps")) {
     StudyStep step;
     step.name = m.text("name");
-    if (step.name.empty() || step.name.find_first_of("/\\ ") != std::string::npos)
-      m.fail("name", "expected a folder name (no spaces or slashes)");
+    // The step's folder under --out: a plain name (letters, digits, '-', '_', '.'), not '.' or
+    // '..' (which would be the study folder or its parent), not report.md/json's stem clash.
+    const bool plain = !step.name.empty() && step.name.find_first_not_of(
+                                                 "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.") == std::string::npos;
+    if (!plain || step.name.front() == '.' || step.name == "report.md" || step.name == "report.json")
+      m.fail("name", "expected a folder name: letters, digits, '-', '_' and '.', not starting with '.'");
     for (const auto& other : s.steps)
       if (other.name == step.name) m.fail("name", fmt::format("step '{}' is listed twice", step.name));
     step.campaign = resolve(m, "campaign");
