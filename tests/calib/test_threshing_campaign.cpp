@@ -468,9 +468,24 @@ TEST(CiThreshingCampaign, CalibratesWhereTheFitCrossesTheTargetAndSweepsTheDrumS
   const double error600 = 100.0 * std::abs(sweep[600.0] - 8.25) / 8.25;
   EXPECT_NEAR(report_json["verification"]["relative_error_pct"].get<double>(), error600, 1e-9);
   ASSERT_EQ(report_json["sweep"]["points"].size(), 3u);
+  // The bootstrap table: one row per design point and per verification speed, each the pooled
+  // rate of its runs' plants (one run of one plant here: the rate itself, a point interval).
+  const auto& boot = report_json["non_threshing_bootstrap"];
+  ASSERT_EQ(boot.size(), 4u + 3u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(boot[i]["phase"], "design");
+    EXPECT_EQ(boot[i]["runs"], 1);
+    EXPECT_EQ(boot[i]["plants"], 1);
+    EXPECT_NEAR(boot[i]["rate_pct"].get<double>(), y[i], 1e-9);
+    EXPECT_NEAR(boot[i]["ci95_low_pct"].get<double>(), y[i], 1e-9);
+    EXPECT_NEAR(boot[i]["ci95_high_pct"].get<double>(), y[i], 1e-9);
+  }
+  EXPECT_NEAR(boot[5]["rate_pct"].get<double>(), sweep[600.0], 1e-9);
+  EXPECT_EQ(boot[5]["condition"].get<double>(), 600.0);
 
   const std::string report = read_text(dir / "report.md");
-  for (const char* section : {"## Design and responses", "## Statistics", "## Calibrated value and verification", "## Sweep over drum_speed_rpm"})
+  for (const char* section : {"## Design and responses", "## Statistics", "## Calibrated value and verification", "## Sweep over drum_speed_rpm",
+                              "## Non-threshing rate over runs and plants"})
     EXPECT_NE(report.find(section), std::string::npos) << section;
   for (const char* row : {"\n| 500 | 1 |", "\n| 600 | 1 |", "\n| 700 | 1 |"}) EXPECT_NE(report.find(row), std::string::npos) << row << report;
   EXPECT_NE(report.find("4.36 %"), std::string::npos) << report;

@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "flail/calib/runner.hpp"
+#include "flail/calib/text_util.hpp"
 #include "flail/core/error.hpp"
+#include "flail/doe/bootstrap.hpp"
 #include "flail/doe/optimise.hpp"
 #include "flail/doe/plot.hpp"
 #include "flail/io/vtk.hpp"
@@ -509,6 +511,60 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
   if (c.study.any()) {
     j["study"] = {{"source", c.study.source}, {"responses", c.study.responses}, {"calibrated", c.study.calibrated},
                   {"verification", num(c.study.verification)}};
+  }
+
+  // Threshing: the rate's interval over runs and plants per point (and per verification
+  // condition), from the runs' summary.json (per_plant), a two-stage bootstrap.
+  if (c.rig.rig == "threshing") {
+    struct Group {
+      std::string phase, label;
+      double condition;
+      std::vector<std::vector<doe::Cluster>> runs;
+      std::size_t missing = 0;
+    };
+    std::vector<Group> groups;
+    for (const auto* list : {&design, &verification})
+      for (const auto& r : *list) {
+        const std::string label = r.phase == "design" ? r.label : "calibrated";
+        auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& gr) {
+          return gr.phase == r.phase && gr.label == label && ((std::isnan(gr.condition) && std::isnan(r.condition)) || gr.condition == r.condition);
+        });
+        if (it == groups.end()) it = groups.insert(groups.end(), Group{r.phase, label, r.condition, {}, 0});
+        std::vector<doe::Cluster> plants;
+        try {
+          const nlohmann::json sj = nlohmann::json::parse(read_text(dir / r.folder / "summary.json"));
+          for (const auto& pp : sj.at("threshing").at("per_plant"))
+            plants.push_back({pp.at("unthreshed").get<double>(), pp.at("grains").get<double>()});
+        } catch (const std::exception&) {
+          plants.clear();  // no folder (--reanalyse), or a summary from before per_plant
+        }
+        if (plants.empty() || r.status != "ok") {
+          ++it->missing;
+        } else {
+          it->runs.push_back(std::move(plants));
+        }
+      }
+    nlohmann::json boot = nlohmann::json::array();
+    std::string rows;
+    for (const Group& gr : groups) {
+      if (gr.runs.empty()) continue;
+      const doe::BootstrapInterval b = doe::bootstrap_ratio(gr.runs);
+      std::size_t plants = 0;
+      for (const auto& run : gr.runs) plants += run.size();
+      rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} – {} |\n", gr.phase, gr.label, std::isnan(gr.condition) ? "—" : g(gr.condition, 6),
+                          gr.runs.size(), plants, g(100.0 * b.estimate), g(100.0 * b.low), g(100.0 * b.high));
+      boot.push_back({{"phase", gr.phase}, {"label", gr.label}, {"condition", num(gr.condition)}, {"runs", gr.runs.size()},
+                      {"plants", plants}, {"runs_without_per_plant", gr.missing}, {"rate_pct", 100.0 * b.estimate},
+                      {"ci95_low_pct", 100.0 * b.low}, {"ci95_high_pct", 100.0 * b.high}});
+    }
+    if (!rows.empty()) {
+      md += "## Non-threshing rate over runs and plants\n\nThe rate pooled over the runs of each point (all their grains), with its 95 % "
+            "interval: two-stage percentile bootstrap (runs resampled with replacement, then the plants of each drawn run; 4000 "
+            "resamples, seed 1), so it holds the scatter between plants and, with several runs, between seeds. From the runs' "
+            "`summary.json` (`threshing.per_plant`).\n\n| phase | point | condition | runs | plants | rate (%) | 95 % interval (%) |\n"
+            "|---|---|---|---|---|---|---|\n" + rows + "\n";
+      j["non_threshing_bootstrap"] = boot;
+    }
   }
 
   // The binary side view of one pile (accumulation).
