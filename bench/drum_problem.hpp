@@ -31,7 +31,7 @@ struct DrumProblem {
   double density = 1300.0, shear_modulus = 1e8, poisson = 0.3;
   double restitution = 0.5, friction = 0.5, rolling_friction = 0.01;
   double drum_radius = 0.238, tooth_height = 0.05, tooth_width = 0.04, tooth_thickness = 0.006;  // m
-  double tooth_axial_spacing = 0.12, tooth_column_stagger = 0.06;                                // m
+  double tooth_axial_spacing = 0.12, tooth_column_stagger = 0.06;  // m
   int tooth_columns = 6, teeth_per_column = 2, segments = 96;
   double casing_gap = 0.03, length = 0.24, speed_rpm = 600.0;  // m, m, r/min
   double time_step = 2.5e-6;
@@ -131,9 +131,10 @@ struct DrumProblem {
       atoms += fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", id + 1, 2 * p.radius[i], density, x[0], x[1], x[2]);
       velocities += fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", id + 1, v[0], v[1], v[2], w[0], w[1], w[2]);
     }
-    return fmt::format("flail bench drum problem at t = {:.17g} s\n\n{} atoms\n2 atom types\n\n{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n"
-                       "{:.17g} {:.17g} zlo zhi\n\nAtoms\n\n{}\nVelocities\n\n{}",
-                       sim.time(), p.size(), -0.01, length + 0.01, -b, b, -b, b, atoms, velocities);
+    return fmt::format(
+        "flail bench drum problem at t = {:.17g} s\n\n{} atoms\n2 atom types\n\n{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n"
+        "{:.17g} {:.17g} zlo zhi\n\nAtoms\n\n{}\nVelocities\n\n{}",
+        sim.time(), p.size(), -0.01, length + 0.01, -b, b, -b, b, atoms, velocities);
   }
 
   // LIGGGHTS input: `-var steps N -var binsize B` (B = 0: LIGGGHTS' default bins); times

@@ -36,8 +36,8 @@ int main(int argc, char** argv) {
 
   const auto problem = flail::bench::SettlingProblem::for_count(count, steps);
   if (print_problem) {
-    fmt::print("{} {} {} {} {} {} {} {} {} {}\n", problem.nx, problem.ny, problem.nz, problem.spacing, problem.radius,
-               problem.time_step, problem.box_x(), problem.box_y(), problem.box_z(), problem.floor_z());
+    fmt::print("{} {} {} {} {} {} {} {} {} {}\n", problem.nx, problem.ny, problem.nz, problem.spacing, problem.radius, problem.time_step,
+               problem.box_x(), problem.box_y(), problem.box_z(), problem.floor_z());
     return 0;
   }
   auto write_file = [](const std::string& path, const std::string& text) {
@@ -61,12 +61,13 @@ int main(int argc, char** argv) {
   getrusage(RUSAGE_SELF, &usage);
   const double n = static_cast<double>(sim.particles().size());
   const double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
-  fmt::print("particles {} steps {} threads {} wall_s {:.3f} particle_steps_per_s {:.4g} peak_rss_bytes_per_particle {:.0f} "
-             "solver_bytes_per_particle {:.0f} contacts {} rebuilds {} candidate_pairs {} full_passes {} pruned_passes {} "
-             "pruned_tests_per_particle_pass {:.3g}\n",
-             sim.particles().size(), steps, threads, wall, n * static_cast<double>(steps) / wall, peak_bytes / n,
-             static_cast<double>(sim.memory_bytes()) / n, sim.statistics().contacts, sim.neighbours().rebuild_count(), sim.neighbours().list().partner.size(),
-             sim.pair_pass_counts().full, sim.pair_pass_counts().pruned,
-             static_cast<double>(sim.pair_pass_counts().pruned_tests) / std::max(1.0, n * static_cast<double>(sim.pair_pass_counts().pruned)));
+  fmt::print(
+      "particles {} steps {} threads {} wall_s {:.3f} particle_steps_per_s {:.4g} peak_rss_bytes_per_particle {:.0f} "
+      "solver_bytes_per_particle {:.0f} contacts {} rebuilds {} candidate_pairs {} full_passes {} pruned_passes {} "
+      "pruned_tests_per_particle_pass {:.3g}\n",
+      sim.particles().size(), steps, threads, wall, n * static_cast<double>(steps) / wall, peak_bytes / n,
+      static_cast<double>(sim.memory_bytes()) / n, sim.statistics().contacts, sim.neighbours().rebuild_count(),
+      sim.neighbours().list().partner.size(), sim.pair_pass_counts().full, sim.pair_pass_counts().pruned,
+      static_cast<double>(sim.pair_pass_counts().pruned_tests) / std::max(1.0, n * static_cast<double>(sim.pair_pass_counts().pruned)));
   return 0;
 }

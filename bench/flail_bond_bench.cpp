@@ -73,11 +73,12 @@ int main(int argc, char** argv) {
 
   const auto problem = flail::bench::FibreProblem::make(fibres, per_fibre, steps);
   if (print_problem) {
-    fmt::print("spheres {} bonds {} fibres {} per_fibre {} per_row {} rows {} layers {} box_m {:.6g} x {:.6g} x {:.6g} dt_s {:g} "
-               "axial_stiffness_n_m {:.6g} lammps_bond_k {:.6g} lammps_tsuji_e {:.9g} lammps_xt {:.9g}\n",
-               problem.count(), problem.bond_count(), problem.fibres, problem.spheres_per_fibre, problem.per_row, problem.rows,
-               problem.layers(), problem.width(), problem.width(), problem.height(), problem.time_step, problem.axial_stiffness(),
-               0.5 * problem.axial_stiffness(), problem.lammps_tsuji_restitution(), problem.lammps_tangential_damping_ratio());
+    fmt::print(
+        "spheres {} bonds {} fibres {} per_fibre {} per_row {} rows {} layers {} box_m {:.6g} x {:.6g} x {:.6g} dt_s {:g} "
+        "axial_stiffness_n_m {:.6g} lammps_bond_k {:.6g} lammps_tsuji_e {:.9g} lammps_xt {:.9g}\n",
+        problem.count(), problem.bond_count(), problem.fibres, problem.spheres_per_fibre, problem.per_row, problem.rows, problem.layers(),
+        problem.width(), problem.width(), problem.height(), problem.time_step, problem.axial_stiffness(), 0.5 * problem.axial_stiffness(),
+        problem.lammps_tsuji_restitution(), problem.lammps_tangential_damping_ratio());
     return 0;
   }
   auto write_file = [](const std::string& path, const std::string& text) {
@@ -89,8 +90,8 @@ int main(int argc, char** argv) {
   if (!write_scenario.empty()) return write_file(write_scenario, flail::io::write_scenario(problem.scenario())) ? 0 : 2;
   if (!write_lammps.empty()) {
     const std::filesystem::path dir(write_lammps);
-    const bool ok = write_file((dir / "data.fibres").string(), problem.lammps_data()) &&
-                    write_file((dir / "in.fibres").string(), problem.lammps_input());
+    const bool ok =
+        write_file((dir / "data.fibres").string(), problem.lammps_data()) && write_file((dir / "in.fibres").string(), problem.lammps_input());
     return ok ? 0 : 2;
   }
   omp_set_num_threads(threads);
@@ -100,9 +101,10 @@ int main(int argc, char** argv) {
   if (trace_every > 0) {
     for (long k = 0; k < steps; k += trace_every) {
       const State st = state_of(sim);
-      fmt::print("trace step {} intact_bonds {} z_mean_m {:.6e} z_lowest_m {:.6e} bond_min_m {:.6e} bond_max_m {:.6e} kinetic_j {:.6e} "
-                 "bond_energy_j {:.6e}\n",
-                 sim.step_count(), st.bonds, st.z_mean, st.z_min, st.bond_min, st.bond_max, st.kinetic, st.bond_energy);
+      fmt::print(
+          "trace step {} intact_bonds {} z_mean_m {:.6e} z_lowest_m {:.6e} bond_min_m {:.6e} bond_max_m {:.6e} kinetic_j {:.6e} "
+          "bond_energy_j {:.6e}\n",
+          sim.step_count(), st.bonds, st.z_mean, st.z_min, st.bond_min, st.bond_max, st.kinetic, st.bond_energy);
       sim.run_steps(static_cast<std::uint64_t>(std::min(trace_every, steps - k)));
     }
   }
@@ -115,15 +117,16 @@ int main(int argc, char** argv) {
   const double n = static_cast<double>(sim.particles().size());
   const double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
   const double s = static_cast<double>(steps);
-  fmt::print("particles {} bonds {} steps {} threads {} wall_s {:.3f} particle_steps_per_s {:.4g} bond_steps_per_s {:.4g} "
-             "peak_rss_bytes_per_particle {:.0f} solver_bytes_per_particle {:.0f} contacts {} rebuilds {}\n",
-             sim.particles().size(), sim.bonds().size(), steps, threads, wall, n * s / wall,
-             static_cast<double>(before.bonds) * s / wall, peak_bytes / n, static_cast<double>(sim.memory_bytes()) / n,
-             sim.statistics().contacts, sim.neighbours().rebuild_count());
+  fmt::print(
+      "particles {} bonds {} steps {} threads {} wall_s {:.3f} particle_steps_per_s {:.4g} bond_steps_per_s {:.4g} "
+      "peak_rss_bytes_per_particle {:.0f} solver_bytes_per_particle {:.0f} contacts {} rebuilds {}\n",
+      sim.particles().size(), sim.bonds().size(), steps, threads, wall, n * s / wall, static_cast<double>(before.bonds) * s / wall, peak_bytes / n,
+      static_cast<double>(sim.memory_bytes()) / n, sim.statistics().contacts, sim.neighbours().rebuild_count());
   for (const auto& [label, st] : {std::pair{"start", before}, std::pair{"end", after}}) {
-    fmt::print("state {} intact_bonds {} z_mean_m {:.6e} z_lowest_m {:.6e} bond_min_m {:.6e} bond_max_m {:.6e} kinetic_j {:.6e} "
-               "bond_energy_j {:.6e}\n",
-               label, st.bonds, st.z_mean, st.z_min, st.bond_min, st.bond_max, st.kinetic, st.bond_energy);
+    fmt::print(
+        "state {} intact_bonds {} z_mean_m {:.6e} z_lowest_m {:.6e} bond_min_m {:.6e} bond_max_m {:.6e} kinetic_j {:.6e} "
+        "bond_energy_j {:.6e}\n",
+        label, st.bonds, st.z_mean, st.z_min, st.bond_min, st.bond_max, st.kinetic, st.bond_energy);
   }
   return 0;
 }

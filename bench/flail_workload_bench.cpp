@@ -44,10 +44,11 @@ std::string state_line(const flail::Simulation& sim) {
     z_min = std::min(z_min, p.position[i].z());
   }
   const flail::EnergyReport e = sim.energy();
-  return fmt::format("step {} time_s {:.6g} particles {} kinetic_translational_j {:.6e} kinetic_rotational_j {:.6e} z_mean_m {:.6e} "
-                     "z_lowest_centre_m {:.6e} contacts {} wall_contacts {} mesh_contacts {} intact_bonds {}",
-                     sim.step_count(), sim.time(), p.size(), e.kinetic_translational, e.kinetic_rotational, mass > 0 ? mz / mass : 0.0,
-                     p.size() ? z_min : 0.0, sim.statistics().contacts, sim.statistics().wall_contacts, sim.mesh_contact_count(), sim.bonds().size());
+  return fmt::format(
+      "step {} time_s {:.6g} particles {} kinetic_translational_j {:.6e} kinetic_rotational_j {:.6e} z_mean_m {:.6e} "
+      "z_lowest_centre_m {:.6e} contacts {} wall_contacts {} mesh_contacts {} intact_bonds {}",
+      sim.step_count(), sim.time(), p.size(), e.kinetic_translational, e.kinetic_rotational, mass > 0 ? mz / mass : 0.0, p.size() ? z_min : 0.0,
+      sim.statistics().contacts, sim.statistics().wall_contacts, sim.mesh_contact_count(), sim.bonds().size());
 }
 
 bool fed(const flail::Simulation& sim) {
@@ -168,8 +169,8 @@ int main(int argc, char** argv) {
           !write_text(dir / "in.pile", pile.input())) {
         throw flail::InputError(fmt::format("cannot write into {}", lammps_dir));
       }
-      fmt::print("particles {} bodies {} time_step_s {:.17g} step {}\n", sim.particles().size(), sim.rigid_bodies().size(),
-                 sim.time_step(), sim.step_count());
+      fmt::print("particles {} bodies {} time_step_s {:.17g} step {}\n", sim.particles().size(), sim.rigid_bodies().size(), sim.time_step(),
+                 sim.step_count());
       return 0;
     }
 
@@ -186,13 +187,14 @@ int main(int argc, char** argv) {
     const double wall = seconds_since(start);
     const flail::bench::ResidentMemory after = flail::bench::resident_memory();
     const double n = static_cast<double>(sim.particles().size());
-    fmt::print("particles {} steps {} threads {} wall_s {:.4f} particle_steps_per_s {:.4g} setup_s {:.3f} warmup_s {:.3f} "
-               "peak_rss_bytes {} window_peak_rss_bytes {} peak_rss_bytes_per_particle {:.0f} solver_bytes_per_particle {:.0f} "
-               "bodies {} bonds {} rebuilds {} time_step_s {:.6g}\n",
-               sim.particles().size(), steps, threads, wall, particle_steps / wall, setup_s, warmup_wall_s, std::max(before.peak, after.peak),
-               window_peak ? std::to_string(after.peak) : std::string("n/a"), static_cast<double>(std::max(before.peak, after.peak)) / n,
-               static_cast<double>(sim.memory_bytes()) / n, sim.rigid_bodies().size(), sim.bonds().size(),
-               sim.neighbours().rebuild_count(), sim.time_step());
+    fmt::print(
+        "particles {} steps {} threads {} wall_s {:.4f} particle_steps_per_s {:.4g} setup_s {:.3f} warmup_s {:.3f} "
+        "peak_rss_bytes {} window_peak_rss_bytes {} peak_rss_bytes_per_particle {:.0f} solver_bytes_per_particle {:.0f} "
+        "bodies {} bonds {} rebuilds {} time_step_s {:.6g}\n",
+        sim.particles().size(), steps, threads, wall, particle_steps / wall, setup_s, warmup_wall_s, std::max(before.peak, after.peak),
+        window_peak ? std::to_string(after.peak) : std::string("n/a"), static_cast<double>(std::max(before.peak, after.peak)) / n,
+        static_cast<double>(sim.memory_bytes()) / n, sim.rigid_bodies().size(), sim.bonds().size(), sim.neighbours().rebuild_count(),
+        sim.time_step());
     fmt::print("state start {}\nstate end {}\n", start_state, state_line(sim));
   } catch (const std::exception& e) {
     const bool diverged = dynamic_cast<const flail::DivergenceError*>(&e) != nullptr;

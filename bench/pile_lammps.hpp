@@ -72,13 +72,14 @@ struct PileLammps {
       const auto i = static_cast<std::size_t>(sim.index_of(id));
       const auto b = static_cast<std::size_t>(p.body[i]);
       const Vec3 &x = p.position[i], &v = p.velocity[i], &w = p.angular_velocity[i];
-      atoms += fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {}\n", id + 1, x[0], x[1], x[2], 2 * p.radius[i],
-                           bodies[b].mass / volume[b], b + 1);
+      atoms += fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {}\n", id + 1, x[0], x[1], x[2], 2 * p.radius[i], bodies[b].mass / volume[b],
+                           b + 1);
       velocities += fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", id + 1, v[0], v[1], v[2], w[0], w[1], w[2]);
     }
-    return fmt::format("flail bench half-glume pile ({} rigid bodies, {} spheres)\n\n{} atoms\n1 atom types\n0 bonds\n1 bond types\n\n"
-                       "{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\nAtoms # hybrid\n\n{}\nVelocities\n\n{}",
-                       bodies.size(), p.size(), p.size(), -r_cyl, r_cyl, -r_cyl, r_cyl, z_floor - 1e-3, z_top + 0.05, atoms, velocities);
+    return fmt::format(
+        "flail bench half-glume pile ({} rigid bodies, {} spheres)\n\n{} atoms\n1 atom types\n0 bonds\n1 bond types\n\n"
+        "{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\nAtoms # hybrid\n\n{}\nVelocities\n\n{}",
+        bodies.size(), p.size(), p.size(), -r_cyl, r_cyl, -r_cyl, r_cyl, z_floor - 1e-3, z_top + 0.05, atoms, velocities);
   }
 
   // fix rigid/small infile: mol mass xcm ycm zcm ixx iyy izz ixy ixz iyz vxcm vycm vzcm lx ly lz
@@ -91,10 +92,11 @@ struct PileLammps {
       const Eigen::Matrix3d r = body.state.orientation.toRotationMatrix();
       const Eigen::Matrix3d inertia = r * body.principal_moments.asDiagonal() * r.transpose();
       const Vec3 &x = body.state.position, &v = body.state.velocity, &l = body.state.angular_momentum;
-      out += fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} "
-                         "{:.17g} {:.17g} {:.17g} 0 0 0\n",
-                         b + 1, body.mass, x[0], x[1], x[2], inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1), inertia(0, 2),
-                         inertia(1, 2), v[0], v[1], v[2], l[0], l[1], l[2]);
+      out += fmt::format(
+          "{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} "
+          "{:.17g} {:.17g} {:.17g} 0 0 0\n",
+          b + 1, body.mass, x[0], x[1], x[2], inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1), inertia(0, 2), inertia(1, 2), v[0], v[1],
+          v[2], l[0], l[1], l[2]);
     }
     return out;
   }

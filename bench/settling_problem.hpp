@@ -77,8 +77,8 @@ struct SettlingProblem {
     g.jitter = jitter / (0.5 * spacing - radius);
     g.region.type = "box";
     g.region.lower = Vec3::Constant(spacing - radius);
-    g.region.upper = Vec3((static_cast<double>(nx) + 0.5) * spacing, (static_cast<double>(ny) + 0.5) * spacing,
-                          (static_cast<double>(nz) + 0.5) * spacing);
+    g.region.upper =
+        Vec3((static_cast<double>(nx) + 0.5) * spacing, (static_cast<double>(ny) + 0.5) * spacing, (static_cast<double>(nz) + 0.5) * spacing);
     g.count = static_cast<std::uint64_t>(count());
     g.velocity = Vec3(0, 0, -speed);
     s.groups.push_back(std::move(g));
@@ -91,8 +91,9 @@ struct SettlingProblem {
   // initial positions of `particles` (flail's fill of this problem), in id order.
   template <class Sim>
   std::string liggghts_data(const Sim& sim) const {
-    std::string out = fmt::format("flail bench settling problem\n\n{} atoms\n1 atom types\n\n0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\nAtoms\n\n",
-                                  count(), box_x(), box_y(), floor_z(), box_z());
+    std::string out = fmt::format(
+        "flail bench settling problem\n\n{} atoms\n1 atom types\n\n0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\nAtoms\n\n",
+        count(), box_x(), box_y(), floor_z(), box_z());
     for (ParticleId id = 0; id < sim.particles().size(); ++id) {
       const Vec3& x = sim.particles().position[static_cast<std::size_t>(sim.index_of(id))];
       out += fmt::format("{} 1 {:.17g} 2500 {:.17g} {:.17g} {:.17g}\n", id + 1, 2 * radius, x[0], x[1], x[2]);

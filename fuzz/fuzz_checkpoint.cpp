@@ -33,12 +33,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint64_t hash = scenario_hash();
   try {
     (void)flail::io::open_checkpoint(bytes, hash);
-  } catch (const flail::io::CheckpointError&) {
-  }
+  } catch (const flail::io::CheckpointError&) {}
   flail::Simulation sim(scenario());
   try {
     (void)flail::app::restore_checkpoint(flail::io::seal_checkpoint(bytes, hash, 0, 0.0), sim);
-  } catch (const std::runtime_error&) {
-  }
+  } catch (const std::runtime_error&) {}
   return 0;
 }

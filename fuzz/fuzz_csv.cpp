@@ -9,8 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const std::string& column : table.header) {
       try {
         (void)table.numeric_column(column);
-      } catch (const flail::doe::InputError&) {
-      }
+      } catch (const flail::doe::InputError&) {}
     }
   });
 }

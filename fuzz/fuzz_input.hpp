@@ -29,8 +29,7 @@ template <class Refusal, class Read>
 int refuse_only(const std::uint8_t* data, std::size_t size, Read read) {
   try {
     read(text_of(data, size));
-  } catch (const Refusal&) {
-  }
+  } catch (const Refusal&) {}
   return 0;
 }
 

@@ -59,7 +59,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     (void)flail::calib::measure_repose(positions, radii, o);
-  } catch (const flail::InputError&) {
-  }
+  } catch (const flail::InputError&) {}
   return 0;
 }

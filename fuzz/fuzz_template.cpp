@@ -4,7 +4,6 @@
 #include "fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return flail::fuzz::refuse_only<flail::InputError>(data, size, [](const std::string& text) {
-    (void)flail::plant::read_template_json(text, "<fuzz>");
-  });
+  return flail::fuzz::refuse_only<flail::InputError>(data, size,
+                                                     [](const std::string& text) { (void)flail::plant::read_template_json(text, "<fuzz>"); });
 }

@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libpng-dev libnlopt-cxx-dev libxxhash-dev gnuplot-nox
   libopenmpi-dev openmpi-bin   # optional for the build: `mpirun flail calibrate` (docs/calibration.md)
   clang libclang-rt-14-dev libomp-14-dev  # the sanitizer and fuzz builds (scripts/sanitize.sh, docs/robustness.md)
+  clang-format                            # the layout check (scripts/format.sh --check, .ci/run)
 )
 if [[ "${FLAIL_WITH_LIGGGHTS:-0}" == "1" ]]; then
   packages+=(liggghts time)

@@ -29,7 +29,8 @@ void add_calibrate_command(CLI::App& app) {
   auto options = std::make_shared<CalibrateOptions>();
   auto* cmd = app.add_subcommand("calibrate", "Run a calibration campaign (docs/calibration.md): rig runs, statistics, verification, report");
   cmd->add_option("campaign", options->campaign, "Campaign YAML file (scenarios/calibration/)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out,-o", options->run.out_dir, "Campaign folder: results.csv, report.md, runs/ (an existing one of the same campaign is resumed)");
+  cmd->add_option("--out,-o", options->run.out_dir,
+                  "Campaign folder: results.csv, report.md, runs/ (an existing one of the same campaign is resumed)");
   cmd->add_option("--jobs,-j", options->run.jobs, "Runs at once in this process (default: all hardware threads; each run single-threaded)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--overwrite", options->run.overwrite, "Replace the contents of a folder that holds something else");
@@ -39,8 +40,9 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--reanalyse", options->reanalyse,
                 "Run nothing: rewrite report.md, report.json and figures/ of the finished campaign in --out from its results.csv "
                 "(a committed result, its runs/ folders gone)");
-  cmd->footer("Under MPI: mpirun -np K flail calibrate CAMPAIGN.yaml --out DIR (rank r takes every K-th pending run).\n"
-              "Exit codes: 0 success (also when stopped early), 2 bad input (campaign, options, output folder).");
+  cmd->footer(
+      "Under MPI: mpirun -np K flail calibrate CAMPAIGN.yaml --out DIR (rank r takes every K-th pending run).\n"
+      "Exit codes: 0 success (also when stopped early), 2 bad input (campaign, options, output folder).");
   cmd->callback([options] {
     try {
       const calib::Campaign campaign = calib::read_campaign_file(options->campaign);
@@ -75,15 +77,20 @@ void add_study_command(CLI::App& app) {
     calib::StudyOptions run;
   };
   auto options = std::make_shared<StudyCli>();
-  auto* cmd = app.add_subcommand("study", "Run the study's chain of calibration campaigns in order, each feeding its calibrated values "
-                                          "to the next, and write one report beside the seed paper's tables (docs/study.md)");
+  auto* cmd = app.add_subcommand("study",
+                                 "Run the study's chain of calibration campaigns in order, each feeding its calibrated values "
+                                 "to the next, and write one report beside the seed paper's tables (docs/study.md)");
   cmd->add_option("study", options->file, "Study YAML file (scenarios/study/study.yaml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", options->run.out_dir, "Study folder: one campaign folder per step, report.md, report.json (resumed when there)");
   cmd->add_option("--scale", options->run.scale, "reduced (the documented reduced sizes, default) or full (the study's sizes, for a bigger machine)")
       ->check(CLI::IsMember({"reduced", "full"}));
   cmd->add_option("--jobs,-j", options->run.jobs, "Runs at once in this process (default: all hardware threads)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--step", options->run.only, "Run only this step (repeat the option for several: --step a --step b; the others' earlier results are read and fed forward; a step fed by one not complete is refused)")
-      ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--step", options->run.only,
+                  "Run only this step (repeat the option for several: --step a --step b; the others' earlier results are read and fed forward; a "
+                  "step fed by one not complete is refused)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("--quiet,-q", options->run.quiet, "No progress lines");
   cmd->add_option("--stop-after-runs", options->run.stop_after_runs, "Stop each campaign after this many new runs (continue by running again)");
   cmd->footer("Exit codes: 0 success (also when stopped: the message says so), 2 bad input (study or campaign files, options, folders).");

@@ -113,8 +113,10 @@ void run_design(const DesignArgs& a) {
   if (a.type == "ccd") {
     CcdOptions o;
     o.centre_points = a.centre;
-    if (a.alpha == "rotatable") o.alpha = Alpha::Rotatable;
-    else if (a.alpha == "face") o.alpha = Alpha::FaceCentred;
+    if (a.alpha == "rotatable")
+      o.alpha = Alpha::Rotatable;
+    else if (a.alpha == "face")
+      o.alpha = Alpha::FaceCentred;
     else {
       o.alpha = Alpha::Given;
       o.alpha_value = number(a.alpha, "--alpha");
@@ -143,8 +145,7 @@ void run_design(const DesignArgs& a) {
     const std::size_t s = order.empty() ? r : order[r];
     std::cout << fmt::format("{:>4} {:>5} {:<10}", r + 1, s + 1, to_string(d.type[s]));
     for (const double v : d.coded[s]) std::cout << fmt::format(" {:>9.5f}", v);
-    for (std::size_t j = 0; j < factors.size(); ++j)
-      std::cout << fmt::format(" {:>12.6g}", factors[j].to_actual(d.coded[s][j]));
+    for (std::size_t j = 0; j < factors.size(); ++j) std::cout << fmt::format(" {:>12.6g}", factors[j].to_actual(d.coded[s][j]));
     std::cout << "\n";
   }
 }
@@ -181,19 +182,15 @@ void run_fit(const FitArgs& a) {
     j["target"] = a.target ? nlohmann::json(*a.target) : nlohmann::json();
     j["inverse_solutions"] = roots;
     if (a.verify) {
-      j["verification"] = {{"value", *a.verify},
-                           {"relative_error", rel ? nlohmann::json(*rel) : nlohmann::json()}};
+      j["verification"] = {{"value", *a.verify}, {"relative_error", rel ? nlohmann::json(*rel) : nlohmann::json()}};
     }
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << fmt::format("Polynomial fit of {} on {} ({}, {} points, degree {})\n", a.y, a.x, a.csv,
-                             fit.n, fit.degree);
+    std::cout << fmt::format("Polynomial fit of {} on {} ({}, {} points, degree {})\n", a.y, a.x, a.csv, fit.n, fit.degree);
     std::cout << fmt::format("  {:<8} {:>16}\n", "term", "coefficient");
     for (std::size_t j = 0; j < fit.coefficients.size(); ++j)
-      std::cout << fmt::format("  {:<8} {:>16.8g}\n", j == 0 ? std::string("1") : fmt::format("x^{}", j),
-                               fit.coefficients[j]);
-    std::cout << fmt::format("  R^2 = {:.6f}   adjusted R^2 = {:.6f}   SS residual = {:.6g}\n", fit.r2, fit.adj_r2,
-                             fit.residual_ss);
+      std::cout << fmt::format("  {:<8} {:>16.8g}\n", j == 0 ? std::string("1") : fmt::format("x^{}", j), fit.coefficients[j]);
+    std::cout << fmt::format("  R^2 = {:.6f}   adjusted R^2 = {:.6f}   SS residual = {:.6g}\n", fit.r2, fit.adj_r2, fit.residual_ss);
     if (a.target) {
       std::cout << fmt::format("  {} = {} inside [{}, {}]: ", a.y, *a.target, fit.x_min, fit.x_max);
       if (roots.empty()) std::cout << "no solution\n";
@@ -222,11 +219,9 @@ struct AnalyzeArgs {
 };
 
 void print_anova(const RsmFit& fit) {
-  std::cout << fmt::format("{:<12} {:>12} {:>4} {:>12} {:>10} {:>10}\n", "Source", "Sum of Sq", "df", "Mean Sq",
-                           "F", "p");
+  std::cout << fmt::format("{:<12} {:>12} {:>4} {:>12} {:>10} {:>10}\n", "Source", "Sum of Sq", "df", "Mean Sq", "F", "p");
   const auto row = [](const AnovaRow& r) {
-    std::cout << fmt::format("{:<12} {:>12} {:>4} {:>12} {:>10} {:>10}\n", r.source, num(r.ss), r.df, num(r.ms),
-                             num(r.f), pval(r.p));
+    std::cout << fmt::format("{:<12} {:>12} {:>4} {:>12} {:>10} {:>10}\n", r.source, num(r.ss), r.df, num(r.ms), num(r.f), pval(r.p));
   };
   row(fit.anova.model);
   for (const auto& r : fit.anova.terms) row(r);
@@ -241,15 +236,13 @@ void run_analyze(const AnalyzeArgs& a) {
   const auto names = split(a.factors, ',');
   std::vector<Factor> ranges;
   for (const auto& s : a.ranges) ranges.push_back(parse_factor(s));
-  if (!ranges.empty() && ranges.size() != names.size())
-    throw InputError(fmt::format("{} --range given for {} factors", ranges.size(), names.size()));
+  if (!ranges.empty() && ranges.size() != names.size()) throw InputError(fmt::format("{} --range given for {} factors", ranges.size(), names.size()));
   std::vector<std::vector<double>> cols;
   for (const auto& n : names) cols.push_back(table.numeric_column(n));
   const auto y = table.numeric_column(a.response);
   std::vector<std::vector<double>> runs(y.size(), std::vector<double>(names.size()));
   for (std::size_t i = 0; i < y.size(); ++i)
-    for (std::size_t j = 0; j < names.size(); ++j)
-      runs[i][j] = ranges.empty() ? cols[j][i] : ranges[j].to_coded(cols[j][i]);
+    for (std::size_t j = 0; j < names.size(); ++j) runs[i][j] = ranges.empty() ? cols[j][i] : ranges[j].to_coded(cols[j][i]);
   RsmFit fit;
   try {
     fit = fit_response_surface(runs, y);
@@ -257,16 +250,22 @@ void run_analyze(const AnalyzeArgs& a) {
     throw InputError(a.csv + ": " + e.what());
   }
   OptimiseOptions o;
-  if (a.goal == "min") o.goal = Goal::Minimise;
-  else if (a.goal == "max") o.goal = Goal::Maximise;
+  if (a.goal == "min")
+    o.goal = Goal::Minimise;
+  else if (a.goal == "max")
+    o.goal = Goal::Maximise;
   else if (a.goal == "target") {
     if (!a.target) throw InputError("--goal target needs --target");
     o.goal = Goal::Target;
     o.target = *a.target;
-  } else throw InputError("--goal must be min, max or target");
-  if (a.region == "cube") o.region = Region::Cube;
-  else if (a.region == "sphere") o.region = Region::Sphere;
-  else throw InputError("--region must be cube or sphere");
+  } else
+    throw InputError("--goal must be min, max or target");
+  if (a.region == "cube")
+    o.region = Region::Cube;
+  else if (a.region == "sphere")
+    o.region = Region::Sphere;
+  else
+    throw InputError("--region must be cube or sphere");
   double max_abs = 0.0;
   for (const auto& r : runs)
     for (const double v : r) max_abs = std::max(max_abs, std::abs(v));
@@ -287,45 +286,44 @@ void run_analyze(const AnalyzeArgs& a) {
     j["optimum"]["region"] = a.region;
     j["optimum"]["radius"] = o.radius;
     if (tol) {
-      j["tolerance_region"] = {{"target", a.target.value_or(opt.predicted)}, {"tolerance", *a.tolerance},
-                               {"fraction", tol->fraction}, {"points_inside", tol->points_inside},
+      j["tolerance_region"] = {{"target", a.target.value_or(opt.predicted)},
+                               {"tolerance", *a.tolerance},
+                               {"fraction", tol->fraction},
+                               {"points_inside", tol->points_inside},
                                {"points_total", tol->points_total},
-                               {"coded_min", tol->coded_min}, {"coded_max", tol->coded_max}};
+                               {"coded_min", tol->coded_min},
+                               {"coded_max", tol->coded_max}};
     }
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << fmt::format("Quadratic response surface of {} on {} ({}, {} runs, coded units)\n", a.response,
-                             a.factors, a.csv, y.size());
+    std::cout << fmt::format("Quadratic response surface of {} on {} ({}, {} runs, coded units)\n", a.response, a.factors, a.csv, y.size());
     for (std::size_t j = 0; j < names.size(); ++j) std::cout << fmt::format("  {} = {}\n", factor_letter(j), names[j]);
     std::cout << fmt::format("\n{:<10} {:>12} {:>12}\n", "Term", "Coefficient", "Std error");
     std::cout << fmt::format("{:<10} {:>12.6g} {:>12.6g}\n", "Intercept", fit.model.intercept, fit.intercept_std_error);
     for (std::size_t t = 0; t < fit.model.terms.size(); ++t)
-      std::cout << fmt::format("{:<10} {:>12.6g} {:>12.6g}\n", fit.model.terms[t].name, fit.model.coefficients[t],
-                               fit.std_errors[t]);
+      std::cout << fmt::format("{:<10} {:>12.6g} {:>12.6g}\n", fit.model.terms[t].name, fit.model.coefficients[t], fit.std_errors[t]);
     std::cout << "\nANOVA (partial / Type III sums of squares)\n";
     print_anova(fit);
     const auto& s = fit.stats;
     std::cout << fmt::format("\nStd. Dev. {:.6g}  Mean {:.6g}  C.V. % {:.4g}\n", s.std_dev, s.mean, s.cv_pct);
-    std::cout << fmt::format("R^2 {:.4f}  Adjusted R^2 {:.4f}  Predicted R^2 {:.4f}  PRESS {:.6g}  Adeq Precision {:.4f}\n",
-                             s.r2, s.adj_r2, s.pred_r2, s.press, s.adeq_precision);
-    std::cout << fmt::format("\nOptimum ({} in the {} of radius {:.4g}): predicted {:.6g} at", a.goal, a.region, o.radius,
-                             opt.predicted);
+    std::cout << fmt::format("R^2 {:.4f}  Adjusted R^2 {:.4f}  Predicted R^2 {:.4f}  PRESS {:.6g}  Adeq Precision {:.4f}\n", s.r2, s.adj_r2,
+                             s.pred_r2, s.press, s.adeq_precision);
+    std::cout << fmt::format("\nOptimum ({} in the {} of radius {:.4g}): predicted {:.6g} at", a.goal, a.region, o.radius, opt.predicted);
     for (std::size_t j = 0; j < names.size(); ++j) {
       std::cout << fmt::format(" {}={:.4f}", factor_letter(j), opt.coded[j]);
       if (!ranges.empty()) std::cout << fmt::format(" ({}={:.6g})", ranges[j].name, ranges[j].to_actual(opt.coded[j]));
     }
     std::cout << "\n";
     if (tol) {
-      std::cout << fmt::format("Region with |prediction - {:.6g}| <= {:.6g}: {:.2f} % of the grid", a.target.value_or(opt.predicted),
-                               *a.tolerance, 100.0 * tol->fraction);
+      std::cout << fmt::format("Region with |prediction - {:.6g}| <= {:.6g}: {:.2f} % of the grid", a.target.value_or(opt.predicted), *a.tolerance,
+                               100.0 * tol->fraction);
       for (std::size_t j = 0; j < tol->coded_min.size(); ++j)
         std::cout << fmt::format("; {} in [{:.3f}, {:.3f}]", factor_letter(j), tol->coded_min[j], tol->coded_max[j]);
       std::cout << "\n";
     }
   }
   if (!a.plot_dir.empty()) {
-    for (const auto& out : plot_contour_slices(fit.model, names, o.region == Region::Cube ? 1.0 : o.radius, a.response,
-                                               a.plot_dir))
+    for (const auto& out : plot_contour_slices(fit.model, names, o.region == Region::Cube ? 1.0 : o.radius, a.response, a.plot_dir))
       if (!out.written) std::cerr << "flail doe: warning: " << out.message << "\n";
   }
 }
@@ -346,12 +344,13 @@ void run_paper_report(const std::string& dir, bool json) {
       if (r.verdict == "last digit") ++last_digit;
     }
     const std::string& verdict = r.verdict;
-    std::cout << fmt::format("{:<20} {:<58} {:>11} {:>13.6g}  {}{}\n", r.table, r.quantity, r.printed, r.recomputed,
-                             verdict, r.note.empty() ? "" : "  (" + r.note + ")");
+    std::cout << fmt::format("{:<20} {:<58} {:>11} {:>13.6g}  {}{}\n", r.table, r.quantity, r.printed, r.recomputed, verdict,
+                             r.note.empty() ? "" : "  (" + r.note + ")");
   }
-  std::cout << fmt::format("\n{} printed figures checked: {} agree to their printed digits, {} are off in the "
-                           "last digit only (within 2 units), {} DIFFER from a correct computation.\n",
-                           printed, printed - differ - last_digit, last_digit, differ);
+  std::cout << fmt::format(
+      "\n{} printed figures checked: {} agree to their printed digits, {} are off in the "
+      "last digit only (within 2 units), {} DIFFER from a correct computation.\n",
+      printed, printed - differ - last_digit, last_digit, differ);
 }
 
 }  // namespace

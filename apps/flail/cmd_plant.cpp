@@ -33,7 +33,6 @@ void guarded(F&& body) {
   }
 }
 
-
 struct BuildOptions {
   std::string fidelity = "full";
   std::string grain_model = "bonded";
@@ -92,8 +91,8 @@ void write_fill(const FillOptions& o, const std::string& name, const geometry::S
   }
   yaml += fmt::format("- name: {}\n  material: {}\n  fill: list\n  spheres:\n", name, o.material);
   for (std::size_t i = 0; i < n; ++i) {
-    yaml += fmt::format("    - {{position_m: [{:.17g}, {:.17g}, {:.17g}], radius_m: {:.17g}", f.centres[i].x(), f.centres[i].y(),
-                        f.centres[i].z(), f.radii[i]);
+    yaml += fmt::format("    - {{position_m: [{:.17g}, {:.17g}, {:.17g}], radius_m: {:.17g}", f.centres[i].x(), f.centres[i].y(), f.centres[i].z(),
+                        f.radii[i]);
     yaml += o.rigid ? ", body: 0}\n" : "}\n";
   }
   io::write_file_atomic((dir / "group.yaml").string(), yaml);
@@ -107,15 +106,14 @@ void add_plant_command(CLI::App& app) {
 
   auto options = std::make_shared<BuildOptions>();
   auto* build = plant->add_subcommand("build", "Build a plant template: plant.json, plant.vtp, organs.csv");
-  build->add_option("--fidelity", options->fidelity, "full (280 spheres per half glume), medium (120) or coarse (60)")
-      ->capture_default_str();
+  build->add_option("--fidelity", options->fidelity, "full (280 spheres per half glume), medium (120) or coarse (60)")->capture_default_str();
   build->add_option("--thousand-grain-mass-g", options->thousand_grain_mass_g, "thousand-grain mass in g (grain mass = TGM / 1000)")
       ->capture_default_str();
-  build->add_option("--grain-model", options->grain_model,
-                    "bonded (grain_internal bonds) or rigid (one rigid body of 8 spheres per grain)")
+  build->add_option("--grain-model", options->grain_model, "bonded (grain_internal bonds) or rigid (one rigid body of 8 spheres per grain)")
       ->capture_default_str();
-  build->add_option("--glume-model", options->glume_model,
-                    "bonded (glume_internal bonds) or rigid (each half glume one rigid body, no glume_internal bonds)")
+  build
+      ->add_option("--glume-model", options->glume_model,
+                   "bonded (glume_internal bonds) or rigid (each half glume one rigid body, no glume_internal bonds)")
       ->capture_default_str();
   build->add_option("--grain-density-kg-m3", options->grain_density, "grain density of the ellipsoid (overrides the TGM)");
   build->add_option("--out", options->out, "output folder")->required();
@@ -144,8 +142,9 @@ void add_plant_command(CLI::App& app) {
   });
 
   auto fill_options = std::make_shared<FillOptions>();
-  auto* fill = plant->add_subcommand("fill", "Fill an STL solid (or, with --shell, a surface of wall thickness --wall) with spheres "
-                                             "(docs/cad-fill.md): spheres.csv, spheres.vtp, group.yaml; prints the coverage");
+  auto* fill = plant->add_subcommand("fill",
+                                     "Fill an STL solid (or, with --shell, a surface of wall thickness --wall) with spheres "
+                                     "(docs/cad-fill.md): spheres.csv, spheres.vtp, group.yaml; prints the coverage");
   fill->add_option("--stl", fill_options->stl, "STL file (binary or ASCII)")->required();
   fill->add_option("--scale", fill_options->scale, "metres per file unit (0.001 for mm)")->capture_default_str();
   fill->add_option("--count", fill_options->count, "number of spheres (exact)");
@@ -202,9 +201,7 @@ void add_plant_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto* info = plant->add_subcommand("info", "Read and check a plant template; print its organ table");
   info->add_option("template", *file, "plant.json")->required();
-  info->callback([file] {
-    guarded([&] { std::cout << plant::format_organ_table(plant::read_template_file(*file)); });
-  });
+  info->callback([file] { guarded([&] { std::cout << plant::format_organ_table(plant::read_template_file(*file)); }); });
 }
 
 }  // namespace flail::cli

@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
     }
     if (run->parsed()) {
       flail::Scenario scenario = scenario_file.empty()
-                                     ? flail::io::read_scenario_string(flail::io::default_scenario_text(), "<built-in default scenario>")
-                                     : flail::io::read_scenario_file(scenario_file);
+          ? flail::io::read_scenario_string(flail::io::default_scenario_text(), "<built-in default scenario>")
+          : flail::io::read_scenario_file(scenario_file);
       if (options.out_dir.empty()) options.out_dir = "runs/" + scenario.name;
       const auto result = flail::app::run_scenario(scenario, options);
       if (result.exit_code != 0) fmt::print(stderr, "flail: {}\n", result.message);

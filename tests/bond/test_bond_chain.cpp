@@ -22,9 +22,9 @@ using namespace flail::bond;
 
 namespace {
 
-constexpr double radius = 1e-3;          // m
-constexpr double spacing = 2 * radius;   // m, centre distance L (touching spheres)
-constexpr double density = 1000.0;       // kg/m^3
+constexpr double radius = 1e-3;  // m
+constexpr double spacing = 2 * radius;  // m, centre distance L (touching spheres)
+constexpr double density = 1000.0;  // kg/m^3
 const double sphere_mass = 4.0 / 3.0 * pi * radius * radius * radius * density;
 const double sphere_inertia = 10 * 0.4 * sphere_mass * radius * radius;  // x10, see above
 
@@ -58,9 +58,7 @@ struct BondedSystem {
   FirstBreak first_break;
   int steps_done = 0;
 
-  void bond(int i, int j) {
-    bonds.push_back({i, j, form_bond(spheres[i].x, spheres[j].x), true});
-  }
+  void bond(int i, int j) { bonds.push_back({i, j, form_bond(spheres[i].x, spheres[j].x), true}); }
 
   void forces() {
     for (auto& s : spheres) s.f = s.t = Vec3::Zero();
@@ -119,10 +117,10 @@ struct BondedSystem {
 BondParameters stiff_bond() {
   BondParameters p;
   p.normal_stiffness_per_area = 1e10;  // N/m^3
-  p.shear_stiffness_per_area = 4e9;    // N/m^3, Sn/St = 2.5
-  p.critical_normal_stress = 1e12;     // Pa, unbreakable unless a test lowers it
+  p.shear_stiffness_per_area = 4e9;  // N/m^3, Sn/St = 2.5
+  p.critical_normal_stress = 1e12;  // Pa, unbreakable unless a test lowers it
   p.critical_shear_stress = 1e12;
-  p.bonded_disk_radius = 0.5e-3;       // m, R_B = R/2
+  p.bonded_disk_radius = 0.5e-3;  // m, R_B = R/2
   p.damping_ratio = 0.3;
   return p;
 }
@@ -138,8 +136,7 @@ BondedSystem chain(int n_bonds, const BondParameters& p) {
     s.spheres.push_back(sp);
   }
   for (int k = 0; k < n_bonds; ++k) s.bond(k + 1, k);
-  const double dt_crit = bond_critical_time_step(p, sphere_mass, sphere_mass, sphere_inertia,
-                                                 sphere_inertia, radius, radius, spacing).critical;
+  const double dt_crit = bond_critical_time_step(p, sphere_mass, sphere_mass, sphere_inertia, sphere_inertia, radius, radius, spacing).critical;
   s.dt = 0.3 * dt_crit;  // 0.3: a chain node has two bonds (about 1/sqrt(2) of the pair limit)
   return s;
 }
@@ -189,8 +186,7 @@ TEST(BondedChain, CantileverDeflectionMatchesEulerBernoulli) {
     theta_prev = theta;
   }
   // Fundamental bending mode: w1 = 3.516 sqrt(E I / (mu l^4)), mu = m / L; damp it near critically.
-  const double omega1 = 3.516 * std::sqrt(e_b * sec.second_moment /
-                                          (sphere_mass / spacing * std::pow(length, 4)));
+  const double omega1 = 3.516 * std::sqrt(e_b * sec.second_moment / (sphere_mass / spacing * std::pow(length, 4)));
   s.global_damping = 1.4 * omega1;
   s.external = [&](double, std::vector<Sphere>& sp) { sp[n].f.y() += load; };
   const int steps = static_cast<int>(14.0 / (0.7 * omega1) / s.dt);  // e^-14 of the transient
@@ -198,9 +194,10 @@ TEST(BondedChain, CantileverDeflectionMatchesEulerBernoulli) {
   const double tip = s.spheres[n].x.y();
   EXPECT_NEAR(tip / euler_bernoulli, 1.0, 0.05);
   EXPECT_NEAR(tip / discrete, 1.0, 2e-3);
-  std::printf("cantilever (%d steps): tip / Euler-Bernoulli = %.5f, tip / discrete = %.6f, "
-              "discrete / EB = %.5f\n",
-              steps, tip / euler_bernoulli, tip / discrete, discrete / euler_bernoulli);
+  std::printf(
+      "cantilever (%d steps): tip / Euler-Bernoulli = %.5f, tip / discrete = %.6f, "
+      "discrete / EB = %.5f\n",
+      steps, tip / euler_bernoulli, tip / discrete, discrete / euler_bernoulli);
 }
 
 // A chain pulled by a slowly rising end force breaks when F / A reaches sigma_c.
@@ -225,8 +222,7 @@ TEST(BondedChain, PulledChainBreaksAtCriticalNormalStress) {
   ASSERT_GE(s.first_break.step, 0) << "the chain did not break";
   EXPECT_EQ(s.first_break.failure, BondFailure::normal);
   EXPECT_NEAR(load_at_break / critical_load, 1.0, 0.01);
-  std::printf("pulled chain: load at break / (sigma_c A) = %.5f (bond %d)\n",
-              load_at_break / critical_load, s.first_break.bond);
+  std::printf("pulled chain: load at break / (sigma_c A) = %.5f (bond %d)\n", load_at_break / critical_load, s.first_break.bond);
 }
 
 // A pair, sphere j clamped, sphere i loaded by a rising couple about an axis across the bond
@@ -236,7 +232,10 @@ TEST(BondedChain, BentPairBreaksAtCriticalBendingMoment) {
     BondParameters p = stiff_bond();
     p.critical_normal_stress = 1e5;
     p.critical_shear_stress = 1e5;
-    if (twist) p.critical_normal_stress = 1e12; else p.critical_shear_stress = 1e12;
+    if (twist)
+      p.critical_normal_stress = 1e12;
+    else
+      p.critical_shear_stress = 1e12;
     BondedSystem s = chain(1, p);
     const BondSection sec = bond_section(p.bonded_disk_radius);
     const double critical_moment = twist ? p.critical_shear_stress * sec.polar_moment / p.bonded_disk_radius
@@ -256,7 +255,6 @@ TEST(BondedChain, BentPairBreaksAtCriticalBendingMoment) {
     ASSERT_GE(s.first_break.step, 0) << "the pair did not break";
     EXPECT_EQ(s.first_break.failure, twist ? BondFailure::shear : BondFailure::normal);
     EXPECT_NEAR(moment_at_break / critical_moment, 1.0, 0.01);
-    std::printf("%s pair: moment at break / critical = %.5f\n", twist ? "twisted" : "bent",
-                moment_at_break / critical_moment);
+    std::printf("%s pair: moment at break / critical = %.5f\n", twist ? "twisted" : "bent", moment_at_break / critical_moment);
   }
 }

@@ -188,23 +188,19 @@ TEST(BondTimeStep, IsTheStabilityLimitOfEachMode) {
   const double r_i = 1.3e-3, r_j = 0.8e-3;  // unequal: shear and bending couple
   const double rho = 1000.0;
   const double m_i = 4.0 / 3.0 * pi * r_i * r_i * r_i * rho, m_j = 4.0 / 3.0 * pi * r_j * r_j * r_j * rho;
-  const BondTimeStep ts = bond_critical_time_step(p, m_i, m_j, 0.4 * m_i * r_i * r_i,
-                                                  0.4 * m_j * r_j * r_j, r_i, r_j, r_i + r_j);
+  const BondTimeStep ts = bond_critical_time_step(p, m_i, m_j, 0.4 * m_i * r_i * r_i, 0.4 * m_j * r_j * r_j, r_i, r_j, r_i + r_j);
   EXPECT_EQ(ts.critical, std::min({ts.axial, ts.shear_bending, ts.twisting}));
-  const std::pair<Mode, double> modes[] = {
-      {Mode::axial, ts.axial}, {Mode::shear_bending, ts.shear_bending}, {Mode::twisting, ts.twisting}};
+  const std::pair<Mode, double> modes[] = {{Mode::axial, ts.axial}, {Mode::shear_bending, ts.shear_bending}, {Mode::twisting, ts.twisting}};
   for (const auto& [mode, limit] : modes) {
     const double below = growth(p, r_i, r_j, mode, 0.98 * limit);
     const double above = growth(p, r_i, r_j, mode, 1.02 * limit);
     EXPECT_LT(below, 100.0) << "mode " << static_cast<int>(mode);
     EXPECT_GT(above, 1e6) << "mode " << static_cast<int>(mode);
-    std::printf("mode %d: dt_crit = %.4g s, growth at 0.98 dt_crit = %.3g, at 1.02 dt_crit = %.3g\n",
-                static_cast<int>(mode), limit, below, above);
+    std::printf("mode %d: dt_crit = %.4g s, growth at 0.98 dt_crit = %.3g, at 1.02 dt_crit = %.3g\n", static_cast<int>(mode), limit, below, above);
   }
   // Damping lowers the limit: 2/w (sqrt(1 + zeta^2) - zeta).
   p.damping_ratio = 0.5;
-  const BondTimeStep damped = bond_critical_time_step(p, m_i, m_j, 0.4 * m_i * r_i * r_i,
-                                                      0.4 * m_j * r_j * r_j, r_i, r_j, r_i + r_j);
+  const BondTimeStep damped = bond_critical_time_step(p, m_i, m_j, 0.4 * m_i * r_i * r_i, 0.4 * m_j * r_j * r_j, r_i, r_j, r_i + r_j);
   EXPECT_NEAR(damped.axial / ts.axial, std::sqrt(1.25) - 0.5, 1e-12);
 }
 

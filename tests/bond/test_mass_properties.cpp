@@ -17,7 +17,7 @@ using namespace flail::rigid;
 namespace {
 
 constexpr double density = 1300.0;  // kg/m^3
-constexpr double tol = 2e-4;        // relative, at the default resolution (64 cells per radius)
+constexpr double tol = 2e-4;  // relative, at the default resolution (64 cells per radius)
 
 // Exact mass properties of spheres whose centres lie on one line (unit `axis` through `base`):
 // every cross-section is a set of concentric disks, so the union's section is the largest
@@ -38,8 +38,7 @@ AxisymmetricReference collinear_reference(const std::vector<double>& s_centre, c
     breaks.push_back(s_centre[k] - r[k]);
     breaks.push_back(s_centre[k] + r[k]);
     for (std::size_t l = k + 1; l < r.size(); ++l) {
-      breaks.push_back((r[k] * r[k] - r[l] * r[l] + s_centre[l] * s_centre[l] - s_centre[k] * s_centre[k]) /
-                       (2 * (s_centre[l] - s_centre[k])));
+      breaks.push_back((r[k] * r[k] - r[l] * r[l] + s_centre[l] * s_centre[l] - s_centre[k] * s_centre[k]) / (2 * (s_centre[l] - s_centre[k])));
     }
   }
   std::sort(breaks.begin(), breaks.end());
@@ -62,9 +61,9 @@ AxisymmetricReference collinear_reference(const std::vector<double>& s_centre, c
   const double c = ref.axial_centre;
   ref.axial_inertia = density * integrate([&](double s) { return pi * std::pow(section_sq(s), 2) / 2; });
   ref.transverse_inertia = density * integrate([&](double s) {
-    const double a2 = section_sq(s);
-    return pi * a2 * a2 / 4 + pi * a2 * (s - c) * (s - c);
-  });
+                             const double a2 = section_sq(s);
+                             return pi * a2 * a2 / 4 + pi * a2 * (s - c) * (s - c);
+                           });
   return ref;
 }
 
@@ -81,11 +80,11 @@ void check_collinear(const std::vector<double>& s_centre, const std::vector<doub
   EXPECT_NEAR(mp.mass / (density * ref.volume), 1.0, tolerance);
   const double size = r[0];
   EXPECT_LT((mp.centre_of_mass - (base + ref.axial_centre * axis)).norm(), tolerance * size);
-  const Eigen::Matrix3d exact = ref.transverse_inertia * Eigen::Matrix3d::Identity() +
-                                (ref.axial_inertia - ref.transverse_inertia) * axis * axis.transpose();
+  const Eigen::Matrix3d exact =
+      ref.transverse_inertia * Eigen::Matrix3d::Identity() + (ref.axial_inertia - ref.transverse_inertia) * axis * axis.transpose();
   EXPECT_LT((mp.inertia - exact).norm() / exact.norm(), tolerance);
-  std::printf("collinear %zu spheres: volume error %.2e, inertia error %.2e\n", r.size(),
-              mp.volume / ref.volume - 1, (mp.inertia - exact).norm() / exact.norm());
+  std::printf("collinear %zu spheres: volume error %.2e, inertia error %.2e\n", r.size(), mp.volume / ref.volume - 1,
+              (mp.inertia - exact).norm() / exact.norm());
 }
 
 }  // namespace
@@ -102,8 +101,7 @@ TEST(MassProperties, SingleSphereIsTwoFifthsMR2) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(mp.principal_moments[k] / (0.4 * m * r * r), 1.0, tol);
   const Eigen::Matrix3d off = mp.inertia - Eigen::Matrix3d(mp.inertia.diagonal().asDiagonal());
   EXPECT_LT(off.norm(), 1e-6 * 0.4 * m * r * r);
-  std::printf("single sphere: volume error %.2e, moment error %.2e\n", mp.volume / volume - 1,
-              mp.principal_moments[0] / (0.4 * m * r * r) - 1);
+  std::printf("single sphere: volume error %.2e, moment error %.2e\n", mp.volume / volume - 1, mp.principal_moments[0] / (0.4 * m * r * r) - 1);
 }
 
 TEST(MassProperties, LensVolume) {
@@ -132,9 +130,7 @@ TEST(MassProperties, TwoOverlappingEqualSpheres) {
 }
 
 // Three unequal spheres in a row, the outer two overlapping each other too (triple overlap).
-TEST(MassProperties, ThreeCollinearSpheresWithTripleOverlap) {
-  check_collinear({0.0, 0.7e-3, 1.2e-3}, {1e-3, 0.8e-3, 0.9e-3}, tol);
-}
+TEST(MassProperties, ThreeCollinearSpheresWithTripleOverlap) { check_collinear({0.0, 0.7e-3, 1.2e-3}, {1e-3, 0.8e-3, 0.9e-3}, tol); }
 
 // Disjoint spheres: sum of spheres plus the parallel axis terms, exactly.
 TEST(MassProperties, DisjointSpheresFollowTheParallelAxisTheorem) {

@@ -94,8 +94,7 @@ TEST(ParallelBond, ShearStiffnessIsStA) {
   EXPECT_LT(st.shear_force.y(), 0.0);  // opposes the slide
   EXPECT_NEAR(r.shear_stress, expected / (pi * 0.25e-6), 1e-6 * r.shear_stress);
   // The shear force acts at the disk centre (lever l = d/2 for equal spheres).
-  EXPECT_NEAR((r.torque_i - (-radius * Vec3::UnitX().cross(r.force_i))).norm(), 0.0,
-              1e-9 * r.torque_i.norm());
+  EXPECT_NEAR((r.torque_i - (-radius * Vec3::UnitX().cross(r.force_i))).norm(), 0.0, 1e-9 * r.torque_i.norm());
 }
 
 // Twisting: M_n = -St J theta_n; relative spin only about the axis.
@@ -234,8 +233,7 @@ TEST(ParallelBond, ActionReactionAndMomentBalance) {
     const double scale = r.force_i.norm() * 2e-3 + r.torque_i.norm();
     ASSERT_GT(scale, 0.0);
     EXPECT_EQ((r.force_i + r.force_j).norm(), 0.0);
-    EXPECT_LT((r.torque_i + r.torque_j + (k.position_i - k.position_j).cross(r.force_i)).norm(),
-              1e-12 * scale);
+    EXPECT_LT((r.torque_i + r.torque_j + (k.position_i - k.position_j).cross(r.force_i)).norm(), 1e-12 * scale);
   }
   EXPECT_GT(st.shear_force.norm(), 0.0);
   EXPECT_GT(st.bending_moment.norm(), 0.0);
@@ -319,8 +317,7 @@ TEST(ParallelBond, RigidRotationLeavesStressesUnchanged) {
     k.velocity_j = omega.cross(k.position_j - centre);
     k.angular_velocity_i = k.angular_velocity_j = omega;
     r = parallel_bond(p, k, dt, st);
-    worst = std::max({worst, std::abs(r.normal_stress / loaded.normal_stress - 1.0),
-                      std::abs(r.shear_stress / loaded.shear_stress - 1.0)});
+    worst = std::max({worst, std::abs(r.normal_stress / loaded.normal_stress - 1.0), std::abs(r.shear_stress / loaded.shear_stress - 1.0)});
     if (s == steps / 3) {  // the stored shear force has turned with the pair
       const Vec3 expected = rot * st0.shear_force;
       EXPECT_LT((st.shear_force - expected).norm(), 1e-3 * expected.norm());
@@ -335,8 +332,7 @@ TEST(ParallelBond, RigidRotationLeavesStressesUnchanged) {
   EXPECT_LT(shear_error, 1e-3);
   EXPECT_LT((st.twisting_moment - rot * st0.twisting_moment).norm(), 1e-9 * st0.twisting_moment.norm());
   EXPECT_LT((st.bending_moment - rot * st0.bending_moment).norm(), 1e-3 * st0.bending_moment.norm());
-  std::printf("rigid turn: worst stress change %.2e, stored shear force direction error %.2e\n", worst,
-              shear_error);
+  std::printf("rigid turn: worst stress change %.2e, stored shear force direction error %.2e\n", worst, shear_error);
 }
 
 TEST(ParallelBond, ZeroStrengthBreaksAtTheFirstPassEvenUnloaded) {
@@ -406,7 +402,7 @@ TEST(ParallelBond, ElasticEnergyOfEachChannel) {
     EXPECT_LT(e.shear + e.bending, 1e-20 * e.twisting);
   }
   {  // bent pair: sphere i alone turns by theta about z, perpendicular to the axis: the bond
-     // bends by theta and its face on i slides by l_i theta (l_i = R for equal spheres at 2R)
+    // bends by theta and its face on i slides by l_i theta (l_i = R for equal spheres at 2R)
     BondPair k = pair_along(Vec3::UnitX(), 2 * radius);
     BondState st = form_bond(k.position_i, k.position_j);
     const double spin = 1.5;

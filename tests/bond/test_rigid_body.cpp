@@ -70,9 +70,8 @@ TEST(RigidBody, AsymmetricTopConservesMomentumAndEnergyOver1000Periods) {
       worst_energy = std::max(worst_energy, std::abs(rotational_kinetic_energy(q, l, asymmetric_moments) / e0 - 1));
       // L recomputed from the state's spin, as a contact model would see it.
       const Vec3 w = angular_velocity(q, l, asymmetric_moments);
-      worst_momentum = std::max(worst_momentum,
-                                (angular_momentum_from(q, w, asymmetric_moments) - angular_momentum).norm() /
-                                    angular_momentum.norm());
+      worst_momentum =
+          std::max(worst_momentum, (angular_momentum_from(q, w, asymmetric_moments) - angular_momentum).norm() / angular_momentum.norm());
       worst_norm = std::max(worst_norm, std::abs(q.norm() - 1));
       const double w2 = body_angular_velocity(q, l, asymmetric_moments).y();
       min_w2 = std::min(min_w2, w2);
@@ -84,8 +83,8 @@ TEST(RigidBody, AsymmetricTopConservesMomentumAndEnergyOver1000Periods) {
     if (direction.y() == 1.0) {
       EXPECT_LT(min_w2 * max_w2, 0.0) << "the top did not flip";
     }
-    std::printf("top start (%.2f, %.2f, %.2f): max |dE/E| = %.3e, max |dL|/|L| = %.3e, max ||q|-1| = %.1e\n",
-                direction.x(), direction.y(), direction.z(), worst_energy, worst_momentum, worst_norm);
+    std::printf("top start (%.2f, %.2f, %.2f): max |dE/E| = %.3e, max |dL|/|L| = %.3e, max ||q|-1| = %.1e\n", direction.x(), direction.y(),
+                direction.z(), worst_energy, worst_momentum, worst_norm);
   }
 }
 

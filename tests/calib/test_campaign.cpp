@@ -279,10 +279,12 @@ TEST(CalibrateCli, TwoMpiRanksShareTheRunsAndWriteOneResultsTable) {
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   const fs::path dir = scratch("mpi");
   write(dir / "c.yaml", block_campaign);
-  const Cli serial = flail_cli(fmt::format("calibrate {} --out {} -q --jobs 1", (dir / "c.yaml").string(), (dir / "serial").string()), dir / "log1.txt");
+  const Cli serial =
+      flail_cli(fmt::format("calibrate {} --out {} -q --jobs 1", (dir / "c.yaml").string(), (dir / "serial").string()), dir / "log1.txt");
   ASSERT_EQ(serial.code, 0) << serial.output;
-  const std::string mpirun = "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-                             "mpirun --oversubscribe -np 2";
+  const std::string mpirun =
+      "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+      "mpirun --oversubscribe -np 2";
   const std::string cmd = fmt::format("{} {} calibrate {} --out {} --jobs 1 > {} 2>&1", mpirun, FLAIL_BINARY, (dir / "c.yaml").string(),
                                       (dir / "mpi").string(), (dir / "log2.txt").string());
   const int status = std::system(cmd.c_str());
@@ -340,8 +342,8 @@ TEST_P(CiCampaign, RunsToAReportAndCalibratesTheAnalyticValue) {
   if (std::isfinite(p.expected_calibrated)) {
     ASSERT_EQ(out.verification.size(), static_cast<std::size_t>(c.verification_repeats));
     const double calibrated = out.verification.front().actual[0];
-    std::printf("[measured] %s: calibrated %.5f (analytic %.5f), verification %s = %.4f (target %.4f)\n", p.file, calibrated,
-                p.expected_calibrated, c.response.c_str(), out.verification.front().value(c.response), c.target);
+    std::printf("[measured] %s: calibrated %.5f (analytic %.5f), verification %s = %.4f (target %.4f)\n", p.file, calibrated, p.expected_calibrated,
+                c.response.c_str(), out.verification.front().value(c.response), c.target);
     EXPECT_NEAR(calibrated, p.expected_calibrated, p.tolerance);
     EXPECT_NEAR(out.verification.front().value(c.response) / c.target, 1.0, 0.02);
   }
@@ -353,8 +355,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(CiCase{"bounce-restitution-ci.yaml", std::sqrt(23.04 / 100.0), 0.01},
                       CiCase{"incline-static-friction-ci.yaml", std::tan(32.48 * flail::pi / 180.0), 0.015 * std::tan(32.48 * flail::pi / 180.0)},
                       CiCase{"incline-rolling-friction-ci.yaml", std::tan(2.78 * flail::pi / 180.0), 0.015 * std::tan(2.78 * flail::pi / 180.0)},
-                      CiCase{"accumulation-steepest-ascent-ci.yaml", std::nan(""), 0.0},
-                      CiCase{"accumulation-ccd-ci.yaml", std::nan(""), 0.0}),
+                      CiCase{"accumulation-steepest-ascent-ci.yaml", std::nan(""), 0.0}, CiCase{"accumulation-ccd-ci.yaml", std::nan(""), 0.0}),
     [](const ::testing::TestParamInfo<CiCase>& param_info) {
       std::string n = param_info.param.file;
       n = n.substr(0, n.find('.'));
@@ -395,7 +396,7 @@ TEST(CampaignDesign, CentrePointsAreReplicatesWithSeedsOfTheirOwn) {
   std::size_t most = 0;
   for (const auto& [values, s] : seeds) most = std::max(most, s.size());
   EXPECT_EQ(most, 3u * static_cast<std::size_t>(c.repeats));  // the centre
-  EXPECT_EQ(seeds.size(), c.design.points.size() - 2);         // the other points once each
+  EXPECT_EQ(seeds.size(), c.design.points.size() - 2);  // the other points once each
   EXPECT_EQ(runs.front().seed, c.seeds.front());  // a first occurrence keeps the campaign's seeds
   std::set<std::uint64_t> all;
   for (const auto& [values, s] : seeds) all.insert(s.begin(), s.end());

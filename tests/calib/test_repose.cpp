@@ -53,8 +53,8 @@ TEST_P(SyntheticCone, ImageMethodReturnsTheConeAngle) {
   ReposeOptions o;
   o.pixel_size = 0.2e-3;
   const ReposeMeasurement m = measure_repose(pos, radii, o);
-  std::printf("[measured] cone %.0f deg: left %.3f, right %.3f, mean %.3f, 3-D fit %.3f deg\n", GetParam(), m.left.angle / deg,
-              m.right.angle / deg, m.mean_angle / deg, m.surface_angle / deg);
+  std::printf("[measured] cone %.0f deg: left %.3f, right %.3f, mean %.3f, 3-D fit %.3f deg\n", GetParam(), m.left.angle / deg, m.right.angle / deg,
+              m.mean_angle / deg, m.surface_angle / deg);
   EXPECT_NEAR(m.left.angle / deg, GetParam(), 0.5);
   EXPECT_NEAR(m.right.angle / deg, GetParam(), 0.5);
   EXPECT_NEAR(m.mean_angle / deg, GetParam(), 0.5);
@@ -88,9 +88,7 @@ TEST(Repose, AsymmetricPileGivesEachFlankItsOwnAngle) {
   EXPECT_NEAR(m.mean_angle / deg, 30.0, 0.5);
 }
 
-TEST(Repose, RefusesEmptyInput) {
-  EXPECT_THROW((void)measure_repose({}, {}, ReposeOptions{}), InputError);
-}
+TEST(Repose, RefusesEmptyInput) { EXPECT_THROW((void)measure_repose({}, {}, ReposeOptions{}), InputError); }
 
 // Found by fuzz_repose (fuzz/corpus/repose/huge-pile-int-overflow): a pile 1e220 pixels wide
 // overflowed the image's int width, and then the radial bins' count (undefined behaviour);

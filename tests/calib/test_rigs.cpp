@@ -98,8 +98,8 @@ TEST(InclineRig, TransverseCylinderRollsAtArctanRollingFriction) {
   spec.incline.bisection_tolerance = 0.04 * deg;
   spec.incline.hold_time = 0.5;
   const InclineResult bisection = run_incline(spec, 1);
-  std::printf("[measured] cylinder mu_r %.3f: expected %.3f deg, tilting %.3f deg, bisection %.3f deg (%d runs)\n", mu_r,
-              std::atan(mu_r) / deg, tilting.critical_angle / deg, bisection.critical_angle / deg, bisection.runs);
+  std::printf("[measured] cylinder mu_r %.3f: expected %.3f deg, tilting %.3f deg, bisection %.3f deg (%d runs)\n", mu_r, std::atan(mu_r) / deg,
+              tilting.critical_angle / deg, bisection.critical_angle / deg, bisection.runs);
   EXPECT_NEAR(std::tan(bisection.critical_angle) / mu_r, 1.0, 0.05) << bisection.critical_angle / deg << " deg";
   EXPECT_NEAR(bisection.critical_angle / deg, tilting.critical_angle / deg, 0.15);
 }
@@ -111,18 +111,24 @@ TEST(AccumulationRig, ASphereCarriedUpByTheCylinderDoesNotHoldTheLiftUp) {
   // lift 50 mm/s; radii 1 mm.
   ParticleStore p;
   const double r = 1e-3, edge = 0.030, lift = 0.05;
-  p.add_sphere(0, 0, r, 500, Vec3(0, 0, 0.010), Vec3::Zero(), Vec3::Zero());             // the pile
-  p.add_sphere(1, 0, r, 500, Vec3(0, 0, 0.020), Vec3(0, 0, -0.2), Vec3::Zero());         // falling out of the cylinder
+  p.add_sphere(0, 0, r, 500, Vec3(0, 0, 0.010), Vec3::Zero(), Vec3::Zero());  // the pile
+  p.add_sphere(1, 0, r, 500, Vec3(0, 0, 0.020), Vec3(0, 0, -0.2), Vec3::Zero());  // falling out of the cylinder
   EXPECT_DOUBLE_EQ(pile_top(p, edge, lift), 0.021);
-  p.add_sphere(2, 0, r, 500, Vec3(0.005, 0, 0.045), Vec3(0, 0, lift), Vec3::Zero());     // carried: wholly above, rising
+  p.add_sphere(2, 0, r, 500, Vec3(0.005, 0, 0.045), Vec3(0, 0, lift), Vec3::Zero());  // carried: wholly above, rising
   EXPECT_DOUBLE_EQ(pile_top(p, edge, lift), 0.021);
   EXPECT_DOUBLE_EQ(pile_top(p, std::numeric_limits<double>::infinity(), lift), 0.046);  // no edge: every sphere
-  p.add_sphere(3, 0, r, 500, Vec3(0, 0, 0.040), Vec3::Zero(), Vec3::Zero());             // at rest above the edge: still inside
+  p.add_sphere(3, 0, r, 500, Vec3(0, 0, 0.040), Vec3::Zero(), Vec3::Zero());  // at rest above the edge: still inside
   EXPECT_DOUBLE_EQ(pile_top(p, edge, lift), 0.041);
   // The rule at its bounds: half the lift speed, and a sphere that straddles the edge.
   EXPECT_FALSE(carried_by_cylinder(0.045, r, 0.5 * lift, edge, lift));
   EXPECT_TRUE(carried_by_cylinder(0.045, r, 0.51 * lift, edge, lift));
   EXPECT_FALSE(carried_by_cylinder(edge + 0.5 * r, r, lift, edge, lift));
+  // A plug: more than max_carried_fraction of the spheres carried off (group C: 7740 of 12000).
+  EXPECT_FALSE(fill_jammed(60, 12000, 0.05));    // one glume of 200
+  EXPECT_FALSE(fill_jammed(600, 12000, 0.05));   // 5 %: still read
+  EXPECT_TRUE(fill_jammed(601, 12000, 0.05));
+  EXPECT_TRUE(fill_jammed(7740, 12000, 0.05));
+  EXPECT_FALSE(fill_jammed(0, 12000, 0.0));
 }
 
 TEST(AccumulationRig, LiftedCylinderLeavesAPileWithBothFlanksMeasured) {
@@ -145,8 +151,8 @@ TEST(AccumulationRig, LiftedCylinderLeavesAPileWithBothFlanksMeasured) {
   std::filesystem::create_directories(dir);
   const RigOutcome low = angle(0.05, "");
   const RigOutcome high = angle(0.4, dir);
-  std::printf("[measured] pile of 150 spheres: mu_r 0.05 -> %.2f deg, mu_r 0.4 -> %.2f deg (3-D %.2f)\n", low.values[0].second,
-              high.values[0].second, high.values[3].second);
+  std::printf("[measured] pile of 150 spheres: mu_r 0.05 -> %.2f deg, mu_r 0.4 -> %.2f deg (3-D %.2f)\n", low.values[0].second, high.values[0].second,
+              high.values[3].second);
   EXPECT_GT(high.values[0].second, low.values[0].second + 2.0);
   EXPECT_GT(high.values[0].second, 10.0);
   EXPECT_LT(high.values[0].second, 60.0);

@@ -44,7 +44,8 @@ TEST(StudyRunner, EachStepGetsTheCalibratedValuesOfTheStepsBeforeItAndTheChainRe
       << read_text(dir.string() + ".log");
   EXPECT_FALSE(fs::exists(dir / "incline-sliding"));
   fs::remove_all(dir);
-  ASSERT_EQ(run_flail(fmt::format("study {} --out {} --jobs 2", ci_study, dir.string()), dir.string() + ".log"), 0) << read_text(dir.string() + ".log");
+  ASSERT_EQ(run_flail(fmt::format("study {} --out {} --jobs 2", ci_study, dir.string()), dir.string() + ".log"), 0)
+      << read_text(dir.string() + ".log");
   // The bounce step calibrated the restitution; the incline campaign that ran holds it in its
   // glume-steel interaction, to every digit.
   const auto bounce = nlohmann::json::parse(read_text(dir / "bounce" / "report.json"));
@@ -54,11 +55,13 @@ TEST(StudyRunner, EachStepGetsTheCalibratedValuesOfTheStepsBeforeItAndTheChainRe
   const flail::calib::Campaign ran = flail::calib::read_campaign_file((dir / "incline-sliding" / "campaign.yaml").string());
   ASSERT_EQ(ran.rig.physics.interactions.size(), 1u);
   EXPECT_EQ(ran.rig.physics.interactions[0].values.restitution, e);
-  const flail::calib::Campaign file = flail::calib::read_campaign_file(std::string(FLAIL_SOURCE_DIR) + "/scenarios/calibration/ci/incline-static-friction-ci.yaml");
+  const flail::calib::Campaign file =
+      flail::calib::read_campaign_file(std::string(FLAIL_SOURCE_DIR) + "/scenarios/calibration/ci/incline-static-friction-ci.yaml");
   EXPECT_NE(file.rig.physics.interactions[0].values.restitution, e);  // the file's own value was replaced
   // The report: every step with the study's numbers beside flail's.
   const std::string report = read_text(dir / "report.md");
-  for (const char* s : {"## bounce", "## incline-sliding", "Table 2", "Values fed from the steps before: restitution glume–steel", "| x2_static_friction |"})
+  for (const char* s :
+       {"## bounce", "## incline-sliding", "Table 2", "Values fed from the steps before: restitution glume–steel", "| x2_static_friction |"})
     EXPECT_NE(report.find(s), std::string::npos) << s;
   const auto j = nlohmann::json::parse(read_text(dir / "report.json"));
   ASSERT_EQ(j["steps"].size(), 2u);
@@ -110,13 +113,14 @@ TEST(StudyRunner, BadStudyFilesAreRefusedWithFileLineAndKeyBeforeAnythingRuns) {
   struct Case {
     std::string from, to, expect;
   };
-  for (const Case& c : std::vector<Case>{{"factor: x1_restitution", "factor: x9_restitution", "has no factor 'x9_restitution'"},
-                                         {"parameter: restitution", "parameter: stiffness", "parameter"},
-                                         {"campaign: ../../calibration/ci/bounce-restitution-ci.yaml", "campaign: missing.yaml", "cannot read the campaign file"},
-                                         {"name: incline-sliding", "name: bounce", "listed twice"},
-                                         {"name: incline-sliding", "name: ..", "expected a folder name"},
-                                         {"name: incline-sliding", "name: a/b", "expected a folder name"},
-                                         {"pairs: [[glume, steel]]}", "pairs: [[glume, stel]]}", "does not vary the pair glume-stel"}}) {
+  for (const Case& c :
+       std::vector<Case>{{"factor: x1_restitution", "factor: x9_restitution", "has no factor 'x9_restitution'"},
+                         {"parameter: restitution", "parameter: stiffness", "parameter"},
+                         {"campaign: ../../calibration/ci/bounce-restitution-ci.yaml", "campaign: missing.yaml", "cannot read the campaign file"},
+                         {"name: incline-sliding", "name: bounce", "listed twice"},
+                         {"name: incline-sliding", "name: ..", "expected a folder name"},
+                         {"name: incline-sliding", "name: a/b", "expected a folder name"},
+                         {"pairs: [[glume, steel]]}", "pairs: [[glume, stel]]}", "does not vary the pair glume-stel"}}) {
     const std::string file = write(c.from, c.to);
     const fs::path out = dir / "out";
     const std::string log = (dir / "log").string();

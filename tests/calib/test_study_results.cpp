@@ -46,9 +46,7 @@ Stats stats(const std::vector<double>& v) {
   return s;
 }
 
-void expect_close(double a, double b, const std::string& what) {
-  EXPECT_NEAR(a, b, 1e-9 * std::max(1.0, std::abs(b))) << what;
-}
+void expect_close(double a, double b, const std::string& what) { EXPECT_NEAR(a, b, 1e-9 * std::max(1.0, std::abs(b))) << what; }
 
 }  // namespace
 
@@ -87,7 +85,9 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
         bool held = false;
         for (const auto& it : c.rig.physics.interactions) {
           if (it.material_a + "-" + it.material_b != pair && it.material_b + "-" + it.material_a != pair) continue;
-          const double v = key == "restitution" ? it.values.restitution : key == "static_friction" ? it.values.static_friction : it.values.rolling_friction;
+          const double v = key == "restitution" ? it.values.restitution
+              : key == "static_friction"        ? it.values.static_friction
+                                                : it.values.rolling_friction;
           held = held || v == value;
         }
         EXPECT_TRUE(held) << name << "/campaign.yaml does not hold " << key << " " << pair << " = " << value;
@@ -99,7 +99,7 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
     const std::size_t phase = csv.column_index("phase"), point = csv.column_index("point"), status = csv.column_index("status"),
                       response = csv.column_index(c.response);
     std::map<std::size_t, std::vector<double>> by_point;  // the measured responses (ok and finite)
-    std::map<std::size_t, std::size_t> rows_of_point;     // every run of the point, measured or not
+    std::map<std::size_t, std::size_t> rows_of_point;  // every run of the point, measured or not
     std::vector<double> verification;
     // The report's verification is at the design's condition (a sweep's other values are a
     // table of their own).

@@ -129,8 +129,8 @@ TEST(ThreshingCampaignFile, ReadsTheRigTheFactorAndTheSweep) {
 }
 
 TEST(ThreshingCampaignFile, LogSpacedLevels) {
-  const Campaign c = read_here(campaign_text({{"levels: [0, 1.0e6, 2.0e6, 3.0e6]", "from: 1.0e4, to: 1.0e6, points: 5, spacing: log"},
-                                              {"fit_scale: linear", "fit_scale: log"}}));
+  const Campaign c = read_here(campaign_text(
+      {{"levels: [0, 1.0e6, 2.0e6, 3.0e6]", "from: 1.0e4, to: 1.0e6, points: 5, spacing: log"}, {"fit_scale: linear", "fit_scale: log"}}));
   ASSERT_EQ(c.design.points.size(), 5u);
   const double expected[] = {1e4, 1e4 * std::sqrt(10.0), 1e5, 1e5 * std::sqrt(10.0), 1e6};
   for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(c.design.points[i].actual[0] / expected[i], 1.0, 1e-11) << i;
@@ -275,7 +275,8 @@ target: {value: 3}
     text.replace(text.find(from), from.size(), to);
     return text;
   };
-  std::string sweep = replaced(bounce, "parameter: bond_critical_stress_pa, bond_types: [half_glume_half_glume]", "parameter: restitution, pairs: [[glume, steel]]");
+  std::string sweep =
+      replaced(bounce, "parameter: bond_critical_stress_pa, bond_types: [half_glume_half_glume]", "parameter: restitution, pairs: [[glume, steel]]");
   sweep = replaced(sweep, "levels: [1, 2, 3]", "levels: [0.4, 0.5, 0.6]") + "verification: {repeats: 1, drum_speed_rpm: [500]}\n";
   m = error_of(sweep);
   EXPECT_NE(m.find("verification.drum_speed_rpm"), std::string::npos) << m;
@@ -380,8 +381,9 @@ TEST(ThreshingAnalysis, LogisticFitInvertsARateLogisticInLogStrengthAndReportsIt
   EXPECT_NEAR(std::log10(j["calibrated"][0].get<double>()), expected, 1e-7);
 
   // A step between two levels determines no curve: nothing calibrated, the note says where.
-  const CampaignAnalysis step = analyse(c, {record(0, 3.0e4, 0.0), record(1, 4.5e4, 0.0), record(2, 6.5e4, 100.0), record(3, 1.0e5, 100.0),
-                                            record(4, 1.5e5, 100.0), record(5, 2.2e5, 100.0)});
+  const CampaignAnalysis step = analyse(c,
+                                        {record(0, 3.0e4, 0.0), record(1, 4.5e4, 0.0), record(2, 6.5e4, 100.0), record(3, 1.0e5, 100.0),
+                                         record(4, 1.5e5, 100.0), record(5, 2.2e5, 100.0)});
   EXPECT_TRUE(step.calibrated.empty());
   EXPECT_FALSE(step.logistic);
   EXPECT_NE(step.note.find("steps between seam_strength_pa = 45000 and 65000"), std::string::npos) << step.note;
@@ -460,7 +462,8 @@ TEST(CiThreshingCampaign, CalibratesWhereTheFitCrossesTheTargetAndSweepsTheDrumS
     const auto summary = nlohmann::json::parse(read_text(run / "summary.json"));
     EXPECT_EQ(summary["threshing"]["device"]["speed_rpm"].get<double>(), r.condition) << r.folder;
     EXPECT_NEAR(100.0 * summary["threshing"]["non_threshing_rate"].get<double>(), r.value("non_threshing_rate_pct"), 1e-9);
-    for (const char* f : {"threshing.csv", "report.md", "scenario.resolved.yaml", "trace.csv", "result.json"}) EXPECT_TRUE(fs::exists(run / f)) << run / f;
+    for (const char* f : {"threshing.csv", "report.md", "scenario.resolved.yaml", "trace.csv", "result.json"})
+      EXPECT_TRUE(fs::exists(run / f)) << run / f;
     EXPECT_FALSE(fs::exists(run / "checkpoint.bin"));
     EXPECT_FALSE(fs::exists(run / "vtk"));
   }

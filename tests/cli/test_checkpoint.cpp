@@ -14,9 +14,9 @@
 #include "flail/io/checkpoint_file.hpp"
 
 namespace fs = std::filesystem;
-using cli_test::run_flail;
 using cli_test::read;
 using cli_test::Result;
+using cli_test::run_flail;
 using cli_test::temp_dir;
 using cli_test::write;
 
@@ -26,7 +26,8 @@ namespace {
 std::string beads(int seed, int checkpoint_every) {
   return "name: beads20\nseed: " + std::to_string(seed) + R"(
 time: {duration_s: 0.001, rayleigh_fraction: 0.2}
-)" + cli_test::glass_and_steel + R"(walls:
+)" + cli_test::glass_and_steel +
+      R"(walls:
   - {name: bin, type: box, material: steel, min_m: [0, 0, 0], max_m: [0.01, 0.01, 0.02]}
 particles:
   - {name: beads, material: glass, fill: random, count: 20, velocity_m_s: [0, 0, -0.5],
@@ -35,7 +36,8 @@ output:
   interval_s: 2.0e-5
   probes: [0, 7]
   vtk: false
-  checkpoint_every: )" + std::to_string(checkpoint_every) + "\n";
+  checkpoint_every: )" +
+      std::to_string(checkpoint_every) + "\n";
 }
 
 // Every file under the folder, by relative path, with its size and a hash of its bytes.
@@ -116,10 +118,10 @@ TEST(Checkpoint, EveryClassOfDamageIsRefusedAndTheFolderIsUntouched) {
   ASSERT_GT(original.size(), flail::io::checkpoint_header_bytes + first_field_at + 8);
   ASSERT_FALSE(fs::exists(good / "checkpoint.previous.bin"));  // one checkpoint only: no fallback
   const std::string payload = original.substr(flail::io::checkpoint_header_bytes);
-  ASSERT_EQ(get_u64(payload, 0), 5u);                  // output series
-  ASSERT_EQ(get_u64(payload, frame_count_at), 0u);     // no VTK frames
+  ASSERT_EQ(get_u64(payload, 0), 5u);  // output series
+  ASSERT_EQ(get_u64(payload, frame_count_at), 0u);  // no VTK frames
   ASSERT_EQ(get_u64(payload, particle_count_at), 20u);
-  ASSERT_EQ(get_u64(payload, first_field_at), 20u);    // the first particle field's count
+  ASSERT_EQ(get_u64(payload, first_field_at), 20u);  // the first particle field's count
   const std::size_t index_at = index_by_id_at(payload);
   ASSERT_NE(index_at, std::string::npos);
   const fs::path foreign = stopped_run(dir, "other", 4, 0);
@@ -154,8 +156,7 @@ TEST(Checkpoint, EveryClassOfDamageIsRefusedAndTheFolderIsUntouched) {
        "array count 2305843009213693952 exceeds the bytes that remain"},
       {"resealed particle index", [&] { return resealed(original, [&](std::string& p) { std::memset(p.data() + index_at, 0x7f, 4); }); },
        "checkpoint is damaged (particle index)"},
-      {"resealed short state", [&] { return resealed(original, [](std::string& p) { p.resize(p.size() - 9); }); },
-       "checkpoint is"},
+      {"resealed short state", [&] { return resealed(original, [](std::string& p) { p.resize(p.size() - 9); }); }, "checkpoint is"},
       {"truncated header", [&] { return original.substr(0, 50); }, "is truncated: 50 bytes, shorter than the 80-byte header"},
       {"truncated state", [&] { return original.substr(0, original.size() / 2); }, "is truncated: the header announces"},
       {"empty file", [&] { return std::string(); }, "is not a flail checkpoint (0 bytes"},
@@ -201,8 +202,7 @@ TEST(Checkpoint, DamagedLatestFallsBackToThePreviousBitwise) {
   const Result r = run_flail("run -q -t 1 --resume " + split.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("cannot use " + (split / "checkpoint.bin").string() + ": its state is damaged"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("resuming from the previous checkpoint " + (split / "checkpoint.previous.bin").string()), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("resuming from the previous checkpoint " + (split / "checkpoint.previous.bin").string()), std::string::npos) << r.output;
   for (const char* f : {"timeseries.csv", "probes.csv"}) EXPECT_EQ(read(split / f), read(dir / "full" / f)) << f;
 
   const Result m = run_flail("run -q -t 1 --resume " + missing.string());

@@ -17,9 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using cli_test::run_flail;
 using cli_test::read;
 using cli_test::Result;
+using cli_test::run_flail;
 using cli_test::temp_dir;
 using cli_test::write;
 
@@ -38,7 +38,8 @@ std::string fmt_frame(long k) {
 const std::string small_scenario = R"(name: small
 seed: 3
 time: {duration_s: 0.02, rayleigh_fraction: 0.2}
-)" + cli_test::glass_and_steel + R"(walls:
+)" + cli_test::glass_and_steel +
+    R"(walls:
   - {name: bin, type: box, material: steel, min_m: [0, 0, 0], max_m: [0.02, 0.02, 0.05]}
 particles:
   - name: beads
@@ -76,7 +77,8 @@ TEST(Cli, RunWritesACompleteRunFolder) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("Rayleigh time step"), std::string::npos);
   const fs::path out = dir / "out";
-  for (const char* f : {"scenario.resolved.yaml", "summary.json", "timeseries.csv", "probes.csv", "particles.pvd", "vtk/particles_000000.vtp", "vtk/particles_000004.vtp"}) {
+  for (const char* f : {"scenario.resolved.yaml", "summary.json", "timeseries.csv", "probes.csv", "particles.pvd", "vtk/particles_000000.vtp",
+                        "vtk/particles_000004.vtp"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   const auto summary = nlohmann::json::parse(read(out / "summary.json"));
@@ -218,7 +220,8 @@ TEST(Restart, SurvivesSigkillDuringTheRun) {
   const std::string run = "run " + (dir / "s.yaml").string() + " -q --threads 1 --out ";
   ASSERT_EQ(run_flail(run + (dir / "full").string()).code, 0);
   // Start the same run in the background, kill it hard once it has written a checkpoint.
-  const std::string cmd = std::string(FLAIL_BINARY) + " " + run + (dir / "killed").string() + " > /dev/null 2>&1 & echo $! > " + (dir / "pid").string();
+  const std::string cmd =
+      std::string(FLAIL_BINARY) + " " + run + (dir / "killed").string() + " > /dev/null 2>&1 & echo $! > " + (dir / "pid").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   bool checkpointed = false;
   for (int i = 0; i < 6000 && !checkpointed; ++i) {
@@ -291,7 +294,8 @@ TEST(Restart, BondedRunWritesBondOutputsAndResumesBitwise) {
   const std::string pvd = read(dir / "full" / "particles.pvd");
   EXPECT_NE(pvd.find("file=\"vtk/bonds_000000.vtp\""), std::string::npos) << pvd;
   const std::string vtp = read(dir / "full" / "vtk" / "bonds_000000.vtp");
-  for (const char* name : {"NumberOfLines=", "Name=\"type\"", "Name=\"axial_force_n\"", "Name=\"normal_stress_ratio\"", "Name=\"shear_stress_ratio\""}) {
+  for (const char* name :
+       {"NumberOfLines=", "Name=\"type\"", "Name=\"axial_force_n\"", "Name=\"normal_stress_ratio\"", "Name=\"shear_stress_ratio\""}) {
     EXPECT_NE(vtp.find(name), std::string::npos) << name;
   }
   const auto summary = nlohmann::json::parse(read(dir / "full" / "summary.json"));

@@ -69,8 +69,7 @@ TEST(BayesOpt, FindsNoisyQuadraticOptimumWithinBudgetAndComparesWithCcd) {
   const double ccd_error = max_abs_error(ccd_x, f.optimum);
   RecordProperty("bo_evaluations", static_cast<int>(r.evaluations));
   RecordProperty("ccd_evaluations", static_cast<int>(ccd.runs()));
-  std::printf("BO: %zu evaluations, max |x - x*| = %.4f; CCD: %zu runs, max |x - x*| = %.4f\n", r.evaluations,
-              bo_error, ccd.runs(), ccd_error);
+  std::printf("BO: %zu evaluations, max |x - x*| = %.4f; CCD: %zu runs, max |x - x*| = %.4f\n", r.evaluations, bo_error, ccd.runs(), ccd_error);
   // On a truly quadratic response the CCD's model is exact, so it is accurate too; the
   // point of the comparison is the number of runs each needs for the stated tolerance.
   EXPECT_LT(ccd_error, 0.05);

@@ -59,9 +59,8 @@ bool is_png(const std::filesystem::path& p) {
 
 TEST(Cli, FitJsonMatchesReference) {
   const auto& ref = flail::doe::test::reference()["polynomial"]["table2"];
-  const auto o = run({"doe", "fit", "--csv", paper("table2-bounce-restitution.csv"), "--x",
-                      "x1_restitution_glume_steel", "--y", "y1_bounce_height_mm", "--degree", "2",
-                      "--target", "23.04", "--verify", "23.91", "--json"});
+  const auto o = run({"doe", "fit", "--csv", paper("table2-bounce-restitution.csv"), "--x", "x1_restitution_glume_steel", "--y",
+                      "y1_bounce_height_mm", "--degree", "2", "--target", "23.04", "--verify", "23.91", "--json"});
   ASSERT_EQ(o.code, 0) << o.err;
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_TRUE(flail::doe::test::close(j["coefficients"]["x^2"], ref["fits"]["2"]["coefficients"][2]));
@@ -69,14 +68,12 @@ TEST(Cli, FitJsonMatchesReference) {
   EXPECT_TRUE(flail::doe::test::close(j["adj_r2"], ref["fits"]["2"]["adj_r2"]));
   ASSERT_EQ(j["inverse_solutions"].size(), 1U);
   EXPECT_TRUE(flail::doe::test::close(j["inverse_solutions"][0], ref["fits"]["2"]["inverse"][0]));
-  EXPECT_TRUE(flail::doe::test::close(100.0 * j["verification"]["relative_error"].get<double>(),
-                                      ref["relative_error_pct"]));
+  EXPECT_TRUE(flail::doe::test::close(100.0 * j["verification"]["relative_error"].get<double>(), ref["relative_error_pct"]));
 }
 
 TEST(Cli, FitTableIsReadable) {
-  const auto o = run({"doe", "fit", "--csv", paper("table3-slope-static-friction.csv"), "--x",
-                      "x2_static_friction_glume_steel", "--y", "y2_critical_angle_deg", "--degree", "2",
-                      "--target", "32.48"});
+  const auto o = run({"doe", "fit", "--csv", paper("table3-slope-static-friction.csv"), "--x", "x2_static_friction_glume_steel", "--y",
+                      "y2_critical_angle_deg", "--degree", "2", "--target", "32.48"});
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("R^2 = 0.990259"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("x2_static_friction_glume_steel = 0.614113"), std::string::npos) << o.out;
@@ -84,14 +81,12 @@ TEST(Cli, FitTableIsReadable) {
 
 TEST(Cli, AnalyzeJsonMatchesReference) {
   const auto& ref = flail::doe::test::reference()["table7"];
-  const auto coded = run({"doe", "analyze", "--csv", paper("table7-ccd-results.csv"), "--factors", "A,B,C",
-                          "--response", "Y_relative_error_pct", "--json"});
+  const auto coded =
+      run({"doe", "analyze", "--csv", paper("table7-ccd-results.csv"), "--factors", "A,B,C", "--response", "Y_relative_error_pct", "--json"});
   ASSERT_EQ(coded.code, 0) << coded.err;
   const auto j = nlohmann::json::parse(coded.out);
-  for (const auto& [name, value] : ref["coefficients"].items())
-    EXPECT_TRUE(flail::doe::test::close(j["coefficients"][name], value)) << name;
-  for (const char* key : {"r2", "adj_r2", "pred_r2", "adeq_precision"})
-    EXPECT_TRUE(flail::doe::test::close(j[key], ref[key])) << key;
+  for (const auto& [name, value] : ref["coefficients"].items()) EXPECT_TRUE(flail::doe::test::close(j["coefficients"][name], value)) << name;
+  for (const char* key : {"r2", "adj_r2", "pred_r2", "adeq_precision"}) EXPECT_TRUE(flail::doe::test::close(j[key], ref[key])) << key;
   EXPECT_TRUE(flail::doe::test::close(j["lack_of_fit"]["p"], ref["lack_of_fit"]["p"]));
   bool saw_b = false;
   for (const auto& row : j["anova"])
@@ -108,13 +103,12 @@ TEST(Cli, AnalyzeActualUnitsGiveTheCodedModel) {
   // Table 7 rewritten in actual units (via table 6's +-1 levels) must give the same model.
   std::string csv = "X1,X2,X3,Y\n";
   const auto t = flail::doe::read_csv(paper("table7-ccd-results.csv"));
-  const auto a = t.numeric_column("A"), b = t.numeric_column("B"), c = t.numeric_column("C"),
-             y = t.numeric_column("Y_relative_error_pct");
+  const auto a = t.numeric_column("A"), b = t.numeric_column("B"), c = t.numeric_column("C"), y = t.numeric_column("Y_relative_error_pct");
   for (std::size_t i = 0; i < a.size(); ++i)
     csv += fmt::format("{:.17g},{:.17g},{:.17g},{}\n", 0.25 + 0.03 * a[i], 0.95 + 0.06 * b[i], 0.06 + 0.003 * c[i], y[i]);
   const auto path = temp_file("actual.csv", csv);
-  const auto o = run({"doe", "analyze", "--csv", path.string(), "--factors", "X1,X2,X3", "--response", "Y", "--json",
-                      "--range", "X1:0.22:0.28", "--range", "X2:0.89:1.01", "--range", "X3:0.057:0.063"});
+  const auto o = run({"doe", "analyze", "--csv", path.string(), "--factors", "X1,X2,X3", "--response", "Y", "--json", "--range", "X1:0.22:0.28",
+                      "--range", "X2:0.89:1.01", "--range", "X3:0.057:0.063"});
   ASSERT_EQ(o.code, 0) << o.err;
   const auto j = nlohmann::json::parse(o.out);
   const auto& ref = flail::doe::test::reference()["table7"];
@@ -132,8 +126,8 @@ TEST(Cli, BadInputExitsWithCode2AndNamesFileRowColumn) {
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("no column named 'nope'"), std::string::npos) << o.err;
 
-  o = run({"doe", "fit", "--csv", paper("table2-bounce-restitution.csv"), "--x", "x1_restitution_glume_steel", "--y",
-           "y1_bounce_height_mm", "--degree", "4"});
+  o = run({"doe", "fit", "--csv", paper("table2-bounce-restitution.csv"), "--x", "x1_restitution_glume_steel", "--y", "y1_bounce_height_mm",
+           "--degree", "4"});
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("too few points"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("table2-bounce-restitution.csv"), std::string::npos) << o.err;
@@ -149,14 +143,14 @@ TEST(Cli, BadInputExitsWithCode2AndNamesFileRowColumn) {
 }
 
 TEST(Cli, DesignCcdJsonWithSeededOrder) {
-  const auto o = run({"doe", "design", "ccd", "--k", "3", "--centre", "9", "--alpha", "1.682", "--seed", "7",
-                      "--factor", "X1:0.22:0.28", "--factor", "X2:0.89:1.01", "--factor", "X3:0.057:0.063", "--json"});
+  const auto o = run({"doe", "design", "ccd", "--k", "3", "--centre", "9", "--alpha", "1.682", "--seed", "7", "--factor", "X1:0.22:0.28", "--factor",
+                      "X2:0.89:1.01", "--factor", "X3:0.057:0.063", "--json"});
   ASSERT_EQ(o.code, 0) << o.err;
   const auto j = nlohmann::json::parse(o.out);
   ASSERT_EQ(j["runs"].size(), 23U);
-  const auto again = nlohmann::json::parse(run({"doe", "design", "ccd", "--k", "3", "--centre", "9", "--alpha", "1.682",
-                                                "--seed", "7", "--factor", "X1:0.22:0.28", "--factor", "X2:0.89:1.01",
-                                                "--factor", "X3:0.057:0.063", "--json"}).out);
+  const auto again = nlohmann::json::parse(run({"doe", "design", "ccd", "--k", "3", "--centre", "9", "--alpha", "1.682", "--seed", "7", "--factor",
+                                                "X1:0.22:0.28", "--factor", "X2:0.89:1.01", "--factor", "X3:0.057:0.063", "--json"})
+                                               .out);
   EXPECT_EQ(j, again);
   std::set<int> std_orders;
   for (const auto& r : j["runs"]) {
@@ -194,12 +188,12 @@ TEST(Cli, PlotsArePngWhenGnuplotIsAvailable) {
   if (!flail::doe::gnuplot_available()) GTEST_SKIP() << "gnuplot with a PNG terminal not installed";
   const auto dir = std::filesystem::temp_directory_path() / "flail_doe_cli_plots";
   std::filesystem::remove_all(dir);
-  auto o = run({"doe", "fit", "--csv", paper("table4-slope-rolling-friction.csv"), "--x", "x3_rolling_friction_glume_steel",
-                "--y", "y3_critical_angle_deg", "--degree", "2", "--target", "2.78", "--plot", (dir / "fit.png").string()});
+  auto o = run({"doe", "fit", "--csv", paper("table4-slope-rolling-friction.csv"), "--x", "x3_rolling_friction_glume_steel", "--y",
+                "y3_critical_angle_deg", "--degree", "2", "--target", "2.78", "--plot", (dir / "fit.png").string()});
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(is_png(dir / "fit.png"));
-  o = run({"doe", "analyze", "--csv", paper("table7-ccd-results.csv"), "--factors", "A,B,C", "--response",
-           "Y_relative_error_pct", "--plot-dir", dir.string()});
+  o = run({"doe", "analyze", "--csv", paper("table7-ccd-results.csv"), "--factors", "A,B,C", "--response", "Y_relative_error_pct", "--plot-dir",
+           dir.string()});
   ASSERT_EQ(o.code, 0) << o.err;
   for (const char* f : {"contour_AB.png", "contour_AC.png", "contour_BC.png"}) EXPECT_TRUE(is_png(dir / f)) << f;
 }
@@ -212,8 +206,8 @@ TEST(Plot, ARelativeOutputPathLandsWhereTheCallerMeantIt) {
   std::filesystem::create_directories(dir);
   const auto previous = std::filesystem::current_path();
   std::filesystem::current_path(dir);
-  const auto outcome = flail::doe::plot_with_gnuplot("plot 'data.dat' using 1:2 with lines notitle\n", "0 0\n1 1\n",
-                                                     std::filesystem::path("figures") / "line.png");
+  const auto outcome =
+      flail::doe::plot_with_gnuplot("plot 'data.dat' using 1:2 with lines notitle\n", "0 0\n1 1\n", std::filesystem::path("figures") / "line.png");
   std::filesystem::current_path(previous);
   EXPECT_TRUE(outcome.written) << outcome.message;
   EXPECT_TRUE(is_png(dir / "figures" / "line.png"));

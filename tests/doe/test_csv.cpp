@@ -49,8 +49,7 @@ TEST(Csv, NonNumericCellNamesFileRowColumn) {
 
 TEST(Csv, EmptyCellAndTrailingGarbageRejected) {
   const auto t = parse_csv("x,y\n1,\n2,3.0kg\n", "d.csv");
-  EXPECT_NE(message_of([&] { (void)t.numeric_column("y"); }).find("d.csv:2:2 (column 'y'): empty cell"),
-            std::string::npos);
+  EXPECT_NE(message_of([&] { (void)t.numeric_column("y"); }).find("d.csv:2:2 (column 'y'): empty cell"), std::string::npos);
   double v = 0;
   EXPECT_FALSE(parse_number("3.0kg", v));
   EXPECT_FALSE(parse_number("nan", v));
@@ -66,12 +65,9 @@ TEST(Csv, MissingColumnListsAvailableOnes) {
 }
 
 TEST(Csv, RaggedRowAndUnclosedQuoteAndMissingFile) {
-  EXPECT_NE(message_of([] { (void)parse_csv("x,y\n1,2\n3\n", "r.csv"); }).find("r.csv:3:2"),
-            std::string::npos);
-  EXPECT_NE(message_of([] { (void)parse_csv("x,y\n\"1,2\n", "q.csv"); }).find("q.csv:2:1"),
-            std::string::npos);
-  EXPECT_NE(message_of([] { (void)read_csv("/nonexistent/f.csv"); }).find("/nonexistent/f.csv: cannot open"),
-            std::string::npos);
+  EXPECT_NE(message_of([] { (void)parse_csv("x,y\n1,2\n3\n", "r.csv"); }).find("r.csv:3:2"), std::string::npos);
+  EXPECT_NE(message_of([] { (void)parse_csv("x,y\n\"1,2\n", "q.csv"); }).find("q.csv:2:1"), std::string::npos);
+  EXPECT_NE(message_of([] { (void)read_csv("/nonexistent/f.csv"); }).find("/nonexistent/f.csv: cannot open"), std::string::npos);
   EXPECT_NE(message_of([] { (void)parse_csv("", "e.csv"); }).find("e.csv: no header"), std::string::npos);
 }
 

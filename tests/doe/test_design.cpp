@@ -46,9 +46,8 @@ TEST(Design, RotatableCcdStructureAndMoments) {
   }
   EXPECT_NEAR(m4, 3.0 * m22, 1e-12);
   EXPECT_EQ(std::count(d.type.begin(), d.type.end(), PointType::Axial), 6);
-  EXPECT_NEAR(*std::max_element(d.coded[8].begin(), d.coded[8].end(), [](double a, double b) {
-    return std::abs(a) < std::abs(b);
-  }) * -1.0, alpha, 1e-15);
+  EXPECT_NEAR(*std::max_element(d.coded[8].begin(), d.coded[8].end(), [](double a, double b) { return std::abs(a) < std::abs(b); }) * -1.0, alpha,
+              1e-15);
   // Standard order: A alternates fastest.
   EXPECT_EQ(d.coded[0], (std::vector<double>{-1, -1, -1}));
   EXPECT_EQ(d.coded[1], (std::vector<double>{1, -1, -1}));

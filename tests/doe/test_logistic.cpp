@@ -75,8 +75,8 @@ TEST(Logistic, InverseOnlyInsideTheSweptRangeAndBetweenTheAsymptotes) {
   const std::vector<double> x = {1, 2, 3, 4};
   const auto y = curve(x, 0.0, 100.0, 2.5, 0.3);
   const LogisticFit f = fit_logistic(x, y, 0.0, 100.0);
-  EXPECT_TRUE(inverse(f, 0.01).empty());   // x = 2.5 + 0.3 ln(1e-4) = -0.26: outside [1, 4]
-  EXPECT_TRUE(inverse(f, 0.0).empty());    // an asymptote: never reached
+  EXPECT_TRUE(inverse(f, 0.01).empty());  // x = 2.5 + 0.3 ln(1e-4) = -0.26: outside [1, 4]
+  EXPECT_TRUE(inverse(f, 0.0).empty());  // an asymptote: never reached
   EXPECT_TRUE(inverse(f, 100.0).empty());
   EXPECT_TRUE(inverse(f, 120.0).empty());
   EXPECT_EQ(inverse(f, 50.0).size(), 1u);

@@ -21,8 +21,7 @@ void expect_optimum(const Optimum& o, const nlohmann::json& ref) {
   // Optimum value: relative 1e-6. Location: 1e-4 coded units (the optimum of a smooth
   // function is flat, so its location is determined only to ~sqrt(tolerance)).
   EXPECT_TRUE(test::close(o.predicted, ref["value"], 1e-6));
-  for (std::size_t j = 0; j < o.coded.size(); ++j)
-    EXPECT_NEAR(o.coded[j], ref["coded"][j].get<double>(), 1e-4) << "factor " << j;
+  for (std::size_t j = 0; j < o.coded.size(); ++j) EXPECT_NEAR(o.coded[j], ref["coded"][j].get<double>(), 1e-4) << "factor " << j;
 }
 
 TEST(Optimise, Table7MinimumAndMaximumInCube) {

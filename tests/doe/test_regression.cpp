@@ -26,25 +26,20 @@ TEST_P(PaperSweep, FitsAndInverseMatchStatsmodels) {
     // because the cubic's coefficients are large and cancel.
     double scale = 0.0;
     for (const auto& c : r["coefficients"]) scale = std::max(scale, std::abs(c.get<double>()));
-    for (int j = 0; j <= degree; ++j)
-      EXPECT_TRUE(test::close(fit.coefficients[j], r["coefficients"][j], 1e-6, 1e-9 * scale)) << "c" << j;
+    for (int j = 0; j <= degree; ++j) EXPECT_TRUE(test::close(fit.coefficients[j], r["coefficients"][j], 1e-6, 1e-9 * scale)) << "c" << j;
     EXPECT_TRUE(test::close(fit.r2, r["r2"], 1e-9));
     EXPECT_TRUE(test::close(fit.adj_r2, r["adj_r2"], 1e-9));
     EXPECT_TRUE(test::close(fit.residual_ss, r["residual_ss"], 1e-6, 1e-12));
     const auto roots = inverse(fit, ref["target"].get<double>());
     ASSERT_EQ(roots.size(), r["inverse"].size());
-    for (std::size_t i = 0; i < roots.size(); ++i)
-      EXPECT_TRUE(test::close(roots[i], r["inverse"][i], 1e-9));
+    for (std::size_t i = 0; i < roots.size(); ++i) EXPECT_TRUE(test::close(roots[i], r["inverse"][i], 1e-9));
   }
-  EXPECT_TRUE(test::close(100.0 * relative_error(ref["verification"], ref["target"]),
-                          ref["relative_error_pct"], 1e-12));
+  EXPECT_TRUE(test::close(100.0 * relative_error(ref["verification"], ref["target"]), ref["relative_error_pct"], 1e-12));
   // Inverse of the equation as printed in the study.
   const auto printed = ref["printed"]["coefficients"].get<std::vector<double>>();
-  const auto roots = solve_polynomial(printed, ref["target"], fit_polynomial(x, y, 2).x_min,
-                                      fit_polynomial(x, y, 2).x_max);
+  const auto roots = solve_polynomial(printed, ref["target"], fit_polynomial(x, y, 2).x_min, fit_polynomial(x, y, 2).x_max);
   ASSERT_EQ(roots.size(), ref["printed"]["inverse_of_printed_equation"].size());
-  for (std::size_t i = 0; i < roots.size(); ++i)
-    EXPECT_TRUE(test::close(roots[i], ref["printed"]["inverse_of_printed_equation"][i], 1e-9));
+  for (std::size_t i = 0; i < roots.size(); ++i) EXPECT_TRUE(test::close(roots[i], ref["printed"]["inverse_of_printed_equation"][i], 1e-9));
 }
 
 INSTANTIATE_TEST_SUITE_P(Tables2to4, PaperSweep, ::testing::Values("table2", "table3", "table4"));

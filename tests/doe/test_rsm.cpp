@@ -98,8 +98,7 @@ TEST(Rsm, ExactQuadraticRecoveredWithoutLackOfFit) {
   for (const double a : {-1.0, 0.0, 1.0})
     for (const double b : {-1.0, 0.0, 1.0}) {
       runs.push_back({a, b});
-      y.push_back(3.0 + 0.5 * a - 2.0 * b + 0.25 * a * b + 1.5 * a * a - 0.75 * b * b +
-                  (a == 0.0 && b == 0.0 ? -1e-3 : 0.0));
+      y.push_back(3.0 + 0.5 * a - 2.0 * b + 0.25 * a * b + 1.5 * a * a - 0.75 * b * b + (a == 0.0 && b == 0.0 ? -1e-3 : 0.0));
     }
   runs.push_back({0.0, 0.0});
   y.push_back(3.0 + 1e-3);  // centre replicates 3 -+ 1e-3: pure error only, mean exact

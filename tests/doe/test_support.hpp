@@ -26,12 +26,10 @@ inline const nlohmann::json& reference() {
 /// Agreement with the reference: relative 1e-6 (far tighter than the 4 significant digits
 /// asked for, 1e-4), with an absolute floor of 1e-9 for values at or near zero, where a
 /// relative test is meaningless (e.g. coefficients that vanish by symmetry).
-inline ::testing::AssertionResult close(double actual, double expected, double rel = 1e-6,
-                                        double abs_floor = 1e-9) {
+inline ::testing::AssertionResult close(double actual, double expected, double rel = 1e-6, double abs_floor = 1e-9) {
   const double tol = std::max(abs_floor, rel * std::abs(expected));
   if (std::abs(actual - expected) <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "actual " << actual << " vs reference " << expected
-                                       << " (|diff| " << std::abs(actual - expected)
+  return ::testing::AssertionFailure() << "actual " << actual << " vs reference " << expected << " (|diff| " << std::abs(actual - expected)
                                        << " > tol " << tol << ")";
 }
 

@@ -91,7 +91,7 @@ TEST(Mesh, OpenPlateIsReportedNotRefused) {
   EXPECT_EQ(r.boundary_edge_count, 4u);
   EXPECT_FALSE(r.enclosed_volume.has_value());
   EXPECT_NEAR(r.surface_area, 2.0, 1e-15);
-  EXPECT_EQ(count_shapes(plate, EdgeShape::flat), 2);      // the diagonal, seen from both sides
+  EXPECT_EQ(count_shapes(plate, EdgeShape::flat), 2);  // the diagonal, seen from both sides
   EXPECT_EQ(count_shapes(plate, EdgeShape::boundary), 4);
 }
 

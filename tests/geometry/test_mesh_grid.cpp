@@ -37,17 +37,18 @@ Vec3 query_point(const TriangleMesh& m, Rng& rng, double r) {
   if (rng.uniform() < 0.8) {
     const auto t = static_cast<std::size_t>(rng.uniform() * static_cast<double>(m.triangle_count()));
     double u = rng.uniform(), v = rng.uniform();
-    if (u + v > 1.0) { u = 1.0 - u; v = 1.0 - v; }
+    if (u + v > 1.0) {
+      u = 1.0 - u;
+      v = 1.0 - v;
+    }
     const Vec3 p = m.corner(t, 0) + u * (m.corner(t, 1) - m.corner(t, 0)) + v * (m.corner(t, 2) - m.corner(t, 0));
     return p + rng.uniform(0.0, 1.5 * r) * rng.unit_vector();
   }
   const BoundingBox b = bounding_box(m);
-  return Vec3(rng.uniform(b.lower.x(), b.upper.x()), rng.uniform(b.lower.y(), b.upper.y()),
-              rng.uniform(b.lower.z(), b.upper.z()));
+  return Vec3(rng.uniform(b.lower.x(), b.upper.x()), rng.uniform(b.lower.y(), b.upper.y()), rng.uniform(b.lower.z(), b.upper.z()));
 }
 
-void expect_superset(const TriangleMesh& m, const TriangleGrid& grid, std::uint64_t seed, int queries,
-                     double* mean_candidates) {
+void expect_superset(const TriangleMesh& m, const TriangleGrid& grid, std::uint64_t seed, int queries, double* mean_candidates) {
   Rng rng(seed);
   std::vector<std::uint32_t> candidates;
   std::size_t total = 0, near_surface = 0, hits = 0;
@@ -83,8 +84,8 @@ TEST(TriangleGrid, CandidatesContainEveryTriangleWithinReachOnALargeDrum) {
   expect_superset(drum, grid, 11, 1500, &mean);
   EXPECT_LT(mean, 20.0) << "candidates per sphere touching the drum";
   RecordProperty("mean_candidates", std::to_string(mean));
-  std::printf("triangles %zu, cells %zu, entries %zu, mean candidates %.2f\n", drum.triangle_count(),
-              grid.occupied_cell_count(), grid.entry_count(), mean);
+  std::printf("triangles %zu, cells %zu, entries %zu, mean candidates %.2f\n", drum.triangle_count(), grid.occupied_cell_count(), grid.entry_count(),
+              mean);
 }
 
 TEST(TriangleGrid, RebuildFollowsAMovedMesh) {
@@ -118,6 +119,6 @@ TEST(TriangleGrid, LargeSlantedPlateCostsItsAreaNotItsBoundingBox) {
   EXPECT_LT(grid.entry_count(), 60000u);
   EXPECT_GT(grid.entry_count(), 10000u);
   EXPECT_EQ(grid.candidates(Vec3(0.1, 0.1 / std::sqrt(2.0), -0.1 / std::sqrt(2.0)), 0.003).size(), 2u);  // diagonal
-  EXPECT_TRUE(grid.candidates(Vec3(0.1, 0.3, 0.3), 0.003).empty());    // 0.42 m off the plate
-  EXPECT_TRUE(grid.candidates(Vec3(5, 5, 5), 0.003).empty());          // outside the grid
+  EXPECT_TRUE(grid.candidates(Vec3(0.1, 0.3, 0.3), 0.003).empty());  // 0.42 m off the plate
+  EXPECT_TRUE(grid.candidates(Vec3(5, 5, 5), 0.003).empty());  // outside the grid
 }

@@ -11,9 +11,7 @@ using namespace flail::geometry;
 
 namespace {
 
-Vec3 centroid(const TriangleMesh& m, std::size_t t) {
-  return (m.corner(t, 0) + m.corner(t, 1) + m.corner(t, 2)) / 3.0;
-}
+Vec3 centroid(const TriangleMesh& m, std::size_t t) { return (m.corner(t, 0) + m.corner(t, 1) + m.corner(t, 2)) / 3.0; }
 
 // Component of p perpendicular to the axis through origin.
 Vec3 radial_part(const Vec3& p, const Vec3& origin, const Vec3& axis) {
@@ -25,8 +23,8 @@ Vec3 radial_part(const Vec3& p, const Vec3& origin, const Vec3& axis) {
 
 TEST(Primitives, PlateCornersNormalAndArea) {
   const Vec3 n = Vec3(0, 1, 1).normalized();
-  const TriangleMesh plate = make_plate({.centre = Vec3(1, 2, 3), .normal = Vec3(0, 2, 2),
-                                         .length_direction = Vec3(1, 0, 0), .length = 0.4, .width = 0.3});
+  const TriangleMesh plate =
+      make_plate({.centre = Vec3(1, 2, 3), .normal = Vec3(0, 2, 2), .length_direction = Vec3(1, 0, 0), .length = 0.4, .width = 0.3});
   ASSERT_EQ(plate.triangle_count(), 2u);
   for (std::size_t t = 0; t < 2; ++t) {
     EXPECT_NEAR((plate.normal(t) - n).norm(), 0.0, 1e-15);
@@ -53,8 +51,8 @@ TEST(Primitives, ClosedCylinderVolumeAreaAndOutwardNormals) {
   const int n = 40;
   const double radius = 0.15, length = 0.5;
   const Vec3 base(0.1, 0.2, 0.3), axis = Vec3(1, -1, 2).normalized();
-  const TriangleMesh cyl = make_cylinder({.base_centre = base, .axis = axis, .radius = radius, .length = length,
-                                          .segments = n, .axial_segments = 3, .closed = true});
+  const TriangleMesh cyl =
+      make_cylinder({.base_centre = base, .axis = axis, .radius = radius, .length = length, .segments = n, .axial_segments = 3, .closed = true});
   EXPECT_EQ(cyl.triangle_count(), static_cast<std::size_t>(2 * n * 3 + 2 * n));
   const MeshReport r = validate(cyl, "cylinder");
   EXPECT_TRUE(r.watertight);
@@ -73,8 +71,7 @@ TEST(Primitives, ClosedCylinderVolumeAreaAndOutwardNormals) {
 
 TEST(Primitives, OpenInwardCylinderIsATube) {
   const int n = 24;
-  const TriangleMesh tube = make_cylinder({.radius = 0.1, .length = 0.3, .segments = n,
-                                           .normals = NormalDirection::inward});
+  const TriangleMesh tube = make_cylinder({.radius = 0.1, .length = 0.3, .segments = n, .normals = NormalDirection::inward});
   const MeshReport r = describe(tube);
   EXPECT_FALSE(r.watertight);
   EXPECT_EQ(r.boundary_edge_count, static_cast<std::size_t>(2 * n));
@@ -91,23 +88,20 @@ TEST(Primitives, OpenInwardCylinderIsATube) {
 TEST(Primitives, ConesAndFunnels) {
   const int n = 36;
   const double r0 = 0.1, r1 = 0.04, h = 0.25;
-  const TriangleMesh frustum = make_cone({.base_radius = r0, .top_radius = r1, .height = h, .segments = n,
-                                          .close_base = true, .close_top = true});
+  const TriangleMesh frustum = make_cone({.base_radius = r0, .top_radius = r1, .height = h, .segments = n, .close_base = true, .close_top = true});
   const MeshReport rf = validate(frustum, "frustum");
   EXPECT_TRUE(rf.watertight);
   const double k = 0.5 * n * std::sin(2 * pi / n);  // polygon area = k r^2
   EXPECT_NEAR(*rf.enclosed_volume, h / 3 * (k * r0 * r0 + k * r1 * r1 + k * r0 * r1), 1e-14);
 
-  const TriangleMesh cone = make_cone({.base_radius = r0, .top_radius = 0.0, .height = h, .segments = n,
-                                       .close_base = true});
+  const TriangleMesh cone = make_cone({.base_radius = r0, .top_radius = 0.0, .height = h, .segments = n, .close_base = true});
   const MeshReport rc = validate(cone, "cone");
   EXPECT_TRUE(rc.watertight);
   EXPECT_EQ(cone.triangle_count(), static_cast<std::size_t>(2 * n));
   EXPECT_NEAR(*rc.enclosed_volume, h / 3 * k * r0 * r0, 1e-14);
 
   // A funnel: open, outlet (small radius) at the bottom, normals towards the axis.
-  const TriangleMesh funnel = make_cone({.base_radius = 0.02, .top_radius = 0.2, .height = 0.3, .segments = n,
-                                         .normals = NormalDirection::inward});
+  const TriangleMesh funnel = make_cone({.base_radius = 0.02, .top_radius = 0.2, .height = 0.3, .segments = n, .normals = NormalDirection::inward});
   EXPECT_FALSE(describe(funnel).watertight);
   for (std::size_t t = 0; t < funnel.triangle_count(); ++t) {
     EXPECT_LT(funnel.normal(t).dot(radial_part(centroid(funnel, t), Vec3::Zero(), Vec3::UnitZ())), 0.0);

@@ -148,9 +148,8 @@ TEST(SolidFill, SphereAndBoxStlReachCountAndVolume) {
       EXPECT_GT(f.surface_coverage, 0.2);
       const InsideTest inside(*mesh);
       for (const Vec3& c : f.centres) EXPECT_TRUE(inside.inside(c));
-      std::cout << fmt::format("[measured] {} N={} r={:.4f} mm union/V={:.4f} coverage={:.4f} outside={:.4f} surface={:.3f}\n",
-                               mesh->name(), count, f.radii[0] * 1e3, f.union_volume / f.mesh_volume, f.volume_coverage,
-                               f.volume_outside, f.surface_coverage);
+      std::cout << fmt::format("[measured] {} N={} r={:.4f} mm union/V={:.4f} coverage={:.4f} outside={:.4f} surface={:.3f}\n", mesh->name(), count,
+                               f.radii[0] * 1e3, f.union_volume / f.mesh_volume, f.volume_coverage, f.volume_outside, f.surface_coverage);
     }
   }
   // Same input, same spheres.
@@ -203,10 +202,8 @@ TEST(SolidFill, RefusesOpenMeshesAndMissingSizes) {
   const TriangleMesh dome = uv_sphere(0.01, Vec3::Zero(), 16, 32, true);
   SolidFillOptions o;
   o.count = 10;
-  EXPECT_NE(message_of([&] { fill_solid(dome, o, "dome.stl"); }).find("dome.stl: the mesh is not closed (32 boundary"),
-            std::string::npos);
-  EXPECT_NE(message_of([&] { fill_solid(box_mesh(Vec3::Ones()), SolidFillOptions{}, "b.stl"); }).find("give a sphere count"),
-            std::string::npos);
+  EXPECT_NE(message_of([&] { fill_solid(dome, o, "dome.stl"); }).find("dome.stl: the mesh is not closed (32 boundary"), std::string::npos);
+  EXPECT_NE(message_of([&] { fill_solid(box_mesh(Vec3::Ones()), SolidFillOptions{}, "b.stl"); }).find("give a sphere count"), std::string::npos);
 }
 
 // docs/cad-fill.md, tolerances of the shell fill: count exact; measured surface coverage at

@@ -23,9 +23,7 @@ fs::path temp_file(const std::string& name) {
   return dir / name;
 }
 
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
 std::string read_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -69,14 +67,15 @@ void expect_identical_triangles(const TriangleMesh& a, const TriangleMesh& b) {
   ASSERT_EQ(a.triangle_count(), b.triangle_count());
   for (std::size_t t = 0; t < a.triangle_count(); ++t) {
     for (int k = 0; k < 3; ++k) {
-      for (int i = 0; i < 3; ++i) ASSERT_EQ(a.corner(t, k)[i], b.corner(t, k)[i]) << std::setprecision(17) << "triangle " << t << " corner " << k << " axis " << i << ": " << a.corner(t, k)[i] - b.corner(t, k)[i];
+      for (int i = 0; i < 3; ++i)
+        ASSERT_EQ(a.corner(t, k)[i], b.corner(t, k)[i])
+            << std::setprecision(17) << "triangle " << t << " corner " << k << " axis " << i << ": " << a.corner(t, k)[i] - b.corner(t, k)[i];
     }
   }
 }
 
 std::string ascii_facet(const std::string& v3 = "0 1 0") {
-  return "  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 0 0\n      vertex " + v3 +
-         "\n    endloop\n  endfacet\n";
+  return "  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 0 0\n      vertex " + v3 + "\n    endloop\n  endfacet\n";
 }
 
 }  // namespace
@@ -198,9 +197,10 @@ TEST(Stl, AsciiBadFacetsAreRefusedNamingFileLineAndFacet) {
 TEST(Stl, AsciiVariantsAccepted) {
   const fs::path p = temp_file("variants.stl");
   // Upper-case keywords, exponents, a leading '+', two solids in one file, CRLF line ends.
-  write_text(p, "SOLID a\r\n FACET NORMAL 0 0 1\r\n OUTER LOOP\r\n VERTEX 0 0 0\r\n VERTEX 1e0 0 0\r\n"
-                " VERTEX 0 +1.0E+00 0\r\n ENDLOOP\r\n ENDFACET\r\nENDSOLID a\r\nsolid b\n" +
-                    ascii_facet("0 0 1") + "endsolid b\n");
+  write_text(p,
+             "SOLID a\r\n FACET NORMAL 0 0 1\r\n OUTER LOOP\r\n VERTEX 0 0 0\r\n VERTEX 1e0 0 0\r\n"
+             " VERTEX 0 +1.0E+00 0\r\n ENDLOOP\r\n ENDFACET\r\nENDSOLID a\r\nsolid b\n" +
+                 ascii_facet("0 0 1") + "endsolid b\n");
   const TriangleMesh m = read_stl(p);
   ASSERT_EQ(m.triangle_count(), 2u);
   EXPECT_EQ(m.corner(0, 2), Vec3(0, 1, 0));

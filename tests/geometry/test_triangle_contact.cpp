@@ -190,8 +190,7 @@ TEST(MeshContact, ConvexBoxEdgeAndCornerGiveOneContact) {
 }
 
 TEST(MeshContact, ConcaveCornerInsideABoxKeepsEveryWall) {
-  const TriangleMesh container =
-      make_box({.size = Vec3(0.1, 0.1, 0.1), .normals = NormalDirection::inward});
+  const TriangleMesh container = make_box({.size = Vec3(0.1, 0.1, 0.1), .normals = NormalDirection::inward});
   const auto ids = all_triangles(container);
   const double r = 0.01;
   // In the corner (-0.05, -0.05, -0.05), 7, 8 and 9 mm from the three walls.

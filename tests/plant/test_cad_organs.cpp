@@ -145,18 +145,14 @@ TEST(RigidGrains, TemplateVersion2KeepsBodyLabels) {
 TEST(RigidGrains, PlantFromTemplateDropsOntoPlate) {
   const fs::path dir = fs::path(::testing::TempDir()) / "flail_rigid_grains";
   fs::create_directories(dir);
-  {
-    std::ofstream(dir / "plant.json") << write_template_json(coarse(GrainModel::rigid));
-  }
+  { std::ofstream(dir / "plant.json") << write_template_json(coarse(GrainModel::rigid)); }
   const std::string yaml = R"(name: rigid-grain-drop
 walls:
   - {type: plane, material: steel, point_m: [0, 0, -0.00002]}
 plants:
   - {template: plant.json, count: 1, velocity_m_s: [0, 0, -0.5]}
 )";
-  {
-    std::ofstream(dir / "drop.yaml") << yaml;
-  }
+  { std::ofstream(dir / "drop.yaml") << yaml; }
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
     Simulation sim(io::read_scenario_file((dir / "drop.yaml").string()));
@@ -171,8 +167,7 @@ plants:
       std::vector<double> d;
       for (std::size_t a = 0; a < grain.members.size(); ++a)
         for (std::size_t b = a + 1; b < grain.members.size(); ++b)
-          d.push_back((sim.particles().position[sim.index_of(grain.members[a])] -
-                       sim.particles().position[sim.index_of(grain.members[b])]).norm());
+          d.push_back((sim.particles().position[sim.index_of(grain.members[a])] - sim.particles().position[sim.index_of(grain.members[b])]).norm());
       return d;
     };
     const std::vector<double> before = distances();

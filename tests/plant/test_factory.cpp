@@ -93,7 +93,7 @@ TEST(Factory, DueTimesFromCountAndFromMassRate) {
   EXPECT_NEAR(t[3], 0.25, 1e-15);
   f.count = 0;
   f.resolved.mass = 2e-3;  // kg per copy
-  f.mass_rate = 0.1;       // kg/s: one copy every 20 ms
+  f.mass_rate = 0.1;  // kg/s: one copy every 20 ms
   const auto m = factory_times(f);
   ASSERT_EQ(m.size(), 10u);  // 0.1, 0.12, ..., 0.28
   EXPECT_NEAR(m[1] - m[0], 0.02, 1e-15);
@@ -128,7 +128,7 @@ TEST(Factory, PlacesWithoutOverlapAndCountsWhatDidNotFit) {
     Simulation sim(glume_rain(12, 1e-9, Vec3(-0.03, -0.03, 0), Vec3(0.03, 0.03, 0.03)));
     sim.initialise();
     EXPECT_EQ(sim.factory_status()[0].placed, 1u);  // the copy due at t = 0
-    sim.step();                                      // the others, due before t = dt
+    sim.step();  // the others, due before t = dt
     ASSERT_EQ(sim.factory_status()[0].placed, 12u);
     EXPECT_EQ(sim.factory_status()[0].failed, 0u);
     const std::size_t per = sim.scenario().factories[0].resolved.spheres.size();

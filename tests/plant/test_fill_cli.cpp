@@ -64,10 +64,11 @@ TEST(FillCli, SolidWritesSpheresVtkAndAScenarioGroup) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 41);
   EXPECT_NE(text_of(dir / "box_fill" / "spheres.vtp").find("NumberOfPoints=\"40\""), std::string::npos);
   // The group drops into a scenario as one rigid body of 40 spheres.
-  const std::string yaml = "name: clump\nwalls:\n  - {type: plane, material: steel, point_m: [0, 0, -0.02]}\nmaterials:\n"
-                           "  - {name: steel, density_kg_m3: 7850, poisson_ratio: 0.3, shear_modulus_pa: 7.9e10}\ninteractions:\n"
-                           "  - {materials: [steel, steel], restitution: 0.5, static_friction: 0.3, rolling_friction: 0.0}\nparticles:\n" +
-                           text_of(dir / "box_fill" / "group.yaml");
+  const std::string yaml =
+      "name: clump\nwalls:\n  - {type: plane, material: steel, point_m: [0, 0, -0.02]}\nmaterials:\n"
+      "  - {name: steel, density_kg_m3: 7850, poisson_ratio: 0.3, shear_modulus_pa: 7.9e10}\ninteractions:\n"
+      "  - {materials: [steel, steel], restitution: 0.5, static_friction: 0.3, rolling_friction: 0.0}\nparticles:\n" +
+      text_of(dir / "box_fill" / "group.yaml");
   const Scenario s = io::read_scenario_string(yaml, "clump.yaml");
   ASSERT_EQ(s.groups.size(), 1u);
   ASSERT_EQ(s.groups[0].spheres.size(), 40u);
@@ -77,10 +78,8 @@ TEST(FillCli, SolidWritesSpheresVtkAndAScenarioGroup) {
   EXPECT_EQ(sim.rigid_bodies().size(), 1u);
   sim.run_steps(20);
   // Shell mode on an open plate with a wall.
-  ASSERT_EQ(run("plant fill --stl " + (dir / "plate.stl").string() + " --scale 0.001 --shell --wall 0.002 --out " +
-                    (dir / "plate_fill").string(),
-                &out),
-            0)
+  ASSERT_EQ(
+      run("plant fill --stl " + (dir / "plate.stl").string() + " --scale 0.001 --shell --wall 0.002 --out " + (dir / "plate_fill").string(), &out), 0)
       << out;
   EXPECT_NE(out.find("surface coverage"), std::string::npos) << out;
   EXPECT_NE(out.find("closest pair"), std::string::npos) << out;

@@ -195,7 +195,7 @@ TEST(PlantBuilder, SpikeletsAlternateSides) {
       if (s.organ == Organ::grain && s.instance == k) c += s.position, ++n;
     c /= n;
     EXPECT_EQ(c.y() > 0.0, k % 2 == 0) << k;  // even spikelets to +y, odd to -y
-    EXPECT_GT(c.z(), previous_z);              // climbing the rachis
+    EXPECT_GT(c.z(), previous_z);  // climbing the rachis
     previous_z = c.z();
   }
 }

@@ -16,18 +16,20 @@ namespace {
 // A coarse plant with rigid grains lying along x, 1 mm above a steel plate. Bond stiffness
 // 16 times below the placeholders (as in the threshing scenarios) so that contacts set the
 // step; strengths as given.
-Scenario drop(const std::string& glume_strength, const std::string& other_strength, double duration = 0.05,
-              const std::string& extra = "", double damping_ratio = 0.0) {
+Scenario drop(const std::string& glume_strength, const std::string& other_strength, double duration = 0.05, const std::string& extra = "",
+              double damping_ratio = 0.0) {
   std::string bonds;
   for (const char* name : {"stem", "rachis", "stem_rachis", "glume_rachis", "grain_internal", "glume_internal"}) {
-    bonds += fmt::format("  - {{name: {}, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: {}, "
-                         "critical_shear_stress_pa: {}, bonded_disk_scale: 1, damping_ratio: {}}}\n",
-                         name, other_strength, other_strength, damping_ratio);
+    bonds += fmt::format(
+        "  - {{name: {}, normal_stiffness_per_area_n_m3: 6.25e8, shear_stiffness_per_area_n_m3: 3.125e8, critical_normal_stress_pa: {}, "
+        "critical_shear_stress_pa: {}, bonded_disk_scale: 1, damping_ratio: {}}}\n",
+        name, other_strength, other_strength, damping_ratio);
   }
   for (const char* name : {"half_glume_half_glume", "glume_grain"}) {
-    bonds += fmt::format("  - {{name: {}, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: {}, "
-                         "critical_shear_stress_pa: {}, bonded_disk_scale: 1, damping_ratio: {}}}\n",
-                         name, glume_strength, glume_strength, damping_ratio);
+    bonds += fmt::format(
+        "  - {{name: {}, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, critical_normal_stress_pa: {}, "
+        "critical_shear_stress_pa: {}, bonded_disk_scale: 1, damping_ratio: {}}}\n",
+        name, glume_strength, glume_strength, damping_ratio);
   }
   // A plants entry places the template upright (stem along z); gravity along -x onto a plate
   // normal to x lays the plant on its side.
@@ -105,6 +107,6 @@ TEST(PlantDrop, IntactPlantComesToRestOnThePlate) {
   }
   EXPECT_NEAR(lowest, -0.0071, 2e-4);
   EXPECT_LT(momentum / mass, 0.02);  // mass-weighted mean speed, m/s
-  std::printf("[measured] peak kinetic energy %.3g J, at 0.12 s %.3g J, at %.2f s %.3g J (%.2f %% of the peak); mean speed %.3g m/s\n",
-              peak, at_120ms, sim.time(), end, 100.0 * end / peak, momentum / mass);
+  std::printf("[measured] peak kinetic energy %.3g J, at 0.12 s %.3g J, at %.2f s %.3g J (%.2f %% of the peak); mean speed %.3g m/s\n", peak,
+              at_120ms, sim.time(), end, 100.0 * end / peak, momentum / mass);
 }

@@ -94,7 +94,8 @@ plants:
   // Bad entries are refused with the key.
   try {
     io::read_scenario_string(R"(plants: [{fidelity: fine}]
-)", "bad.yaml");
+)",
+                             "bad.yaml");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("plants[0].fidelity: 'fine' is not one of"), std::string::npos) << e.what();

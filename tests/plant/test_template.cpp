@@ -72,14 +72,13 @@ TEST(PlantTemplate, ReaderErrorsNameFileAndField) {
             std::string::npos);
   EXPECT_NE(with([](auto& j) { j["spheres"][3]["organ"] = "leaf"; }).find("spheres[3].organ: unknown organ 'leaf'"), std::string::npos);
   EXPECT_NE(with([](auto& j) { j["spheres"][2]["id"] = 5; }).find("spheres[2].id: expected 2"), std::string::npos);
-  EXPECT_NE(with([](auto& j) { j["spheres"][1]["material"] = "wood"; }).find("spheres[1].material: unknown material 'wood'"),
-            std::string::npos);
-  EXPECT_NE(with([](auto& j) { j["bonds"][4]["type"] = "glue"; }).find("plants/p.json: bonds[4].type: unknown bond type 'glue'"),
-            std::string::npos);
+  EXPECT_NE(with([](auto& j) { j["spheres"][1]["material"] = "wood"; }).find("spheres[1].material: unknown material 'wood'"), std::string::npos);
+  EXPECT_NE(with([](auto& j) { j["bonds"][4]["type"] = "glue"; }).find("plants/p.json: bonds[4].type: unknown bond type 'glue'"), std::string::npos);
   EXPECT_NE(with([](auto& j) { j["bonds"][0]["ids"] = {0, 999999}; }).find("bonds[0].ids: sphere id out of range"), std::string::npos);
   EXPECT_NE(with([](auto& j) { j["bonds"][1] = j["bonds"][0]; }).find("bonds[1].ids: duplicate bond"), std::string::npos);
-  EXPECT_NE(with([](auto& j) { j["bond_types"][2]["normal_stiffness_per_area_n_m3"] = 0.0; })
-                .find("bond_types[2].normal_stiffness_per_area_n_m3: expected a number > 0"),
+  EXPECT_NE(with([](auto& j) {
+              j["bond_types"][2]["normal_stiffness_per_area_n_m3"] = 0.0;
+            }).find("bond_types[2].normal_stiffness_per_area_n_m3: expected a number > 0"),
             std::string::npos);
   EXPECT_NE(with([](auto& j) { j["materials"][0].erase("poisson_ratio"); }).find("materials[0].poisson_ratio: missing"), std::string::npos);
   EXPECT_NE(with([](auto& j) { j["spheres"][0]["half"] = 1; }).find("spheres[0].half:"), std::string::npos);

@@ -131,8 +131,7 @@ TEST_P(Regression, StateDigestMatchesTheStoredReferenceOnOneAndTwoThreads) {
     GTEST_SKIP() << c.name << ": reference written to " << reference_path();
   }
   const auto it = reference.find(c.name);
-  ASSERT_NE(it, reference.end()) << c.name << " has no stored digest in " << reference_path()
-                                 << " (regenerate with FLAIL_UPDATE_REFERENCE=1)";
+  ASSERT_NE(it, reference.end()) << c.name << " has no stored digest in " << reference_path() << " (regenerate with FLAIL_UPDATE_REFERENCE=1)";
   EXPECT_EQ(one, it->second) << c.name << ": the state after " << c.steps << " steps differs from the stored reference";
 }
 

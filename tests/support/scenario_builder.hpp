@@ -31,8 +31,7 @@ interactions:
   - {{materials: [ball, ball], restitution: {}, static_friction: {}, rolling_friction: {}}}
   - {{materials: [ball, plate], restitution: {}, static_friction: {}, rolling_friction: {}}}
 )",
-                     m.density, m.poisson, m.shear, m.poisson, g_plate, m.restitution, m.friction, m.rolling,
-                     m.restitution, m.friction, m.rolling);
+                     m.density, m.poisson, m.shear, m.poisson, g_plate, m.restitution, m.friction, m.rolling, m.restitution, m.friction, m.rolling);
 }
 
 // Static Hertz overlap of a sphere of material m (radius r) resting on a steel plate

@@ -57,7 +57,8 @@ const MeshWall& mesh_named(const Simulation& sim, const std::string& name) {
 // A device with the drum at rest and no plants fed during the test (the feed starts late),
 // plus the scenario's own particles.
 Scenario still_device(const std::string& particles, double rpm = 0.0) {
-  std::string text = ci_text({{"speed_rpm: 600", fmt::format("speed_rpm: {}", rpm)}, {"orientation: aligned", "orientation: aligned\n    start_s: 100"}});
+  std::string text =
+      ci_text({{"speed_rpm: 600", fmt::format("speed_rpm: {}", rpm)}, {"orientation: aligned", "orientation: aligned\n    start_s: 100"}});
   text += particles;
   return io::read_scenario_string(text, "<device test>");
 }
@@ -206,7 +207,8 @@ TEST_P(ThreshingAccounting, UnbreakableGlumesGiveAllAndZeroStrengthNone) {
         ci_text({{"name: half_glume_half_glume, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, "
                   "critical_normal_stress_pa: 1.0e6, critical_shear_stress_pa: 1.0e6",
                   "name: half_glume_half_glume, normal_stiffness_per_area_n_m3: 3.125e8, shear_stiffness_per_area_n_m3: 1.5625e8, "
-                  "critical_normal_stress_pa: " + strength + ", critical_shear_stress_pa: " + strength},
+                  "critical_normal_stress_pa: " +
+                      strength + ", critical_shear_stress_pa: " + strength},
                  {"plant: {fidelity: coarse, grain_model: rigid}", "plant: {fidelity: coarse, grain_model: rigid, glume_model: " + glumes + "}"}}),
         "<accounting>");
     Simulation sim(s);
@@ -274,7 +276,8 @@ TEST(ThreshingRun, CiScenarioEndToEndWithEveryReportSection) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   if (std::system("gnuplot --version > /dev/null 2>&1") == 0) {
-    for (const char* f : {"non_threshing.png", "drum_torque_power.png", "velocity_traces.png", "grain_bins.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+    for (const char* f : {"non_threshing.png", "drum_torque_power.png", "velocity_traces.png", "grain_bins.png"})
+      EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   // Traces: one row per tracked object every threshing.track_interval_s (0.25 ms, a quarter of
   // the output interval): 4 samples per output interval over 4 ms, and at t = 0 and at the end
@@ -351,8 +354,8 @@ TEST(ThreshingRun, StopWhenClearDoesNotEndTheRunWhileTheCropIsStillOnTheChute) {
 TEST(ThreshingRun, PaperScaleScenarioStartsAndPrintsItsSize) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("flail_thresh_paper_{}", ::getpid());
   fs::remove_all(dir);
-  const std::string cmd = fmt::format("{} run {}/scenarios/threshing/paper.yaml --out {} --stop-after-steps 3 -t 2 2>&1", FLAIL_BINARY,
-                                      FLAIL_SOURCE_DIR, dir.string());
+  const std::string cmd =
+      fmt::format("{} run {}/scenarios/threshing/paper.yaml --out {} --stop-after-steps 3 -t 2 2>&1", FLAIL_BINARY, FLAIL_SOURCE_DIR, dir.string());
   FILE* pipe = popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string out;

@@ -146,12 +146,12 @@ TEST(HertzMindlinLanes, EitherLaneEqualsTheScalarLawBitwise) {
     // Lane law, both contacts at once, and each alone.
     auto lanes = contact::lane_parameters(pa, pb);
     simd::V3<Lanes> hl = simd::v3(h[0], h[1]);
-    const auto both = contact::hertz_mindlin_lanes(lanes, Lanes{r[0], r[1]}, Lanes{m[0], m[1]}, simd::v3(n[0], n[1]),
-                                                   Lanes{d[0], d[1]}, simd::v3(v[0], v[1]), dt, hl);
+    const auto both = contact::hertz_mindlin_lanes(lanes, Lanes{r[0], r[1]}, Lanes{m[0], m[1]}, simd::v3(n[0], n[1]), Lanes{d[0], d[1]},
+                                                   simd::v3(v[0], v[1]), dt, hl);
     for (int l = 0; l < 2; ++l) {
       simd::V3<double> hs = simd::v3(h[l]);
-      const auto one = contact::hertz_mindlin_lanes(contact::lane_parameters(l == 0 ? pa : pb), r[l], m[l],
-                                                    simd::v3(n[l]), d[l], simd::v3(v[l]), dt, hs);
+      const auto one =
+          contact::hertz_mindlin_lanes(contact::lane_parameters(l == 0 ? pa : pb), r[l], m[l], simd::v3(n[l]), d[l], simd::v3(v[l]), dt, hs);
       for (int a = 0; a < 3; ++a) {
         ASSERT_EQ(simd::lane(both.force, l)[a], simd::vec3(one.force)[a]) << "trial " << trial << " lane " << l;
         ASSERT_EQ(simd::lane(hl, l)[a], simd::vec3(hs)[a]);

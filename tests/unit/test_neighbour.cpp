@@ -99,8 +99,7 @@ TEST(Neighbour, RebuildCriterionAndHistorySurvive) {
   auto tag = [](ParticleId a, ParticleId b) { return Vec3(static_cast<double>(a), static_cast<double>(b), 1.0); };
   auto& list = search.list();
   for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k)
-      list.tangential_history[k] = tag(p.id[i], p.id[list.partner[k]]);
+    for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k) list.tangential_history[k] = tag(p.id[i], p.id[list.partner[k]]);
   list.mark_histories();  // histories set from outside the contact pass
   EXPECT_FALSE(search.needs_rebuild(p));
   // Small moves (< skin/2): the list stays valid for all pairs in contact range.
@@ -312,7 +311,7 @@ TEST(Neighbour, BalancedSplitSharesTheSlabCostsAtSlabStarts) {
 // whose share it starts in, whatever the team (shares left to a smaller team are taken too).
 TEST(Neighbour, SlabPhasesVisitEachSlabOnceEvenSlabsFirst) {
   const std::vector<std::uint32_t> slab_start{0, 3, 3, 9, 12, 20, 21, 30};  // slab 1 is empty
-  const std::vector<std::size_t> split{0, 9, 30};                          // shares at slab starts
+  const std::vector<std::size_t> split{0, 9, 30};  // shares at slab starts
   const int saved = omp_get_max_threads();
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -329,8 +328,10 @@ TEST(Neighbour, SlabPhasesVisitEachSlabOnceEvenSlabsFirst) {
     int last_even = -1, first_odd = 1 << 20;
     for (std::size_t s = 0; s < 7; ++s) {
       EXPECT_EQ(visits[s], 1) << "slab " << s << ", " << threads << " thread(s)";
-      if (s % 2 == 0) last_even = std::max(last_even, order[s]);
-      else first_odd = std::min(first_odd, order[s]);
+      if (s % 2 == 0)
+        last_even = std::max(last_even, order[s]);
+      else
+        first_odd = std::min(first_odd, order[s]);
       if (threads == 2) {
         EXPECT_EQ(by[s], slab_start[s] < 9 ? 0 : 1) << "slab " << s;
       }

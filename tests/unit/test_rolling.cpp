@@ -6,9 +6,7 @@
 using namespace flail;
 using namespace flail::contact;
 
-TEST(StandardRolling, MagnitudeIsMuFnR) {
-  EXPECT_DOUBLE_EQ(standard_rolling_magnitude(0.05, 2.0, 1e-3), 0.05 * 2.0 * 1e-3);
-}
+TEST(StandardRolling, MagnitudeIsMuFnR) { EXPECT_DOUBLE_EQ(standard_rolling_magnitude(0.05, 2.0, 1e-3), 0.05 * 2.0 * 1e-3); }
 
 TEST(StandardRolling, ConstantTorqueOpposesSpin) {
   const Vec3 spin(0, 10.0, 0);

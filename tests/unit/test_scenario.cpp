@@ -55,9 +55,7 @@ TEST(Scenario, ResolvedScenarioRoundTrips) {
   EXPECT_EQ(b.interactions.at(1).values.restitution, 0.6);
 }
 
-TEST(Scenario, DefaultScenarioIsCompiledIn) {
-  EXPECT_NE(io::default_scenario_text().find("settling-beads"), std::string::npos);
-}
+TEST(Scenario, DefaultScenarioIsCompiledIn) { EXPECT_NE(io::default_scenario_text().find("settling-beads"), std::string::npos); }
 
 TEST(Scenario, RejectsUnknownKeyWithLine) {
   const std::string e = error_of(std::string(base_yaml) + "colour: red\n");
@@ -81,27 +79,28 @@ TEST_P(ScenarioRejects, WithFileLineKeyAndExpectation) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, ScenarioRejects,
-    ::testing::Values(
-        BadCase{"poisson_ratio: 0.25", "poisson_ratio: 0.7", "s.yaml:3:54: materials[0].poisson_ratio: 0.7 is out of range; expected a value in (-1, 0.5)"},
-        BadCase{"poisson_ratio: 0.25", "poisson_ratio: -1", "expected a value in (-1, 0.5)"},
-        BadCase{"restitution: 0.5", "restitution: 0", "interactions[0].restitution: 0 is out of range; expected a value in (0, 1]"},
-        BadCase{"restitution: 0.5", "restitution: 1.2", "expected a value in (0, 1]"},
-        BadCase{"radius_m: 0.001", "radius_m: -0.001", "radius_m: -0.001 is out of range; expected a value in (0, inf]"},
-        BadCase{"density_kg_m3: 2500", "density_kg_m3: -5", "materials[0].density_kg_m3: -5 is out of range"},
-        BadCase{"density_kg_m3: 2500", "density_kg_m3: heavy", "density_kg_m3: expected a number in (0, inf], got 'heavy'"},
-        BadCase{"static_friction: 0.5", "static_friction: -0.1", "static_friction: -0.1 is out of range; expected a value in [0, inf]"},
-        BadCase{"shear_modulus_pa: 1.0e8", "shear_mod_pa: 1.0e8", "shear_modulus_pa: required key is missing"},
-        BadCase{"[ball, ball]", "[ball, rubber]", "unknown material 'rubber'; defined materials: ball"},
-        BadCase{"fill: list", "fill: poured", "fill: 'poured' is not one of: lattice, random, list"},
-        BadCase{"position_m: [0, 0, 0]", "position_m: [0, 0]", "position_m: expected a list of three numbers"},
-        BadCase{"name: t", "name: t\ntime: {duration_s: -1}", "time.duration_s: -1 is out of range"},
-        BadCase{"name: t", "name: t\ntime: {duraton_s: 1}", "time.duraton_s: unknown key"},
-        BadCase{"name: t", "name: t\nneighbour: {prune_fraction: 1.5}",
-                "neighbour.prune_fraction: 1.5 is out of range; expected a value in [0, 1]"}));
+    ::testing::Values(BadCase{"poisson_ratio: 0.25", "poisson_ratio: 0.7",
+                              "s.yaml:3:54: materials[0].poisson_ratio: 0.7 is out of range; expected a value in (-1, 0.5)"},
+                      BadCase{"poisson_ratio: 0.25", "poisson_ratio: -1", "expected a value in (-1, 0.5)"},
+                      BadCase{"restitution: 0.5", "restitution: 0", "interactions[0].restitution: 0 is out of range; expected a value in (0, 1]"},
+                      BadCase{"restitution: 0.5", "restitution: 1.2", "expected a value in (0, 1]"},
+                      BadCase{"radius_m: 0.001", "radius_m: -0.001", "radius_m: -0.001 is out of range; expected a value in (0, inf]"},
+                      BadCase{"density_kg_m3: 2500", "density_kg_m3: -5", "materials[0].density_kg_m3: -5 is out of range"},
+                      BadCase{"density_kg_m3: 2500", "density_kg_m3: heavy", "density_kg_m3: expected a number in (0, inf], got 'heavy'"},
+                      BadCase{"static_friction: 0.5", "static_friction: -0.1", "static_friction: -0.1 is out of range; expected a value in [0, inf]"},
+                      BadCase{"shear_modulus_pa: 1.0e8", "shear_mod_pa: 1.0e8", "shear_modulus_pa: required key is missing"},
+                      BadCase{"[ball, ball]", "[ball, rubber]", "unknown material 'rubber'; defined materials: ball"},
+                      BadCase{"fill: list", "fill: poured", "fill: 'poured' is not one of: lattice, random, list"},
+                      BadCase{"position_m: [0, 0, 0]", "position_m: [0, 0]", "position_m: expected a list of three numbers"},
+                      BadCase{"name: t", "name: t\ntime: {duration_s: -1}", "time.duration_s: -1 is out of range"},
+                      BadCase{"name: t", "name: t\ntime: {duraton_s: 1}", "time.duraton_s: unknown key"},
+                      BadCase{"name: t", "name: t\nneighbour: {prune_fraction: 1.5}",
+                              "neighbour.prune_fraction: 1.5 is out of range; expected a value in [0, 1]"}));
 
 TEST(Scenario, MissingInteractionIsNamed) {
   const std::string yaml = replace(base_yaml, "particles:", "walls:\n  - {type: plane, material: steel}\nparticles:");
-  const std::string with_steel = replace(yaml, "interactions:", "  - {name: steel, density_kg_m3: 7850, poisson_ratio: 0.3, shear_modulus_pa: 7.9e10}\ninteractions:");
+  const std::string with_steel =
+      replace(yaml, "interactions:", "  - {name: steel, density_kg_m3: 7850, poisson_ratio: 0.3, shear_modulus_pa: 7.9e10}\ninteractions:");
   const std::string e = error_of(with_steel);
   EXPECT_NE(e.find("missing the interaction of materials [ball, steel]"), std::string::npos) << e;
 }

@@ -20,12 +20,11 @@ using namespace flail;
 namespace {
 
 constexpr double radius = 1e-3;  // m
-constexpr double sn = 1e10;      // N/m^3, normal stiffness per area
+constexpr double sn = 1e10;  // N/m^3, normal stiffness per area
 constexpr double disk_scale = 0.5;
 
 // A bond type line for bond_types.
-std::string bond_type_yaml(const std::string& name, double normal_stiffness, double sigma_c, double tau_c,
-                           const std::string& extra = "") {
+std::string bond_type_yaml(const std::string& name, double normal_stiffness, double sigma_c, double tau_c, const std::string& extra = "") {
   return fmt::format(
       "  - {{name: {}, normal_stiffness_per_area_n_m3: {}, shear_stiffness_per_area_n_m3: {}, critical_normal_stress_pa: {}, "
       "critical_shear_stress_pa: {}, bonded_disk_scale: {}{}}}\n",
@@ -39,7 +38,8 @@ std::string pair_yaml(double v, double sigma_c, double restitution = 0.5, double
   m.restitution = restitution;
   m.friction = 0.0;
   const double x = radius + 0.5 * gap;
-  return test::materials_yaml(m) + fmt::format(R"(
+  return test::materials_yaml(m) +
+      fmt::format(R"(
 time: {{duration_s: 1.0, rayleigh_fraction: {}}}
 gravity_m_s2: [0, 0, 0]
 particles:
@@ -52,7 +52,7 @@ bond_types:
 {}bonds:
   list: [{{ids: [0, 1], type: glue}}]
 )",
-                                               rayleigh_fraction, -x, radius, -v, x, radius, v, bond_type_yaml("glue", sn, sigma_c, 1e9));
+                  rayleigh_fraction, -x, radius, -v, x, radius, v, bond_type_yaml("glue", sn, sigma_c, 1e9));
 }
 
 double sphere_mass() { return 2500.0 * 4.0 / 3.0 * pi * radius * radius * radius; }
@@ -87,11 +87,11 @@ TEST(BondsInLoop, BondedPairOscillatesWithTheAxialPeriod) {
   }
   ASSERT_EQ(crossings.size(), 6u);
   const double measured = (crossings.back() - crossings.front()) / 5.0;
-  std::printf("period measured %.6e s, analytic %.6e s, ratio %.6f; dt %.3g s; force error %.2e\n", measured, period,
-              measured / period, sim.time_step(), worst_force_error);
-  EXPECT_NEAR(measured / period, 1.0, 0.01);   // 1 % (issue 4: axial stiffness Sn A)
-  EXPECT_LT(worst_force_error, 1e-6);          // F_a = Sn A (d - d0), total form
-  EXPECT_EQ(sim.statistics().contacts, 0u);    // the spheres never touch physically
+  std::printf("period measured %.6e s, analytic %.6e s, ratio %.6f; dt %.3g s; force error %.2e\n", measured, period, measured / period,
+              sim.time_step(), worst_force_error);
+  EXPECT_NEAR(measured / period, 1.0, 0.01);  // 1 % (issue 4: axial stiffness Sn A)
+  EXPECT_LT(worst_force_error, 1e-6);  // F_a = Sn A (d - d0), total form
+  EXPECT_EQ(sim.statistics().contacts, 0u);  // the spheres never touch physically
   EXPECT_TRUE(sim.bond_breaks().empty());
 }
 
@@ -116,8 +116,7 @@ TEST(BondsInLoop, PulledPairBreaksInTensionThenBouncesAsHertzMindlin) {
   EXPECT_LE(b.normal_stress, sigma_c + step_increment);
   EXPECT_LT(b.shear_stress, 1e-6 * sigma_c);
   EXPECT_TRUE(sim.bonds().empty());
-  std::printf("break at t = %.6g s, sigma/sigma_c = %.4f (one step adds %.3f)\n", b.time, b.normal_stress / sigma_c,
-              step_increment / sigma_c);
+  std::printf("break at t = %.6g s, sigma/sigma_c = %.4f (one step adds %.3f)\n", b.time, b.normal_stress / sigma_c, step_increment / sigma_c);
 
   // (c) Reverse: approach at relative speed 0.5 m/s (the velocities in the store are the
   // half-step ones; the kick of the next step adds nothing: no bond, no contact).
@@ -139,7 +138,7 @@ TEST(BondsInLoop, PulledPairBreaksInTensionThenBouncesAsHertzMindlin) {
   const double rebound = (p.velocity[static_cast<std::size_t>(sim.index_of(1))] - p.velocity[static_cast<std::size_t>(sim.index_of(0))]).x();
   std::printf("restitution after break %.5f (input %.2f)\n", rebound / approach, e);
   EXPECT_NEAR(rebound / approach / e, 1.0, 0.02);  // 2 %
-  EXPECT_EQ(sim.bond_breaks().size(), 1u);          // no re-bonding
+  EXPECT_EQ(sim.bond_breaks().size(), 1u);  // no re-bonding
 }
 
 // A bonded pair stays out of the neighbour list (the bond carries it; a fibre's spheres touch
@@ -234,8 +233,8 @@ TEST(BondsInLoop, BondedBlockOneAndTwoThreadsAreBitwiseIdentical) {
   const BlockRun two = run_block(2);
   std::printf("bonds formed %zu, intact %zu, broken %zu\n", one.formed, one.intact, one.broken);
   EXPECT_GE(one.formed, 1024u);  // the bond pass runs threaded
-  EXPECT_GT(one.broken, 10u);    // breaks happen
-  EXPECT_GT(one.intact, 0u);     // and not every bond breaks
+  EXPECT_GT(one.broken, 10u);  // breaks happen
+  EXPECT_GT(one.intact, 0u);  // and not every bond breaks
   EXPECT_EQ(one.formed, one.intact + one.broken);
   EXPECT_EQ(one.formed, two.formed);
   EXPECT_EQ(one.intact, two.intact);
@@ -259,7 +258,8 @@ particles:
     region: {type: box, min_m: [0, 0, 0], max_m: [0.00615, 0.00615, 0.00615]}
     contact_radius_m: 0.0012
 bond_types:
-)" + bond_type_yaml("stem", sn, 1e9, 1e9) + "bonds: {type: stem, formation_time_s: 1e-4}\n";
+)" + bond_type_yaml("stem", sn, 1e9, 1e9) +
+      "bonds: {type: stem, formation_time_s: 1e-4}\n";
   omp_set_num_threads(1);
   Simulation sim(test::scenario_from(yaml));
   ASSERT_EQ(sim.particles().size(), 27u);  // 3 x 3 x 3
@@ -295,7 +295,8 @@ particles:
       - {position_m: [-0.0011, 0, 0], radius_m: 0.001}
       - {position_m: [0.0011, 0, 0], radius_m: 0.001}
 bond_types:
-)" + bond_type_yaml("stiff", stiff, 1e9, 1e9) + "bonds:\n  list: [{ids: [1, 0], type: stiff}]\n";
+)" + bond_type_yaml("stiff", stiff, 1e9, 1e9) +
+        "bonds:\n  list: [{ids: [1, 0], type: stiff}]\n";
   };
   std::string message;
   try {
@@ -404,7 +405,8 @@ std::string moving_pair_yaml(const Vec3& v_a, const Vec3& v_b, const Vec3& w_a, 
   m.friction = 0.0;
   const double x = radius + 1e-4;
   auto vec = [](const Vec3& u) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", u.x(), u.y(), u.z()); };
-  return test::materials_yaml(m) + fmt::format(R"(
+  return test::materials_yaml(m) +
+      fmt::format(R"(
 time: {{duration_s: 1.0, time_step_s: {}}}
 gravity_m_s2: [0, 0, 0]
 particles:
@@ -417,8 +419,7 @@ bond_types:
 {}bonds:
   list: [{{ids: [0, 1], type: glue}}]
 )",
-                                               dt, -x, radius, vec(v_a), vec(w_a), x, radius, vec(v_b), vec(w_b),
-                                               bond_type_yaml("glue", sn, 1e9, 1e9));
+                  dt, -x, radius, vec(v_a), vec(w_a), x, radius, vec(v_b), vec(w_b), bond_type_yaml("glue", sn, 1e9, 1e9));
 }
 
 }  // namespace
@@ -490,7 +491,8 @@ TEST(BondsInLoop, EnergyReportHasNoContactEnergyForBondedOrSameBodyPairs) {
   omp_set_num_threads(1);
   test::Materials m;
   auto yaml = [&](const std::string& body, const std::string& bonds) {
-    return test::materials_yaml(m) + fmt::format(R"(
+    return test::materials_yaml(m) +
+        fmt::format(R"(
 gravity_m_s2: [0, 0, 0]
 time: {{duration_s: 1, rayleigh_fraction: 0.2}}
 particles:
@@ -500,7 +502,7 @@ particles:
       - {{position_m: [0, 0, 0], radius_m: 0.001{}}}
       - {{position_m: [0.0019, 0, 0], radius_m: 0.001{}}}
 {})",
-                                                 body, body, bonds);
+                    body, body, bonds);
   };
   const std::string bonded = "bond_types:\n" + bond_type_yaml("glue", sn, 1e9, 1e9) + "bonds:\n  list: [{ids: [0, 1], type: glue}]\n";
   Simulation free_pair(test::scenario_from(yaml("", "")));

@@ -20,7 +20,7 @@ struct State {
 
 struct Options {
   double prune_fraction = 0.25;  // neighbour.prune_fraction
-  double speed = 0.3;            // m/s, downwards at the start
+  double speed = 0.3;  // m/s, downwards at the start
   std::size_t min_contacts = 100;  // expected at the end at least
 };
 
@@ -28,7 +28,8 @@ State run(int threads, const std::string& rolling_model, bool drum = false, Opti
   omp_set_num_threads(threads);
   test::Materials m;
   m.rolling = 0.05;
-  const std::string yaml = test::materials_yaml(m, 7.9e10) + fmt::format(R"(
+  const std::string yaml = test::materials_yaml(m, 7.9e10) +
+      fmt::format(R"(
 seed: 11
 time: {{duration_s: 1, rayleigh_fraction: 0.25}}
 contact: {{rolling_model: {}}}
@@ -43,14 +44,15 @@ particles:
     radius: {{distribution: normal, mean_m: 0.001, std_m: 0.0001}}
     region: {{type: box, min_m: [0, 0, 0], max_m: [0.04, 0.04, 0.035]}}
     velocity_m_s: [0, 0, {}]
-)", rolling_model, o.prune_fraction,
-                                                                 drum ? R"(  - name: turntable
+)",
+                  rolling_model, o.prune_fraction,
+                  drum ? R"(  - name: turntable
     type: mesh
     material: plate
     primitive: {shape: plate, centre_m: [0.02, 0.02, 0.0001], normal: [0, 0, 1], length_m: 0.04, width_m: 0.04}
     motion: [{type: rotation, axis_point_m: [0.02, 0.02, 0], axis: [0, 0, 1], speed_rpm: 120}])"
-                                                                      : "",
-                                                                 -o.speed);
+                       : "",
+                  -o.speed);
   Simulation sim(test::scenario_from(yaml));
   EXPECT_GE(sim.particles().size(), parallel_threshold);  // the threaded path runs
   sim.run_steps(3000);

@@ -20,7 +20,8 @@ double rebound_height(double restitution, double drop_height) {
   m.restitution = restitution;
   m.friction = 0.0;
   const double r = 1e-3;
-  const std::string yaml = test::materials_yaml(m, 7.9e10) + fmt::format(R"(
+  const std::string yaml = test::materials_yaml(m, 7.9e10) +
+      fmt::format(R"(
 time: {{duration_s: 1.0, rayleigh_fraction: 0.025}}
 walls:
   - {{type: plane, material: plate, point_m: [0, 0, 0], normal: [0, 0, 1]}}
@@ -28,7 +29,8 @@ particles:
   - material: ball
     fill: list
     spheres: [{{position_m: [0, 0, {}], radius_m: {}}}]
-)", drop_height + r, r);
+)",
+                  drop_height + r, r);
   omp_set_num_threads(1);
   Simulation sim(test::scenario_from(yaml));
   bool touched = false;
@@ -58,7 +60,8 @@ Pair head_on(double restitution, double v) {
   m.restitution = restitution;
   m.friction = 0.0;
   const double r = 1e-3;
-  const std::string yaml = test::materials_yaml(m) + fmt::format(R"(
+  const std::string yaml = test::materials_yaml(m) +
+      fmt::format(R"(
 time: {{duration_s: 1.0, rayleigh_fraction: 0.02}}
 gravity_m_s2: [0, 0, 0]
 particles:
@@ -67,7 +70,8 @@ particles:
     spheres:
       - {{position_m: [-0.0011, 0, 0], radius_m: {0}, velocity_m_s: [{1}, 0, 0]}}
       - {{position_m: [0.0011, 0, 0], radius_m: {0}, velocity_m_s: [{2}, 0, 0]}}
-)", r, 0.5 * v, -0.5 * v);
+)",
+                  r, 0.5 * v, -0.5 * v);
   omp_set_num_threads(1);
   Simulation sim(test::scenario_from(yaml));
   Pair out;

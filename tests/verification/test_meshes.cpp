@@ -19,12 +19,16 @@ Vec3 rebound_apex(bool as_mesh) {
   const double tilt = 20.0 * pi / 180.0;
   const Vec3 normal(std::sin(tilt), 0.0, std::cos(tilt));
   const std::string wall = as_mesh
-      ? fmt::format("  - {{type: mesh, material: plate, primitive: {{shape: plate, centre_m: [0, 0, 0], normal: [{}, 0, {}], length_m: 0.2, width_m: 0.2}}}}\n", normal.x(), normal.z())
+      ? fmt::format(
+            "  - {{type: mesh, material: plate, primitive: {{shape: plate, centre_m: [0, 0, 0], normal: [{}, 0, {}], length_m: 0.2, width_m: "
+            "0.2}}}}\n",
+            normal.x(), normal.z())
       : fmt::format("  - {{type: plane, material: plate, point_m: [0, 0, 0], normal: [{}, 0, {}]}}\n", normal.x(), normal.z());
   const std::string yaml = test::materials_yaml(m, 7.9e10) + R"(
 time: {duration_s: 1, rayleigh_fraction: 0.1}
 walls:
-)" + wall + R"(particles:
+)" + wall +
+      R"(particles:
   - material: ball
     fill: list
     spheres: [{position_m: [0.003, 0.002, 0.03], radius_m: 0.001}]
@@ -42,8 +46,8 @@ walls:
 
 struct DrumRun {
   double min_height = 1e9, max_height = -1e9;  // centre height relative to the axis
-  double mean_axial_torque = 0.0;               // N m, over the last third
-  double mean_angle = 0.0;                      // rad, particle's angle from the bottom, last third
+  double mean_axial_torque = 0.0;  // N m, over the last third
+  double mean_angle = 0.0;  // rad, particle's angle from the bottom, last third
   double mass = 0.0;
 };
 
@@ -55,7 +59,8 @@ DrumRun drum(double omega, double friction, double rolling, double duration) {
   m.restitution = 0.3;
   m.friction = friction;
   m.rolling = rolling;
-  const std::string yaml = test::materials_yaml(m, 7.9e10) + fmt::format(R"(
+  const std::string yaml = test::materials_yaml(m, 7.9e10) +
+      fmt::format(R"(
 time: {{duration_s: {}, rayleigh_fraction: 0.2}}
 walls:
   - name: drum
@@ -69,7 +74,8 @@ particles:
   - material: ball
     fill: list
     spheres: [{{position_m: [0, 0, -0.047], radius_m: 0.002}}]
-)", duration, omega);
+)",
+                  duration, omega);
   Simulation sim(test::scenario_from(yaml));
   DrumRun r;
   r.mass = sim.particles().mass(0);
@@ -146,7 +152,8 @@ Simulation on_plate(const std::string& motion, const std::string& surface, doubl
   m.friction = friction;
   const double r = 2e-3;
   const double overlap = test::resting_overlap(m, r);
-  const std::string yaml = test::materials_yaml(m, 7.9e10) + fmt::format(R"(
+  const std::string yaml = test::materials_yaml(m, 7.9e10) +
+      fmt::format(R"(
 time: {{duration_s: {}, rayleigh_fraction: 0.2}}
 walls:
   - name: belt
@@ -159,7 +166,8 @@ particles:
   - material: ball
     fill: list
     spheres: [{{position_m: [0, 0, {}], radius_m: {}}}]
-)", duration, motion, surface, r - overlap, r);
+)",
+                  duration, motion, surface, r - overlap, r);
   Simulation sim(test::scenario_from(yaml));
   sim.run_steps(static_cast<std::uint64_t>(duration / sim.time_step()));
   return sim;

@@ -19,7 +19,8 @@ TEST(RebuildCriterion, ADriftingGasMissesNoContactWithFewerRebuilds) {
   test::Materials m;
   m.restitution = 0.9;
   const double length = 0.05, width = 0.025, skin = 0.2e-3;
-  const std::string yaml = test::materials_yaml(m) + fmt::format(R"(
+  const std::string yaml = test::materials_yaml(m) +
+      fmt::format(R"(
 seed: 11
 time: {{duration_s: 1, rayleigh_fraction: 0.2}}
 gravity_m_s2: [0, 0, 0]
@@ -33,7 +34,7 @@ particles:
     radius: {{distribution: uniform, min_m: 0.0008, max_m: 0.001}}
     region: {{type: box, min_m: [0.02, 0, 0], max_m: [0.045, {}, {}]}}
 )",
-                                                                 skin, length, width, width, width, width);
+                  skin, length, width, width, width, width);
   const int saved = omp_get_max_threads();
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);

@@ -16,7 +16,8 @@ std::string drop_yaml(const std::string& spheres, double restitution, double fra
   test::Materials m;
   m.restitution = restitution;
   m.friction = 0.0;
-  return test::materials_yaml(m, 7.9e10) + fmt::format(R"(
+  return test::materials_yaml(m, 7.9e10) +
+      fmt::format(R"(
 time: {{duration_s: 1.0, rayleigh_fraction: {}}}
 walls:
   - {{type: plane, material: plate, point_m: [0, 0, 0], normal: [0, 0, 1]}}
@@ -24,7 +25,8 @@ particles:
   - material: ball
     fill: list
     spheres: [{}]
-)", fraction, spheres);
+)",
+                  fraction, spheres);
 }
 
 // Largest height of the lowest point of particle `id` (or the body's centre) after the first impact.
@@ -65,8 +67,8 @@ TEST(RigidBodyLoop, VerticalGrainReboundsWithItsRestitution) {
   Simulation sim(test::scenario_from(drop_yaml(spheres, 0.5, 0.025)));
   ASSERT_EQ(sim.rigid_bodies().size(), 1u);
   const double z0 = sim.rigid_bodies()[0].state.position.z();
-  const double lowest0 = 0.0212 - 0.0012;   // lowest point above the plate
-  const double z_contact = z0 - lowest0;    // centre height when the lowest point touches
+  const double lowest0 = 0.0212 - 0.0012;  // lowest point above the plate
+  const double z_contact = z0 - lowest0;  // centre height when the lowest point touches
   const double top = rebound(sim, true);
   EXPECT_NEAR((top - z_contact) / (0.25 * lowest0), 1.0, 0.02) << top;
   EXPECT_LT(sim.rigid_bodies()[0].state.angular_momentum.norm(), 1e-15);
@@ -87,8 +89,8 @@ TEST_P(MemberDampingModes, TiltedRodStrikingWithOneEndReboundsThereWithItsRestit
   std::string spheres;
   for (int k = -1; k <= 1; ++k) {
     const Vec3 c = Vec3(0, 0, centre_z) + (2.0 * r * k) * axis;
-    spheres += fmt::format("{}{{position_m: [{}, {}, {}], radius_m: {}, body: 0, velocity_m_s: [0, 0, -1]}}", k > -1 ? ", " : "",
-                           c.x(), c.y(), c.z(), r);
+    spheres +=
+        fmt::format("{}{{position_m: [{}, {}, {}], radius_m: {}, body: 0, velocity_m_s: [0, 0, -1]}}", k > -1 ? ", " : "", c.x(), c.y(), c.z(), r);
   }
   std::string yaml = drop_yaml(spheres, e, 0.02);
   yaml += fmt::format("gravity_m_s2: [0, 0, 0]\ncontact: {{member_damping: {}}}\n", GetParam());
@@ -169,8 +171,8 @@ TEST(RigidBodyLoop, FlatLayerLandingOnSixteenSpheresReboundsWithItsRestitutionWh
     const double shared = flat_layer_rebound("shared", e, height);
     const double body = flat_layer_rebound("body", e, height);
     const double point = flat_layer_rebound("contact_point", e, height);
-    std::printf("flat layer, e = %.1f: rebound / (e^2 H) shared %.4f, body %.4f, contact_point %.4f\n", e, shared / (e * e),
-                body / (e * e), point / (e * e));
+    std::printf("flat layer, e = %.1f: rebound / (e^2 H) shared %.4f, body %.4f, contact_point %.4f\n", e, shared / (e * e), body / (e * e),
+                point / (e * e));
     EXPECT_NEAR(shared / (e * e), 1.0, 0.07);
     EXPECT_LT(body / (e * e), 0.6);
     EXPECT_LT(point / (e * e), 0.6);
@@ -230,7 +232,8 @@ std::string body_bonded_to_sphere_yaml(double v, double sigma_c, double rayleigh
   test::Materials m;
   m.friction = 0.0;
   const double r = 1e-3, x0 = r + 1e-4;
-  return test::materials_yaml(m) + fmt::format(R"(
+  return test::materials_yaml(m) +
+      fmt::format(R"(
 gravity_m_s2: [0, 0, 0]
 time: {{duration_s: 1.0, rayleigh_fraction: {}}}
 particles:
@@ -246,11 +249,11 @@ bond_types:
 bonds:
   list: [{{ids: [1, 2], type: glue}}]
 )",
-                                                    rayleigh_fraction, -x0 - 2 * r, r, -v, -x0, r, -v, x0, r, v, sigma_c);
+                  rayleigh_fraction, -x0 - 2 * r, r, -v, -x0, r, -v, x0, r, v, sigma_c);
 }
 
 constexpr double body_sphere_mass = 2500.0 * 4.0 / 3.0 * pi * 1e-9;  // kg, one 1 mm sphere
-constexpr double body_bond_stiffness = 1e10 * pi * 0.25e-6;           // Sn A, N/m (R_B = 0.5 mm)
+constexpr double body_bond_stiffness = 1e10 * pi * 0.25e-6;  // Sn A, N/m (R_B = 0.5 mm)
 
 }  // namespace
 
@@ -275,14 +278,15 @@ TEST(RigidBodyLoop, BodyBondedToAFreeSphereOscillatesWithTheBodyMass) {
   double previous = 0.0;
   while (crossings.size() < 6 && sim.time() < 20 * period) {
     sim.step();
-    const double elongation = (p.position[static_cast<std::size_t>(sim.index_of(1))] - p.position[static_cast<std::size_t>(sim.index_of(2))]).norm() - d0;
+    const double elongation =
+        (p.position[static_cast<std::size_t>(sim.index_of(1))] - p.position[static_cast<std::size_t>(sim.index_of(2))]).norm() - d0;
     if (previous < 0.0 && elongation >= 0.0) crossings.push_back(sim.time() - sim.time_step() * elongation / (elongation - previous));
     previous = elongation;
   }
   ASSERT_EQ(crossings.size(), 6u);
   const double measured = (crossings.back() - crossings.front()) / 5.0;
-  std::printf("period measured %.6e s, analytic (body mass) %.6e s, ratio %.6f; with the member's own mass %.6e s\n", measured,
-              period, measured / period, 2.0 * pi * std::sqrt(0.5 * body_sphere_mass / body_bond_stiffness));
+  std::printf("period measured %.6e s, analytic (body mass) %.6e s, ratio %.6f; with the member's own mass %.6e s\n", measured, period,
+              measured / period, 2.0 * pi * std::sqrt(0.5 * body_sphere_mass / body_bond_stiffness));
   EXPECT_NEAR(measured / period, 1.0, 0.01);
   const double spin_scale = body_sphere_mass * 0.01 * 1e-3;  // m v R
   std::printf("body angular momentum %.2e of m v R\n", sim.rigid_bodies()[0].state.angular_momentum.norm() / spin_scale);
@@ -303,8 +307,7 @@ TEST(RigidBodyLoop, BondToAFreeSphereBreaksAtTheCriticalStress) {
   ASSERT_EQ(sim.bonds().size(), 1u);
   auto momentum = [&]() {
     const auto free_index = static_cast<std::size_t>(sim.index_of(2));
-    return Vec3(sim.rigid_bodies()[0].mass * sim.rigid_bodies()[0].state.velocity +
-                sim.particles().mass(free_index) * sim.velocity(free_index));
+    return Vec3(sim.rigid_bodies()[0].mass * sim.rigid_bodies()[0].state.velocity + sim.particles().mass(free_index) * sim.velocity(free_index));
   };
   const Vec3 p0 = momentum();
   for (int s = 0; s < 5000 && sim.bond_breaks().empty(); ++s) sim.step();

@@ -28,7 +28,8 @@ InclineResult on_incline(double theta, double rolling, double duration, const st
   const double g = 9.81;
   // Start at the static overlap so the sphere does not bounce.
   const double overlap = test::resting_overlap(m, radius, g * std::cos(theta));
-  const std::string yaml = test::materials_yaml(m, 7.9e10) + fmt::format(R"(
+  const std::string yaml = test::materials_yaml(m, 7.9e10) +
+      fmt::format(R"(
 time: {{duration_s: {}, rayleigh_fraction: 0.2}}
 gravity_m_s2: [{}, 0, {}]
 contact: {{rolling_model: {}}}
@@ -38,7 +39,8 @@ particles:
   - material: ball
     fill: list
     spheres: [{{position_m: [0, 0, {}], radius_m: {}}}]
-)", duration, g * std::sin(theta), -g * std::cos(theta), model, radius - overlap, radius);
+)",
+                  duration, g * std::sin(theta), -g * std::cos(theta), model, radius - overlap, radius);
   Simulation sim(test::scenario_from(yaml));
   const auto steps = static_cast<std::uint64_t>(duration / sim.time_step());
   sim.run_steps(steps);
@@ -85,7 +87,8 @@ TEST(SlidingSphere, ReachesPureRollingAtFiveSevenths) {
   m.restitution = 0.5;
   m.friction = mu;
   const double overlap = test::resting_overlap(m, radius, g);
-  const std::string yaml = test::materials_yaml(m, 7.9e10) + fmt::format(R"(
+  const std::string yaml = test::materials_yaml(m, 7.9e10) +
+      fmt::format(R"(
 time: {{duration_s: 1, rayleigh_fraction: 0.2}}
 walls:
   - {{type: plane, material: plate}}
@@ -93,7 +96,8 @@ particles:
   - material: ball
     fill: list
     spheres: [{{position_m: [0, 0, {}], radius_m: {}, velocity_m_s: [{}, 0, 0]}}]
-)", radius - overlap, radius, v0);
+)",
+                  radius - overlap, radius, v0);
   Simulation sim(test::scenario_from(yaml));
   double t_roll = -1.0;
   for (int s = 0; s < 1000000 && t_roll < 0; ++s) {

@@ -23,9 +23,9 @@ constexpr double r = 1e-3;
 
 struct PressedSphere {
   test::Materials m;
-  double g = 0.0;        // body force (m/s^2) giving the overlap
+  double g = 0.0;  // body force (m/s^2) giving the overlap
   double overlap = 0.0;  // static overlap (m)
-  double limit = 0.0;    // predicted stable step (s)
+  double limit = 0.0;  // predicted stable step (s)
 };
 
 PressedSphere setup(double fraction, double restitution) {
@@ -33,8 +33,8 @@ PressedSphere setup(double fraction, double restitution) {
   s.m.restitution = restitution;
   s.m.friction = 0.0;
   s.m.density = 1000.0;
-  const PairParameters pp = mix(Material{"", s.m.density, s.m.poisson, s.m.shear}, Material{"", 7850, s.m.poisson, 7.9e10},
-                                Interaction{restitution, 0.0, 0.0});
+  const PairParameters pp =
+      mix(Material{"", s.m.density, s.m.poisson, s.m.shear}, Material{"", 7850, s.m.poisson, 7.9e10}, Interaction{restitution, 0.0, 0.0});
   const double mass = s.m.density * 4.0 / 3.0 * pi * r * r * r;
   s.overlap = fraction * r;
   s.g = 4.0 / 3.0 * pp.effective_youngs * std::sqrt(r) * std::pow(s.overlap, 1.5) / mass;
@@ -48,7 +48,8 @@ PressedSphere setup(double fraction, double restitution) {
 // initial perturbation (1 % of the static overlap).
 double growth(const PressedSphere& s, double dt, int steps) {
   const double start = s.overlap * 1.01;
-  const std::string yaml = test::materials_yaml(s.m, 7.9e10) + fmt::format(R"(
+  const std::string yaml = test::materials_yaml(s.m, 7.9e10) +
+      fmt::format(R"(
 time: {{duration_s: 1.0, time_step_s: {}, force_time_step: true}}
 gravity_m_s2: [0, 0, {}]
 divergence: {{max_overlap_fraction: 2.0}}
@@ -58,7 +59,8 @@ particles:
   - material: ball
     fill: list
     spheres: [{{position_m: [0, 0, {}], radius_m: {}}}]
-)", dt, -s.g, r - start, r);
+)",
+                  dt, -s.g, r - start, r);
   omp_set_num_threads(1);
   Simulation sim(test::scenario_from(yaml));
   double worst = 0.0;
@@ -84,12 +86,11 @@ TEST_P(DeepContactStep, CentralDifferenceBoundSeparatesDecayFromGrowth) {
   // 10 % either side of the bound (it holds to 5 %: x2e-14 below, x60-70 above).
   const double below = growth(s, 0.9 * s.limit, 400);
   const double above = growth(s, 1.1 * s.limit, 400);
-  std::printf("[measured] overlap %.2f r, e %.2f: step limit %.3g s; amplitude after 400 steps x%.3g at 0.9, x%.3g at 1.1\n",
-              fraction, restitution, s.limit, below, above);
+  std::printf("[measured] overlap %.2f r, e %.2f: step limit %.3g s; amplitude after 400 steps x%.3g at 0.9, x%.3g at 1.1\n", fraction, restitution,
+              s.limit, below, above);
   EXPECT_LT(below, 1.0) << "stable side";
   EXPECT_GT(above, 10.0) << "unstable side";
 }
 
 INSTANTIATE_TEST_SUITE_P(OverlapAndDamping, DeepContactStep,
-                         ::testing::Values(std::make_pair(0.1, 0.5), std::make_pair(0.5, 0.5), std::make_pair(0.5, 0.232),
-                                           std::make_pair(1.0, 0.9)));
+                         ::testing::Values(std::make_pair(0.1, 0.5), std::make_pair(0.5, 0.5), std::make_pair(0.5, 0.232), std::make_pair(1.0, 0.9)));

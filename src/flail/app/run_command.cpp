@@ -105,7 +105,6 @@ class RunWriter {
     if (!frames_.empty()) io::write_pvd(path("particles.pvd"), frames_, parts_);
   }
 
-
   // Appends the bond breaks logged since the last call to bond_breaks.csv.
   void write_breaks(const Simulation& sim) {
     const auto& log = sim.bond_breaks();
@@ -121,9 +120,8 @@ class RunWriter {
     const EnergyReport e = sim.energy();
     const StepStatistics& st = sim.statistics();
     series_ << fmt::format("{:.9g},{},{:.9g},{:.9g},{:.9g},{},{},{:.6g},{},{:.9g}\n", sim.time(), sim.step_count(),
-                           e.kinetic_translational + e.kinetic_rotational, e.kinetic_translational,
-                           e.kinetic_rotational, st.contacts, st.wall_contacts, st.max_overlap_fraction,
-                           sim.neighbours().rebuild_count(), e.bond_elastic);
+                           e.kinetic_translational + e.kinetic_rotational, e.kinetic_translational, e.kinetic_rotational, st.contacts,
+                           st.wall_contacts, st.max_overlap_fraction, sim.neighbours().rebuild_count(), e.bond_elastic);
     series_.flush();
     const ParticleStore& p = sim.particles();
     for (ParticleId id : sim.scenario().probes) {
@@ -132,15 +130,15 @@ class RunWriter {
       const auto k = static_cast<std::size_t>(i);
       const Vec3& x = p.position[k];
       const Vec3 v = sim.velocity(k), w = sim.angular_velocity(k);
-      probes_ << fmt::format("{:.9g},{},{:.12g},{:.12g},{:.12g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
-                             sim.time(), id, x[0], x[1], x[2], v[0], v[1], v[2], w[0], w[1], w[2]);
+      probes_ << fmt::format("{:.9g},{},{:.12g},{:.12g},{:.12g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", sim.time(), id, x[0], x[1], x[2], v[0],
+                             v[1], v[2], w[0], w[1], w[2]);
     }
     probes_.flush();
     const std::vector<MeshLoad> loads = sim.mesh_loads();
     for (std::size_t m = 0; m < loads.size(); ++m) {
       const MeshLoad& l = loads[m];
-      loads_ << fmt::format("{:.9g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", sim.time(), sim.meshes()[m].name,
-                            l.force[0], l.force[1], l.force[2], l.torque[0], l.torque[1], l.torque[2], l.axial_torque, l.power);
+      loads_ << fmt::format("{:.9g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", sim.time(), sim.meshes()[m].name, l.force[0],
+                            l.force[1], l.force[2], l.torque[0], l.torque[1], l.torque[2], l.axial_torque, l.power);
     }
     loads_.flush();
     const std::vector<std::size_t> intact = sim.intact_bonds_per_type();
@@ -329,8 +327,8 @@ RunResult resume_run(const RunOptions& options) {
   for (int k = 0; k < 2 && used < 0; ++k) {
     const fs::path& file = k == 0 ? latest : previous;
     if (!fs::exists(file)) {
-      refusals[k] = k == 0 ? fmt::format("{} is missing", file.string())
-                           : "there is no previous checkpoint (checkpoint.previous.bin) to fall back to";
+      refusals[k] =
+          k == 0 ? fmt::format("{} is missing", file.string()) : "there is no previous checkpoint (checkpoint.previous.bin) to fall back to";
       continue;
     }
     setup.sim = std::make_unique<Simulation>(scenario);
@@ -351,8 +349,8 @@ RunResult resume_run(const RunOptions& options) {
     throw InputError(fmt::format("--resume {}: {}; {}. The run folder is left as it was", dir.string(), refusals[0], refusals[1]));
   }
   if (used == 1) {
-    fmt::print(stderr, "flail: warning: --resume {}: {}; resuming from the previous checkpoint {} (step {}, t = {:.6g} s)\n",
-               dir.string(), refusals[0], previous.string(), setup.sim->step_count(), setup.sim->time());
+    fmt::print(stderr, "flail: warning: --resume {}: {}; resuming from the previous checkpoint {} (step {}, t = {:.6g} s)\n", dir.string(),
+               refusals[0], previous.string(), setup.sim->step_count(), setup.sim->time());
   }
   setup.writer = std::make_unique<RunWriter>(dir.string(), *setup.sim, std::move(position), used == 0);
   setup.resumed = true;
@@ -372,10 +370,10 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   // whole number k of samples per output interval, at steps floor(j S / k) into each interval
   // of S steps, so the outputs are samples too. next_sample: the first sample after a step.
   const double track_interval = scenario.threshing.enabled ? scenario.threshing.track_interval : 0.0;
-  const std::uint64_t samples_per_output =
-      track_interval > 0.0 && track_interval < scenario.output_interval
-          ? std::min<std::uint64_t>(steps_per_output, std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(scenario.output_interval / track_interval))))
-          : 1;
+  const std::uint64_t samples_per_output = track_interval > 0.0 && track_interval < scenario.output_interval
+      ? std::min<std::uint64_t>(steps_per_output,
+                                std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(scenario.output_interval / track_interval))))
+      : 1;
   auto next_sample = [&](std::uint64_t step) {
     const std::uint64_t base = step - step % steps_per_output, r = step % steps_per_output;
     for (std::uint64_t j = r * samples_per_output / steps_per_output + 1;; ++j) {
@@ -393,11 +391,12 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
       const FactorySpec& spec = scenario.factories[f];
       const FactoryStatus& st = sim.factory_status()[f];
       fmt::print("  factory '{}'{} {} copies of {} ({} spheres, {} bonds, {:.4g} g each) from t = {:.4g} s to {:.4g} s, {} placed so far\n",
-                 spec.name, std::string(spec.name.size() < 11 ? 11 - spec.name.size() : 0, ' '), st.planned, spec.part,
-                 spec.resolved.spheres.size(), spec.resolved.bonds.size(), 1e3 * spec.resolved.mass, spec.start, spec.end, st.placed);
+                 spec.name, std::string(spec.name.size() < 11 ? 11 - spec.name.size() : 0, ' '), st.planned, spec.part, spec.resolved.spheres.size(),
+                 spec.resolved.bonds.size(), 1e3 * spec.resolved.mass, spec.start, spec.end, st.placed);
     }
     fmt::print("  Rayleigh time step   {:.4g} s", sim.rayleigh_time_step());
-    if (sim.rayleigh_limit() != sim.rayleigh_time_step()) fmt::print(" (rigid members with their bodies' mass: {:.4g} s, the largest step accepted)", sim.rayleigh_limit());
+    if (sim.rayleigh_limit() != sim.rayleigh_time_step())
+      fmt::print(" (rigid members with their bodies' mass: {:.4g} s, the largest step accepted)", sim.rayleigh_limit());
     fmt::print("\n");
     fmt::print("  time step            {:.4g} s ({:.1f} % of Rayleigh)\n", dt, 100.0 * dt / sim.rayleigh_time_step());
     if (sim.uses_bonds()) {
@@ -412,8 +411,9 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
       const auto& r = m.report;
       fmt::print("  mesh '{}'{} {} triangles, {}, area {:.4g} m^2{}\n", m.name, std::string(m.name.size() < 12 ? 12 - m.name.size() : 0, ' '),
                  r.triangle_count,
-                 r.watertight ? "closed" : fmt::format("open ({} boundary edges{})", r.boundary_edge_count,
-                                                        r.non_manifold_edge_count ? fmt::format(", {} non-manifold", r.non_manifold_edge_count) : ""),
+                 r.watertight ? "closed"
+                              : fmt::format("open ({} boundary edges{})", r.boundary_edge_count,
+                                            r.non_manifold_edge_count ? fmt::format(", {} non-manifold", r.non_manifold_edge_count) : ""),
                  r.surface_area, m.motion.moves() ? ", moving" : "");
     }
     fmt::print("  threads              {}\n", threads);
@@ -426,9 +426,10 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
     double load[1] = {0.0};
     const int cores = omp_get_num_procs();
     if (threads > 1 && getloadavg(load, 1) == 1 && load[0] >= cores - threads + 1.0 && std::getenv("OMP_WAIT_POLICY") == nullptr) {
-      fmt::print("  note                 the machine is busy (load average {:.1f} on {} cores): with {} threads flail may run far slower "
-                 "than with --threads 1 (waiting threads spin); or set OMP_WAIT_POLICY=passive\n",
-                 load[0], cores, threads);
+      fmt::print(
+          "  note                 the machine is busy (load average {:.1f} on {} cores): with {} threads flail may run far slower "
+          "than with --threads 1 (waiting threads spin); or set OMP_WAIT_POLICY=passive\n",
+          load[0], cores, threads);
     }
     fmt::print("  output               {}\n", options.out_dir);
     std::fflush(stdout);
@@ -464,9 +465,10 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
             full += static_cast<double>(sim.factory_status()[f].planned * scenario.factories[f].resolved.spheres.size());
           const double left = static_cast<double>(total_steps - sim.step_count());
           const double seconds = rate > 0 ? left * std::max(full, static_cast<double>(sim.particles().size())) / rate : 0.0;
-          fmt::print("  estimate             {:.3g} particle-steps/s on the first steps; at full feed {:.0f} spheres; "
-                     "estimated wall time {} for the {} steps left\n",
-                     rate, full, io::format_duration(seconds), total_steps - sim.step_count());
+          fmt::print(
+              "  estimate             {:.3g} particle-steps/s on the first steps; at full feed {:.0f} spheres; "
+              "estimated wall time {} for the {} steps left\n",
+              rate, full, io::format_duration(seconds), total_steps - sim.step_count());
           std::fflush(stdout);
         }
       }
@@ -521,10 +523,14 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
     nlohmann::ordered_json factories = nlohmann::ordered_json::array();
     for (std::size_t f = 0; f < scenario.factories.size(); ++f) {
       const FactoryStatus& st = sim.factory_status()[f];
-      factories.push_back({{"name", scenario.factories[f].name}, {"part", scenario.factories[f].part},
+      factories.push_back({{"name", scenario.factories[f].name},
+                           {"part", scenario.factories[f].part},
                            {"template_spheres", scenario.factories[f].resolved.spheres.size()},
-                           {"template_mass_kg", scenario.factories[f].resolved.mass}, {"planned", st.planned},
-                           {"due", st.next}, {"placed", st.placed}, {"not_placed", st.failed}});
+                           {"template_mass_kg", scenario.factories[f].resolved.mass},
+                           {"planned", st.planned},
+                           {"due", st.next},
+                           {"placed", st.placed},
+                           {"not_placed", st.failed}});
     }
     summary["factories"] = factories;
   }

@@ -17,11 +17,11 @@ namespace flail::app {
 
 struct RunOptions {
   std::string out_dir;
-  int threads = 0;         // 0 = OpenMP default
+  int threads = 0;  // 0 = OpenMP default
   bool overwrite = false;  // allow a non-empty output folder (its contents are replaced)
-  bool force_dt = false;   // allow dt above the Rayleigh time
-  bool quiet = false;      // no progress output
-  bool resume = false;     // continue the run in out_dir from its latest checkpoint
+  bool force_dt = false;  // allow dt above the Rayleigh time
+  bool quiet = false;  // no progress output
+  bool resume = false;  // continue the run in out_dir from its latest checkpoint
   std::uint64_t stop_after_steps = 0;  // 0 = run to the end; else checkpoint and stop there
 };
 
@@ -44,7 +44,7 @@ RunResult resume_run(const RunOptions& options);
 // What a checkpoint holds besides the simulation: the output series' sizes and the VTK frames
 // written up to it.
 struct RunPosition {
-  std::vector<std::uint64_t> sizes;                    // RunWriter::series_files order
+  std::vector<std::uint64_t> sizes;  // RunWriter::series_files order
   std::vector<std::pair<double, std::string>> frames;  // time, file under the run folder
 };
 

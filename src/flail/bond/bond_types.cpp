@@ -14,8 +14,7 @@ namespace {
 
 void require(bool ok, const BondType& t, const char* parameter, double value, const char* range) {
   if (!ok) {
-    throw InputError(fmt::format("bond type '{}': {} = {} is out of range; expected {}", t.name,
-                                 parameter, value, range));
+    throw InputError(fmt::format("bond type '{}': {} = {} is out of range; expected {}", t.name, parameter, value, range));
   }
 }
 
@@ -33,32 +32,30 @@ double oscillator_critical_step(double omega_sq, double zeta) {
 
 void validate(const BondType& t) {
   if (t.name.empty()) throw InputError("bond type: the name is empty; give every bond type a name");
-  require(positive_finite(t.normal_stiffness_per_area), t, "normal_stiffness_per_area (N/m^3)",
-          t.normal_stiffness_per_area, "a finite value > 0 (typical 1e8 to 1e12)");
-  require(positive_finite(t.shear_stiffness_per_area), t, "shear_stiffness_per_area (N/m^3)",
-          t.shear_stiffness_per_area, "a finite value > 0 (typical 0.3 to 1 times the normal one)");
-  require(non_negative_or_infinite(t.critical_normal_stress), t, "critical_normal_stress (Pa)",
-          t.critical_normal_stress, ">= 0 (0: breaks at its first pass; inf: never breaks)");
-  require(non_negative_or_infinite(t.critical_shear_stress), t, "critical_shear_stress (Pa)",
-          t.critical_shear_stress, ">= 0 (0: breaks at its first pass; inf: never breaks)");
+  require(positive_finite(t.normal_stiffness_per_area), t, "normal_stiffness_per_area (N/m^3)", t.normal_stiffness_per_area,
+          "a finite value > 0 (typical 1e8 to 1e12)");
+  require(positive_finite(t.shear_stiffness_per_area), t, "shear_stiffness_per_area (N/m^3)", t.shear_stiffness_per_area,
+          "a finite value > 0 (typical 0.3 to 1 times the normal one)");
+  require(non_negative_or_infinite(t.critical_normal_stress), t, "critical_normal_stress (Pa)", t.critical_normal_stress,
+          ">= 0 (0: breaks at its first pass; inf: never breaks)");
+  require(non_negative_or_infinite(t.critical_shear_stress), t, "critical_shear_stress (Pa)", t.critical_shear_stress,
+          ">= 0 (0: breaks at its first pass; inf: never breaks)");
   const bool absolute = t.bonded_disk_radius != 0.0;
   const bool scaled = t.bonded_disk_scale != 0.0;
   if (absolute == scaled) {
-    throw InputError(fmt::format(
-        "bond type '{}': give exactly one of bonded_disk_radius (m, absolute) and "
-        "bonded_disk_scale (-, times the smaller radius); got bonded_disk_radius = {} and "
-        "bonded_disk_scale = {}",
-        t.name, t.bonded_disk_radius, t.bonded_disk_scale));
+    throw InputError(
+        fmt::format("bond type '{}': give exactly one of bonded_disk_radius (m, absolute) and "
+                    "bonded_disk_scale (-, times the smaller radius); got bonded_disk_radius = {} and "
+                    "bonded_disk_scale = {}",
+                    t.name, t.bonded_disk_radius, t.bonded_disk_scale));
   }
   if (absolute) {
-    require(positive_finite(t.bonded_disk_radius), t, "bonded_disk_radius (m)",
-            t.bonded_disk_radius, "a finite value > 0");
+    require(positive_finite(t.bonded_disk_radius), t, "bonded_disk_radius (m)", t.bonded_disk_radius, "a finite value > 0");
   } else {
-    require(positive_finite(t.bonded_disk_scale) && t.bonded_disk_scale <= 1.0, t,
-            "bonded_disk_scale (-)", t.bonded_disk_scale, "(0, 1]");
+    require(positive_finite(t.bonded_disk_scale) && t.bonded_disk_scale <= 1.0, t, "bonded_disk_scale (-)", t.bonded_disk_scale, "(0, 1]");
   }
-  require(std::isfinite(t.damping_ratio) && t.damping_ratio >= 0.0 && t.damping_ratio <= 1.0, t,
-          "damping_ratio (-)", t.damping_ratio, "[0, 1] (0 = no bond damping, as in EDEM)");
+  require(std::isfinite(t.damping_ratio) && t.damping_ratio >= 0.0 && t.damping_ratio <= 1.0, t, "damping_ratio (-)", t.damping_ratio,
+          "[0, 1] (0 = no bond damping, as in EDEM)");
 }
 
 BondParameters resolve(const BondType& t, double radius_i, double radius_j) {
@@ -67,9 +64,7 @@ BondParameters resolve(const BondType& t, double radius_i, double radius_j) {
   p.shear_stiffness_per_area = t.shear_stiffness_per_area;
   p.critical_normal_stress = t.critical_normal_stress;
   p.critical_shear_stress = t.critical_shear_stress;
-  p.bonded_disk_radius = t.bonded_disk_radius > 0.0
-                             ? t.bonded_disk_radius
-                             : t.bonded_disk_scale * std::min(radius_i, radius_j);
+  p.bonded_disk_radius = t.bonded_disk_radius > 0.0 ? t.bonded_disk_radius : t.bonded_disk_scale * std::min(radius_i, radius_j);
   p.damping_ratio = t.damping_ratio;
   p.break_criterion = t.break_criterion;
   return p;
@@ -90,12 +85,10 @@ std::size_t BondTypeTable::index_of(const std::string& name) const {
   }
   std::string known;
   for (const auto& t : types_) known += (known.empty() ? "" : ", ") + t.name;
-  throw InputError(fmt::format("unknown bond type '{}' (defined: {})", name,
-                               known.empty() ? std::string("none") : known));
+  throw InputError(fmt::format("unknown bond type '{}' (defined: {})", name, known.empty() ? std::string("none") : known));
 }
 
-BondTimeStep bond_critical_time_step(const BondParameters& p, double mass_i, double mass_j,
-                                     double inertia_i, double inertia_j, double radius_i,
+BondTimeStep bond_critical_time_step(const BondParameters& p, double mass_i, double mass_j, double inertia_i, double inertia_j, double radius_i,
                                      double radius_j, double centre_distance) {
   const BondSection s = bond_section(p.bonded_disk_radius);
   const double k_axial = p.normal_stiffness_per_area * s.area;

@@ -11,16 +11,16 @@
 namespace flail::bond {
 
 struct BondType {
-  std::string name;                        // e.g. "stem", "glume_grain"
+  std::string name;  // e.g. "stem", "glume_grain"
   double normal_stiffness_per_area = 0.0;  // Sn, N/m^3, > 0
-  double shear_stiffness_per_area = 0.0;   // St, N/m^3, > 0
-  double critical_normal_stress = 0.0;     // sigma_c, Pa, > 0 (+inf: never breaks in tension)
-  double critical_shear_stress = 0.0;      // tau_c, Pa, > 0 (+inf: never breaks in shear)
+  double shear_stiffness_per_area = 0.0;  // St, N/m^3, > 0
+  double critical_normal_stress = 0.0;  // sigma_c, Pa, > 0 (+inf: never breaks in tension)
+  double critical_shear_stress = 0.0;  // tau_c, Pa, > 0 (+inf: never breaks in shear)
   // Bonded disk radius: exactly one of the two is > 0.
   double bonded_disk_radius = 0.0;  // R_B, m, absolute (EDEM legacy bonding)
-  double bonded_disk_scale = 0.0;   // lambda, -, R_B = lambda min(R_i, R_j) (EDEM Bonding V2,
-                                    // Potyondy-Cundall's radius multiplier), in (0, 1]
-  double damping_ratio = 0.0;       // zeta, -, in [0, 1]; 0 = EDEM (no bond damping)
+  double bonded_disk_scale = 0.0;  // lambda, -, R_B = lambda min(R_i, R_j) (EDEM Bonding V2,
+      // Potyondy-Cundall's radius multiplier), in (0, 1]
+  double damping_ratio = 0.0;  // zeta, -, in [0, 1]; 0 = EDEM (no bond damping)
   BreakCriterion break_criterion = BreakCriterion::potyondy_cundall;
 };
 
@@ -62,14 +62,13 @@ class BondTypeTable {
 // a factor up to sqrt(2) in the axial mode): the caller takes a fraction of the minimum over
 // all bonds (physics.md §3.10 suggests 0.2) and refuses a dt above the minimum itself.
 struct BondTimeStep {
-  double axial = 0.0;          // s
+  double axial = 0.0;  // s
   double shear_bending = 0.0;  // s
-  double twisting = 0.0;       // s
-  double critical = 0.0;       // s, the smallest of the three
+  double twisting = 0.0;  // s
+  double critical = 0.0;  // s, the smallest of the three
 };
 
-BondTimeStep bond_critical_time_step(const BondParameters& p, double mass_i, double mass_j,
-                                     double inertia_i, double inertia_j, double radius_i,
+BondTimeStep bond_critical_time_step(const BondParameters& p, double mass_i, double mass_j, double inertia_i, double inertia_j, double radius_i,
                                      double radius_j, double centre_distance);
 
 }  // namespace flail::bond

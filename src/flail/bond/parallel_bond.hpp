@@ -69,32 +69,32 @@ namespace flail::bond {
 // Which maximum normal stress the break test uses (physics.md §3.5).
 enum class BreakCriterion : std::uint8_t {
   potyondy_cundall,  // sigma = F_a/A + |M_b| R_B/I, F_a tensile positive: compression never breaks
-  edem_compatible,   // sigma = |F_a|/A + |M_b| R_B/I: breaks in compression too (EDEM, LIGGGHTS fibre)
+  edem_compatible,  // sigma = |F_a|/A + |M_b| R_B/I: breaks in compression too (EDEM, LIGGGHTS fibre)
 };
 
 enum class BondFailure : std::uint8_t {
   none,
   normal,  // tensile (or compressive) plus bending stress reached sigma_c
-  shear,   // shear plus torsion stress reached tau_c
+  shear,  // shear plus torsion stress reached tau_c
 };
 
 // Parameters of one bond, resolved for its pair (bond_types.hpp turns a named BondType and
 // the two radii into these). SI units.
 struct BondParameters {
   double normal_stiffness_per_area = 0.0;  // Sn, N/m^3
-  double shear_stiffness_per_area = 0.0;   // St, N/m^3
-  double critical_normal_stress = 0.0;     // sigma_c, Pa
-  double critical_shear_stress = 0.0;      // tau_c, Pa
-  double bonded_disk_radius = 0.0;         // R_B, m (absolute, already resolved)
-  double damping_ratio = 0.0;              // zeta, -, 0 = undamped (EDEM)
+  double shear_stiffness_per_area = 0.0;  // St, N/m^3
+  double critical_normal_stress = 0.0;  // sigma_c, Pa
+  double critical_shear_stress = 0.0;  // tau_c, Pa
+  double bonded_disk_radius = 0.0;  // R_B, m (absolute, already resolved)
+  double damping_ratio = 0.0;  // zeta, -, 0 = undamped (EDEM)
   BreakCriterion break_criterion = BreakCriterion::potyondy_cundall;
 };
 
 // Section properties of the bonded disk (physics.md §3.3).
 struct BondSection {
-  double area = 0.0;                  // A = pi R_B^2, m^2
-  double second_moment = 0.0;         // I = pi R_B^4 / 4, m^4 (bending)
-  double polar_moment = 0.0;          // J = pi R_B^4 / 2, m^4 (torsion)
+  double area = 0.0;  // A = pi R_B^2, m^2
+  double second_moment = 0.0;  // I = pi R_B^4 / 4, m^4 (bending)
+  double polar_moment = 0.0;  // J = pi R_B^4 / 2, m^4 (torsion)
 };
 
 inline BondSection bond_section(double bonded_disk_radius) {
@@ -105,11 +105,11 @@ inline BondSection bond_section(double bonded_disk_radius) {
 // State carried by one intact bond from step to step. All vectors are lab-frame, act on
 // sphere i, and are kept consistent with the rotating bond frame (see the header comment).
 struct BondState {
-  double reference_length = 0.0;          // d0, m: centre distance at formation
-  Vec3 axis = Vec3::UnitX();              // unit axis n (from j to i) at the last update
-  Vec3 shear_force = Vec3::Zero();        // F_s, N, in the disk plane
-  Vec3 twisting_moment = Vec3::Zero();    // M_n, N m, along the axis
-  Vec3 bending_moment = Vec3::Zero();     // M_b, N m, in the disk plane
+  double reference_length = 0.0;  // d0, m: centre distance at formation
+  Vec3 axis = Vec3::UnitX();  // unit axis n (from j to i) at the last update
+  Vec3 shear_force = Vec3::Zero();  // F_s, N, in the disk plane
+  Vec3 twisting_moment = Vec3::Zero();  // M_n, N m, along the axis
+  Vec3 bending_moment = Vec3::Zero();  // M_b, N m, in the disk plane
 };
 
 // Stress-free bond formed between spheres at x_i and x_j (physics.md §3.2).
@@ -124,36 +124,32 @@ inline BondState form_bond(const Vec3& position_i, const Vec3& position_j) {
 // Kinematics of the two spheres the bond joins (their centres; for a member sphere of a
 // rigid body, the member's centre, the body's velocity at that point and the body's spin).
 struct BondPair {
-  Vec3 position_i = Vec3::Zero(), position_j = Vec3::Zero();                  // m
-  Vec3 velocity_i = Vec3::Zero(), velocity_j = Vec3::Zero();                  // m/s
+  Vec3 position_i = Vec3::Zero(), position_j = Vec3::Zero();  // m
+  Vec3 velocity_i = Vec3::Zero(), velocity_j = Vec3::Zero();  // m/s
   Vec3 angular_velocity_i = Vec3::Zero(), angular_velocity_j = Vec3::Zero();  // rad/s
   double radius_i = 0.0, radius_j = 0.0;  // m, physical radii (they place the bonded disk)
-  double effective_mass = 0.0;            // m*, kg; only read when damping_ratio > 0
-  double effective_inertia = 0.0;         // I*, kg m^2; only read when damping_ratio > 0
+  double effective_mass = 0.0;  // m*, kg; only read when damping_ratio > 0
+  double effective_inertia = 0.0;  // I*, kg m^2; only read when damping_ratio > 0
 };
 
 struct BondResult {
-  Vec3 force_i = Vec3::Zero();   // N, on sphere i (force_j = -force_i)
+  Vec3 force_i = Vec3::Zero();  // N, on sphere i (force_j = -force_i)
   Vec3 force_j = Vec3::Zero();
   Vec3 torque_i = Vec3::Zero();  // N m, on sphere i about its centre
   Vec3 torque_j = Vec3::Zero();
-  double axial_force = 0.0;           // F_a, N, elastic, tensile positive
-  double normal_stress = 0.0;         // sigma_max, Pa (criterion's definition)
-  double shear_stress = 0.0;          // tau_max, Pa
+  double axial_force = 0.0;  // F_a, N, elastic, tensile positive
+  double normal_stress = 0.0;  // sigma_max, Pa (criterion's definition)
+  double shear_stress = 0.0;  // tau_max, Pa
   BondFailure failure = BondFailure::none;
 };
 
 // Rim stresses of a bond carrying axial force F_a (tensile positive), shear force F_s,
 // twisting moment M_n and bending moment M_b (physics.md §3.5).
-inline void bond_stresses(const BondParameters& p, const BondSection& s, double axial_force,
-                          double shear_force, double twisting_moment, double bending_moment,
-                          double& normal_stress, double& shear_stress) {
-  const double axial = p.break_criterion == BreakCriterion::edem_compatible
-                           ? std::abs(axial_force)
-                           : axial_force;
+inline void bond_stresses(const BondParameters& p, const BondSection& s, double axial_force, double shear_force, double twisting_moment,
+                          double bending_moment, double& normal_stress, double& shear_stress) {
+  const double axial = p.break_criterion == BreakCriterion::edem_compatible ? std::abs(axial_force) : axial_force;
   normal_stress = axial / s.area + std::abs(bending_moment) * p.bonded_disk_radius / s.second_moment;
-  shear_stress = std::abs(shear_force) / s.area +
-                 std::abs(twisting_moment) * p.bonded_disk_radius / s.polar_moment;
+  shear_stress = std::abs(shear_force) / s.area + std::abs(twisting_moment) * p.bonded_disk_radius / s.polar_moment;
 }
 
 // Elastic energy stored in an intact bond, J: the four linear springs of the bond law,
@@ -190,19 +186,19 @@ inline BondEnergy bond_elastic_energy(const BondParameters& p, const BondState& 
 // when a checkpoint is read) so that a step divides by nothing: the four stiffnesses, the
 // section reciprocals of the rim stresses and the break thresholds.
 struct BondConstants {
-  double k_axial = 0.0;           // Sn A, N/m
-  double k_shear = 0.0;           // St A, N/m
-  double k_twist = 0.0;           // St J, N m/rad
-  double k_bend = 0.0;            // Sn I, N m/rad
-  double inv_area = 0.0;          // 1/A, 1/m^2
+  double k_axial = 0.0;  // Sn A, N/m
+  double k_shear = 0.0;  // St A, N/m
+  double k_twist = 0.0;  // St J, N m/rad
+  double k_bend = 0.0;  // Sn I, N m/rad
+  double inv_area = 0.0;  // 1/A, 1/m^2
   double rim_over_bending = 0.0;  // R_B / I, 1/m^3
-  double rim_over_polar = 0.0;    // R_B / J, 1/m^3
+  double rim_over_polar = 0.0;  // R_B / J, 1/m^3
   // sigma_c and tau_c; -inf for a zero strength, so the test `stress >= threshold` always
   // breaks it (the "zero strength" limit: the bond breaks at its first pass).
   double normal_threshold = 0.0;  // Pa
-  double shear_threshold = 0.0;   // Pa
-  double damping_ratio = 0.0;     // zeta
-  bool edem_compatible = false;   // |F_a| in the normal stress
+  double shear_threshold = 0.0;  // Pa
+  double damping_ratio = 0.0;  // zeta
+  bool edem_compatible = false;  // |F_a| in the normal stress
 };
 
 inline BondConstants bond_constants(const BondParameters& p) {
@@ -226,9 +222,9 @@ inline BondConstants bond_constants(const BondParameters& p) {
 // Rim stresses from the elastic loads of a bond (the same formulas as bond_stresses(), with
 // the constants' reciprocals): the pass, the output and the break log all use this one.
 struct BondStresses {
-  double axial_force = 0.0;    // F_a, N, tensile positive
+  double axial_force = 0.0;  // F_a, N, tensile positive
   double normal_stress = 0.0;  // sigma_max, Pa
-  double shear_stress = 0.0;   // tau_max, Pa
+  double shear_stress = 0.0;  // tau_max, Pa
 };
 
 // Which failure a bond with these stresses suffers (none below both strengths; when both are
@@ -243,7 +239,7 @@ inline BondFailure bond_failure(const BondConstants& c, const BondStresses& st) 
 
 // Loads of one bond step on its two spheres (the force on j is -force_i).
 struct BondLoad {
-  Vec3 force_i = Vec3::Zero();   // N, on sphere i
+  Vec3 force_i = Vec3::Zero();  // N, on sphere i
   Vec3 torque_i = Vec3::Zero();  // N m, on sphere i about its centre
   Vec3 torque_j = Vec3::Zero();  // N m, on sphere j about its centre
 };
@@ -300,22 +296,26 @@ struct LawConstants {
   T edem;  // 1 for the EDEM-compatible criterion, else 0
 };
 inline LawConstants<double> law_constants(const BondConstants& c) {
-  return {c.k_axial, c.k_shear, c.k_twist, c.k_bend, c.inv_area, c.rim_over_bending, c.rim_over_polar,
-          c.normal_threshold, c.shear_threshold, c.edem_compatible ? 1.0 : 0.0};
+  return {c.k_axial,          c.k_shear,        c.k_twist,          c.k_bend,          c.inv_area,
+          c.rim_over_bending, c.rim_over_polar, c.normal_threshold, c.shear_threshold, c.edem_compatible ? 1.0 : 0.0};
 }
 inline LawConstants<Lanes> law_constants(const BondConstants& a, const BondConstants& b) {
-  return {Lanes{a.k_axial, b.k_axial}, Lanes{a.k_shear, b.k_shear}, Lanes{a.k_twist, b.k_twist},
-          Lanes{a.k_bend, b.k_bend}, Lanes{a.inv_area, b.inv_area},
-          Lanes{a.rim_over_bending, b.rim_over_bending}, Lanes{a.rim_over_polar, b.rim_over_polar},
-          Lanes{a.normal_threshold, b.normal_threshold}, Lanes{a.shear_threshold, b.shear_threshold},
+  return {Lanes{a.k_axial, b.k_axial},
+          Lanes{a.k_shear, b.k_shear},
+          Lanes{a.k_twist, b.k_twist},
+          Lanes{a.k_bend, b.k_bend},
+          Lanes{a.inv_area, b.inv_area},
+          Lanes{a.rim_over_bending, b.rim_over_bending},
+          Lanes{a.rim_over_polar, b.rim_over_polar},
+          Lanes{a.normal_threshold, b.normal_threshold},
+          Lanes{a.shear_threshold, b.shear_threshold},
           Lanes{a.edem_compatible ? 1.0 : 0.0, b.edem_compatible ? 1.0 : 0.0}};
 }
 
 // Rim stresses from the elastic loads (physics.md §3.5) with the constants' reciprocals.
 template <class T>
-inline void law_stresses(const LawConstants<T>& c, T distance, T reference_length, const V3<T>& axis,
-                         const V3<T>& fs, const V3<T>& mn, const V3<T>& mb, T& axial_force, T& normal_stress,
-                         T& shear_stress) {
+inline void law_stresses(const LawConstants<T>& c, T distance, T reference_length, const V3<T>& axis, const V3<T>& fs, const V3<T>& mn,
+                         const V3<T>& mb, T& axial_force, T& normal_stress, T& shear_stress) {
   axial_force = c.k_axial * (distance - reference_length);
   const T axial = lane_select(c.edem > 0.0, lane_abs(axial_force), axial_force);
   normal_stress = axial * c.inv_area + lane_sqrt(dot(mb, mb)) * c.rim_over_bending;
@@ -341,9 +341,8 @@ struct LawStep {
 };
 
 template <class T>
-inline LawStep<T> law_step(const LawConstants<T>& c, const V3<T>& x_i, const V3<T>& x_j, const V3<T>& v_i,
-                           const V3<T>& v_j, const V3<T>& w_i, const V3<T>& w_j, T r_i, T r_j, T dt,
-                           LawState<T>& st) {
+inline LawStep<T> law_step(const LawConstants<T>& c, const V3<T>& x_i, const V3<T>& x_j, const V3<T>& v_i, const V3<T>& v_j, const V3<T>& w_i,
+                           const V3<T>& w_j, T r_i, T r_j, T dt, LawState<T>& st) {
   LawStep<T> o;
   const V3<T> separation = x_i - x_j;
   o.distance = lane_sqrt(dot(separation, separation));
@@ -396,16 +395,15 @@ inline LawStep<T> law_step(const LawConstants<T>& c, const V3<T>& x_i, const V3<
   st.bending_moment = st.bending_moment - (c.k_bend * dt) * o.w_t;
 
   // 4. Stresses.
-  law_stresses(c, o.distance, st.reference_length, n, st.shear_force, st.twisting_moment, st.bending_moment,
-               o.axial_force, o.normal_stress, o.shear_stress);
+  law_stresses(c, o.distance, st.reference_length, n, st.shear_force, st.twisting_moment, st.bending_moment, o.axial_force, o.normal_stress,
+               o.shear_stress);
   return o;
 }
 
 // Loads on both spheres from the force and moment on sphere i. The force acts at the disk
 // centre: torque_i = (-l_i n) x F + M,  torque_j = (l_j n) x (-F) - M.
 template <class T>
-inline void law_loads(const LawStep<T>& o, const V3<T>& force, const V3<T>& moment, V3<T>& torque_i,
-                      V3<T>& torque_j) {
+inline void law_loads(const LawStep<T>& o, const V3<T>& force, const V3<T>& moment, V3<T>& torque_i, V3<T>& torque_j) {
   const V3<T> n_cross_f = cross(o.n, force);
   torque_i = moment - o.lever_i * n_cross_f;
   torque_j = -(o.lever_j * n_cross_f) - moment;
@@ -426,8 +424,8 @@ inline void store_state(const LawState<double>& l, BondState& s) {
 inline BondStresses bond_stresses(const BondConstants& c, const BondState& s, double distance) {
   BondStresses r;
   const detail::LawState<double> l = detail::law_state(s);
-  detail::law_stresses(detail::law_constants(c), distance, l.reference_length, l.axis, l.shear_force,
-                       l.twisting_moment, l.bending_moment, r.axial_force, r.normal_stress, r.shear_stress);
+  detail::law_stresses(detail::law_constants(c), distance, l.reference_length, l.axis, l.shear_force, l.twisting_moment, l.bending_moment,
+                       r.axial_force, r.normal_stress, r.shear_stress);
   return r;
 }
 
@@ -443,13 +441,12 @@ inline double bond_distance(const Vec3& x_i, const Vec3& x_j) {
 // into `load` (all zero when the bond failed; `state` then holds the loads at failure and
 // the caller removes the bond). Returns the failure verdict; `stresses` gets the rim stresses.
 // `k.effective_mass/inertia` are read only when the bond is damped.
-inline BondFailure parallel_bond_step(const BondConstants& c, const BondPair& k, double dt, BondState& state,
-                                      BondLoad& load, BondStresses& stresses) {
+inline BondFailure parallel_bond_step(const BondConstants& c, const BondPair& k, double dt, BondState& state, BondLoad& load,
+                                      BondStresses& stresses) {
   using namespace detail;
   LawState<double> st = law_state(state);
-  const LawStep<double> o = law_step(law_constants(c), v3(k.position_i), v3(k.position_j), v3(k.velocity_i),
-                                     v3(k.velocity_j), v3(k.angular_velocity_i), v3(k.angular_velocity_j),
-                                     k.radius_i, k.radius_j, dt, st);
+  const LawStep<double> o = law_step(law_constants(c), v3(k.position_i), v3(k.position_j), v3(k.velocity_i), v3(k.velocity_j),
+                                     v3(k.angular_velocity_i), v3(k.angular_velocity_j), k.radius_i, k.radius_j, dt, st);
   store_state(st, state);
   stresses = {o.axial_force, o.normal_stress, o.shear_stress};
   const BondFailure failure = bond_failure(c, stresses);
@@ -462,10 +459,10 @@ inline BondFailure parallel_bond_step(const BondConstants& c, const BondPair& k,
   V3<double> moment = st.twisting_moment + st.bending_moment;
   if (c.damping_ratio > 0.0) {
     const double two_zeta = 2.0 * c.damping_ratio;
-    force = force - ((two_zeta * std::sqrt(k.effective_mass * c.k_axial) * o.v_n) * o.n +
-                     (two_zeta * std::sqrt(k.effective_mass * c.k_shear)) * o.v_t);
-    moment = moment - ((two_zeta * std::sqrt(k.effective_inertia * c.k_twist)) * o.w_n +
-                       (two_zeta * std::sqrt(k.effective_inertia * c.k_bend)) * o.w_t);
+    force =
+        force - ((two_zeta * std::sqrt(k.effective_mass * c.k_axial) * o.v_n) * o.n + (two_zeta * std::sqrt(k.effective_mass * c.k_shear)) * o.v_t);
+    moment =
+        moment - ((two_zeta * std::sqrt(k.effective_inertia * c.k_twist)) * o.w_n + (two_zeta * std::sqrt(k.effective_inertia * c.k_bend)) * o.w_t);
   }
   V3<double> torque_i, torque_j;
   law_loads(o, force, moment, torque_i, torque_j);
@@ -478,19 +475,16 @@ inline BondFailure parallel_bond_step(const BondConstants& c, const BondPair& k,
 // Two undamped bonds at once in the two lanes (bitwise the same as two parallel_bond_step
 // calls). Returns true when neither failed; otherwise the loads are not written and the
 // caller redoes both bonds one at a time from the states it passed in (kept untouched).
-inline bool parallel_bond_step2(const BondConstants& c0, const BondConstants& c1, const BondPair& k0,
-                                const BondPair& k1, double dt, BondState& s0, BondState& s1, BondLoad& l0,
-                                BondLoad& l1) {
+inline bool parallel_bond_step2(const BondConstants& c0, const BondConstants& c1, const BondPair& k0, const BondPair& k1, double dt, BondState& s0,
+                                BondState& s1, BondLoad& l0, BondLoad& l1) {
   using namespace detail;
-  LawState<Lanes> st{Lanes{s0.reference_length, s1.reference_length}, v3(s0.axis, s1.axis),
-                     v3(s0.shear_force, s1.shear_force), v3(s0.twisting_moment, s1.twisting_moment),
-                     v3(s0.bending_moment, s1.bending_moment)};
+  LawState<Lanes> st{Lanes{s0.reference_length, s1.reference_length}, v3(s0.axis, s1.axis), v3(s0.shear_force, s1.shear_force),
+                     v3(s0.twisting_moment, s1.twisting_moment), v3(s0.bending_moment, s1.bending_moment)};
   const LawConstants<Lanes> c = law_constants(c0, c1);
-  const LawStep<Lanes> o = law_step(c, v3(k0.position_i, k1.position_i), v3(k0.position_j, k1.position_j),
-                                    v3(k0.velocity_i, k1.velocity_i), v3(k0.velocity_j, k1.velocity_j),
-                                    v3(k0.angular_velocity_i, k1.angular_velocity_i),
-                                    v3(k0.angular_velocity_j, k1.angular_velocity_j), Lanes{k0.radius_i, k1.radius_i},
-                                    Lanes{k0.radius_j, k1.radius_j}, Lanes{dt, dt}, st);
+  const LawStep<Lanes> o =
+      law_step(c, v3(k0.position_i, k1.position_i), v3(k0.position_j, k1.position_j), v3(k0.velocity_i, k1.velocity_i),
+               v3(k0.velocity_j, k1.velocity_j), v3(k0.angular_velocity_i, k1.angular_velocity_i), v3(k0.angular_velocity_j, k1.angular_velocity_j),
+               Lanes{k0.radius_i, k1.radius_i}, Lanes{k0.radius_j, k1.radius_j}, Lanes{dt, dt}, st);
   // The break test (both strengths as thresholds; NaN stresses do not break, as one at a time).
   for (int l = 0; l < 2; ++l) {
     if (o.normal_stress[l] >= c.normal_threshold[l] || o.shear_stress[l] >= c.shear_threshold[l]) return false;

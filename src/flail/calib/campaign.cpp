@@ -131,12 +131,14 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     a.rest_speed = m.number("rest_speed_mm_s", a.rest_speed * 1e3, Range::positive()) * 1e-3;
     a.rest_hold = m.number("rest_hold_s", a.rest_hold, Range::non_negative());
     a.lift_clearance = m.number("lift_clearance_mm", a.lift_clearance * 1e3, Range::non_negative()) * 1e-3;
+    a.max_carried_fraction = m.number("max_carried_fraction", a.max_carried_fraction, Range::closed(0.0, 1.0));
     a.funnel_outlet_radius = m.number("funnel_outlet_radius_mm", a.funnel_outlet_radius * 1e3, Range::positive()) * 1e-3;
     a.funnel_top_radius = m.number("funnel_top_radius_mm", a.funnel_top_radius * 1e3, Range::positive()) * 1e-3;
     a.funnel_height = m.number("funnel_height_mm", a.funnel_height * 1e3, Range::positive()) * 1e-3;
     a.outlet_height = m.number("outlet_height_mm", a.outlet_height * 1e3, Range::positive()) * 1e-3;
     a.discharge_time = m.number("discharge_time_s", a.discharge_time, Range::non_negative());
-    if (a.method == "funnel" && a.funnel_top_radius <= a.funnel_outlet_radius) m.fail("funnel_top_radius_mm", "must be above funnel_outlet_radius_mm");
+    if (a.method == "funnel" && a.funnel_top_radius <= a.funnel_outlet_radius)
+      m.fail("funnel_top_radius_mm", "must be above funnel_outlet_radius_mm");
     const YamlMap im = m.map("image");
     a.image.pixel_size = im.number("pixel_mm", a.image.pixel_size * 1e3, Range::positive()) * 1e-3;
     a.image.lower_fraction = im.number("lower_fraction", a.image.lower_fraction, Range::closed(0, 1));
@@ -244,8 +246,9 @@ void read_design(const YamlMap& m, Campaign& c) {
   for (const auto& p : d.points)
     for (std::size_t j = 0; j < k; ++j)
       if (!parameter_range(c.factors[j].parameter).contains(p.actual[j]))
-        m.fail("type", fmt::format("point {}: factor '{}' = {} is not a valid {} ({})", p.label, c.factors[j].name, p.actual[j],
-                                   c.factors[j].parameter, parameter_range(c.factors[j].parameter).describe()));
+        m.fail("type",
+               fmt::format("point {}: factor '{}' = {} is not a valid {} ({})", p.label, c.factors[j].name, p.actual[j], c.factors[j].parameter,
+                           parameter_range(c.factors[j].parameter).describe()));
 }
 
 Campaign read_campaign(const YamlMap& top, const std::string& file, const std::string& text) {
@@ -261,7 +264,9 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
     // The scenario holds the plants, the device, the time step and the contact model.
     for (const char* key : {"specimen", "time", "contact", "gravity_m_s2", "divergence"})
       if (top.has(key))
-        top.fail(key, "the threshing rig runs its scenario's plants, time step, contact model, gravity and divergence limit; set them in the scenario file (settings.scenario)");
+        top.fail(key,
+                 "the threshing rig runs its scenario's plants, time step, contact model, gravity and divergence limit; set them in the scenario "
+                 "file (settings.scenario)");
   }
   if (!threshing) r.specimen = read_specimen(top.map("specimen"));
   read_settings(top.map("settings"), r, base);
@@ -271,7 +276,7 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   time.reject_unknown_keys();
   const YamlMap contact = top.map("contact");
   r.physics.rolling_model = contact.choice("rolling_model", "standard", {"standard", "type_c"}) == "type_c" ? contact::RollingModel::type_c
-                                                                                                          : contact::RollingModel::standard;
+                                                                                                            : contact::RollingModel::standard;
   r.physics.member_damping = member_damping_from(contact.choice("member_damping", "contact_point", {"contact_point", "body", "shared"}));
   contact.reject_unknown_keys();
   r.physics.gravity = top.vector3("gravity_m_s2", r.physics.gravity);
@@ -296,7 +301,8 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
     i.values.static_friction = m.number("static_friction", Range::non_negative());
     i.values.rolling_friction = m.number("rolling_friction", 0.0, Range::non_negative());
     for (const auto& o : r.physics.interactions)
-      if (same_pair(o, i.material_a, i.material_b)) m.fail("materials", fmt::format("interaction {} is defined twice", pair_name(names[0], names[1])));
+      if (same_pair(o, i.material_a, i.material_b))
+        m.fail("materials", fmt::format("interaction {} is defined twice", pair_name(names[0], names[1])));
     m.reject_unknown_keys();
     r.physics.interactions.push_back(i);
   }
@@ -319,7 +325,9 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   for (const auto& m : r.physics.materials) materials.insert(m.name);
   for (const auto& m : specimen.materials) materials.insert(m.name);
   auto interaction_known = [&](const std::string& a, const std::string& b) {
-    auto in = [&](const std::vector<InteractionSpec>& v) { return std::any_of(v.begin(), v.end(), [&a = a, &b = b](const InteractionSpec& i) { return same_pair(i, a, b); }); };
+    auto in = [&](const std::vector<InteractionSpec>& v) {
+      return std::any_of(v.begin(), v.end(), [&a = a, &b = b](const InteractionSpec& i) { return same_pair(i, a, b); });
+    };
     return in(r.physics.interactions) || in(specimen.interactions);
   };
 
@@ -336,7 +344,8 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
       std::vector<std::string> names;
       for (const auto& b : base->bond_types) names.push_back(b.name);
       f.bond_types = m.list_of_text("bond_types");
-      if (f.bond_types.empty()) m.fail("bond_types", "required: the bond types whose critical normal and shear stress the factor sets, e.g. [half_glume_half_glume]");
+      if (f.bond_types.empty())
+        m.fail("bond_types", "required: the bond types whose critical normal and shear stress the factor sets, e.g. [half_glume_half_glume]");
       for (const auto& b : f.bond_types)
         if (!contains(names, b)) m.fail("bond_types", fmt::format("bond type '{}' is not in the scenario; it has {}", b, fmt::join(names, ", ")));
     } else if (f.parameter == "drum_speed_rpm") {
@@ -491,24 +500,32 @@ RigSpec rig_at(const Campaign& c, const std::vector<double>& actual, double cond
     if (f.parameter == "bond_critical_stress_pa") {
       for (const auto& name : f.bond_types) {
         auto it = std::find_if(r.physics.bond_strengths.begin(), r.physics.bond_strengths.end(), [&](const auto& b) { return b.first == name; });
-        if (it == r.physics.bond_strengths.end()) r.physics.bond_strengths.emplace_back(name, actual[j]);
-        else it->second = actual[j];
+        if (it == r.physics.bond_strengths.end())
+          r.physics.bond_strengths.emplace_back(name, actual[j]);
+        else
+          it->second = actual[j];
       }
     } else if (f.parameter == "drum_speed_rpm") {
       r.threshing.drum_speed_rpm = actual[j];
     } else if (f.is_interaction()) {
       for (const auto& [a, b] : f.pairs) {
-        auto it = std::find_if(r.physics.interactions.begin(), r.physics.interactions.end(), [&a = a, &b = b](const InteractionSpec& i) { return same_pair(i, a, b); });
+        auto it = std::find_if(r.physics.interactions.begin(), r.physics.interactions.end(),
+                               [&a = a, &b = b](const InteractionSpec& i) { return same_pair(i, a, b); });
         if (it == r.physics.interactions.end()) {
           load_defaults();
-          auto s = std::find_if(specimen.interactions.begin(), specimen.interactions.end(), [&a = a, &b = b](const InteractionSpec& i) { return same_pair(i, a, b); });
-          if (s == specimen.interactions.end()) throw InputError(fmt::format("{}: factor '{}': interaction {} is not defined", c.file, f.name, pair_name(a, b)));
+          auto s = std::find_if(specimen.interactions.begin(), specimen.interactions.end(),
+                                [&a = a, &b = b](const InteractionSpec& i) { return same_pair(i, a, b); });
+          if (s == specimen.interactions.end())
+            throw InputError(fmt::format("{}: factor '{}': interaction {} is not defined", c.file, f.name, pair_name(a, b)));
           r.physics.interactions.push_back(*s);
           it = r.physics.interactions.end() - 1;
         }
-        if (f.parameter == "restitution") it->values.restitution = actual[j];
-        else if (f.parameter == "static_friction") it->values.static_friction = actual[j];
-        else it->values.rolling_friction = actual[j];
+        if (f.parameter == "restitution")
+          it->values.restitution = actual[j];
+        else if (f.parameter == "static_friction")
+          it->values.static_friction = actual[j];
+        else
+          it->values.rolling_friction = actual[j];
       }
     } else {
       auto it = std::find_if(r.physics.materials.begin(), r.physics.materials.end(), [&](const Material& m) { return m.name == f.material; });
@@ -518,9 +535,12 @@ RigSpec rig_at(const Campaign& c, const std::vector<double>& actual, double cond
         r.physics.materials.push_back(s != specimen.materials.end() ? *s : q235_steel());
         it = r.physics.materials.end() - 1;
       }
-      if (f.parameter == "density_kg_m3") it->density = actual[j];
-      else if (f.parameter == "shear_modulus_pa") it->shear_modulus = actual[j];
-      else it->poisson_ratio = actual[j];
+      if (f.parameter == "density_kg_m3")
+        it->density = actual[j];
+      else if (f.parameter == "shear_modulus_pa")
+        it->shear_modulus = actual[j];
+      else
+        it->poisson_ratio = actual[j];
     }
   }
   return r;

@@ -68,9 +68,10 @@ void fit_levels(const Campaign& c, CampaignAnalysis& a) {
     const double lo = c.analysis.fit_lower, hi = c.analysis.fit_upper, eps = 1e-9 * (hi - lo);
     if (!x.empty() && std::none_of(y.begin(), y.end(), [&](double v) { return v > lo + eps && v < hi - eps; })) {
       const std::string step = neighbouring_levels(sorted, [](double m0, double m1) { return m0 != m1; });
-      a.note = fmt::format("no point mean lies strictly between the logistic's asymptotes {} and {}: the response steps{} and "
-                           "the curve's midpoint and width are not determined; put levels between them",
-                           g(lo), g(hi), step.empty() ? "" : fmt::format(" between {} = {}", c.factors[0].name, step));
+      a.note = fmt::format(
+          "no point mean lies strictly between the logistic's asymptotes {} and {}: the response steps{} and "
+          "the curve's midpoint and width are not determined; put levels between them",
+          g(lo), g(hi), step.empty() ? "" : fmt::format(" between {} = {}", c.factors[0].name, step));
       return;
     }
     a.logistic = doe::fit_logistic(x, y, c.analysis.fit_lower, c.analysis.fit_upper);
@@ -91,17 +92,17 @@ void fit_levels(const Campaign& c, CampaignAnalysis& a) {
     const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
     // The point means may still cross the target between two neighbouring levels: the
     // fit does not follow the curve there; sweep between them rather than wider.
-    const std::string between =
-        neighbouring_levels(sorted, [&](double m0, double m1) { return (m0 - c.target) * (m1 - c.target) <= 0.0; });
-    a.note = between.empty()
-                 ? fmt::format("the target {} is not reached by the fit inside the swept range (responses {} to {}); widen the levels",
-                               g(c.target), g(*lo), g(*hi))
-                 : fmt::format("the target {} is not reached by the {} inside the swept range, although the point means "
-                               "cross it between {} = {}: the curve does not follow the points; put the levels there (or add levels)",
-                               g(c.target), model, c.factors[0].name, between);
+    const std::string between = neighbouring_levels(sorted, [&](double m0, double m1) { return (m0 - c.target) * (m1 - c.target) <= 0.0; });
+    a.note = between.empty() ? fmt::format("the target {} is not reached by the fit inside the swept range (responses {} to {}); widen the levels",
+                                           g(c.target), g(*lo), g(*hi))
+                             : fmt::format(
+                                   "the target {} is not reached by the {} inside the swept range, although the point means "
+                                   "cross it between {} = {}: the curve does not follow the points; put the levels there (or add levels)",
+                                   g(c.target), model, c.factors[0].name, between);
     if (c.rig.rig == "threshing" && *lo >= 100.0)
-      a.note += " (a non-threshing rate of 100 % at every level can also mean that no seam was loaded: the plants may not have "
-                "reached the drum's teeth in the simulated time, settings.duration_s; see the runs' own report.md)";
+      a.note +=
+          " (a non-threshing rate of 100 % at every level can also mean that no seam was loaded: the plants may not have "
+          "reached the drum's teeth in the simulated time, settings.duration_s; see the runs' own report.md)";
     return;
   }
   // Several roots (a polynomial): the one nearest the middle of the sweep.
@@ -268,8 +269,8 @@ void add_verification(CampaignAnalysis& a, const Campaign& c, const std::vector<
   a.verification_error_pct = relative_error_pct(a.verification_mean, c.target);
 }
 
-void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vector<RunRecord>& design,
-                  const std::vector<RunRecord>& verification, const fs::path& dir) {
+void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vector<RunRecord>& design, const std::vector<RunRecord>& verification,
+                  const fs::path& dir) {
   const fs::path figures = dir / "figures";
   fs::create_directories(figures);
   std::string md;
@@ -284,7 +285,8 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
     std::vector<std::string> pairs;
     for (const auto& [x, y] : f.pairs) pairs.push_back(x + "–" + y);
     std::string of = f.is_interaction() ? fmt::format("{}", fmt::join(pairs, ", ")) : f.material;
-    if (f.parameter == "bond_critical_stress_pa") of = fmt::format("bond type {} (critical normal and shear stress together)", fmt::join(f.bond_types, ", "));
+    if (f.parameter == "bond_critical_stress_pa")
+      of = fmt::format("bond type {} (critical normal and shear stress together)", fmt::join(f.bond_types, ", "));
     if (f.parameter == "drum_speed_rpm") of = "the threshing drum";
     md += fmt::format("* `{}`: {} of {}\n", f.name, f.parameter, of);
   }
@@ -319,7 +321,12 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
   j["method"] = a.method;
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& p : a.points)
-    pts.push_back({{"label", p.label}, {"actual", p.actual}, {"coded", p.coded}, {"n", p.n}, {"mean", num(p.mean)}, {"sd", num(p.sd)},
+    pts.push_back({{"label", p.label},
+                   {"actual", p.actual},
+                   {"coded", p.coded},
+                   {"n", p.n},
+                   {"mean", num(p.mean)},
+                   {"sd", num(p.sd)},
                    {"relative_error_pct", num(p.relative_error_pct)}});
   j["points"] = pts;
 
@@ -327,15 +334,16 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
   if (a.method == "polynomial_fit" && a.fit) {
     std::string eq = fmt::format("{} = {:.5g}", c.response, a.fit->coefficients[0]);
     for (std::size_t k = 1; k < a.fit->coefficients.size(); ++k)
-      eq += fmt::format(" {} {:.5g}·x{}", a.fit->coefficients[k] < 0 ? "−" : "+", std::abs(a.fit->coefficients[k]), k > 1 ? fmt::format("^{}", k) : "");
+      eq +=
+          fmt::format(" {} {:.5g}·x{}", a.fit->coefficients[k] < 0 ? "−" : "+", std::abs(a.fit->coefficients[k]), k > 1 ? fmt::format("^{}", k) : "");
     const bool log = c.analysis.fit_scale == "log";
     const std::string x_name = log ? fmt::format("log10({})", c.factors[0].name) : c.factors[0].name;
     md += fmt::format("Least-squares polynomial of degree {} through the point means (x = `{}`):\n\n    {}\n\nR² = {}, adjusted R² = {}. ",
                       a.fit->degree, x_name, eq, g(a.fit->r2, 5), g(a.fit->adj_r2, 5));
     md += fmt::format("Solutions of fit = target ({}) in the swept range: {}.\n\n", g(c.target),
                       a.inverse_solutions.empty() ? std::string("none") : join_g(a.inverse_solutions));
-    j["fit"] = {{"model", "polynomial"}, {"degree", a.fit->degree}, {"scale", c.analysis.fit_scale}, {"coefficients", a.fit->coefficients}, {"r2", a.fit->r2},
-                {"adj_r2", a.fit->adj_r2}, {"inverse_solutions", a.inverse_solutions}};
+    j["fit"] = {{"model", "polynomial"}, {"degree", a.fit->degree}, {"scale", c.analysis.fit_scale},           {"coefficients", a.fit->coefficients},
+                {"r2", a.fit->r2},       {"adj_r2", a.fit->adj_r2}, {"inverse_solutions", a.inverse_solutions}};
     std::vector<double> x, y;
     fit_points(c, a, x, y);
     const auto plot = doe::plot_polynomial_fit(*a.fit, x, y, c.target, x_name, c.response, figures / "fit.png");
@@ -346,8 +354,9 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
       const doe::PolynomialFit sf = doe::fit_polynomial(sx, c.study.responses, a.fit->degree);
       std::vector<double> inv;
       for (double u : doe::inverse(sf, c.target)) inv.push_back(from_fit_x(c, u));
-      const auto sp = doe::plot_polynomial_fit(sf, sx, c.study.responses, c.target, x_name,
-                                               c.response + " (" + (c.study.source.empty() ? "study" : c.study.source) + ")", figures / "study_fit.png");
+      const auto sp =
+          doe::plot_polynomial_fit(sf, sx, c.study.responses, c.target, x_name,
+                                   c.response + " (" + (c.study.source.empty() ? "study" : c.study.source) + ")", figures / "study_fit.png");
       md += fmt::format("The study's responses refitted the same way: R² = {}, inverse {}.\n\n", g(sf.r2, 5),
                         inv.empty() ? std::string("none in range") : join_g(inv));
       if (sp.written) md += "![the study's table, fitted the same way](figures/study_fit.png)\n\n";
@@ -356,15 +365,17 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
     const auto& f = *a.logistic;
     const bool log = c.analysis.fit_scale == "log";
     const std::string x_name = log ? fmt::format("log10({})", c.factors[0].name) : c.factors[0].name;
-    md += fmt::format("Least-squares logistic curve through the point means (x = `{}`), between the fixed asymptotes {} and {}:\n\n"
-                      "    {} = {} + {} / (1 + exp(−(x − {:.6g}) / {:.5g}))\n\n"
-                      "R² = {} over {} points; the curve is halfway ({}) at {} = {}. ",
-                      x_name, g(f.lower), g(f.upper), c.response, g(f.lower), g(f.upper - f.lower), f.midpoint, f.width, g(f.r2, 5), f.n,
-                      g(0.5 * (f.lower + f.upper)), c.factors[0].name, g(from_fit_x(c, f.midpoint), 5));
+    md += fmt::format(
+        "Least-squares logistic curve through the point means (x = `{}`), between the fixed asymptotes {} and {}:\n\n"
+        "    {} = {} + {} / (1 + exp(−(x − {:.6g}) / {:.5g}))\n\n"
+        "R² = {} over {} points; the curve is halfway ({}) at {} = {}. ",
+        x_name, g(f.lower), g(f.upper), c.response, g(f.lower), g(f.upper - f.lower), f.midpoint, f.width, g(f.r2, 5), f.n,
+        g(0.5 * (f.lower + f.upper)), c.factors[0].name, g(from_fit_x(c, f.midpoint), 5));
     md += fmt::format("Solution of fit = target ({}) in the swept range: {}.\n\n", g(c.target),
                       a.inverse_solutions.empty() ? std::string("none") : join_g(a.inverse_solutions));
-    j["fit"] = {{"model", "logistic"}, {"scale", c.analysis.fit_scale}, {"lower", f.lower}, {"upper", f.upper}, {"midpoint", f.midpoint},
-                {"width", f.width}, {"r2", f.r2}, {"residual_ss", f.residual_ss}, {"inverse_solutions", a.inverse_solutions}};
+    j["fit"] = {{"model", "logistic"}, {"scale", c.analysis.fit_scale}, {"lower", f.lower},
+                {"upper", f.upper},    {"midpoint", f.midpoint},        {"width", f.width},
+                {"r2", f.r2},          {"residual_ss", f.residual_ss},  {"inverse_solutions", a.inverse_solutions}};
     std::vector<double> x, y;
     fit_points(c, a, x, y);
     const auto plot = doe::plot_logistic_fit(f, x, y, c.target, x_name, c.response, figures / "fit.png");
@@ -393,26 +404,33 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
                       c.analysis.region == "sphere" ? c.design.alpha : 1.0, join_g(a.optimum_coded, 4), g(a.optimum_predicted));
     nlohmann::json terms = nlohmann::json::object();
     for (std::size_t k = 0; k < m.terms.size(); ++k) terms[m.terms[k].name] = m.coefficients[k];
-    j["response_surface"] = {{"intercept", m.intercept}, {"coefficients", terms}, {"r2", st.r2}, {"adj_r2", st.adj_r2},
-                             {"model_p", num(an.model.p)}, {"optimum_coded", a.optimum_coded}, {"optimum_predicted", a.optimum_predicted}};
+    j["response_surface"] = {{"intercept", m.intercept},
+                             {"coefficients", terms},
+                             {"r2", st.r2},
+                             {"adj_r2", st.adj_r2},
+                             {"model_p", num(an.model.p)},
+                             {"optimum_coded", a.optimum_coded},
+                             {"optimum_predicted", a.optimum_predicted}};
     if (a.mean_rsm) {
       const auto& mm = a.mean_rsm->model;
-      md += fmt::format("**The other objective** (`goal: target`): the same quadratic model fitted to the point means of {}, solved for "
-                        "{} = {} (of the points where the model reaches it, the one nearest the design centre): coded ({}), actual ({}), "
-                        "predicted {}; R² = {}, model p = {}. ",
-                        c.response, c.response, g(c.target), join_g(a.target_coded, 4), join_g(a.target_actual, 4), g(a.target_predicted),
-                        g(a.mean_rsm->stats.r2), g(a.mean_rsm->anova.model.p));
+      md += fmt::format(
+          "**The other objective** (`goal: target`): the same quadratic model fitted to the point means of {}, solved for "
+          "{} = {} (of the points where the model reaches it, the one nearest the design centre): coded ({}), actual ({}), "
+          "predicted {}; R² = {}, model p = {}. ",
+          c.response, c.response, g(c.target), join_g(a.target_coded, 4), join_g(a.target_actual, 4), g(a.target_predicted), g(a.mean_rsm->stats.r2),
+          g(a.mean_rsm->anova.model.p));
       md += a.target_note.empty() ? "" : fmt::format("({}.) ", a.target_note);
-      md += "Not verified by runs: the calibrated values above are the study's objective, the minimum of a quadratic fitted to "
-            "the relative error |Y|, a V-shaped function of the parameters (zero along a whole surface) that a quadratic "
-            "represents poorly.\n\n";
+      md +=
+          "Not verified by runs: the calibrated values above are the study's objective, the minimum of a quadratic fitted to "
+          "the relative error |Y|, a V-shaped function of the parameters (zero along a whole surface) that a quadratic "
+          "represents poorly.\n\n";
       nlohmann::json mterms = nlohmann::json::object();
       for (std::size_t k = 0; k < mm.terms.size(); ++k) mterms[mm.terms[k].name] = mm.coefficients[k];
-      j["response_surface"]["target_objective"] = {{"response", c.response}, {"target", c.target}, {"intercept", mm.intercept},
-                                                   {"coefficients", mterms}, {"r2", a.mean_rsm->stats.r2},
-                                                   {"model_p", num(a.mean_rsm->anova.model.p)}, {"coded", a.target_coded},
-                                                   {"actual", a.target_actual}, {"predicted", a.target_predicted},
-                                                   {"note", a.target_note}};
+      j["response_surface"]["target_objective"] = {{"response", c.response},          {"target", c.target},
+                                                   {"intercept", mm.intercept},       {"coefficients", mterms},
+                                                   {"r2", a.mean_rsm->stats.r2},      {"model_p", num(a.mean_rsm->anova.model.p)},
+                                                   {"coded", a.target_coded},         {"actual", a.target_actual},
+                                                   {"predicted", a.target_predicted}, {"note", a.target_note}};
     } else if (!a.target_note.empty()) {
       md += fmt::format("**The other objective** (`goal: target`): {}.\n\n", a.target_note);
     }
@@ -447,10 +465,11 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
                       g(a.verification_sd, 3), a.verification_n, g(c.target), g(a.verification_error_pct, 3));
     if (std::isfinite(c.study.verification))
       md += fmt::format(" The study: {} ({} % error).", g(c.study.verification),
-                        std::isfinite(c.study.verification_error_pct) ? g(c.study.verification_error_pct, 3) : g(relative_error_pct(c.study.verification, c.target), 3));
+                        std::isfinite(c.study.verification_error_pct) ? g(c.study.verification_error_pct, 3)
+                                                                      : g(relative_error_pct(c.study.verification, c.target), 3));
     md += "\n\n";
-    j["verification"] = {{"n", a.verification_n}, {"mean", a.verification_mean}, {"sd", a.verification_sd},
-                         {"relative_error_pct", a.verification_error_pct}};
+    j["verification"] = {
+        {"n", a.verification_n}, {"mean", a.verification_mean}, {"sd", a.verification_sd}, {"relative_error_pct", a.verification_error_pct}};
   } else {
     md += c.verify ? "No verification runs (nothing calibrated).\n\n" : "Verification runs are switched off for this design.\n\n";
   }
@@ -458,10 +477,11 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
     // The verification runs at every value of the condition (the threshing rig's drum speed).
     const auto outputs = rig_outputs(c.rig.rig);
     md += fmt::format("## Sweep over {}\n\n", c.sweep.name);
-    md += fmt::format("Verification runs at the calibrated values ({}) at each {} ({} repeat{} each, the same seeds at every value); "
-                      "the target {} was measured at {} = {}.\n\n",
-                      join_g(a.calibrated, 5), c.sweep.name, c.verification_repeats, c.verification_repeats > 1 ? "s" : "", g(c.target),
-                      c.sweep.name, g(c.sweep.base, 6));
+    md += fmt::format(
+        "Verification runs at the calibrated values ({}) at each {} ({} repeat{} each, the same seeds at every value); "
+        "the target {} was measured at {} = {}.\n\n",
+        join_g(a.calibrated, 5), c.sweep.name, c.verification_repeats, c.verification_repeats > 1 ? "s" : "", g(c.target), c.sweep.name,
+        g(c.sweep.base, 6));
     md += fmt::format("| {} | n | mean {} | sd | rel. error to target (%) |", c.sweep.name, c.response);
     for (const auto& o : outputs)
       if (o != c.response) md += fmt::format(" {} |", o);
@@ -480,8 +500,12 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
         means[outputs[k]] = num(p.output_means[k]);
       }
       md += "\n";
-      sweep.push_back({{c.sweep.name, p.condition}, {"n", p.n}, {"mean", num(p.mean)}, {"sd", num(p.sd)},
-                       {"relative_error_pct", num(p.relative_error_pct)}, {"output_means", means}});
+      sweep.push_back({{c.sweep.name, p.condition},
+                       {"n", p.n},
+                       {"mean", num(p.mean)},
+                       {"sd", num(p.sd)},
+                       {"relative_error_pct", num(p.relative_error_pct)},
+                       {"output_means", means}});
       if (p.n > 0) data += fmt::format("{} {} {}\n", p.condition, p.mean, p.sd);
     }
     j["sweep"] = {{"condition", c.sweep.name}, {"base", c.sweep.base}, {"points", sweep}};
@@ -489,15 +513,17 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
                       g(a.verification_mean), g(c.target), g(a.verification_error_pct, 3));
     if (std::isfinite(c.study.verification))
       md += fmt::format("; the study's simulation: {} ({} %)", g(c.study.verification),
-                        std::isfinite(c.study.verification_error_pct) ? g(c.study.verification_error_pct, 3) : g(relative_error_pct(c.study.verification, c.target), 3));
+                        std::isfinite(c.study.verification_error_pct) ? g(c.study.verification_error_pct, 3)
+                                                                      : g(relative_error_pct(c.study.verification, c.target), 3));
     md += ".\n\n";
     // Figure: the mean response (± sd) against the condition, the measured target and the
     // study's simulation at the design's condition.
-    std::string script = fmt::format("set termoption noenhanced\nset xlabel '{}'\nset ylabel '{}'\nset grid\nset key outside right top vertical\n"
-                                     "set offsets graph 0.08, graph 0.08, graph 0.15, graph 0.15\n"
-                                     "plot 'data.dat' index 0 using 1:2:3 with yerrorlines lw 2 pt 7 title 'simulation, calibrated (mean ± sd)', "
-                                     "'' index 1 using 1:2 with points pt 5 ps 2 title 'measured target'",
-                                     c.sweep.name, c.response);
+    std::string script = fmt::format(
+        "set termoption noenhanced\nset xlabel '{}'\nset ylabel '{}'\nset grid\nset key outside right top vertical\n"
+        "set offsets graph 0.08, graph 0.08, graph 0.15, graph 0.15\n"
+        "plot 'data.dat' index 0 using 1:2:3 with yerrorlines lw 2 pt 7 title 'simulation, calibrated (mean ± sd)', "
+        "'' index 1 using 1:2 with points pt 5 ps 2 title 'measured target'",
+        c.sweep.name, c.response);
     data += fmt::format("\n\n{} {}\n", c.sweep.base, c.target);
     if (std::isfinite(c.study.verification)) {
       script += ", '' index 2 using 1:2 with points pt 9 ps 2 title \"the study's simulation\"";
@@ -509,7 +535,9 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
                        : fmt::format("(figure skipped: {})\n\n", plot.message.empty() ? "no run with a response" : plot.message);
   }
   if (c.study.any()) {
-    j["study"] = {{"source", c.study.source}, {"responses", c.study.responses}, {"calibrated", c.study.calibrated},
+    j["study"] = {{"source", c.study.source},
+                  {"responses", c.study.responses},
+                  {"calibrated", c.study.calibrated},
                   {"verification", num(c.study.verification)}};
   }
 
@@ -553,16 +581,24 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
       for (const auto& run : gr.runs) plants += run.size();
       rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} – {} |\n", gr.phase, gr.label, std::isnan(gr.condition) ? "—" : g(gr.condition, 6),
                           gr.runs.size(), plants, g(100.0 * b.estimate), g(100.0 * b.low), g(100.0 * b.high));
-      boot.push_back({{"phase", gr.phase}, {"label", gr.label}, {"condition", num(gr.condition)}, {"runs", gr.runs.size()},
-                      {"plants", plants}, {"runs_without_per_plant", gr.missing}, {"rate_pct", 100.0 * b.estimate},
-                      {"ci95_low_pct", 100.0 * b.low}, {"ci95_high_pct", 100.0 * b.high}});
+      boot.push_back({{"phase", gr.phase},
+                      {"label", gr.label},
+                      {"condition", num(gr.condition)},
+                      {"runs", gr.runs.size()},
+                      {"plants", plants},
+                      {"runs_without_per_plant", gr.missing},
+                      {"rate_pct", 100.0 * b.estimate},
+                      {"ci95_low_pct", 100.0 * b.low},
+                      {"ci95_high_pct", 100.0 * b.high}});
     }
     if (!rows.empty()) {
-      md += "## Non-threshing rate over runs and plants\n\nThe rate pooled over the runs of each point (all their grains), with its 95 % "
-            "interval: two-stage percentile bootstrap (runs resampled with replacement, then the plants of each drawn run; 4000 "
-            "resamples, seed 1), so it holds the scatter between plants and, with several runs, between seeds. From the runs' "
-            "`summary.json` (`threshing.per_plant`).\n\n| phase | point | condition | runs | plants | rate (%) | 95 % interval (%) |\n"
-            "|---|---|---|---|---|---|---|\n" + rows + "\n";
+      md +=
+          "## Non-threshing rate over runs and plants\n\nThe rate pooled over the runs of each point (all their grains), with its 95 % "
+          "interval: two-stage percentile bootstrap (runs resampled with replacement, then the plants of each drawn run; 4000 "
+          "resamples, seed 1), so it holds the scatter between plants and, with several runs, between seeds. From the runs' "
+          "`summary.json` (`threshing.per_plant`).\n\n| phase | point | condition | runs | plants | rate (%) | 95 % interval (%) |\n"
+          "|---|---|---|---|---|---|---|\n" +
+          rows + "\n";
       j["non_threshing_bootstrap"] = boot;
     }
   }
@@ -574,7 +610,8 @@ void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vecto
       const fs::path png = dir / r.folder / "pile.png";
       if (fs::exists(png)) {
         fs::copy_file(png, figures / "pile.png", fs::copy_options::overwrite_existing);
-        md += fmt::format("## Pile side view\n\nBinary side view of `{}` with the fitted flank lines (red):\n\n![pile](figures/pile.png)\n\n", r.folder);
+        md += fmt::format("## Pile side view\n\nBinary side view of `{}` with the fitted flank lines (red):\n\n![pile](figures/pile.png)\n\n",
+                          r.folder);
         copied = true;
         break;
       }

@@ -21,8 +21,8 @@ struct RunRecord;
 struct PointSummary {
   std::string label;
   std::vector<double> actual, coded;
-  int n = 0;                     // runs with a response
-  double mean = 0.0, sd = 0.0;   // of the response over the repeats
+  int n = 0;  // runs with a response
+  double mean = 0.0, sd = 0.0;  // of the response over the repeats
   double relative_error_pct = 0.0;  // |mean - target| / |target| x 100
 };
 
@@ -31,7 +31,7 @@ struct SweepPoint {
   double condition = 0.0;
   int n = 0;
   double mean = 0.0, sd = 0.0, relative_error_pct = 0.0;  // of the response
-  std::vector<double> output_means;                        // every rig output, rig_outputs order
+  std::vector<double> output_means;  // every rig output, rig_outputs order
 };
 
 struct CampaignAnalysis {
@@ -50,21 +50,21 @@ struct CampaignAnalysis {
   std::optional<doe::RsmFit> mean_rsm;
   std::vector<double> target_coded, target_actual;
   double target_predicted = 0.0;
-  std::string target_note;           // why there is none
-  std::size_t best_point = 0;        // steepest ascent / best point
-  std::vector<double> calibrated;    // actual per factor; empty: none
-  std::string note;                  // why nothing was calibrated, etc.
+  std::string target_note;  // why there is none
+  std::size_t best_point = 0;  // steepest ascent / best point
+  std::vector<double> calibrated;  // actual per factor; empty: none
+  std::string note;  // why nothing was calibrated, etc.
   // Verification at the design's conditions (the sweep's base value).
   int verification_n = 0;
   double verification_mean = 0.0, verification_sd = 0.0, verification_error_pct = 0.0;
-  std::vector<SweepPoint> sweep;     // a sweep: per condition value, ascending
+  std::vector<SweepPoint> sweep;  // a sweep: per condition value, ascending
 };
 
 CampaignAnalysis analyse(const Campaign& c, const std::vector<RunRecord>& design);
 void add_verification(CampaignAnalysis& a, const Campaign& c, const std::vector<RunRecord>& verification);
 
 // report.md, report.json and figures/ in `dir`.
-void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vector<RunRecord>& design,
-                  const std::vector<RunRecord>& verification, const std::filesystem::path& dir);
+void write_report(const Campaign& c, const CampaignAnalysis& a, const std::vector<RunRecord>& design, const std::vector<RunRecord>& verification,
+                  const std::filesystem::path& dir);
 
 }  // namespace flail::calib

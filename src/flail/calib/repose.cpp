@@ -34,8 +34,7 @@ FlankFit fit_line(const std::vector<double>& x, const std::vector<double>& z) {
 
 }  // namespace
 
-ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<const double> radii,
-                                 const ReposeOptions& o) {
+ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<const double> radii, const ReposeOptions& o) {
   if (positions.empty()) throw InputError("repose: no particles to measure");
   if (!(o.pixel_size > 0.0)) throw InputError("repose: pixel size must be > 0");
   if (!(o.lower_fraction >= 0.0 && o.lower_fraction < o.upper_fraction && o.upper_fraction <= 1.0))
@@ -118,9 +117,12 @@ ReposeMeasurement measure_repose(std::span<const Vec3> positions, std::span<cons
   };
   m.left = flank(-1);
   m.right = flank(+1);
-  if (m.left.valid() && m.right.valid()) m.mean_angle = 0.5 * (m.left.angle + m.right.angle);
-  else if (m.left.valid() || m.right.valid()) m.mean_angle = m.left.valid() ? m.left.angle : m.right.angle;
-  else m.mean_angle = std::nan("");
+  if (m.left.valid() && m.right.valid())
+    m.mean_angle = 0.5 * (m.left.angle + m.right.angle);
+  else if (m.left.valid() || m.right.valid())
+    m.mean_angle = m.left.valid() ? m.left.angle : m.right.angle;
+  else
+    m.mean_angle = std::nan("");
 
   // 3-D: axis through the volume centroid (vertical); highest particle top per
   // (sector, radial bin); a line h = a + b rho through the tops within [lo, hi].
@@ -205,11 +207,10 @@ void write_repose_png(const ReposeMeasurement& m, const std::filesystem::path& f
     throw std::runtime_error(fmt::format("cannot write {}", file.string()));
   }
   png_init_io(png, fp);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int row = 0; row < img.height; ++row)
-    png_write_row(png, rgb.data() + static_cast<std::size_t>(row) * img.width * 3);
+  for (int row = 0; row < img.height; ++row) png_write_row(png, rgb.data() + static_cast<std::size_t>(row) * img.width * 3);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   std::fclose(fp);

@@ -56,7 +56,8 @@ void place(const Specimen& sp, const std::vector<Eigen::Isometry3d>& poses, Scen
   add_specimens(sp, poses, s);
   for (const Material& m : s.materials)
     if (!(m.density > 0.0))
-      throw InputError(fmt::format("campaign: materials '{}': density_kg_m3 is missing; only a material of the specimen (a plant part) may leave it out", m.name));
+      throw InputError(
+          fmt::format("campaign: materials '{}': density_kg_m3 is missing; only a material of the specimen (a plant part) may leave it out", m.name));
   if (sp.spheres.size() == 1)
     for (auto& x : s.groups.back().spheres) x.body = -1;
   // One specimen never touches itself (members of a rigid body do not interact), but the
@@ -64,11 +65,11 @@ void place(const Specimen& sp, const std::vector<Eigen::Isometry3d>& poses, Scen
   // values so that the run folder's scenario.resolved.yaml runs with `flail run`. Two or
   // more specimens need the real one from the campaign (or the plant template).
   const std::string& m = s.groups.back().material;
-  const auto self = std::find_if(s.interactions.begin(), s.interactions.end(),
-                                 [&](const InteractionSpec& i) { return i.material_a == m && i.material_b == m; });
+  const auto self =
+      std::find_if(s.interactions.begin(), s.interactions.end(), [&](const InteractionSpec& i) { return i.material_a == m && i.material_b == m; });
   if (poses.size() == 1 && self == s.interactions.end()) {
-    const auto any = std::find_if(s.interactions.begin(), s.interactions.end(),
-                                  [&](const InteractionSpec& i) { return i.material_a == m || i.material_b == m; });
+    const auto any =
+        std::find_if(s.interactions.begin(), s.interactions.end(), [&](const InteractionSpec& i) { return i.material_a == m || i.material_b == m; });
     if (any != s.interactions.end()) s.interactions.push_back(InteractionSpec{m, m, any->values});
   }
 }
@@ -76,8 +77,8 @@ void place(const Specimen& sp, const std::vector<Eigen::Isometry3d>& poses, Scen
 // Positions of one specimen's spheres and its centre of mass in a running simulation.
 struct Tracker {
   const Simulation& sim;
-  std::size_t per = 1;     // spheres per specimen (ids k*per .. k*per + per - 1)
-  std::size_t base = 0;    // id of the first specimen sphere
+  std::size_t per = 1;  // spheres per specimen (ids k*per .. k*per + per - 1)
+  std::size_t base = 0;  // id of the first specimen sphere
   bool rigid = false;
   Vec3 centre(std::size_t k) const {
     if (rigid) return sim.rigid_bodies()[k].state.position;
@@ -122,9 +123,7 @@ struct Tracker {
   }
 };
 
-Tracker tracker_for(const Simulation& sim, const Specimen& sp) {
-  return Tracker{sim, sp.spheres.size(), 0, sp.spheres.size() > 1};
-}
+Tracker tracker_for(const Simulation& sim, const Specimen& sp) { return Tracker{sim, sp.spheres.size(), 0, sp.spheres.size() > 1}; }
 
 Eigen::Isometry3d pose_of(const Eigen::Matrix3d& rotation, const Vec3& translation) {
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
@@ -210,8 +209,8 @@ Scenario incline_scenario(const RigSpec& spec, std::uint64_t seed, const Specime
   const Vec3 extent = sp.half_extent(r);
   const double spacing = in.spacing > 0.0 ? in.spacing : 3.0 * extent.y();
   if ((in.specimens - 1) * spacing + 2 * extent.y() > in.plate_width || 2 * extent.x() > 0.5 * in.plate_length)
-    throw InputError(fmt::format("incline: {} specimens {:.3g} mm apart do not fit on the {:.3g} x {:.3g} mm plate", in.specimens,
-                                 spacing * 1e3, in.plate_length * 1e3, in.plate_width * 1e3));
+    throw InputError(fmt::format("incline: {} specimens {:.3g} mm apart do not fit on the {:.3g} x {:.3g} mm plate", in.specimens, spacing * 1e3,
+                                 in.plate_length * 1e3, in.plate_width * 1e3));
   // A fixed angle (bisection) tilts gravity, not the plate: the plate frame is the lab frame,
   // so every try starts its specimens from the same positions (their rigid bodies' mass
   // properties are then integrated once per campaign process) and the plate is the same mesh.
@@ -220,7 +219,8 @@ Scenario incline_scenario(const RigSpec& spec, std::uint64_t seed, const Specime
   std::vector<Eigen::Isometry3d> poses;
   Rng yaw_rng(seed * 6151ULL + 3ULL);
   for (int k = 0; k < in.specimens; ++k) {
-    const Eigen::Matrix3d turned = in.yaw > 0.0 ? Eigen::AngleAxisd(in.yaw * (2.0 * yaw_rng.uniform() - 1.0), Vec3::UnitZ()).toRotationMatrix() * r : r;
+    const Eigen::Matrix3d turned =
+        in.yaw > 0.0 ? Eigen::AngleAxisd(in.yaw * (2.0 * yaw_rng.uniform() - 1.0), Vec3::UnitZ()).toRotationMatrix() * r : r;
     const Vec3 at(0.0, (k - 0.5 * (in.specimens - 1)) * spacing, in.drop_gap - sp.lowest_point(turned));
     poses.push_back(tilt * pose_of(turned, at));
   }
@@ -259,8 +259,7 @@ Scenario incline_scenario(const RigSpec& spec, std::uint64_t seed, const Specime
 Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Specimen& sp) {
   const AccumulationSettings& a = spec.accumulation;
   const bool funnel = a.method == "funnel";
-  if (a.method != "cylinder" && !funnel)
-    throw InputError(fmt::format("accumulation: method '{}' is not cylinder or funnel", a.method));
+  if (a.method != "cylinder" && !funnel) throw InputError(fmt::format("accumulation: method '{}' is not cylinder or funnel", a.method));
   if (a.specimens < 1 || !(a.cylinder_radius > 0) || !(a.cylinder_height > 0) || !(a.lift_speed > 0))
     throw InputError("accumulation: specimens, cylinder radius, height and lift speed must be > 0");
   if (funnel && !(a.funnel_outlet_radius > 0 && a.funnel_top_radius > a.funnel_outlet_radius && a.funnel_height > 0 && a.outlet_height > 0))
@@ -299,7 +298,7 @@ Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Sp
     auto key = [&](const Vec3& x) {
       const auto c = (x / cell).array().floor().cast<std::int64_t>();
       return (static_cast<std::uint64_t>(c.x() + (1 << 20)) << 42) ^ (static_cast<std::uint64_t>(c.y() + (1 << 20)) << 21) ^
-             static_cast<std::uint64_t>(c.z() + (1 << 20));
+          static_cast<std::uint64_t>(c.z() + (1 << 20));
     };
     const double z_top = floor_z + a.cylinder_height;
     while (static_cast<int>(poses.size()) < a.specimens && attempts++ < max_attempts) {
@@ -314,8 +313,7 @@ Scenario accumulation_scenario(const RigSpec& spec, std::uint64_t seed, const Sp
       for (const auto& m : sp.spheres) {
         const Vec3 x = pose * m.offset;
         at.push_back(x);
-        if (x.head<2>().norm() + m.radius + a.fill_gap > a.cylinder_radius || x.z() - m.radius - a.fill_gap < floor_z ||
-            x.z() + m.radius > z_top) {
+        if (x.head<2>().norm() + m.radius + a.fill_gap > a.cylinder_radius || x.z() - m.radius - a.fill_gap < floor_z || x.z() + m.radius > z_top) {
           clear = false;
           break;
         }
@@ -435,9 +433,7 @@ void write_final_state(const Simulation& sim, const std::filesystem::path& folde
   io::write_particles_vtp((folder / "final.vtp").string(), p, v, w);
 }
 
-std::uint64_t steps_for(const Simulation& sim, double duration) {
-  return static_cast<std::uint64_t>(std::ceil(duration / sim.time_step()));
-}
+std::uint64_t steps_for(const Simulation& sim, double duration) { return static_cast<std::uint64_t>(std::ceil(duration / sim.time_step())); }
 
 }  // namespace
 
@@ -448,9 +444,19 @@ std::vector<std::string> rig_outputs(const std::string& rig) {
   if (rig == "incline") return {"critical_angle_deg"};
   if (rig == "accumulation") return {"repose_angle_deg", "left_angle_deg", "right_angle_deg", "surface_fit_angle_deg", "pile_height_mm"};
   if (rig == "threshing")
-    return {"non_threshing_rate_pct", "attached_to_rachis_pct", "free_grains_pct", "through_concave_pct", "straw_outlet_pct",
-            "in_drum_pct",           "seam_breaks",            "grains_fed",      "mean_drum_power_w",   "simulated_time_s",
-            "crop_passed_drum", "non_threshing_ci95_low_pct", "non_threshing_ci95_high_pct"};
+    return {"non_threshing_rate_pct",
+            "attached_to_rachis_pct",
+            "free_grains_pct",
+            "through_concave_pct",
+            "straw_outlet_pct",
+            "in_drum_pct",
+            "seam_breaks",
+            "grains_fed",
+            "mean_drum_power_w",
+            "simulated_time_s",
+            "crop_passed_drum",
+            "non_threshing_ci95_low_pct",
+            "non_threshing_ci95_high_pct"};
   throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", rig));
 }
 
@@ -615,8 +621,10 @@ InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* 
   return out;
 }
 
-bool carried_by_cylinder(double z, double radius, double vz, double edge, double lift_speed) {
-  return z - radius > edge && vz > 0.5 * lift_speed;
+bool carried_by_cylinder(double z, double radius, double vz, double edge, double lift_speed) { return z - radius > edge && vz > 0.5 * lift_speed; }
+
+bool fill_jammed(std::size_t carried, std::size_t spheres, double max_fraction) {
+  return static_cast<double>(carried) > max_fraction * static_cast<double>(spheres);
 }
 
 double pile_top(const ParticleStore& p, double edge, double lift_speed) {
@@ -628,12 +636,14 @@ double pile_top(const ParticleStore& p, double edge, double lift_speed) {
 }
 
 ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
-                                   const std::filesystem::path& folder, std::size_t* jammed) {
+                                   const std::filesystem::path& folder, std::size_t* jammed,
+                                   std::size_t* spheres) {
   const Specimen sp = make_specimen(spec.specimen);
   const Scenario s = accumulation_scenario(spec, seed, sp);
   const AccumulationSettings& set = spec.accumulation;
   const bool adaptive = set.phases == "adaptive";
-  if (set.phases != "adaptive" && set.phases != "fixed") throw InputError(fmt::format("accumulation: phases '{}' is not adaptive or fixed", set.phases));
+  if (set.phases != "adaptive" && set.phases != "fixed")
+    throw InputError(fmt::format("accumulation: phases '{}' is not adaptive or fixed", set.phases));
   const bool cylinder = set.method == "cylinder";
   Simulation sim(s);
   const std::uint64_t steps = steps_for(sim, s.duration);
@@ -707,6 +717,7 @@ ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std:
     radii.push_back(p.radius[i]);
   }
   if (jammed) *jammed = held;
+  if (spheres) *spheres = p.size();
   if (positions.empty()) throw InputError("accumulation: nothing left the funnel (jammed); widen the outlet");
   return measure_repose(positions, radii, a.image);
 }
@@ -734,8 +745,9 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
     out.values = {{"critical_angle_deg", r.critical_angle / deg}};
     if (std::isnan(r.critical_angle)) out.note = "no specimen moved beyond the threshold within the angle range";
   } else if (spec.rig == "accumulation") {
-    std::size_t jammed = 0;
-    const ReposeMeasurement m = run_accumulation(spec, seed, &out.trace_csv, &out.scenario_yaml, folder, &jammed);
+    std::size_t jammed = 0, spheres = 0;
+    const ReposeMeasurement m = run_accumulation(spec, seed, &out.trace_csv, &out.scenario_yaml, folder, &jammed, &spheres);
+    const bool plug = spec.accumulation.method == "cylinder" && fill_jammed(jammed, spheres, spec.accumulation.max_carried_fraction);
     out.values = {{"repose_angle_deg", m.mean_angle / deg},
                   {"left_angle_deg", m.left.valid() ? m.left.angle / deg : nan_value},
                   {"right_angle_deg", m.right.valid() ? m.right.angle / deg : nan_value},
@@ -746,6 +758,14 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
     if (jammed > 0)
       out.note += fmt::format("{}{} spheres {} (jammed?) and are not part of the measured pile", out.note.empty() ? "" : "; ", jammed,
                               spec.accumulation.method == "funnel" ? "stayed in the funnel" : "were carried off in the lifted cylinder");
+    if (plug) {
+      // Most of the fill rose with the cylinder: what lies on the floor is not the material's pile.
+      for (auto& [name, value] : out.values)
+        if (name != "pile_height_mm") value = nan_value;
+      out.note += fmt::format("; {:.3g} % of the spheres, more than max_carried_fraction {:.3g} %: the fill jammed in the cylinder as a plug, "
+                              "no angle read (a wider cylinder, or fewer specimens)",
+                              100.0 * static_cast<double>(jammed) / static_cast<double>(spheres), 100.0 * spec.accumulation.max_carried_fraction);
+    }
   } else {
     throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", spec.rig));
   }

@@ -46,7 +46,7 @@ bool same_condition(double a, double b) { return (std::isnan(a) && std::isnan(b)
 
 bool same_run(const RunRecord& a, const RunRecord& b) {
   return a.phase == b.phase && a.point == b.point && a.repeat == b.repeat && a.seed == b.seed && a.actual == b.actual &&
-         same_condition(a.condition, b.condition);
+      same_condition(a.condition, b.condition);
 }
 
 std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "nan"; }
@@ -99,7 +99,8 @@ RunRecord record_from_json(const std::string& text) {
   if (j.contains("condition") && !j["condition"].is_null()) r.condition = j["condition"].get<double>();
   r.repeat = j.at("repeat").get<int>();
   r.seed = j.at("seed").get<std::uint64_t>();
-  for (const auto& v : j.at("values")) r.values.emplace_back(v.at("name").get<std::string>(), v.at("value").is_null() ? std::nan("") : v.at("value").get<double>());
+  for (const auto& v : j.at("values"))
+    r.values.emplace_back(v.at("name").get<std::string>(), v.at("value").is_null() ? std::nan("") : v.at("value").get<double>());
   r.wall_time = j.at("wall_time_s").get<double>();
   r.status = j.at("status").get<std::string>();
   r.note = j.at("note").get<std::string>();
@@ -337,9 +338,10 @@ void prepare_folder(const Campaign& c, const CampaignOptions& o) {
     }
     if (!why.empty()) {
       if (!o.overwrite)
-        throw InputError(fmt::format("--out {}: the folder is not empty and does not hold this campaign ({}); "
-                                     "choose another folder or pass --overwrite to replace its contents",
-                                     o.out_dir, why));
+        throw InputError(
+            fmt::format("--out {}: the folder is not empty and does not hold this campaign ({}); "
+                        "choose another folder or pass --overwrite to replace its contents",
+                        o.out_dir, why));
       for (const auto& e : fs::directory_iterator(dir)) fs::remove_all(e.path());
     }
   }
@@ -478,8 +480,8 @@ CampaignOutcome reanalyse_campaign(const Campaign& c, const std::string& dir) {
   for (const RunRecord& item : items) {
     const auto it = std::find_if(rows_design.begin(), rows_design.end(), [&](const RunRecord& r) { return same_run(r, item); });
     if (it == rows_design.end())
-      throw InputError(fmt::format("{}: design point {} repeat {} (seed {}) of campaign '{}' is missing; run the campaign instead",
-                                   file.string(), item.point + 1, item.repeat + 1, item.seed, c.name));
+      throw InputError(fmt::format("{}: design point {} repeat {} (seed {}) of campaign '{}' is missing; run the campaign instead", file.string(),
+                                   item.point + 1, item.repeat + 1, item.seed, c.name));
     outcome.design.push_back(*it);
   }
   if (rows_design.size() != items.size())
@@ -498,9 +500,10 @@ CampaignOutcome reanalyse_campaign(const Campaign& c, const std::string& dir) {
         return true;
       });
       if (it == rows_verification.end())
-        throw InputError(fmt::format("{}: no verification run at the values this analysis calibrates ({}) repeat {} (seed {}); "
-                                     "the analysis moved the calibrated point: run the campaign instead",
-                                     file.string(), fmt::join(item.actual, ", "), item.repeat + 1, item.seed));
+        throw InputError(
+            fmt::format("{}: no verification run at the values this analysis calibrates ({}) repeat {} (seed {}); "
+                        "the analysis moved the calibrated point: run the campaign instead",
+                        file.string(), fmt::join(item.actual, ", "), item.repeat + 1, item.seed));
       outcome.verification.push_back(*it);
     }
     add_verification(analysis, c, outcome.verification);

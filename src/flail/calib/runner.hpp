@@ -18,17 +18,17 @@ namespace flail::calib {
 
 struct RunRecord {
   std::string phase = "design";  // design | verification
-  std::size_t point = 0;         // design point index (verification: 0)
-  std::string label;             // design point label
-  std::vector<double> actual;    // factor values
+  std::size_t point = 0;  // design point index (verification: 0)
+  std::string label;  // design point label
+  std::vector<double> actual;  // factor values
   double condition = std::nan("");  // the campaign's sweep condition (drum speed); NaN: no sweep
   int repeat = 0;
   std::uint64_t seed = 0;
   std::vector<std::pair<std::string, double>> values;  // rig outputs (NaN: not measured)
-  double wall_time = 0.0;        // s
-  std::string status = "ok";     // ok | diverged | failed
+  double wall_time = 0.0;  // s
+  std::string status = "ok";  // ok | diverged | failed
   std::string note;
-  std::string folder;            // relative to the campaign folder
+  std::string folder;  // relative to the campaign folder
   double value(const std::string& name) const;
 };
 
@@ -37,8 +37,8 @@ RunRecord record_from_json(const std::string& text);  // throws std::runtime_err
 
 struct CampaignOptions {
   std::string out_dir;
-  int jobs = 0;                     // runs at once per process; 0 = hardware threads
-  bool overwrite = false;           // replace a folder holding something else
+  int jobs = 0;  // runs at once per process; 0 = hardware threads
+  bool overwrite = false;  // replace a folder holding something else
   bool quiet = false;
   std::uint64_t stop_after_runs = 0;  // > 0: stop (per process) after this many new runs (tests)
 };
@@ -46,7 +46,7 @@ struct CampaignOptions {
 struct CampaignOutcome {
   int exit_code = 0;
   std::string message;
-  bool complete = false;             // all runs done and the report written
+  bool complete = false;  // all runs done and the report written
   std::vector<RunRecord> design, verification;
 };
 
@@ -68,7 +68,6 @@ CampaignOutcome reanalyse_campaign(const Campaign& campaign, const std::string& 
 std::vector<RunRecord> design_runs(const Campaign& campaign);
 
 // results.csv of the records (design rows, then verification rows).
-std::string results_csv(const Campaign& campaign, const std::vector<RunRecord>& design,
-                        const std::vector<RunRecord>& verification);
+std::string results_csv(const Campaign& campaign, const std::vector<RunRecord>& design, const std::vector<RunRecord>& verification);
 
 }  // namespace flail::calib

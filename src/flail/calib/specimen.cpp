@@ -113,12 +113,13 @@ Specimen make_specimen(const SpecimenSpec& spec) {
   return out;
 }
 
-void add_specimens(const Specimen& specimen, const std::vector<Eigen::Isometry3d>& poses, Scenario& scenario,
-                   const std::string& group) {
+void add_specimens(const Specimen& specimen, const std::vector<Eigen::Isometry3d>& poses, Scenario& scenario, const std::string& group) {
   for (const auto& m : specimen.materials) {
     const auto known = std::find_if(scenario.materials.begin(), scenario.materials.end(), [&](const Material& x) { return x.name == m.name; });
-    if (known == scenario.materials.end()) scenario.materials.push_back(m);
-    else if (known->density == 0.0) known->density = m.density;  // stiffness given, the specimen's density kept (its mass)
+    if (known == scenario.materials.end())
+      scenario.materials.push_back(m);
+    else if (known->density == 0.0)
+      known->density = m.density;  // stiffness given, the specimen's density kept (its mass)
   }
   for (const auto& i : specimen.interactions) {
     const bool known = std::any_of(scenario.interactions.begin(), scenario.interactions.end(), [&](const InteractionSpec& x) {
@@ -129,8 +130,7 @@ void add_specimens(const Specimen& specimen, const std::vector<Eigen::Isometry3d
   std::vector<std::string> materials;
   for (const auto& s : specimen.spheres)
     if (std::find(materials.begin(), materials.end(), s.material) == materials.end()) materials.push_back(s.material);
-  if (materials.size() != 1)
-    throw InputError("specimen: a rigid specimen must be of one material");
+  if (materials.size() != 1) throw InputError("specimen: a rigid specimen must be of one material");
   ParticleGroupSpec g;
   g.name = group;
   g.material = materials.front();
@@ -151,8 +151,7 @@ Eigen::Matrix3d random_rotation(std::uint64_t seed) {
   Rng rng(seed);
   const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
   const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-  Eigen::Quaterniond q(b * std::cos(2.0 * pi * u3), a * std::sin(2.0 * pi * u2), a * std::cos(2.0 * pi * u2),
-                       b * std::sin(2.0 * pi * u3));
+  Eigen::Quaterniond q(b * std::cos(2.0 * pi * u3), a * std::sin(2.0 * pi * u2), a * std::cos(2.0 * pi * u2), b * std::sin(2.0 * pi * u3));
   return q.normalized().toRotationMatrix();
 }
 

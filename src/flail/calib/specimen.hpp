@@ -18,12 +18,12 @@ namespace flail::calib {
 struct SpecimenSpec {
   // glume_with_grain | half_glume | grain (plant parts) | sphere | block | cylinder
   std::string kind = "glume_with_grain";
-  std::string fidelity = "coarse";   // plant parts: full | medium | coarse
-  int spikelet = 0;                  // plant parts: which spikelet of the template
-  std::string material = "specimen"; // sphere, block, cylinder
-  double radius = 2e-3;              // m: sphere radius; block, cylinder: radius of their spheres
-  int count_x = 3, count_y = 3;      // block: spheres along x and y (one layer, touching)
-  int spheres = 5;                   // cylinder: spheres along its axis (x), touching
+  std::string fidelity = "coarse";  // plant parts: full | medium | coarse
+  int spikelet = 0;  // plant parts: which spikelet of the template
+  std::string material = "specimen";  // sphere, block, cylinder
+  double radius = 2e-3;  // m: sphere radius; block, cylinder: radius of their spheres
+  int count_x = 3, count_y = 3;  // block: spheres along x and y (one layer, touching)
+  int spheres = 5;  // cylinder: spheres along its axis (x), touching
 };
 
 struct SpecimenSphere {
@@ -35,10 +35,10 @@ struct SpecimenSphere {
 struct Specimen {
   std::string kind;
   std::vector<SpecimenSphere> spheres;
-  std::vector<Material> materials;           // from the plant template (plant parts)
-  std::vector<InteractionSpec> interactions; // ditto
-  double mass = 0.0;                         // kg, plant parts (0: from the scenario's density)
-  double bounding_radius() const;            // m, of the spheres about the specimen origin
+  std::vector<Material> materials;  // from the plant template (plant parts)
+  std::vector<InteractionSpec> interactions;  // ditto
+  double mass = 0.0;  // kg, plant parts (0: from the scenario's density)
+  double bounding_radius() const;  // m, of the spheres about the specimen origin
   // Lowest point (min z - r) of the specimen turned by `rotation` (m, relative to its origin).
   double lowest_point(const Eigen::Matrix3d& rotation) const;
   // Half extents of the bounding box of the turned specimen (m).
@@ -52,8 +52,7 @@ Specimen make_specimen(const SpecimenSpec& spec);
 // `group` with body labels 0, 1, ... in pose order (one rigid body per specimen; the
 // bodies' order in Simulation::rigid_bodies() is the pose order). Materials and
 // interactions the scenario lacks are taken from the specimen.
-void add_specimens(const Specimen& specimen, const std::vector<Eigen::Isometry3d>& poses, Scenario& scenario,
-                   const std::string& group = "specimens");
+void add_specimens(const Specimen& specimen, const std::vector<Eigen::Isometry3d>& poses, Scenario& scenario, const std::string& group = "specimens");
 
 // A uniformly distributed random rotation (Shoemake 1992, uniform unit quaternion).
 Eigen::Matrix3d random_rotation(std::uint64_t seed);

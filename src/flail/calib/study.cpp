@@ -83,8 +83,8 @@ Study read_study_file(const std::string& path) {
     step.name = m.text("name");
     // The step's folder under --out: a plain name (letters, digits, '-', '_', '.'), not '.' or
     // '..' (which would be the study folder or its parent), not report.md/json's stem clash.
-    const bool plain = !step.name.empty() && step.name.find_first_not_of(
-                                                 "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.") == std::string::npos;
+    const bool plain =
+        !step.name.empty() && step.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.") == std::string::npos;
     if (!plain || step.name.front() == '.' || step.name == "report.md" || step.name == "report.json")
       m.fail("name", "expected a folder name: letters, digits, '-', '_' and '.', not starting with '.'");
     for (const auto& other : s.steps)
@@ -169,8 +169,8 @@ struct StepRecord {
   std::string status = "not run";  // complete | incomplete | stale | not run
   std::string message;
   Campaign campaign;
-  nlohmann::json report;           // the campaign's report.json
-  std::vector<std::pair<StudyFeed, double>> fed_in;   // what this step was given
+  nlohmann::json report;  // the campaign's report.json
+  std::vector<std::pair<StudyFeed, double>> fed_in;  // what this step was given
   std::vector<std::pair<StudyFeed, double>> fed_out;  // what it gave
 };
 
@@ -215,8 +215,7 @@ std::string calibration_table(const StepRecord& r) {
 
 StudyOutcome run_study(const Study& study, const StudyOptions& options, Communicator& comm) {
   StudyOutcome outcome;
-  if (options.scale != "reduced" && options.scale != "full")
-    throw InputError(fmt::format("--scale {}: expected reduced or full", options.scale));
+  if (options.scale != "reduced" && options.scale != "full") throw InputError(fmt::format("--scale {}: expected reduced or full", options.scale));
   for (const auto& name : options.only) {
     bool known = false;
     for (const auto& s : study.steps) known = known || s.name == name;
@@ -255,17 +254,19 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
           for (const auto& it : plain.rig.physics.interactions)
             if (same_pair(it, a, b)) {
               outcome.exit_code = exit_bad_input;
-              outcome.message = fmt::format("step '{}' takes the calibrated {}-{} values of step '{}', which is not complete: run that step first "
-                                            "(--step {}) or the chain in order",
-                                            step.name, a, b, feeder, feeder);
+              outcome.message = fmt::format(
+                  "step '{}' takes the calibrated {}-{} values of step '{}', which is not complete: run that step first "
+                  "(--step {}) or the chain in order",
+                  step.name, a, b, feeder, feeder);
               return outcome;
             }
       if (fs::exists(dir / "campaign.yaml") && read_text(dir / "campaign.yaml") != r.campaign.text) {
         outcome.exit_code = exit_bad_input;
-        outcome.message = fmt::format("step '{}': the folder {} holds this step run with other values (its campaign.yaml differs from the "
-                                      "text the chain runs now: the values fed to it changed, or its campaign file was edited); "
-                                      "delete that folder to run the step again",
-                                      step.name, dir.string());
+        outcome.message = fmt::format(
+            "step '{}': the folder {} holds this step run with other values (its campaign.yaml differs from the "
+            "text the chain runs now: the values fed to it changed, or its campaign file was edited); "
+            "delete that folder to run the step again",
+            step.name, dir.string());
         return outcome;
       }
       CampaignOptions co;
@@ -301,7 +302,8 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
         if (fs::is_directory(dir / "runs"))
           for (const auto& e : fs::directory_iterator(dir / "runs", ec)) done += fs::exists(e.path() / "result.json") ? 1 : 0;
         r.status = "incomplete";
-        r.message = fmt::format("{} of {} design runs done", std::min<std::size_t>(done, r.campaign.design.points.size() * static_cast<std::size_t>(r.campaign.repeats)),
+        r.message = fmt::format("{} of {} design runs done",
+                                std::min<std::size_t>(done, r.campaign.design.points.size() * static_cast<std::size_t>(r.campaign.repeats)),
                                 r.campaign.design.points.size() * static_cast<std::size_t>(r.campaign.repeats));
       }
     }
@@ -334,11 +336,12 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
   if (comm.rank() != 0) return outcome;
 
   // The report: every step's tables beside the study's.
-  std::string md = fmt::format("# Study `{}`\n\nStudy file `{}`, scale **{}**{}. Each step is a calibration campaign in its own folder; "
-                               "its calibrated values are fed into the interactions of the steps after it.\n\n",
-                               study.name, fs::path(study.file).filename().string(), options.scale,
-                               options.scale == "full" ? (study.full_note.empty() ? "" : ": " + study.full_note)
-                                                       : (study.reduced_note.empty() ? "" : ": " + study.reduced_note));
+  std::string md = fmt::format(
+      "# Study `{}`\n\nStudy file `{}`, scale **{}**{}. Each step is a calibration campaign in its own folder; "
+      "its calibrated values are fed into the interactions of the steps after it.\n\n",
+      study.name, fs::path(study.file).filename().string(), options.scale,
+      options.scale == "full" ? (study.full_note.empty() ? "" : ": " + study.full_note)
+                              : (study.reduced_note.empty() ? "" : ": " + study.reduced_note));
   nlohmann::json j;
   j["study"] = study.name;
   j["scale"] = options.scale;
@@ -363,8 +366,8 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
     md += fmt::format("\n## {}\n\n", r.step->name);
     if (!r.step->note.empty()) md += r.step->note + "\n\n";
     md += fmt::format("Campaign `{}` (rig {}, response `{}`, target {} {}); folder [{}/]({}/report.md); status {}.\n\n",
-                      fs::path(r.file).filename().string(), c.rig.rig, c.response, num(c.target), c.target_quantity, r.step->name,
-                      r.step->name, r.status);
+                      fs::path(r.file).filename().string(), c.rig.rig, c.response, num(c.target), c.target_quantity, r.step->name, r.step->name,
+                      r.status);
     if (!r.fed_in.empty()) {
       md += "Values fed from the steps before: ";
       for (std::size_t k = 0; k < r.fed_in.size(); ++k)
@@ -391,19 +394,20 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
     const auto& v = r.report.contains("verification") ? r.report["verification"] : nlohmann::json();
     if (v.is_object()) {
       md += fmt::format("Verification: flail {} ± {} over {} repeats, relative error to the target {} %; the study: {} ({} %).\n",
-                        num(jget(v, "mean")), num(jget(v, "sd")), v.value("n", 0), num(jget(v, "relative_error_pct")),
-                        num(c.study.verification), num(c.study.verification_error_pct));
+                        num(jget(v, "mean")), num(jget(v, "sd")), v.value("n", 0), num(jget(v, "relative_error_pct")), num(c.study.verification),
+                        num(c.study.verification_error_pct));
     } else {
       md += "No verification (nothing calibrated).\n";
     }
   }
-  md += "\n`report.json` holds the same numbers and each campaign's own report.json; every campaign folder holds its "
-        "`campaign.yaml` (the text that ran, with the fed values), `results.csv` and the runs.\n";
+  md +=
+      "\n`report.json` holds the same numbers and each campaign's own report.json; every campaign folder holds its "
+      "`campaign.yaml` (the text that ran, with the fed values), `results.csv` and the runs.\n";
   io::write_file_atomic((out / "report.md").string(), md);
   io::write_file_atomic((out / "report.json").string(), j.dump(2) + "\n");
-  outcome.message = outcome.complete ? fmt::format("study '{}' complete: {}", study.name, (out / "report.md").string())
-                                     : fmt::format("study '{}' stopped; run the same command to continue: {}", study.name,
-                                                   (out / "report.md").string());
+  outcome.message = outcome.complete
+      ? fmt::format("study '{}' complete: {}", study.name, (out / "report.md").string())
+      : fmt::format("study '{}' stopped; run the same command to continue: {}", study.name, (out / "report.md").string());
   return outcome;
 }
 

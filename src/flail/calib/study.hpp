@@ -14,17 +14,17 @@ namespace flail::calib {
 
 // A calibrated factor written into the interactions of the later steps.
 struct StudyFeed {
-  std::string factor;     // the campaign's factor name
+  std::string factor;  // the campaign's factor name
   std::string parameter;  // restitution | static_friction | rolling_friction
   std::vector<std::pair<std::string, std::string>> pairs;
 };
 
 struct StudyStep {
-  std::string name;                 // folder under the study's output folder
-  std::string campaign;             // campaign file (absolute once read), the reduced scale
-  std::string full;                 // campaign file for --scale full ("" = the same)
+  std::string name;  // folder under the study's output folder
+  std::string campaign;  // campaign file (absolute once read), the reduced scale
+  std::string full;  // campaign file for --scale full ("" = the same)
   std::vector<StudyFeed> feeds;
-  std::string note;                 // what the step reproduces, for the report
+  std::string note;  // what the step reproduces, for the report
 };
 
 struct Study {
@@ -44,7 +44,7 @@ struct StudyOptions {
   int jobs = 0;
   bool quiet = false;
   std::uint64_t stop_after_runs = 0;  // per campaign (tests)
-  std::vector<std::string> only;      // step names to run (empty: all, in order)
+  std::vector<std::string> only;  // step names to run (empty: all, in order)
 };
 
 struct StudyOutcome {

@@ -52,7 +52,8 @@ Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed) {
   if (t.scenario.empty()) throw InputError("threshing rig: settings.scenario (a threshing scenario file) is required");
   Scenario s = t.scenario_text.empty() ? io::read_scenario_file(t.scenario) : io::read_scenario_string(t.scenario_text, t.scenario);
   if (!s.threshing.enabled)
-    throw InputError(fmt::format("{}: the scenario has no `threshing` block; the threshing rig runs a threshing scenario (docs/threshing.md)", t.scenario));
+    throw InputError(
+        fmt::format("{}: the scenario has no `threshing` block; the threshing rig runs a threshing scenario (docs/threshing.md)", t.scenario));
   s.seed = seed;  // the feed's placement and turn about the stem
   if (t.duration > 0.0) s.duration = t.duration;
   if (t.output_interval > 0.0) s.output_interval = t.output_interval;
@@ -70,7 +71,8 @@ Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed) {
     auto it = std::find_if(s.materials.begin(), s.materials.end(), [&](const Material& x) { return x.name == m.name; });
     if (it == s.materials.end()) {
       if (!(m.density > 0.0))
-        throw InputError(fmt::format("campaign: materials '{}': density_kg_m3 is missing and the scenario has no such material to take it from", m.name));
+        throw InputError(
+            fmt::format("campaign: materials '{}': density_kg_m3 is missing and the scenario has no such material to take it from", m.name));
       s.materials.push_back(m);
     } else {
       const double density = it->density;
@@ -79,9 +81,12 @@ Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed) {
     }
   }
   for (const InteractionSpec& i : spec.physics.interactions) {
-    auto it = std::find_if(s.interactions.begin(), s.interactions.end(), [&](const InteractionSpec& x) { return same_pair(x, i.material_a, i.material_b); });
-    if (it == s.interactions.end()) s.interactions.push_back(i);
-    else it->values = i.values;
+    auto it = std::find_if(s.interactions.begin(), s.interactions.end(),
+                           [&](const InteractionSpec& x) { return same_pair(x, i.material_a, i.material_b); });
+    if (it == s.interactions.end())
+      s.interactions.push_back(i);
+    else
+      it->values = i.values;
   }
   for (const auto& [name, stress] : spec.physics.bond_strengths) {
     auto it = std::find_if(s.bond_types.begin(), s.bond_types.end(), [&name = name](const auto& b) { return b.name == name; });

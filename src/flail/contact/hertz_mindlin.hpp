@@ -31,22 +31,21 @@
 namespace flail::contact {
 
 struct HertzMindlinResult {
-  Vec3 force = Vec3::Zero();      // total contact force on particle i (j receives -force)
-  Vec3 tangential = Vec3::Zero(); // tangential part of force (for the torque)
-  double normal_elastic = 0.0;    // Fn_e >= 0 (rolling friction uses it)
+  Vec3 force = Vec3::Zero();  // total contact force on particle i (j receives -force)
+  Vec3 tangential = Vec3::Zero();  // tangential part of force (for the torque)
+  double normal_elastic = 0.0;  // Fn_e >= 0 (rolling friction uses it)
   double normal_stiffness = 0.0;  // Sn, tangent normal stiffness (type C rolling uses it)
   bool sliding = false;
 };
 
 // normal: unit vector from partner j to particle i; overlap > 0;
 // relative_velocity: velocity of i's contact point minus j's contact point.
-[[gnu::always_inline]] inline HertzMindlinResult hertz_mindlin(const PairParameters& p, double effective_radius,
-                                        double effective_mass, const Vec3& normal,
-                                        double overlap, const Vec3& relative_velocity,
-                                        double dt, Vec3& tangential_history) {
+[[gnu::always_inline]] inline HertzMindlinResult hertz_mindlin(const PairParameters& p, double effective_radius, double effective_mass,
+                                                               const Vec3& normal, double overlap, const Vec3& relative_velocity, double dt,
+                                                               Vec3& tangential_history) {
   HertzMindlinResult r;
   const double contact_radius = std::sqrt(effective_radius * overlap);  // a = sqrt(R* dn)
-  const double normal_stiffness = 2.0 * p.effective_youngs * contact_radius;   // Sn
+  const double normal_stiffness = 2.0 * p.effective_youngs * contact_radius;  // Sn
   const double tangential_stiffness = 8.0 * p.effective_shear * contact_radius;  // St
 
   const double normal_speed = relative_velocity.dot(normal);
@@ -91,20 +90,14 @@ struct HertzMindlinResult {
 }
 
 // Elastic energy stored in a Hertz contact: integral of Fn_e = 8/15 E* sqrt(R*) dn^(5/2).
-inline double hertz_elastic_energy(const PairParameters& p, double effective_radius,
-                                   double overlap) {
-  return (8.0 / 15.0) * p.effective_youngs * std::sqrt(effective_radius) *
-         std::pow(overlap, 2.5);
+inline double hertz_elastic_energy(const PairParameters& p, double effective_radius, double overlap) {
+  return (8.0 / 15.0) * p.effective_youngs * std::sqrt(effective_radius) * std::pow(overlap, 2.5);
 }
 
 // Hertz contact duration of an elastic normal impact (EDEM "Estimate simulation time";
 // Johnson, Contact Mechanics §11.4): T_H = 2.87 (m*^2 / (R* E*^2 v))^(1/5).
-inline double hertz_contact_time(double effective_youngs, double effective_radius,
-                                 double effective_mass, double impact_speed) {
-  return 2.87 * std::pow(effective_mass * effective_mass /
-                             (effective_radius * effective_youngs * effective_youngs *
-                              impact_speed),
-                         0.2);
+inline double hertz_contact_time(double effective_youngs, double effective_radius, double effective_mass, double impact_speed) {
+  return 2.87 * std::pow(effective_mass * effective_mass / (effective_radius * effective_youngs * effective_youngs * impact_speed), 0.2);
 }
 
 }  // namespace flail::contact

@@ -20,26 +20,24 @@ inline LaneParameters<double> lane_parameters(const PairParameters& p) {
 }
 inline LaneParameters<simd::Lanes> lane_parameters(const PairParameters& a, const PairParameters& b) {
   using simd::Lanes;
-  return {Lanes{a.effective_youngs, b.effective_youngs}, Lanes{a.effective_shear, b.effective_shear},
-          Lanes{a.damping_factor, b.damping_factor}, Lanes{a.tangential_damping_scale, b.tangential_damping_scale},
-          Lanes{a.static_friction, b.static_friction}};
+  return {Lanes{a.effective_youngs, b.effective_youngs}, Lanes{a.effective_shear, b.effective_shear}, Lanes{a.damping_factor, b.damping_factor},
+          Lanes{a.tangential_damping_scale, b.tangential_damping_scale}, Lanes{a.static_friction, b.static_friction}};
 }
 
 template <class T>
 struct LaneContact {
-  simd::V3<T> force;       // total contact force on the first sphere
+  simd::V3<T> force;  // total contact force on the first sphere
   simd::V3<T> tangential;  // its tangential part
-  T normal_elastic;        // Hertz force 4/3 E* a dn
-  T normal_stiffness;      // Sn = 2 E* a
+  T normal_elastic;  // Hertz force 4/3 E* a dn
+  T normal_stiffness;  // Sn = 2 E* a
 };
 
 // As hertz_mindlin(): history in and out (rotated into the contact plane keeping its length,
 // incremented by vt dt, capped at the Coulomb limit with the spring part rescaled).
 template <class T>
-[[gnu::always_inline]] inline LaneContact<T> hertz_mindlin_lanes(const LaneParameters<T>& p, T effective_radius,
-                                                                  T effective_mass, const simd::V3<T>& normal, T overlap,
-                                                                  const simd::V3<T>& relative_velocity, double dt,
-                                                                  simd::V3<T>& history) {
+[[gnu::always_inline]] inline LaneContact<T> hertz_mindlin_lanes(const LaneParameters<T>& p, T effective_radius, T effective_mass,
+                                                                 const simd::V3<T>& normal, T overlap, const simd::V3<T>& relative_velocity,
+                                                                 double dt, simd::V3<T>& history) {
   using namespace simd;
   LaneContact<T> r;
   const T contact_radius = lane_sqrt(effective_radius * overlap);
@@ -56,8 +54,7 @@ template <class T>
   const V3<T> projected = history - dot(history, normal) * normal;
   const T new_length_sq = dot(projected, projected);
   const auto rescale = (old_length_sq > 0.0) & (new_length_sq > 0.0);
-  const T factor = lane_sqrt(lane_select(rescale, old_length_sq, splat<T>(1.0)) /
-                             lane_select(rescale, new_length_sq, splat<T>(1.0)));
+  const T factor = lane_sqrt(lane_select(rescale, old_length_sq, splat<T>(1.0)) / lane_select(rescale, new_length_sq, splat<T>(1.0)));
   const V3<T> tangential_velocity = relative_velocity - normal_speed * normal;
   const V3<T> spring_history = factor * projected + splat<T>(dt) * tangential_velocity;
 
@@ -80,8 +77,7 @@ template <class T>
   const T damped_sq = dot(damped, damped);
   const auto over = damped_sq > limit_sq;
   V3<T> damped_capped = damped;
-  if (any_lane(over))
-    damped_capped = select(over, (friction_limit / lane_sqrt(lane_select(over, damped_sq, splat<T>(1.0)))) * damped, damped);
+  if (any_lane(over)) damped_capped = select(over, (friction_limit / lane_sqrt(lane_select(over, damped_sq, splat<T>(1.0)))) * damped, damped);
   const V3<T> tangential = select(sliding, at_limit, damped_capped);
   history = capped_history;
 

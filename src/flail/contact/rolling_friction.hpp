@@ -9,7 +9,7 @@ namespace flail::contact {
 
 enum class RollingModel {
   standard,  // EDEM "standard" = Ai et al. (2011) type A, constant directional torque
-  type_c,    // elastic-plastic spring-dashpot, Ai et al. (2011) type C (EDEM Type C, LIGGGHTS epsd)
+  type_c,  // elastic-plastic spring-dashpot, Ai et al. (2011) type C (EDEM Type C, LIGGGHTS epsd)
 };
 
 // EDEM standard rolling friction (Sakaguchi et al. 1993; Ai et al. 2011 type A):
@@ -19,8 +19,7 @@ enum class RollingModel {
 // a particle's contacts; standard_rolling_torque() turns that sum into the torque, with the
 // guard against sign chatter near omega = 0: the torque never exceeds what would bring the
 // particle's spin to rest at the end of the current step.
-inline double standard_rolling_magnitude(double rolling_friction, double normal_elastic,
-                                         double lever) {
+inline double standard_rolling_magnitude(double rolling_friction, double normal_elastic, double lever) {
   return rolling_friction * normal_elastic * lever;
 }
 
@@ -39,16 +38,14 @@ inline Vec3 capped_rolling_torque(double magnitude_sum, const Vec3& spin_at_end,
 // spin_at_end: angular velocity the particle would have at the end of the step without the
 // rolling torque (rad/s); inertia: moment of inertia (kg m^2); half_dt: dt/2, the time over
 // which the torque acts before the end of the step in velocity Verlet.
-inline Vec3 standard_rolling_torque(double magnitude_sum, const Vec3& spin_at_end,
-                                    double inertia, double half_dt) {
+inline Vec3 standard_rolling_torque(double magnitude_sum, const Vec3& spin_at_end, double inertia, double half_dt) {
   return capped_rolling_torque(magnitude_sum, spin_at_end, half_dt / inertia);
 }
 
 // The standard rolling torque of one sphere for a velocity update lasting `span`, from its
 // rolling sum, spin, torque so far and inverse inertia: the particle sweep and the
 // synchronised angular velocity (Simulation::angular_velocity()) both call this.
-inline Vec3 sphere_rolling_torque(double magnitude_sum, const Vec3& spin, const Vec3& torque, double inv_inertia,
-                                  double span) {
+inline Vec3 sphere_rolling_torque(double magnitude_sum, const Vec3& spin, const Vec3& torque, double inv_inertia, double span) {
   if (magnitude_sum <= 0.0) return Vec3::Zero();
   const double rate = span * inv_inertia;
   return capped_rolling_torque(magnitude_sum, spin + rate * torque, rate);
@@ -61,14 +58,11 @@ inline Vec3 sphere_rolling_torque(double magnitude_sum, const Vec3& spin, const 
 //   1/I_r = 1/(I_i + m_i R_i^2) + 1/(I_j + m_j R_j^2)
 // Returns the torque on i (j receives the opposite). The spring torque is kept in the
 // tangent plane (re-projected each step, as LAMMPS `rolling sds` does).
-inline Vec3 type_c_rolling_torque(double rolling_friction, double normal_stiffness,
-                                  double normal_force, double effective_radius,
-                                  double rolling_inertia, double damping_ratio,
-                                  const Vec3& normal, const Vec3& relative_spin, double dt,
+inline Vec3 type_c_rolling_torque(double rolling_friction, double normal_stiffness, double normal_force, double effective_radius,
+                                  double rolling_inertia, double damping_ratio, const Vec3& normal, const Vec3& relative_spin, double dt,
                                   Vec3& spring_torque) {
   const Vec3 rolling_spin = relative_spin - relative_spin.dot(normal) * normal;
-  const double stiffness = 2.25 * normal_stiffness * rolling_friction * rolling_friction *
-                           effective_radius * effective_radius;
+  const double stiffness = 2.25 * normal_stiffness * rolling_friction * rolling_friction * effective_radius * effective_radius;
   const double length_sq = spring_torque.squaredNorm();
   if (length_sq > 0.0) {
     spring_torque -= spring_torque.dot(normal) * normal;

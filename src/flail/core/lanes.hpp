@@ -19,7 +19,10 @@ inline double lane_sqrt(double x) { return std::sqrt(x); }
 inline Lanes lane_sqrt(Lanes x) { return (Lanes)_mm_sqrt_pd((__m128d)x); }
 inline double lane_abs(double x) { return std::abs(x); }
 inline Lanes lane_abs(Lanes x) { return (Lanes)_mm_andnot_pd(_mm_set1_pd(-0.0), (__m128d)x); }  // clears the sign
-template <class T> inline T splat(double x) { return T{} + x; }
+template <class T>
+inline T splat(double x) {
+  return T{} + x;
+}
 // {a b}[I], {a b}[J] (0, 1: a's lanes; 2, 3: b's), GCC's __builtin_shuffle or clang's
 // __builtin_shufflevector: one shufpd / unpck either way.
 template <int I, int J>
@@ -32,23 +35,44 @@ inline Lanes shuffle(Lanes a, Lanes b) {
 #endif
 }
 template <class M>
-inline double lane_select(M m, double a, double b) { return m ? a : b; }
+inline double lane_select(M m, double a, double b) {
+  return m ? a : b;
+}
 template <class M>
-inline Lanes lane_select(M m, Lanes a, Lanes b) { return m ? a : b; }
+inline Lanes lane_select(M m, Lanes a, Lanes b) {
+  return m ? a : b;
+}
 
 template <class T>
 struct V3 {
   T x, y, z;
 };
-template <class T> inline V3<T> operator+(const V3<T>& a, const V3<T>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class T> inline V3<T> operator-(const V3<T>& a, const V3<T>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class T> inline V3<T> operator-(const V3<T>& a) { return {-a.x, -a.y, -a.z}; }
-template <class T> inline V3<T> operator*(const T& s, const V3<T>& a) { return {s * a.x, s * a.y, s * a.z}; }
-template <class T> inline T dot(const V3<T>& a, const V3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class T> inline V3<T> cross(const V3<T>& a, const V3<T>& b) {
+template <class T>
+inline V3<T> operator+(const V3<T>& a, const V3<T>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+inline V3<T> operator-(const V3<T>& a, const V3<T>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+inline V3<T> operator-(const V3<T>& a) {
+  return {-a.x, -a.y, -a.z};
+}
+template <class T>
+inline V3<T> operator*(const T& s, const V3<T>& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class T>
+inline T dot(const V3<T>& a, const V3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class T>
+inline V3<T> cross(const V3<T>& a, const V3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-template <class T, class M> inline V3<T> select(M m, const V3<T>& a, const V3<T>& b) {
+template <class T, class M>
+inline V3<T> select(M m, const V3<T>& a, const V3<T>& b) {
   return {lane_select(m, a.x, b.x), lane_select(m, a.y, b.y), lane_select(m, a.z, b.z)};
 }
 inline V3<double> v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -59,10 +83,7 @@ inline Vec3 lane(const V3<Lanes>& v, int l) { return {v.x[l], v.y[l], v.z[l]}; }
 // contacts need; the selects after it decide what each lane keeps).
 inline bool any_lane(bool m) { return m; }
 template <class M>
-  requires(sizeof(M) == 16)
-inline bool any_lane(M m) {
-  return (m[0] | m[1]) != 0;
-}
+requires(sizeof(M) == 16) inline bool any_lane(M m) { return (m[0] | m[1]) != 0; }
 inline Lanes lane_max(Lanes a, Lanes b) { return a < b ? b : a; }  // std::max's rule, per lane
 inline double lane_max(double a, double b) { return std::max(a, b); }
 

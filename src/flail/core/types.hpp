@@ -7,8 +7,8 @@
 namespace flail {
 
 using Vec3 = Eigen::Vector3d;
-using Index = std::uint32_t;        // index into the local particle store
-using ParticleId = std::uint64_t;   // stable global id (survives sorting, restarts, ranks)
+using Index = std::uint32_t;  // index into the local particle store
+using ParticleId = std::uint64_t;  // stable global id (survives sorting, restarts, ranks)
 
 // Below this many particles the threaded loops run on one thread: thread start-up would
 // cost more than the work. Results do not depend on it (see neighbour_list.hpp).

@@ -53,7 +53,10 @@ bool inside_region(const RegionSpec& r, const Vec3& x, double margin) {
 class InsertionGrid {
  public:
   explicit InsertionGrid(double cell) : cell_(cell) {}
-  void add(const Vec3& x, double r, Index i) { cells_[key(x)].push_back(i); (void)r; }
+  void add(const Vec3& x, double r, Index i) {
+    cells_[key(x)].push_back(i);
+    (void)r;
+  }
   bool overlaps(const ParticleStore& p, const Vec3& x, double r) const {
     const auto c = coords(x);
     for (long dz = -1; dz <= 1; ++dz)
@@ -71,12 +74,11 @@ class InsertionGrid {
 
  private:
   std::array<long, 3> coords(const Vec3& x) const {
-    return {static_cast<long>(std::floor(x[0] / cell_)), static_cast<long>(std::floor(x[1] / cell_)),
-            static_cast<long>(std::floor(x[2] / cell_))};
+    return {static_cast<long>(std::floor(x[0] / cell_)), static_cast<long>(std::floor(x[1] / cell_)), static_cast<long>(std::floor(x[2] / cell_))};
   }
   static std::int64_t pack(long x, long y, long z) {
     return ((static_cast<std::int64_t>(x) & 0x1FFFFF) << 42) | ((static_cast<std::int64_t>(y) & 0x1FFFFF) << 21) |
-           (static_cast<std::int64_t>(z) & 0x1FFFFF);
+        (static_cast<std::int64_t>(z) & 0x1FFFFF);
   }
   std::int64_t key(const Vec3& x) const {
     const auto c = coords(x);
@@ -88,8 +90,7 @@ class InsertionGrid {
 
 }  // namespace
 
-void create_particles(const Scenario& s, const MaterialTable& materials, ParticleStore& p, Rng& rng,
-                      std::vector<std::size_t>* group_ends) {
+void create_particles(const Scenario& s, const MaterialTable& materials, ParticleStore& p, Rng& rng, std::vector<std::size_t>* group_ends) {
   if (group_ends) group_ends->clear();
   double largest = 0.0;
   for (const auto& g : s.groups) {
@@ -150,10 +151,12 @@ void create_particles(const Scenario& s, const MaterialTable& materials, Particl
             ++placed;
           }
       if (placed == 0) {
-        throw InputError(fmt::format("{}: particles group '{}': the region is too small for a single lattice site of spacing {:g} m", s.source, g.name, spacing));
+        throw InputError(
+            fmt::format("{}: particles group '{}': the region is too small for a single lattice site of spacing {:g} m", s.source, g.name, spacing));
       }
       if (g.count > 0 && placed < g.count) {
-        throw InputError(fmt::format("{}: particles group '{}': count {} does not fit; the region holds {} lattice sites at spacing {:g} m", s.source, g.name, g.count, placed, spacing));
+        throw InputError(fmt::format("{}: particles group '{}': count {} does not fit; the region holds {} lattice sites at spacing {:g} m", s.source,
+                                     g.name, g.count, placed, spacing));
       }
       continue;
     }
@@ -177,7 +180,9 @@ void create_particles(const Scenario& s, const MaterialTable& materials, Particl
       ++placed;
     }
     if (placed < g.count) {
-      throw InputError(fmt::format("{}: particles group '{}': placed only {} of {} particles without overlap after {} attempts; enlarge the region or lower the count", s.source, g.name, placed, g.count, attempts));
+      throw InputError(fmt::format(
+          "{}: particles group '{}': placed only {} of {} particles without overlap after {} attempts; enlarge the region or lower the count",
+          s.source, g.name, placed, g.count, attempts));
     }
   }
   if (group_ends && !s.groups.empty()) group_ends->push_back(p.size());

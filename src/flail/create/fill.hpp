@@ -16,7 +16,7 @@ double sample_radius(const SizeDistribution& d, Rng& rng);
 // Adds the particles of every group of the scenario, in order, with ids 0, 1, 2, ...
 // Throws InputError (naming the group) when a region cannot hold the requested count.
 // group_ends (optional) receives, for each group, one past the index of its last particle.
-void create_particles(const Scenario& scenario, const MaterialTable& materials,
-                      ParticleStore& particles, Rng& rng, std::vector<std::size_t>* group_ends = nullptr);
+void create_particles(const Scenario& scenario, const MaterialTable& materials, ParticleStore& particles, Rng& rng,
+                      std::vector<std::size_t>* group_ends = nullptr);
 
 }  // namespace flail

@@ -19,7 +19,7 @@ double uniform01(std::mt19937_64& engine) { return static_cast<double>(engine() 
 
 // Gaussian process on inputs in [0, 1]^k, outputs standardised, Matern 5/2 ARD kernel.
 class GaussianProcess {
-public:
+ public:
   void fit(const std::vector<Eigen::VectorXd>& u, const std::vector<double>& y) {
     u_ = u;
     const auto n = static_cast<Eigen::Index>(y.size());
@@ -51,9 +51,7 @@ public:
       opt.set_lower_bounds(lo);
       opt.set_upper_bounds(hi);
       opt.set_max_objective(
-          [](const std::vector<double>& t, std::vector<double>&, void* self) {
-            return static_cast<GaussianProcess*>(self)->log_likelihood(t);
-          },
+          [](const std::vector<double>& t, std::vector<double>&, void* self) { return static_cast<GaussianProcess*>(self)->log_likelihood(t); },
           this);
       opt.set_xtol_rel(1e-4);
       opt.set_maxeval(300);
@@ -84,7 +82,7 @@ public:
   }
   [[nodiscard]] double observation_scale() const { return scale_; }
 
-private:
+ private:
   double kernel(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
     const double r = std::sqrt(((a - b).array() / length_.array()).square().sum());
     const double s5 = std::sqrt(5.0) * r;
@@ -101,8 +99,7 @@ private:
     const auto n = static_cast<Eigen::Index>(u_.size());
     Eigen::MatrixXd K(n, n);
     for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = 0; j <= i; ++j)
-        K(i, j) = K(j, i) = kernel(u_[static_cast<std::size_t>(i)], u_[static_cast<std::size_t>(j)]);
+      for (Eigen::Index j = 0; j <= i; ++j) K(i, j) = K(j, i) = kernel(u_[static_cast<std::size_t>(i)], u_[static_cast<std::size_t>(j)]);
     K.diagonal().array() += noise_ + 1e-10;
     chol_.compute(K);
     if (chol_.info() != Eigen::Success) return false;
@@ -160,8 +157,7 @@ Eigen::VectorXd refine(const std::function<double(const Eigen::VectorXd&)>& f, c
 
 }  // namespace
 
-BayesOptResult bayesian_minimise(const std::function<double(const std::vector<double>&)>& objective,
-                                 const BayesOptOptions& options) {
+BayesOptResult bayesian_minimise(const std::function<double(const std::vector<double>&)>& objective, const BayesOptOptions& options) {
   const std::size_t k = options.lower.size();
   if (k == 0 || options.upper.size() != k) throw InputError("Bayesian optimisation: lower and upper bounds needed");
   Box box{Eigen::VectorXd(static_cast<Eigen::Index>(k)), Eigen::VectorXd(static_cast<Eigen::Index>(k))};
@@ -221,8 +217,7 @@ BayesOptResult bayesian_minimise(const std::function<double(const std::vector<do
       for (std::size_t j = 0; j < k; ++j) ui(static_cast<Eigen::Index>(j)) = uniform01(engine);
       cands.emplace_back(neg_ei(ui), ui);
     }
-    std::partial_sort(cands.begin(), cands.begin() + 3, cands.end(),
-                      [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::partial_sort(cands.begin(), cands.begin() + 3, cands.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     Eigen::VectorXd next = cands.front().second;
     double best_ei = -cands.front().first;
     for (std::size_t c = 0; c < 3; ++c) {
@@ -253,8 +248,7 @@ BayesOptResult bayesian_minimise(const std::function<double(const std::vector<do
   return result;
 }
 
-BayesOptResult calibrate_to_target(const std::function<double(const std::vector<double>&)>& response, double target,
-                                   const BayesOptOptions& options) {
+BayesOptResult calibrate_to_target(const std::function<double(const std::vector<double>&)>& response, double target, const BayesOptOptions& options) {
   return bayesian_minimise(
       [&](const std::vector<double>& x) {
         const double d = response(x) - target;

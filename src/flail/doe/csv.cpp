@@ -82,14 +82,11 @@ CsvTable parse_csv(std::string_view text, std::string source) {
     if (field_was_quoted && c != ',' && c != '\n') {
       // After a closing quote only blanks may precede the separator.
       if (c != ' ' && c != '\t' && c != '\r')
-        throw InputError(location(table.source, line, record.size() + 1) +
-                         ": text after the closing quote of a field");
+        throw InputError(location(table.source, line, record.size() + 1) + ": text after the closing quote of a field");
       continue;
     }
     if (c == '"') {
-      if (!trim(field).empty())
-        throw InputError(location(table.source, line, record.size() + 1) +
-                         ": quote inside an unquoted field");
+      if (!trim(field).empty()) throw InputError(location(table.source, line, record.size() + 1) + ": quote inside an unquoted field");
       field.clear();
       in_quotes = true;
       field_was_quoted = true;
@@ -106,19 +103,15 @@ CsvTable parse_csv(std::string_view text, std::string source) {
       if (c != ' ' && c != '\t' && c != '\r') record_has_content = true;
     }
   }
-  if (in_quotes)
-    throw InputError(location(table.source, start_line, record.size() + 1) +
-                     ": quoted field is not closed before the end of the file");
+  if (in_quotes) throw InputError(location(table.source, start_line, record.size() + 1) + ": quoted field is not closed before the end of the file");
   end_record();
 
   if (records.empty()) throw InputError(table.source + ": no header row (the file is empty)");
   table.header = std::move(records.front());
   for (std::size_t r = 1; r < records.size(); ++r) {
     if (records[r].size() != table.header.size())
-      throw InputError(location(table.source, record_line[r], std::min(records[r].size(),
-                                                                       table.header.size()) + 1) +
-                       ": row has " + std::to_string(records[r].size()) + " cells, the header has " +
-                       std::to_string(table.header.size()));
+      throw InputError(location(table.source, record_line[r], std::min(records[r].size(), table.header.size()) + 1) + ": row has " +
+                       std::to_string(records[r].size()) + " cells, the header has " + std::to_string(table.header.size()));
     table.rows.push_back(std::move(records[r]));
     table.line.push_back(record_line[r]);
   }
@@ -138,8 +131,7 @@ std::size_t CsvTable::column_index(std::string_view name) const {
     if (header[c] == name) return c;
   std::string known;
   for (const auto& h : header) known += (known.empty() ? "" : ", ") + h;
-  throw InputError(source + ":1: no column named '" + std::string(name) +
-                   "' (columns: " + known + ")");
+  throw InputError(source + ":1: no column named '" + std::string(name) + "' (columns: " + known + ")");
 }
 
 std::vector<double> CsvTable::numeric_column(std::string_view name) const {
@@ -149,11 +141,8 @@ std::vector<double> CsvTable::numeric_column(std::string_view name) const {
   for (std::size_t r = 0; r < rows.size(); ++r) {
     double v = 0.0;
     if (!parse_number(rows[r][c], v)) {
-      const std::string what = trim(rows[r][c]).empty()
-                                   ? std::string("empty cell")
-                                   : "'" + rows[r][c] + "' is not a number";
-      throw InputError(location(source, line[r], c + 1) + " (column '" + std::string(name) +
-                       "'): " + what);
+      const std::string what = trim(rows[r][c]).empty() ? std::string("empty cell") : "'" + rows[r][c] + "' is not a number";
+      throw InputError(location(source, line[r], c + 1) + " (column '" + std::string(name) + "'): " + what);
     }
     values.push_back(v);
   }

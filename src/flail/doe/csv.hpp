@@ -15,10 +15,10 @@
 namespace flail::doe {
 
 struct CsvTable {
-  std::string source;                         ///< file name (or label) used in messages
-  std::vector<std::string> header;            ///< column names, surrounding blanks trimmed
-  std::vector<std::vector<std::string>> rows; ///< data cells as text, one vector per row
-  std::vector<std::size_t> line;              ///< line number in `source` where each row starts
+  std::string source;  ///< file name (or label) used in messages
+  std::vector<std::string> header;  ///< column names, surrounding blanks trimmed
+  std::vector<std::vector<std::string>> rows;  ///< data cells as text, one vector per row
+  std::vector<std::size_t> line;  ///< line number in `source` where each row starts
 
   /// Index of the column called `name`; throws InputError listing the columns there are.
   [[nodiscard]] std::size_t column_index(std::string_view name) const;

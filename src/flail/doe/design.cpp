@@ -12,11 +12,16 @@ namespace flail::doe {
 
 const char* to_string(PointType type) {
   switch (type) {
-    case PointType::Factorial: return "factorial";
-    case PointType::Axial: return "axial";
-    case PointType::Centre: return "centre";
-    case PointType::Edge: return "edge";
-    case PointType::Screening: return "screening";
+    case PointType::Factorial:
+      return "factorial";
+    case PointType::Axial:
+      return "axial";
+    case PointType::Centre:
+      return "centre";
+    case PointType::Edge:
+      return "edge";
+    case PointType::Screening:
+      return "screening";
   }
   return "?";
 }
@@ -27,27 +32,24 @@ std::vector<double> single_factor_levels(double first, double last, double step)
   const double count = std::floor((last - first) / step + 1e-6);
   std::vector<double> levels;
   // first + i*step (not repeated addition) keeps 0.40 + 4*0.05 from drifting.
-  for (std::size_t i = 0; i <= static_cast<std::size_t>(count); ++i)
-    levels.push_back(first + static_cast<double>(i) * step);
+  for (std::size_t i = 0; i <= static_cast<std::size_t>(count); ++i) levels.push_back(first + static_cast<double>(i) * step);
   return levels;
 }
 
-std::vector<std::vector<double>> steepest_ascent_path(const std::vector<double>& start,
-                                                      const std::vector<double>& step,
-                                                      std::size_t points) {
-  if (start.size() != step.size() || start.empty())
-    throw InputError("steepest ascent: start and step need the same, non-zero, number of factors");
+std::vector<std::vector<double>> steepest_ascent_path(const std::vector<double>& start, const std::vector<double>& step, std::size_t points) {
+  if (start.size() != step.size() || start.empty()) throw InputError("steepest ascent: start and step need the same, non-zero, number of factors");
   std::vector<std::vector<double>> path(points, std::vector<double>(start.size()));
   for (std::size_t i = 0; i < points; ++i)
-    for (std::size_t j = 0; j < start.size(); ++j)
-      path[i][j] = start[j] + static_cast<double>(i) * step[j];
+    for (std::size_t j = 0; j < start.size(); ++j) path[i][j] = start[j] + static_cast<double>(i) * step[j];
   return path;
 }
 
 double ccd_alpha(std::size_t k, const CcdOptions& options) {
   switch (options.alpha) {
-    case Alpha::Rotatable: return std::pow(std::pow(2.0, static_cast<double>(k)), 0.25);
-    case Alpha::FaceCentred: return 1.0;
+    case Alpha::Rotatable:
+      return std::pow(std::pow(2.0, static_cast<double>(k)), 0.25);
+    case Alpha::FaceCentred:
+      return 1.0;
     case Alpha::Given:
       if (!(options.alpha_value > 0.0)) throw InputError("CCD: alpha must be positive");
       return options.alpha_value;
@@ -113,7 +115,10 @@ Design box_behnken(std::size_t k, std::size_t centre_points) {
 Design plackett_burman(std::size_t k) {
   // Generator rows: Plackett & Burman (1946), as tabulated in Montgomery, Design and
   // Analysis of Experiments, table 8.24 (N = 4 and 8 are the cyclic 2^(k-p) equivalents).
-  struct Generator { std::size_t n; std::string_view row; };
+  struct Generator {
+    std::size_t n;
+    std::string_view row;
+  };
   static constexpr std::array<Generator, 6> generators{{
       {4, "++-"},
       {8, "+++-+--"},
@@ -148,8 +153,7 @@ std::vector<std::size_t> randomised_order(std::size_t n, std::uint64_t seed) {
   const auto bounded = [&engine](std::uint64_t bound) {
     if (bound == 0) return std::uint64_t{0};
     const std::uint64_t range = bound + 1;
-    const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                                (std::numeric_limits<std::uint64_t>::max() % range + 1) % range;
+    const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - (std::numeric_limits<std::uint64_t>::max() % range + 1) % range;
     std::uint64_t v = engine();
     while (v > limit) v = engine();
     return v % range;
@@ -163,11 +167,9 @@ std::vector<std::size_t> randomised_order(std::size_t n, std::uint64_t seed) {
   return order;
 }
 
-std::vector<std::vector<double>> to_actual(const Design& design,
-                                           const std::vector<Factor>& factors) {
+std::vector<std::vector<double>> to_actual(const Design& design, const std::vector<Factor>& factors) {
   if (factors.size() != design.factors)
-    throw InputError("design has " + std::to_string(design.factors) + " factors but " +
-                     std::to_string(factors.size()) + " factor ranges were given");
+    throw InputError("design has " + std::to_string(design.factors) + " factors but " + std::to_string(factors.size()) + " factor ranges were given");
   std::vector<std::vector<double>> actual = design.coded;
   for (auto& row : actual)
     for (std::size_t j = 0; j < row.size(); ++j) row[j] = factors[j].to_actual(row[j]);

@@ -14,8 +14,8 @@ namespace flail::doe {
 /// A factor and the actual values (its own physical units) at coded -1 and +1.
 struct Factor {
   std::string name;
-  double low = -1.0;   ///< actual value at coded -1
-  double high = 1.0;   ///< actual value at coded +1
+  double low = -1.0;  ///< actual value at coded -1
+  double high = 1.0;  ///< actual value at coded +1
   [[nodiscard]] double centre() const { return 0.5 * (low + high); }
   [[nodiscard]] double half_range() const { return 0.5 * (high - low); }
   [[nodiscard]] double to_actual(double coded) const { return centre() + coded * half_range(); }
@@ -30,7 +30,7 @@ enum class PointType { Factorial, Axial, Centre, Edge, Screening };
 struct Design {
   std::size_t factors = 0;
   std::vector<std::vector<double>> coded;  ///< one row per run, `factors` columns
-  std::vector<PointType> type;             ///< kind of each run
+  std::vector<PointType> type;  ///< kind of each run
   [[nodiscard]] std::size_t runs() const { return coded.size(); }
 };
 
@@ -38,14 +38,14 @@ struct Design {
 [[nodiscard]] std::vector<double> single_factor_levels(double first, double last, double step);
 
 /// Steepest-ascent (or descent) path: start + i * step, i = 0..points-1, in actual units.
-[[nodiscard]] std::vector<std::vector<double>> steepest_ascent_path(
-    const std::vector<double>& start, const std::vector<double>& step, std::size_t points);
+[[nodiscard]] std::vector<std::vector<double>> steepest_ascent_path(const std::vector<double>& start, const std::vector<double>& step,
+                                                                    std::size_t points);
 
 /// Central composite design: 2^k factorial points, 2k axial points at +-alpha, centre points.
 enum class Alpha { Rotatable, FaceCentred, Given };
 struct CcdOptions {
   Alpha alpha = Alpha::Rotatable;
-  double alpha_value = 0.0;       ///< used when alpha == Alpha::Given
+  double alpha_value = 0.0;  ///< used when alpha == Alpha::Given
   std::size_t centre_points = 6;
 };
 /// Axial distance: rotatable (2^k)^(1/4) (Box & Hunter 1957), face-centred 1, or given.
@@ -67,7 +67,6 @@ struct CcdOptions {
 [[nodiscard]] std::vector<std::size_t> randomised_order(std::size_t n, std::uint64_t seed);
 
 /// Map every run of a coded design to actual units.
-[[nodiscard]] std::vector<std::vector<double>> to_actual(const Design& design,
-                                                         const std::vector<Factor>& factors);
+[[nodiscard]] std::vector<std::vector<double>> to_actual(const Design& design, const std::vector<Factor>& factors);
 
 }  // namespace flail::doe

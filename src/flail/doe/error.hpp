@@ -9,7 +9,7 @@ namespace flail::doe {
 /// too few points for the requested model, or a design whose model matrix is singular.
 /// Messages name the file, row and column where they can. The CLI maps it to exit code 2.
 class InputError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 

@@ -7,15 +7,19 @@ namespace flail::doe {
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 nlohmann::json to_json(const AnovaRow& row) {
-  return {{"source", row.source}, {"ss", number_or_null(row.ss)}, {"df", row.df},
-          {"ms", number_or_null(row.ms)}, {"f", number_or_null(row.f)}, {"p", number_or_null(row.p)}};
+  return {{"source", row.source},         {"ss", number_or_null(row.ss)}, {"df", row.df},
+          {"ms", number_or_null(row.ms)}, {"f", number_or_null(row.f)},   {"p", number_or_null(row.p)}};
 }
 
 nlohmann::json to_json(const PolynomialFit& fit) {
   nlohmann::json coef = nlohmann::json::object();
   for (std::size_t j = 0; j < fit.coefficients.size(); ++j) coef["x^" + std::to_string(j)] = fit.coefficients[j];
-  return {{"degree", fit.degree}, {"n", fit.n}, {"coefficients", coef}, {"r2", fit.r2},
-          {"adj_r2", number_or_null(fit.adj_r2)}, {"residual_ss", fit.residual_ss},
+  return {{"degree", fit.degree},
+          {"n", fit.n},
+          {"coefficients", coef},
+          {"r2", fit.r2},
+          {"adj_r2", number_or_null(fit.adj_r2)},
+          {"residual_ss", fit.residual_ss},
           {"x_range", {fit.x_min, fit.x_max}}};
 }
 
@@ -36,13 +40,20 @@ nlohmann::json to_json(const RsmFit& fit) {
   if (fit.anova.pure_error) anova.push_back(to_json(*fit.anova.pure_error));
   anova.push_back(to_json(fit.anova.cor_total));
   const auto& s = fit.stats;
-  return {{"terms", terms}, {"coefficients", coef}, {"std_errors", se}, {"anova", anova},
+  return {{"terms", terms},
+          {"coefficients", coef},
+          {"std_errors", se},
+          {"anova", anova},
           {"lack_of_fit", fit.anova.lack_of_fit ? to_json(*fit.anova.lack_of_fit) : nlohmann::json()},
           {"pure_error", fit.anova.pure_error ? to_json(*fit.anova.pure_error) : nlohmann::json()},
-          {"r2", number_or_null(s.r2)}, {"adj_r2", number_or_null(s.adj_r2)},
-          {"pred_r2", number_or_null(s.pred_r2)}, {"press", number_or_null(s.press)},
-          {"adeq_precision", number_or_null(s.adeq_precision)}, {"std_dev", number_or_null(s.std_dev)},
-          {"mean", s.mean}, {"cv_pct", number_or_null(s.cv_pct)}};
+          {"r2", number_or_null(s.r2)},
+          {"adj_r2", number_or_null(s.adj_r2)},
+          {"pred_r2", number_or_null(s.pred_r2)},
+          {"press", number_or_null(s.press)},
+          {"adeq_precision", number_or_null(s.adeq_precision)},
+          {"std_dev", number_or_null(s.std_dev)},
+          {"mean", s.mean},
+          {"cv_pct", number_or_null(s.cv_pct)}};
 }
 
 nlohmann::json to_json(const Optimum& optimum, const ResponseSurface& model, const std::vector<Factor>& factors) {
@@ -56,8 +67,7 @@ nlohmann::json to_json(const Optimum& optimum, const ResponseSurface& model, con
   return out;
 }
 
-nlohmann::json to_json(const Design& design, const std::vector<Factor>& factors,
-                       const std::vector<std::size_t>& run_order) {
+nlohmann::json to_json(const Design& design, const std::vector<Factor>& factors, const std::vector<std::size_t>& run_order) {
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t r = 0; r < design.runs(); ++r) {
     const std::size_t std_order = run_order.empty() ? r : run_order[r];
@@ -67,8 +77,7 @@ nlohmann::json to_json(const Design& design, const std::vector<Factor>& factors,
       coded[name] = design.coded[std_order][j];
       if (j < factors.size()) actual[name] = factors[j].to_actual(design.coded[std_order][j]);
     }
-    nlohmann::json run = {{"run", r + 1}, {"std_order", std_order + 1},
-                          {"type", to_string(design.type[std_order])}, {"coded", coded}};
+    nlohmann::json run = {{"run", r + 1}, {"std_order", std_order + 1}, {"type", to_string(design.type[std_order])}, {"coded", coded}};
     if (!factors.empty()) run["actual"] = actual;
     runs.push_back(run);
   }
@@ -78,7 +87,8 @@ nlohmann::json to_json(const Design& design, const std::vector<Factor>& factors,
 nlohmann::json to_json(const std::vector<PaperFigure>& figures) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& f : figures)
-    out.push_back({{"table", f.table}, {"quantity", f.quantity},
+    out.push_back({{"table", f.table},
+                   {"quantity", f.quantity},
                    {"printed", f.printed.empty() ? nlohmann::json() : nlohmann::json(f.printed)},
                    {"recomputed", number_or_null(f.recomputed)},
                    {"agrees", f.printed.empty() ? nlohmann::json() : nlohmann::json(f.agrees)},

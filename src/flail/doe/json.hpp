@@ -24,10 +24,8 @@ namespace flail::doe {
 /// "pure_error", "r2", "adj_r2", "pred_r2", "press", "adeq_precision", "std_dev", "mean", "cv_pct".
 [[nodiscard]] nlohmann::json to_json(const RsmFit& fit);
 /// "coded" by term letter, "actual" by factor name when factors are given, "predicted".
-[[nodiscard]] nlohmann::json to_json(const Optimum& optimum, const ResponseSurface& model,
-                                     const std::vector<Factor>& factors);
-[[nodiscard]] nlohmann::json to_json(const Design& design, const std::vector<Factor>& factors,
-                                     const std::vector<std::size_t>& run_order);
+[[nodiscard]] nlohmann::json to_json(const Optimum& optimum, const ResponseSurface& model, const std::vector<Factor>& factors);
+[[nodiscard]] nlohmann::json to_json(const Design& design, const std::vector<Factor>& factors, const std::vector<std::size_t>& run_order);
 [[nodiscard]] nlohmann::json to_json(const std::vector<PaperFigure>& figures);
 
 }  // namespace flail::doe

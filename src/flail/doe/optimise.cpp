@@ -33,8 +33,12 @@ double objective(const std::vector<double>& x, std::vector<double>& grad, void* 
   std::vector<double> g;
   if (!grad.empty()) g = p.model->gradient(x);
   switch (p.options->goal) {
-    case Goal::Minimise: break;
-    case Goal::Maximise: sign = -1.0; value = -y; break;
+    case Goal::Minimise:
+      break;
+    case Goal::Maximise:
+      sign = -1.0;
+      value = -y;
+      break;
     case Goal::Target:
       value = (y - p.options->target) * (y - p.options->target);
       sign = 2.0 * (y - p.options->target);
@@ -150,8 +154,7 @@ Optimum optimise(const ResponseSurface& model, const OptimiseOptions& options) {
   return best;
 }
 
-ToleranceRegion tolerance_region(const ResponseSurface& model, double target, double tolerance,
-                                 Region region, double radius, std::size_t grid) {
+ToleranceRegion tolerance_region(const ResponseSurface& model, double target, double tolerance, Region region, double radius, std::size_t grid) {
   const std::size_t k = model.factors;
   if (grid < 2) throw InputError("tolerance region: need at least 2 grid points per factor");
   ToleranceRegion out;

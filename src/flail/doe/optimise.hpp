@@ -39,12 +39,11 @@ struct Optimum {
 struct ToleranceRegion {
   std::size_t points_inside = 0;
   std::size_t points_total = 0;
-  double fraction = 0.0;            ///< points_inside / points_total
-  std::vector<double> coded_min;    ///< bounding box of the points inside (empty if none)
+  double fraction = 0.0;  ///< points_inside / points_total
+  std::vector<double> coded_min;  ///< bounding box of the points inside (empty if none)
   std::vector<double> coded_max;
 };
-[[nodiscard]] ToleranceRegion tolerance_region(const ResponseSurface& model, double target,
-                                               double tolerance, Region region, double radius,
+[[nodiscard]] ToleranceRegion tolerance_region(const ResponseSurface& model, double target, double tolerance, Region region, double radius,
                                                std::size_t grid = 21);
 
 }  // namespace flail::doe

@@ -29,15 +29,13 @@ namespace {
 
 struct Report {
   std::vector<PaperFigure> rows;
-  void add(std::string table, std::string quantity, std::string printed, double recomputed,
-           std::string note = {}) {
+  void add(std::string table, std::string quantity, std::string printed, double recomputed, std::string note = {}) {
     const bool ok = printed.empty() ? true : agrees_to_printed_digits(printed, recomputed);
-    const std::string verdict = printed.empty() ? "info"
-                                : ok            ? "agrees"
-                                : agrees_to_printed_digits(printed, recomputed, 2.0) ? "last digit"
-                                                                                     : "DIFFERS";
-    rows.push_back({std::move(table), std::move(quantity), std::move(printed), recomputed, ok, verdict,
-                    std::move(note)});
+    const std::string verdict = printed.empty()              ? "info"
+        : ok                                                 ? "agrees"
+        : agrees_to_printed_digits(printed, recomputed, 2.0) ? "last digit"
+                                                             : "DIFFERS";
+    rows.push_back({std::move(table), std::move(quantity), std::move(printed), recomputed, ok, verdict, std::move(note)});
   }
 };
 
@@ -69,12 +67,12 @@ std::vector<PaperFigure> paper_report(const std::filesystem::path& data_dir) {
   Report rep;
   const auto targets = read_csv(data_dir / "measured-targets.csv");
   const Sweep sweeps[] = {
-      {"Table 2 / Eq. y1", "table2-bounce-restitution.csv", "glume_steel_bounce_height",
-       "71.714", "23.946", "-2.716", "0.9975", "0.488", 23.91, "3.77"},
-      {"Table 3 / Eq. y2", "table3-slope-static-friction.csv", "glume_steel_sliding_angle",
-       "25.714", "10.429", "15.922", "0.9907", "0.625", 32.13, "1.07"},
-      {"Table 4 / Eq. y3", "table4-slope-rolling-friction.csv", "glume_steel_rolling_angle",
-       "-79.365", "61.349", "0.0187", "0.9943", "0.048", 2.69, "3.23"},
+      {"Table 2 / Eq. y1", "table2-bounce-restitution.csv", "glume_steel_bounce_height", "71.714", "23.946", "-2.716", "0.9975", "0.488", 23.91,
+       "3.77"},
+      {"Table 3 / Eq. y2", "table3-slope-static-friction.csv", "glume_steel_sliding_angle", "25.714", "10.429", "15.922", "0.9907", "0.625", 32.13,
+       "1.07"},
+      {"Table 4 / Eq. y3", "table4-slope-rolling-friction.csv", "glume_steel_rolling_angle", "-79.365", "61.349", "0.0187", "0.9943", "0.048", 2.69,
+       "3.23"},
   };
   for (const auto& s : sweeps) {
     const auto t = read_csv(data_dir / s.file);
@@ -90,11 +88,10 @@ std::vector<PaperFigure> paper_report(const std::filesystem::path& data_dir) {
     const double printed_x = std::stod(s.x);
     std::vector<double> printed_coef{std::stod(s.c0), std::stod(s.c1), std::stod(s.c2)};
     const auto printed_roots = solve_polynomial(printed_coef, target, fit.x_min, fit.x_max);
-    rep.add(s.label, fmt::format("x giving target {} (fitted equation)", target), s.x,
-            roots.empty() ? std::nan("") : roots.front(),
-            printed_roots.empty() ? "printed equation has no solution in range"
-                                  : fmt::format("printed equation gives x = {:.4f}; printed x gives y = {:.4g}",
-                                                printed_roots.front(), fit(printed_x)));
+    rep.add(s.label, fmt::format("x giving target {} (fitted equation)", target), s.x, roots.empty() ? std::nan("") : roots.front(),
+            printed_roots.empty()
+                ? "printed equation has no solution in range"
+                : fmt::format("printed equation gives x = {:.4f}; printed x gives y = {:.4g}", printed_roots.front(), fit(printed_x)));
     rep.add(s.label, fmt::format("relative error % ({} vs {})", s.verification, target), s.rel_err_pct,
             100.0 * relative_error(s.verification, target));
   }
@@ -106,8 +103,7 @@ std::vector<PaperFigure> paper_report(const std::filesystem::path& data_dir) {
     const auto y = t.numeric_column("y_repose_angle_deg");
     const auto gcol = t.column_index("group");
     for (std::size_t i = 0; i < y.size(); ++i)
-      rep.add("Table 5", "Y % group " + t.rows[i][gcol], t.rows[i][t.column_index("Y_relative_error_pct")],
-              100.0 * relative_error(y[i], gamma));
+      rep.add("Table 5", "Y % group " + t.rows[i][gcol], t.rows[i][t.column_index("Y_relative_error_pct")], 100.0 * relative_error(y[i], gamma));
   }
 
   // Table 6: levels at +-1.682 from the +-1 levels.
@@ -124,8 +120,7 @@ std::vector<PaperFigure> paper_report(const std::filesystem::path& data_dir) {
       const Factor f{col, lo, hi};
       const auto ci = t.column_index(col);
       for (std::size_t i = 0; i < code.size(); ++i)
-        if (std::abs(code[i]) > 1.0)
-          rep.add("Table 6", fmt::format("{} at code {}", col, code[i]), t.rows[i][ci], f.to_actual(code[i]));
+        if (std::abs(code[i]) > 1.0) rep.add("Table 6", fmt::format("{} at code {}", col, code[i]), t.rows[i][ci], f.to_actual(code[i]));
     }
   }
 
@@ -138,41 +133,45 @@ std::vector<PaperFigure> paper_report(const std::filesystem::path& data_dir) {
   const char* printed_coef[] = {"-0.03", "-0.59", "-0.29", "0.32", "-0.05", "0.31", "0.18", "0.42", "0.13"};
   rep.add("Eq. Y (sec. 3.2.2)", "Intercept", "1.33", fit.model.intercept);
   for (std::size_t i = 0; i < 9; ++i)
-    rep.add("Eq. Y (sec. 3.2.2)", "coefficient " + fit.model.terms[i].name, printed_coef[i],
-            fit.model.coefficients[i]);
-  rep.add("Eq. Y (sec. 3.2.2)", "R^2", "0.94", fit.stats.r2,
-          "printed R^2 contradicts the printed Table 8 itself: 11.18 / 22.88 = 0.489");
+    rep.add("Eq. Y (sec. 3.2.2)", "coefficient " + fit.model.terms[i].name, printed_coef[i], fit.model.coefficients[i]);
+  rep.add("Eq. Y (sec. 3.2.2)", "R^2", "0.94", fit.stats.r2, "printed R^2 contradicts the printed Table 8 itself: 11.18 / 22.88 = 0.489");
   rep.add("", "adjusted R^2 (not printed)", "", fit.stats.adj_r2);
   rep.add("", "predicted R^2 (not printed)", "", fit.stats.pred_r2);
   rep.add("", "adequate precision (not printed)", "", fit.stats.adeq_precision, "below 4: inadequate signal");
 
   // Table 8, printed row by row. The study labels the linear terms "A.A", "B.B", "C.C".
-  struct Printed { const char* source; const char* ss; const char* df; const char* ms; const char* f; const char* p; };
+  struct Printed {
+    const char* source;
+    const char* ss;
+    const char* df;
+    const char* ms;
+    const char* f;
+    const char* p;
+  };
   const Printed table8[] = {
-      {"Model", "11.18", "9", "1.24", "1.38", "0.002891"},
-      {"A", "0.0168", "1", "0.0168", "0.0187", "0.001 934"},
-      {"B", "4.80", "1", "4.80", "5.33", "0.000 380"},
-      {"C", "1.19", "1", "1.19", "1.32", "0.002 709"},
-      {"AB", "0.8321", "1", "0.8321", "0.9248", "0.003 538"},
-      {"AC", "0.0221", "1", "0.0221", "0.0245", "0.008 780"},
-      {"BC", "0.7813", "1", "0.7813", "0.8683", "0.003 684"},
-      {"A2", "0.4506", "1", "0.4506", "0.5008", "0.004 917"},
-      {"B2", "2.84", "1", "2.84", "3.16", "0.000 989"},
-      {"C2", "0.2812", "1", "0.2812", "0.3126", "0.005 856"},
-      {"Residual", "11.70", "13", "0.8997", "", ""},
-      {"Lack of Fit", "7.53", "5", "1.51", "2.89", "0.1882"},
-      {"Pure Error", "4.17", "8", "0.5211", "", ""},
-      {"Cor Total", "22.88", "22", "", "", ""},
+      {"Model", "11.18", "9", "1.24", "1.38", "0.002891"},    {"A", "0.0168", "1", "0.0168", "0.0187", "0.001 934"},
+      {"B", "4.80", "1", "4.80", "5.33", "0.000 380"},        {"C", "1.19", "1", "1.19", "1.32", "0.002 709"},
+      {"AB", "0.8321", "1", "0.8321", "0.9248", "0.003 538"}, {"AC", "0.0221", "1", "0.0221", "0.0245", "0.008 780"},
+      {"BC", "0.7813", "1", "0.7813", "0.8683", "0.003 684"}, {"A2", "0.4506", "1", "0.4506", "0.5008", "0.004 917"},
+      {"B2", "2.84", "1", "2.84", "3.16", "0.000 989"},       {"C2", "0.2812", "1", "0.2812", "0.3126", "0.005 856"},
+      {"Residual", "11.70", "13", "0.8997", "", ""},          {"Lack of Fit", "7.53", "5", "1.51", "2.89", "0.1882"},
+      {"Pure Error", "4.17", "8", "0.5211", "", ""},          {"Cor Total", "22.88", "22", "", "", ""},
   };
   for (const auto& pr : table8) {
     const std::string src = pr.source;
     AnovaRow row;
-    if (src == "Model") row = fit.anova.model;
-    else if (src == "Residual") row = fit.anova.residual;
-    else if (src == "Lack of Fit") row = *fit.anova.lack_of_fit;
-    else if (src == "Pure Error") row = *fit.anova.pure_error;
-    else if (src == "Cor Total") row = fit.anova.cor_total;
-    else row = fit.anova.term(src);
+    if (src == "Model")
+      row = fit.anova.model;
+    else if (src == "Residual")
+      row = fit.anova.residual;
+    else if (src == "Lack of Fit")
+      row = *fit.anova.lack_of_fit;
+    else if (src == "Pure Error")
+      row = *fit.anova.pure_error;
+    else if (src == "Cor Total")
+      row = fit.anova.cor_total;
+    else
+      row = fit.anova.term(src);
     const std::string label = src.size() == 1 ? src + " (printed as " + src + "." + src + ")" : src;
     rep.add("Table 8", label + " sum of squares", pr.ss, row.ss);
     rep.add("Table 8", label + " df", pr.df, row.df);
@@ -180,8 +179,7 @@ std::vector<PaperFigure> paper_report(const std::filesystem::path& data_dir) {
     if (*pr.f) rep.add("Table 8", label + " F", pr.f, row.f);
     if (*pr.p) {
       std::string note;
-      if (src != "Lack of Fit" && agrees_to_printed_digits(pr.p, row.p / 100.0, 2.0))
-        note = "printed p = true p / 100";
+      if (src != "Lack of Fit" && agrees_to_printed_digits(pr.p, row.p / 100.0, 2.0)) note = "printed p = true p / 100";
       if (src == "A") note = "printed value matches no simple transformation of p";
       rep.add("Table 8", label + " p", pr.p, row.p, note);
     }
@@ -194,13 +192,12 @@ std::vector<PaperFigure> paper_report(const std::filesystem::path& data_dir) {
   for (std::size_t j = 0; j < 3; ++j) {
     rep.add("Sec. 3.2.3", factors[j].name + " lower bound of optimal range", lo_printed[j], factors[j].to_actual(-1.0),
             "recomputed = coded -1: the printed range is (almost) the whole factorial cube");
-    rep.add("Sec. 3.2.3", factors[j].name + " upper bound of optimal range", hi_printed[j], factors[j].to_actual(1.0),
-            "recomputed = coded +1");
+    rep.add("Sec. 3.2.3", factors[j].name + " upper bound of optimal range", hi_printed[j], factors[j].to_actual(1.0), "recomputed = coded +1");
   }
   const auto opt = optimise(fit.model, {Goal::Minimise, 0.0, Region::Cube, 1.0});
   for (std::size_t j = 0; j < 3; ++j)
-    rep.add("", factors[j].name + " at the model minimum in the cube (not printed)", "",
-            factors[j].to_actual(opt.coded[j]), fmt::format("coded {:.4f}", opt.coded[j]));
+    rep.add("", factors[j].name + " at the model minimum in the cube (not printed)", "", factors[j].to_actual(opt.coded[j]),
+            fmt::format("coded {:.4f}", opt.coded[j]));
   rep.add("", "predicted Y % at that minimum (not printed)", "", opt.predicted);
   const std::vector<double> chosen{factors[0].to_coded(0.232), factors[1].to_coded(0.966), factors[2].to_coded(0.059)};
   rep.add("", "predicted Y % at the chosen 0.232, 0.966, 0.059 (not printed)", "", fit.model.predict(chosen));

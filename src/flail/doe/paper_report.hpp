@@ -10,9 +10,9 @@
 namespace flail::doe {
 
 struct PaperFigure {
-  std::string table;       ///< where it is printed ("Table 2 / Eq.", "Table 8", ...)
-  std::string quantity;    ///< what it is
-  std::string printed;     ///< as printed (text, keeps its digits); empty for info rows
+  std::string table;  ///< where it is printed ("Table 2 / Eq.", "Table 8", ...)
+  std::string quantity;  ///< what it is
+  std::string printed;  ///< as printed (text, keeps its digits); empty for info rows
   double recomputed = 0.0;
   /// Agreement rule: |recomputed - printed| <= half a unit in the last printed digit.
   bool agrees = false;
@@ -27,7 +27,6 @@ struct PaperFigure {
 [[nodiscard]] std::vector<PaperFigure> paper_report(const std::filesystem::path& data_dir);
 
 /// True when `recomputed` rounds to `printed` at the printed number of decimals.
-[[nodiscard]] bool agrees_to_printed_digits(const std::string& printed, double recomputed,
-                                            double units_of_last_digit = 0.5);
+[[nodiscard]] bool agrees_to_printed_digits(const std::string& printed, double recomputed, double units_of_last_digit = 0.5);
 
 }  // namespace flail::doe

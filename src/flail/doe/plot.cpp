@@ -54,8 +54,8 @@ PlotOutcome run_gnuplot(const std::string& script, const std::string& data, cons
   {
     std::ofstream(dir / "data.dat") << data;
     // gnuplot runs in the temporary folder: a relative output path would land there.
-    std::ofstream(dir / "plot.gp") << "set terminal " << terminal << "\nset output "
-                                   << gp_quote(std::filesystem::absolute(png).string()) << "\n" << script;
+    std::ofstream(dir / "plot.gp") << "set terminal " << terminal << "\nset output " << gp_quote(std::filesystem::absolute(png).string()) << "\n"
+                                   << script;
   }
   const std::string cmd = "cd " + shell_quote(dir.string()) + " && gnuplot plot.gp >gnuplot.log 2>&1";
   const int rc = std::system(cmd.c_str());
@@ -87,10 +87,9 @@ PlotOutcome plot_with_gnuplot(const std::string& script, const std::string& data
 namespace {
 
 // Points, a fitted curve over [x_min, x_max], the target line and the inverse solutions.
-PlotOutcome plot_fitted_curve(const std::function<double(double)>& curve, double x_min, double x_max,
-                              std::span<const double> x, std::span<const double> y, std::optional<double> target,
-                              const std::vector<double>& roots, const std::string& title, const std::string& x_label,
-                              const std::string& y_label, const std::filesystem::path& png) {
+PlotOutcome plot_fitted_curve(const std::function<double(double)>& curve, double x_min, double x_max, std::span<const double> x,
+                              std::span<const double> y, std::optional<double> target, const std::vector<double>& roots, const std::string& title,
+                              const std::string& x_label, const std::string& y_label, const std::filesystem::path& png) {
   std::ostringstream data;
   data.precision(17);
   for (std::size_t i = 0; i < x.size(); ++i) data << x[i] << ' ' << y[i] << '\n';
@@ -104,12 +103,12 @@ PlotOutcome plot_fitted_curve(const std::function<double(double)>& curve, double
   s << "set xlabel " << gp_quote(x_label) << " noenhanced\nset ylabel " << gp_quote(y_label) << " noenhanced\n"
     << "set title " << gp_quote(title) << " noenhanced\n"
     << "set key top left\nset grid\n";
-  std::string plots = "plot 'data.dat' index 0 with points pt 7 ps 1.5 title 'data', "
-                      "'data.dat' index 1 with lines lw 2 title 'fit'";
+  std::string plots =
+      "plot 'data.dat' index 0 with points pt 7 ps 1.5 title 'data', "
+      "'data.dat' index 1 with lines lw 2 title 'fit'";
   if (target) {
     s << "target = " << *target << "\n";
-    plots += ", target with lines dt 2 lw 1.5 title " +
-             gp_quote(fmt::format("target {:.6g}", *target));
+    plots += ", target with lines dt 2 lw 1.5 title " + gp_quote(fmt::format("target {:.6g}", *target));
     for (const double r : roots)
       s << "set arrow from " << r << ", graph 0 to " << r << ", target nohead dt 3\n"
         << "set label " << gp_quote(fmt::format("{:.4g}", r)) << " at " << r << ", graph 0.04 offset 0.5,0\n";
@@ -120,10 +119,8 @@ PlotOutcome plot_fitted_curve(const std::function<double(double)>& curve, double
 
 }  // namespace
 
-PlotOutcome plot_polynomial_fit(const PolynomialFit& fit, std::span<const double> x,
-                                std::span<const double> y, std::optional<double> target,
-                                const std::string& x_label, const std::string& y_label,
-                                const std::filesystem::path& png) {
+PlotOutcome plot_polynomial_fit(const PolynomialFit& fit, std::span<const double> x, std::span<const double> y, std::optional<double> target,
+                                const std::string& x_label, const std::string& y_label, const std::filesystem::path& png) {
   std::string eq;
   for (std::size_t j = fit.coefficients.size(); j-- > 0;) {
     const double c = fit.coefficients[j];
@@ -132,25 +129,21 @@ PlotOutcome plot_polynomial_fit(const PolynomialFit& fit, std::span<const double
     if (j >= 2) eq += fmt::format("^{}", j);
   }
   return plot_fitted_curve([&](double v) { return fit(v); }, fit.x_min, fit.x_max, x, y, target,
-                           target ? inverse(fit, *target) : std::vector<double>{},
-                           fmt::format("y = {}   (R^2 = {:.4f})", eq, fit.r2), x_label, y_label, png);
+                           target ? inverse(fit, *target) : std::vector<double>{}, fmt::format("y = {}   (R^2 = {:.4f})", eq, fit.r2), x_label,
+                           y_label, png);
 }
 
-PlotOutcome plot_logistic_fit(const LogisticFit& fit, std::span<const double> x,
-                              std::span<const double> y, std::optional<double> target,
-                              const std::string& x_label, const std::string& y_label,
-                              const std::filesystem::path& png) {
+PlotOutcome plot_logistic_fit(const LogisticFit& fit, std::span<const double> x, std::span<const double> y, std::optional<double> target,
+                              const std::string& x_label, const std::string& y_label, const std::filesystem::path& png) {
   return plot_fitted_curve([&](double v) { return fit(v); }, fit.x_min, fit.x_max, x, y, target,
                            target ? inverse(fit, *target) : std::vector<double>{},
-                           fmt::format("y = {:.4g} + {:.4g} / (1 + exp(-(x - {:.5g}) / {:.4g}))   (R^2 = {:.4f})", fit.lower,
-                                       fit.upper - fit.lower, fit.midpoint, fit.width, fit.r2),
+                           fmt::format("y = {:.4g} + {:.4g} / (1 + exp(-(x - {:.5g}) / {:.4g}))   (R^2 = {:.4f})", fit.lower, fit.upper - fit.lower,
+                                       fit.midpoint, fit.width, fit.r2),
                            x_label, y_label, png);
 }
 
-std::vector<PlotOutcome> plot_contour_slices(const ResponseSurface& model,
-                                             const std::vector<std::string>& factor_names,
-                                             double radius, const std::string& response_label,
-                                             const std::filesystem::path& dir) {
+std::vector<PlotOutcome> plot_contour_slices(const ResponseSurface& model, const std::vector<std::string>& factor_names, double radius,
+                                             const std::string& response_label, const std::filesystem::path& dir) {
   std::vector<PlotOutcome> outcomes;
   const std::size_t k = model.factors;
   constexpr int kGrid = 61;
@@ -178,9 +171,7 @@ std::vector<PlotOutcome> plot_contour_slices(const ResponseSurface& model,
         << "set title " << gp_quote(response_label + ", other factors at coded 0") << " noenhanced\n"
         << "splot 'data.dat' using 1:2:3 with pm3d notitle, "
            "'data.dat' using 1:2:3 with lines lc rgb 'black' notitle\n";
-      outcomes.push_back(run_gnuplot(
-          s.str(), data.str(),
-          dir / ("contour_" + factor_letter(i) + factor_letter(j) + ".png")));
+      outcomes.push_back(run_gnuplot(s.str(), data.str(), dir / ("contour_" + factor_letter(i) + factor_letter(j) + ".png")));
     }
   return outcomes;
 }

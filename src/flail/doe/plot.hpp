@@ -29,21 +29,18 @@ struct PlotOutcome {
 
 /// Data points, fitted curve over the swept range, and (if given) the target level and
 /// the inverse solutions marked on the axis.
-[[nodiscard]] PlotOutcome plot_polynomial_fit(const PolynomialFit& fit, std::span<const double> x,
-                                              std::span<const double> y, std::optional<double> target,
-                                              const std::string& x_label, const std::string& y_label,
+[[nodiscard]] PlotOutcome plot_polynomial_fit(const PolynomialFit& fit, std::span<const double> x, std::span<const double> y,
+                                              std::optional<double> target, const std::string& x_label, const std::string& y_label,
                                               const std::filesystem::path& png);
 
 /// The same for a logistic fit (the curve between its asymptotes over the swept range).
-[[nodiscard]] PlotOutcome plot_logistic_fit(const LogisticFit& fit, std::span<const double> x,
-                                            std::span<const double> y, std::optional<double> target,
-                                            const std::string& x_label, const std::string& y_label,
+[[nodiscard]] PlotOutcome plot_logistic_fit(const LogisticFit& fit, std::span<const double> x, std::span<const double> y,
+                                            std::optional<double> target, const std::string& x_label, const std::string& y_label,
                                             const std::filesystem::path& png);
 
 /// One contour map per pair of factors (the other factors held at coded 0), over
 /// [-radius, radius]^2 in coded units; files <dir>/contour_<A><B>.png.
-[[nodiscard]] std::vector<PlotOutcome> plot_contour_slices(
-    const ResponseSurface& model, const std::vector<std::string>& factor_names, double radius,
-    const std::string& response_label, const std::filesystem::path& dir);
+[[nodiscard]] std::vector<PlotOutcome> plot_contour_slices(const ResponseSurface& model, const std::vector<std::string>& factor_names, double radius,
+                                                           const std::string& response_label, const std::filesystem::path& dir);
 
 }  // namespace flail::doe

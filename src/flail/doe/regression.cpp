@@ -72,9 +72,7 @@ std::vector<double> roots_in(const std::vector<double>& c_in, double lo, double 
   if (std::abs(horner(c, hi)) <= rounding(hi)) roots.push_back(hi);
   std::sort(roots.begin(), roots.end());
   // A root at a cut is found from both sides; keep one.
-  roots.erase(std::unique(roots.begin(), roots.end(),
-                          [&](double u, double v) { return std::abs(u - v) <= 1e-12 * (hi - lo); }),
-              roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end(), [&](double u, double v) { return std::abs(u - v) <= 1e-12 * (hi - lo); }), roots.end());
   return roots;
 }
 
@@ -88,9 +86,8 @@ PolynomialFit fit_polynomial(std::span<const double> x, std::span<const double> 
   const std::size_t n = x.size();
   const auto p = static_cast<std::size_t>(degree) + 1;
   if (n < p + 1)
-    throw InputError("too few points for a degree-" + std::to_string(degree) + " fit: " +
-                     std::to_string(n) + " given, at least " + std::to_string(p + 1) +
-                     " needed (one residual degree of freedom)");
+    throw InputError("too few points for a degree-" + std::to_string(degree) + " fit: " + std::to_string(n) + " given, at least " +
+                     std::to_string(p + 1) + " needed (one residual degree of freedom)");
   const auto [mn, mx] = std::minmax_element(x.begin(), x.end());
   const double centre = 0.5 * (*mn + *mx);
   const double half = *mx > *mn ? 0.5 * (*mx - *mn) : 1.0;
@@ -107,8 +104,8 @@ PolynomialFit fit_polynomial(std::span<const double> x, std::span<const double> 
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(V);
   qr.setThreshold(1e-10);
   if (static_cast<std::size_t>(qr.rank()) < p)
-    throw InputError("singular fit: a degree-" + std::to_string(degree) + " polynomial needs at least " +
-                     std::to_string(p) + " distinct factor values");
+    throw InputError("singular fit: a degree-" + std::to_string(degree) + " polynomial needs at least " + std::to_string(p) +
+                     " distinct factor values");
   const Eigen::VectorXd b = qr.solve(Y);
 
   // Expand sum_j b_j ((x - centre)/half)^j into powers of x (binomial theorem).
@@ -120,8 +117,7 @@ PolynomialFit fit_polynomial(std::span<const double> x, std::span<const double> 
     double binom = 1.0;  // C(j, m)
     for (std::size_t m = 0; m <= j; ++m) {
       // term: b_j / half^j * C(j,m) * x^m * (-centre)^(j-m)
-      fit.coefficients[m] += b(j) / std::pow(half, static_cast<double>(j)) * binom *
-                             std::pow(-centre, static_cast<double>(j - m));
+      fit.coefficients[m] += b(j) / std::pow(half, static_cast<double>(j)) * binom * std::pow(-centre, static_cast<double>(j - m));
       binom = binom * static_cast<double>(j - m) / static_cast<double>(m + 1);
     }
   }
@@ -136,8 +132,7 @@ PolynomialFit fit_polynomial(std::span<const double> x, std::span<const double> 
   return fit;
 }
 
-std::vector<double> solve_polynomial(const std::vector<double>& coefficients, double target,
-                                     double lo, double hi) {
+std::vector<double> solve_polynomial(const std::vector<double>& coefficients, double target, double lo, double hi) {
   if (!(lo <= hi)) throw InputError("root search needs lo <= hi");
   std::vector<double> c = coefficients;
   if (c.empty()) c.push_back(0.0);
@@ -145,9 +140,7 @@ std::vector<double> solve_polynomial(const std::vector<double>& coefficients, do
   return roots_in(c, lo, hi);
 }
 
-std::vector<double> inverse(const PolynomialFit& fit, double target) {
-  return solve_polynomial(fit.coefficients, target, fit.x_min, fit.x_max);
-}
+std::vector<double> inverse(const PolynomialFit& fit, double target) { return solve_polynomial(fit.coefficients, target, fit.x_min, fit.x_max); }
 
 double relative_error(double value, double reference) {
   if (reference == 0.0) throw InputError("relative error against a reference of zero");
@@ -158,9 +151,7 @@ double relative_error(double value, double reference) {
 
 namespace flail::doe {
 
-double LogisticFit::operator()(double x) const {
-  return lower + (upper - lower) / (1.0 + std::exp(-(x - midpoint) / width));
-}
+double LogisticFit::operator()(double x) const { return lower + (upper - lower) / (1.0 + std::exp(-(x - midpoint) / width)); }
 
 namespace {
 
@@ -241,10 +232,12 @@ LogisticFit fit_logistic(std::span<const double> x, std::span<const double> y, d
     std::string between;
     for (std::size_t i = 0; i + 1 < pts.size() && between.empty(); ++i)
       if (pts[i].second != pts[i + 1].second)
-        between = " (it steps between x = " + std::to_string(pts[i].first) + " and x = " + std::to_string(pts[i + 1].first) +
-                  ": put levels between them)";
-    throw InputError("logistic fit: no point lies strictly between the asymptotes, the curve's midpoint and width are not "
-                     "determined" + between);
+        between =
+            " (it steps between x = " + std::to_string(pts[i].first) + " and x = " + std::to_string(pts[i + 1].first) + ": put levels between them)";
+    throw InputError(
+        "logistic fit: no point lies strictly between the asymptotes, the curve's midpoint and width are not "
+        "determined" +
+        between);
   }
   if (!(f.x_max > f.x_min)) throw InputError("logistic fit: all points have the same x");
   // Direction from the ends; the midpoint where the sorted points cross halfway.

@@ -11,12 +11,12 @@ namespace flail::doe {
 struct PolynomialFit {
   int degree = 0;
   std::vector<double> coefficients;  ///< ascending powers: c0, c1, ..., cN
-  std::size_t n = 0;                 ///< number of points
-  double residual_ss = 0.0;          ///< sum of squared residuals
-  double total_ss = 0.0;             ///< corrected total sum of squares
-  double r2 = 0.0;                   ///< 1 - SSres/SStot
-  double adj_r2 = 0.0;               ///< 1 - (SSres/(n-N-1)) / (SStot/(n-1))
-  double x_min = 0.0, x_max = 0.0;   ///< swept range of the factor
+  std::size_t n = 0;  ///< number of points
+  double residual_ss = 0.0;  ///< sum of squared residuals
+  double total_ss = 0.0;  ///< corrected total sum of squares
+  double r2 = 0.0;  ///< 1 - SSres/SStot
+  double adj_r2 = 0.0;  ///< 1 - (SSres/(n-N-1)) / (SStot/(n-1))
+  double x_min = 0.0, x_max = 0.0;  ///< swept range of the factor
   [[nodiscard]] double operator()(double x) const;
 };
 
@@ -24,15 +24,13 @@ struct PolynomialFit {
 /// factor scaled to [-1, 1], then expanded back to powers of x). Throws InputError if
 /// there are fewer than degree + 2 points (no residual degree of freedom) or fewer than
 /// degree + 1 distinct factor values (singular).
-[[nodiscard]] PolynomialFit fit_polynomial(std::span<const double> x, std::span<const double> y,
-                                           int degree);
+[[nodiscard]] PolynomialFit fit_polynomial(std::span<const double> x, std::span<const double> y, int degree);
 
 /// All x in [lo, hi] with p(x) = target, ascending. Robust for any degree: the interval is
 /// split at the real roots of p' (found recursively the same way) into monotone pieces,
 /// each bracketed root is refined by bisection to machine precision, and a double root
 /// at a turning point is reported when |p - target| there is within rounding.
-[[nodiscard]] std::vector<double> solve_polynomial(const std::vector<double>& coefficients,
-                                                   double target, double lo, double hi);
+[[nodiscard]] std::vector<double> solve_polynomial(const std::vector<double>& coefficients, double target, double lo, double hi);
 
 /// Inverse solution of a fit: factor values inside the swept range giving `target`.
 [[nodiscard]] std::vector<double> inverse(const PolynomialFit& fit, double target);
@@ -52,11 +50,11 @@ namespace flail::doe {
 /// the fraction of grains whose peak seam stress stays below the strength).
 struct LogisticFit {
   double lower = 0.0, upper = 100.0;  ///< asymptotes (fixed, not fitted)
-  double midpoint = 0.0;              ///< x where y is halfway between the asymptotes
-  double width = 1.0;                 ///< x span from the midpoint to 73 % of the way (e-fold of the odds)
+  double midpoint = 0.0;  ///< x where y is halfway between the asymptotes
+  double width = 1.0;  ///< x span from the midpoint to 73 % of the way (e-fold of the odds)
   std::size_t n = 0;
   double residual_ss = 0.0, total_ss = 0.0, r2 = 0.0;
-  double x_min = 0.0, x_max = 0.0;    ///< swept range of the factor
+  double x_min = 0.0, x_max = 0.0;  ///< swept range of the factor
   [[nodiscard]] double operator()(double x) const;
 };
 
@@ -64,8 +62,7 @@ struct LogisticFit {
 /// the best kept). Throws InputError with fewer than 3 points, y outside [lower, upper], or
 /// no point strictly between the asymptotes (a step between two levels: the midpoint is then
 /// anywhere between them and the width 0; the message names the two levels).
-[[nodiscard]] LogisticFit fit_logistic(std::span<const double> x, std::span<const double> y,
-                                       double lower, double upper);
+[[nodiscard]] LogisticFit fit_logistic(std::span<const double> x, std::span<const double> y, double lower, double upper);
 
 /// x in [x_min, x_max] where the curve equals target (none outside the range or when the
 /// target is not strictly between the asymptotes).

@@ -89,8 +89,7 @@ std::vector<double> ResponseSurface::gradient(std::span<const double> coded) con
   return g;
 }
 
-RsmFit fit_response_surface(const std::vector<std::vector<double>>& coded,
-                            std::span<const double> y, ModelOrder order) {
+RsmFit fit_response_surface(const std::vector<std::vector<double>>& coded, std::span<const double> y, ModelOrder order) {
   const std::size_t n = coded.size();
   if (n == 0) throw InputError("response surface: no runs");
   if (y.size() != n) throw InputError("response surface: number of responses differs from runs");
@@ -103,9 +102,8 @@ RsmFit fit_response_surface(const std::vector<std::vector<double>>& coded,
   fit.model.terms = model_terms(k, order);
   const std::size_t p = fit.model.terms.size() + 1;  // + intercept
   if (n <= p)
-    throw InputError("too few runs for the model: " + std::to_string(n) + " runs, " +
-                     std::to_string(p) + " coefficients; at least " + std::to_string(p + 1) +
-                     " runs are needed for a residual degree of freedom");
+    throw InputError("too few runs for the model: " + std::to_string(n) + " runs, " + std::to_string(p) + " coefficients; at least " +
+                     std::to_string(p + 1) + " runs are needed for a residual degree of freedom");
 
   Eigen::MatrixXd X(n, p);
   Eigen::VectorXd Y(n);
@@ -124,12 +122,10 @@ RsmFit fit_response_surface(const std::vector<std::vector<double>>& coded,
     const auto& perm = qr.colsPermutation().indices();
     for (auto c = static_cast<Eigen::Index>(qr.rank()); c < static_cast<Eigen::Index>(p); ++c) {
       const auto col = static_cast<std::size_t>(perm(c));
-      aliased += (aliased.empty() ? "" : ", ") +
-                 (col == 0 ? std::string("intercept") : fit.model.terms[col - 1].name);
+      aliased += (aliased.empty() ? "" : ", ") + (col == 0 ? std::string("intercept") : fit.model.terms[col - 1].name);
     }
-    throw InputError("singular design: the model matrix has rank " + std::to_string(qr.rank()) +
-                     " < " + std::to_string(p) + " coefficients; aliased or inestimable term(s): " +
-                     aliased);
+    throw InputError("singular design: the model matrix has rank " + std::to_string(qr.rank()) + " < " + std::to_string(p) +
+                     " coefficients; aliased or inestimable term(s): " + aliased);
   }
   const Eigen::VectorXd b = qr.solve(Y);
   const Eigen::VectorXd yhat = X * b;
@@ -138,8 +134,7 @@ RsmFit fit_response_surface(const std::vector<std::vector<double>>& coded,
   // (X'X)^-1 = P R^-1 R^-T P^T from the QR factors (no normal equations).
   const auto pi = static_cast<Eigen::Index>(p);
   const Eigen::MatrixXd R = qr.matrixR().topLeftCorner(pi, pi).triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd Rinv =
-      R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(pi, pi));
+  const Eigen::MatrixXd Rinv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(pi, pi));
   const Eigen::MatrixXd Cperm = Rinv * Rinv.transpose();
   const Eigen::MatrixXd P = qr.colsPermutation();
   const Eigen::MatrixXd C = P * Cperm * P.transpose();
@@ -167,11 +162,10 @@ RsmFit fit_response_surface(const std::vector<std::vector<double>>& coded,
   AnovaTable& a = fit.anova;
   const int df_model = static_cast<int>(p - 1);
   const double ssm = sst - sse;
-  a.model = {"Model", ssm, df_model, ssm / df_model, (ssm / df_model) / mse,
-             f_test_p((ssm / df_model) / mse, df_model, df_res)};
+  a.model = {"Model", ssm, df_model, ssm / df_model, (ssm / df_model) / mse, f_test_p((ssm / df_model) / mse, df_model, df_res)};
   for (std::size_t t = 1; t < p; ++t) {
-    const double ss = b(static_cast<Eigen::Index>(t)) * b(static_cast<Eigen::Index>(t)) /
-                      C(static_cast<Eigen::Index>(t), static_cast<Eigen::Index>(t));
+    const double ss =
+        b(static_cast<Eigen::Index>(t)) * b(static_cast<Eigen::Index>(t)) / C(static_cast<Eigen::Index>(t), static_cast<Eigen::Index>(t));
     a.terms.push_back({fit.model.terms[t - 1].name, ss, 1, ss, ss / mse, f_test_p(ss / mse, 1, df_res)});
   }
   a.residual = {"Residual", sse, df_res, mse, kNaN, kNaN};
@@ -199,8 +193,7 @@ RsmFit fit_response_surface(const std::vector<std::vector<double>>& coded,
     const double mspe = sspe / df_pe;
     const double sslof = std::max(0.0, sse - sspe);
     const double mslof = sslof / df_lof;
-    a.lack_of_fit = AnovaRow{"Lack of Fit", sslof, df_lof, mslof, mslof / mspe,
-                             f_test_p(mslof / mspe, df_lof, df_pe)};
+    a.lack_of_fit = AnovaRow{"Lack of Fit", sslof, df_lof, mslof, mslof / mspe, f_test_p(mslof / mspe, df_lof, df_pe)};
     a.pure_error = AnovaRow{"Pure Error", sspe, df_pe, mspe, kNaN, kNaN};
   }
 

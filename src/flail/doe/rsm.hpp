@@ -41,23 +41,23 @@ struct ResponseSurface {
 
 /// Fit statistics as Design-Expert reports them.
 struct FitStatistics {
-  double r2 = 0.0;              ///< 1 - SSres / SScor
-  double adj_r2 = 0.0;          ///< 1 - (SSres/df_res) / (SScor/(n-1))
-  double pred_r2 = 0.0;         ///< 1 - PRESS / SScor
-  double press = 0.0;           ///< sum (e_i / (1 - h_ii))^2
+  double r2 = 0.0;  ///< 1 - SSres / SScor
+  double adj_r2 = 0.0;  ///< 1 - (SSres/df_res) / (SScor/(n-1))
+  double pred_r2 = 0.0;  ///< 1 - PRESS / SScor
+  double press = 0.0;  ///< sum (e_i / (1 - h_ii))^2
   double adeq_precision = 0.0;  ///< (max yhat - min yhat) / sqrt(mean Var(yhat_i)) at design points
-  double std_dev = 0.0;         ///< sqrt(MS residual)
-  double mean = 0.0;            ///< mean response
-  double cv_pct = 0.0;          ///< 100 std_dev / mean
+  double std_dev = 0.0;  ///< sqrt(MS residual)
+  double mean = 0.0;  ///< mean response
+  double cv_pct = 0.0;  ///< 100 std_dev / mean
 };
 
 struct RsmFit {
   ResponseSurface model;
   std::vector<double> std_errors;  ///< standard error of each coefficient (terms order)
   double intercept_std_error = 0.0;
-  std::vector<double> fitted;      ///< yhat at each run
-  std::vector<double> residuals;   ///< y - yhat
-  std::vector<double> leverage;    ///< h_ii
+  std::vector<double> fitted;  ///< yhat at each run
+  std::vector<double> residuals;  ///< y - yhat
+  std::vector<double> leverage;  ///< h_ii
   AnovaTable anova;
   FitStatistics stats;
 };
@@ -67,8 +67,7 @@ struct RsmFit {
 /// are too few runs (need more runs than coefficients) or when the model matrix is
 /// rank-deficient (the message names the terms that cannot be estimated). Runs with
 /// identical factor settings (to 1e-9) form the replicate groups of the pure-error row.
-[[nodiscard]] RsmFit fit_response_surface(const std::vector<std::vector<double>>& coded,
-                                          std::span<const double> y,
+[[nodiscard]] RsmFit fit_response_surface(const std::vector<std::vector<double>>& coded, std::span<const double> y,
                                           ModelOrder order = ModelOrder::Quadratic);
 
 }  // namespace flail::doe

@@ -46,8 +46,7 @@ void for_each_edge_group(const std::vector<EdgeRecord>& edges, F&& f) {
   std::size_t first = 0;
   while (first < edges.size()) {
     std::size_t last = first + 1;
-    while (last < edges.size() && edges[last].low == edges[first].low &&
-           edges[last].high == edges[first].high) {
+    while (last < edges.size() && edges[last].low == edges[first].low && edges[last].high == edges[first].high) {
       ++last;
     }
     f(first, last);
@@ -59,8 +58,7 @@ std::string format_point(const Vec3& p) { return fmt::format("({}, {}, {})", p.x
 
 }  // namespace
 
-TriangleMesh::TriangleMesh(std::string name, std::vector<Vec3> vertices,
-                           std::vector<Triangle> triangles, MaterialIndex material,
+TriangleMesh::TriangleMesh(std::string name, std::vector<Vec3> vertices, std::vector<Triangle> triangles, MaterialIndex material,
                            double flat_edge_tolerance)
     : name_(std::move(name)),
       material_(material),
@@ -168,8 +166,7 @@ void TriangleMesh::apply_rigid_motion(const Eigen::Isometry3d& motion) {
 }
 
 bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double longest_sq =
-      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  const double longest_sq = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
   const double twice_area = (b - a).cross(c - a).norm();
   return !(longest_sq > 0.0) || !(twice_area > degenerate_triangle_tolerance * longest_sq);
 }
@@ -184,12 +181,14 @@ MeshReport describe(const TriangleMesh& mesh) {
   const std::vector<EdgeRecord> edges = sorted_edges(mesh.triangles());
   for_each_edge_group(edges, [&](std::size_t first, std::size_t last) {
     const std::size_t uses = last - first;
-    if (uses == 1) ++r.boundary_edge_count;
-    else if (uses > 2) ++r.non_manifold_edge_count;
-    else if (edges[first].forward == edges[first + 1].forward) ++r.inconsistent_edge_count;
+    if (uses == 1)
+      ++r.boundary_edge_count;
+    else if (uses > 2)
+      ++r.non_manifold_edge_count;
+    else if (edges[first].forward == edges[first + 1].forward)
+      ++r.inconsistent_edge_count;
   });
-  r.watertight = !mesh.empty() && r.boundary_edge_count == 0 && r.non_manifold_edge_count == 0 &&
-                 r.inconsistent_edge_count == 0;
+  r.watertight = !mesh.empty() && r.boundary_edge_count == 0 && r.non_manifold_edge_count == 0 && r.inconsistent_edge_count == 0;
   if (r.watertight) {
     double six_volume = 0.0;
     for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -207,18 +206,15 @@ MeshReport validate(const TriangleMesh& mesh, std::string_view source_name) {
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t v = tri[static_cast<std::size_t>(k)];
       if (v >= mesh.vertex_count()) {
-        throw InputError(fmt::format("{}: facet {}: vertex index {} out of range ({} vertices)",
-                                     source_name, t, v, mesh.vertex_count()));
+        throw InputError(fmt::format("{}: facet {}: vertex index {} out of range ({} vertices)", source_name, t, v, mesh.vertex_count()));
       }
       if (!mesh.vertices()[v].allFinite()) {
-        throw InputError(fmt::format("{}: facet {}: vertex {} has a NaN or infinite coordinate {}",
-                                     source_name, t, k + 1, format_point(mesh.vertices()[v])));
+        throw InputError(
+            fmt::format("{}: facet {}: vertex {} has a NaN or infinite coordinate {}", source_name, t, k + 1, format_point(mesh.vertices()[v])));
       }
     }
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0] ||
-        is_degenerate_triangle(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2))) {
-      throw InputError(fmt::format("{}: facet {}: zero-area (degenerate) triangle {} {} {}",
-                                   source_name, t, format_point(mesh.corner(t, 0)),
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0] || is_degenerate_triangle(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2))) {
+      throw InputError(fmt::format("{}: facet {}: zero-area (degenerate) triangle {} {} {}", source_name, t, format_point(mesh.corner(t, 0)),
                                    format_point(mesh.corner(t, 1)), format_point(mesh.corner(t, 2))));
     }
   }
@@ -296,8 +292,7 @@ TriangleMesh merge_vertices(const TriangleMesh& mesh, double tolerance) {
       if (v < map.size()) v = map[v];
     }
   }
-  return TriangleMesh(mesh.name(), std::move(out), std::move(triangles), mesh.material(),
-                      mesh.flat_edge_tolerance());
+  return TriangleMesh(mesh.name(), std::move(out), std::move(triangles), mesh.material(), mesh.flat_edge_tolerance());
 }
 
 TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Isometry3d& motion) {
@@ -306,8 +301,7 @@ TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Isometry3d& moti
   return moved;
 }
 
-TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Matrix3d& rotation,
-                         const Vec3& translation) {
+TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Matrix3d& rotation, const Vec3& translation) {
   Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
   motion.linear() = rotation;
   motion.translation() = translation;
@@ -317,15 +311,13 @@ TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Matrix3d& rotati
 TriangleMesh scaled(const TriangleMesh& mesh, double factor) {
   std::vector<Vec3> vertices = mesh.vertices();
   for (Vec3& v : vertices) v *= factor;
-  return TriangleMesh(mesh.name(), std::move(vertices), mesh.triangles(), mesh.material(),
-                      mesh.flat_edge_tolerance());
+  return TriangleMesh(mesh.name(), std::move(vertices), mesh.triangles(), mesh.material(), mesh.flat_edge_tolerance());
 }
 
 TriangleMesh flipped(const TriangleMesh& mesh) {
   std::vector<Triangle> triangles = mesh.triangles();
   for (Triangle& tri : triangles) std::swap(tri[1], tri[2]);
-  return TriangleMesh(mesh.name(), mesh.vertices(), std::move(triangles), mesh.material(),
-                      mesh.flat_edge_tolerance());
+  return TriangleMesh(mesh.name(), mesh.vertices(), std::move(triangles), mesh.material(), mesh.flat_edge_tolerance());
 }
 
 TriangleMesh combined(std::span<const TriangleMesh> meshes) {
@@ -340,8 +332,8 @@ TriangleMesh combined(std::span<const TriangleMesh> meshes) {
     }
   }
   if (meshes.empty()) return {};
-  return TriangleMesh(meshes.front().name(), std::move(vertices), std::move(triangles),
-                      meshes.front().material(), meshes.front().flat_edge_tolerance());
+  return TriangleMesh(meshes.front().name(), std::move(vertices), std::move(triangles), meshes.front().material(),
+                      meshes.front().flat_edge_tolerance());
 }
 
 BoundingBox bounding_box(const TriangleMesh& mesh) {

@@ -27,7 +27,7 @@
 namespace flail::geometry {
 
 using Triangle = std::array<std::uint32_t, 3>;  // vertex indices, counter-clockwise seen from
-                                                // the side the normal points to
+    // the side the normal points to
 
 inline constexpr std::uint32_t no_neighbour = std::numeric_limits<std::uint32_t>::max();
 
@@ -51,7 +51,10 @@ struct BoundingBox {
   Vec3 lower = Vec3::Constant(std::numeric_limits<double>::infinity());
   Vec3 upper = Vec3::Constant(-std::numeric_limits<double>::infinity());
   bool empty() const { return (lower.array() > upper.array()).any(); }
-  void extend(const Vec3& p) { lower = lower.cwiseMin(p); upper = upper.cwiseMax(p); }
+  void extend(const Vec3& p) {
+    lower = lower.cwiseMin(p);
+    upper = upper.cwiseMax(p);
+  }
   Vec3 size() const { return empty() ? Vec3::Zero() : Vec3(upper - lower); }
 };
 
@@ -60,8 +63,7 @@ class TriangleMesh {
   TriangleMesh() = default;
   // Builds the derived data. Does not validate: call validate() on untrusted data (a
   // degenerate triangle gets a zero normal and zero area here).
-  TriangleMesh(std::string name, std::vector<Vec3> vertices, std::vector<Triangle> triangles,
-               MaterialIndex material = 0,
+  TriangleMesh(std::string name, std::vector<Vec3> vertices, std::vector<Triangle> triangles, MaterialIndex material = 0,
                double flat_edge_tolerance = default_flat_edge_tolerance);
 
   const std::string& name() const { return name_; }
@@ -77,23 +79,16 @@ class TriangleMesh {
   const std::vector<Triangle>& triangles() const { return triangles_; }
   const Triangle& triangle(std::size_t t) const { return triangles_[t]; }
   // Corner k of triangle t, m.
-  const Vec3& corner(std::size_t t, int k) const {
-    return vertices_[triangles_[t][static_cast<std::size_t>(k)]];
-  }
+  const Vec3& corner(std::size_t t, int k) const { return vertices_[triangles_[t][static_cast<std::size_t>(k)]]; }
 
   const Vec3& normal(std::size_t t) const { return normals_[t]; }  // unit (zero if degenerate)
-  double area(std::size_t t) const { return areas_[t]; }           // m^2
+  double area(std::size_t t) const { return areas_[t]; }  // m^2
   // Triangle across edge k of t, or no_neighbour (open rim or non-manifold edge).
-  std::uint32_t neighbour(std::size_t t, int edge) const {
-    return neighbours_[t][static_cast<std::size_t>(edge)];
-  }
-  EdgeShape edge_shape(std::size_t t, int edge) const {
-    return edge_shapes_[t][static_cast<std::size_t>(edge)];
-  }
+  std::uint32_t neighbour(std::size_t t, int edge) const { return neighbours_[t][static_cast<std::size_t>(edge)]; }
+  EdgeShape edge_shape(std::size_t t, int edge) const { return edge_shapes_[t][static_cast<std::size_t>(edge)]; }
   // Triangles having vertex v as a corner, ascending.
   std::span<const std::uint32_t> triangles_at_vertex(std::size_t v) const {
-    return {vertex_triangles_.data() + vertex_triangle_start_[v],
-            vertex_triangle_start_[v + 1] - vertex_triangle_start_[v]};
+    return {vertex_triangles_.data() + vertex_triangle_start_[v], vertex_triangle_start_[v + 1] - vertex_triangle_start_[v]};
   }
 
   // Rigid motion x -> R x + t applied in place: vertices move, normals rotate, topology and
@@ -120,13 +115,13 @@ class TriangleMesh {
 struct MeshReport {
   std::size_t triangle_count = 0;
   std::size_t vertex_count = 0;
-  std::size_t boundary_edge_count = 0;      // edges used by one triangle only (open rim)
+  std::size_t boundary_edge_count = 0;  // edges used by one triangle only (open rim)
   std::size_t non_manifold_edge_count = 0;  // edges used by three or more triangles
   std::size_t inconsistent_edge_count = 0;  // edges whose two triangles disagree on orientation
   // Closed: every edge shared by exactly two triangles with consistent orientation.
   bool watertight = false;
   double surface_area = 0.0;  // m^2
-  BoundingBox bounds;         // m
+  BoundingBox bounds;  // m
   // For watertight meshes: V = 1/6 sum_t v0 . (v1 x v2) (divergence theorem), m^3; positive
   // for outward normals, negative for an inward-facing container.
   std::optional<double> enclosed_volume;
@@ -150,8 +145,7 @@ TriangleMesh merge_vertices(const TriangleMesh& mesh, double tolerance);
 
 // Rigid transforms returning a new mesh.
 TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Isometry3d& motion);
-TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Matrix3d& rotation,
-                         const Vec3& translation);
+TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Matrix3d& rotation, const Vec3& translation);
 // Uniform scale about the origin (unit conversion), rebuilds the derived data.
 TriangleMesh scaled(const TriangleMesh& mesh, double factor);
 // The mesh with every triangle's orientation reversed (normals flipped).

@@ -11,8 +11,7 @@
 
 namespace flail::geometry {
 
-TriangleGrid::TriangleGrid(const TriangleMesh& mesh, double cell_size, double margin)
-    : cell_size_(cell_size), margin_(margin) {
+TriangleGrid::TriangleGrid(const TriangleMesh& mesh, double cell_size, double margin) : cell_size_(cell_size), margin_(margin) {
   if (!(cell_size > 0.0) || !std::isfinite(cell_size)) {
     throw InputError(fmt::format("triangle grid: cell size must be positive, got {}", cell_size));
   }
@@ -22,8 +21,7 @@ TriangleGrid::TriangleGrid(const TriangleMesh& mesh, double cell_size, double ma
   rebuild(mesh);
 }
 
-bool TriangleGrid::cell_range(const Vec3& lower, const Vec3& upper, std::array<std::int64_t, 3>& first,
-                              std::array<std::int64_t, 3>& last) const {
+bool TriangleGrid::cell_range(const Vec3& lower, const Vec3& upper, std::array<std::int64_t, 3>& first, std::array<std::int64_t, 3>& last) const {
   for (int a = 0; a < 3; ++a) {
     const auto i = static_cast<std::size_t>(a);
     const double lo = std::floor((lower[a] - origin_[a]) / cell_size_);
@@ -51,8 +49,7 @@ void TriangleGrid::rebuild(const TriangleMesh& mesh) {
   const double pad = margin_ + allowance_ + cell_size_;
   origin_ = box.lower - Vec3::Constant(pad);
   for (int a = 0; a < 3; ++a) {
-    dims_[static_cast<std::size_t>(a)] =
-        static_cast<std::int64_t>(std::floor((box.upper[a] + pad - origin_[a]) / cell_size_)) + 1;
+    dims_[static_cast<std::size_t>(a)] = static_cast<std::int64_t>(std::floor((box.upper[a] + pad - origin_[a]) / cell_size_)) + 1;
   }
 
   std::vector<std::pair<std::uint64_t, std::uint32_t>> pairs;
@@ -70,7 +67,10 @@ void TriangleGrid::rebuild(const TriangleMesh& mesh) {
       double longest_sq = -1.0;
       for (int k = 0; k < 3; ++k) {
         const double l = (p[static_cast<std::size_t>((k + 1) % 3)] - p[static_cast<std::size_t>(k)]).squaredNorm();
-        if (l > longest_sq) { longest_sq = l; longest = k; }
+        if (l > longest_sq) {
+          longest_sq = l;
+          longest = k;
+        }
       }
       if (longest_sq > cell_size_ * cell_size_) {
         const auto k0 = static_cast<std::size_t>(longest), k1 = static_cast<std::size_t>((longest + 1) % 3),

@@ -48,21 +48,20 @@ class TriangleGrid {
 
  private:
   std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz) const {
-    return (static_cast<std::uint64_t>(ix) * static_cast<std::uint64_t>(dims_[1]) +
-            static_cast<std::uint64_t>(iy)) * static_cast<std::uint64_t>(dims_[2]) +
-           static_cast<std::uint64_t>(iz);
+    return (static_cast<std::uint64_t>(ix) * static_cast<std::uint64_t>(dims_[1]) + static_cast<std::uint64_t>(iy)) *
+        static_cast<std::uint64_t>(dims_[2]) +
+        static_cast<std::uint64_t>(iz);
   }
   // Cell index range overlapped by [lower, upper], clamped to the grid; false if none.
-  bool cell_range(const Vec3& lower, const Vec3& upper, std::array<std::int64_t, 3>& first,
-                  std::array<std::int64_t, 3>& last) const;
+  bool cell_range(const Vec3& lower, const Vec3& upper, std::array<std::int64_t, 3>& first, std::array<std::int64_t, 3>& last) const;
 
   double cell_size_ = 0.0;
   double margin_ = 0.0;
   double allowance_ = 0.0;  // rounding allowance added to every box, m
   Vec3 origin_ = Vec3::Zero();
   std::array<std::int64_t, 3> dims_{0, 0, 0};
-  std::vector<std::uint64_t> keys_;     // occupied cells, ascending
-  std::vector<std::uint32_t> starts_;   // keys_.size() + 1 offsets into entries_
+  std::vector<std::uint64_t> keys_;  // occupied cells, ascending
+  std::vector<std::uint32_t> starts_;  // keys_.size() + 1 offsets into entries_
   std::vector<std::uint32_t> entries_;  // triangle ids, ascending within a cell
 };
 

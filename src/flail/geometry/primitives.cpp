@@ -16,8 +16,7 @@ void require(bool ok, std::string_view generator, std::string_view message) {
 }
 
 void require_positive(double value, std::string_view generator, std::string_view parameter) {
-  require(value > 0.0 && std::isfinite(value), generator,
-          fmt::format("{} must be positive and finite, got {}", parameter, value));
+  require(value > 0.0 && std::isfinite(value), generator, fmt::format("{} must be positive and finite, got {}", parameter, value));
 }
 
 Vec3 unit(const Vec3& v, std::string_view generator, std::string_view parameter) {
@@ -26,8 +25,7 @@ Vec3 unit(const Vec3& v, std::string_view generator, std::string_view parameter)
   return v / n;
 }
 
-TriangleMesh finish(std::string name, std::vector<Vec3> vertices, std::vector<Triangle> triangles,
-                    MaterialIndex material, NormalDirection normals) {
+TriangleMesh finish(std::string name, std::vector<Vec3> vertices, std::vector<Triangle> triangles, MaterialIndex material, NormalDirection normals) {
   TriangleMesh mesh(std::move(name), std::move(vertices), std::move(triangles), material);
   return normals == NormalDirection::inward ? flipped(mesh) : mesh;
 }
@@ -40,9 +38,8 @@ struct Ring {
 
 // Surface of revolution through the rings, outward normals, optional caps on the first and
 // last ring. Angles theta_i = 2 pi i / segments from frame column 0 towards column 1.
-void revolve(const Vec3& base, const Eigen::Matrix3d& frame, const std::vector<Ring>& rings,
-             int segments, bool cap_first, bool cap_last, std::vector<Vec3>& vertices,
-             std::vector<Triangle>& triangles) {
+void revolve(const Vec3& base, const Eigen::Matrix3d& frame, const std::vector<Ring>& rings, int segments, bool cap_first, bool cap_last,
+             std::vector<Vec3>& vertices, std::vector<Triangle>& triangles) {
   const Vec3 e1 = frame.col(0), e2 = frame.col(1), axis = frame.col(2);
   const auto n = static_cast<std::uint32_t>(segments);
   std::vector<std::uint32_t> ring_start;
@@ -57,9 +54,7 @@ void revolve(const Vec3& base, const Eigen::Matrix3d& frame, const std::vector<R
       vertices.push_back(base + ring.z * axis + ring.radius * (std::cos(theta) * e1 + std::sin(theta) * e2));
     }
   }
-  auto at = [&](std::size_t j, std::uint32_t i) {
-    return rings[j].radius == 0.0 ? ring_start[j] : ring_start[j] + i % n;
-  };
+  auto at = [&](std::size_t j, std::uint32_t i) { return rings[j].radius == 0.0 ? ring_start[j] : ring_start[j] + i % n; };
   for (std::size_t j = 0; j + 1 < rings.size(); ++j) {
     for (std::uint32_t i = 0; i < n; ++i) {
       const std::uint32_t a0 = at(j, i), a1 = at(j, i + 1), b0 = at(j + 1, i), b1 = at(j + 1, i + 1);
@@ -72,8 +67,10 @@ void revolve(const Vec3& base, const Eigen::Matrix3d& frame, const std::vector<R
     const auto centre = static_cast<std::uint32_t>(vertices.size());
     vertices.push_back(base + rings[j].z * axis);
     for (std::uint32_t i = 0; i < n; ++i) {
-      if (outward_is_plus_axis) triangles.push_back({centre, at(j, i), at(j, i + 1)});
-      else triangles.push_back({centre, at(j, i + 1), at(j, i)});
+      if (outward_is_plus_axis)
+        triangles.push_back({centre, at(j, i), at(j, i + 1)});
+      else
+        triangles.push_back({centre, at(j, i + 1), at(j, i)});
     }
   };
   if (cap_first) cap(0, false);
@@ -82,8 +79,8 @@ void revolve(const Vec3& base, const Eigen::Matrix3d& frame, const std::vector<R
 
 }  // namespace
 
-void append_box(const Vec3& centre, const Vec3& size, const Eigen::Matrix3d& orientation,
-                std::vector<Vec3>& vertices, std::vector<Triangle>& triangles) {
+void append_box(const Vec3& centre, const Vec3& size, const Eigen::Matrix3d& orientation, std::vector<Vec3>& vertices,
+                std::vector<Triangle>& triangles) {
   const auto first = static_cast<std::uint32_t>(vertices.size());
   // Corner index = ix + 2 iy + 4 iz.
   for (int iz = 0; iz < 2; ++iz) {
@@ -141,12 +138,10 @@ TriangleMesh make_plate(const PlateSpec& spec) {
   require_positive(spec.length, g, "length");
   require_positive(spec.width, g, "width");
   const Vec3 n = unit(spec.normal, g, "normal");
-  const Vec3 u = unit(spec.length_direction - spec.length_direction.dot(n) * n, g,
-                      "length_direction (not parallel to the normal)");
+  const Vec3 u = unit(spec.length_direction - spec.length_direction.dot(n) * n, g, "length_direction (not parallel to the normal)");
   const Vec3 w = n.cross(u);
   const Vec3 hu = 0.5 * spec.length * u, hw = 0.5 * spec.width * w;
-  std::vector<Vec3> vertices{spec.centre - hu - hw, spec.centre + hu - hw, spec.centre + hu + hw,
-                             spec.centre - hu + hw};
+  std::vector<Vec3> vertices{spec.centre - hu - hw, spec.centre + hu - hw, spec.centre + hu + hw, spec.centre - hu + hw};
   std::vector<Triangle> triangles{{0, 1, 2}, {0, 2, 3}};
   return TriangleMesh(spec.name, std::move(vertices), std::move(triangles), spec.material);
 }
@@ -155,8 +150,7 @@ TriangleMesh make_box(const BoxSpec& spec) {
   constexpr std::string_view g = "box";
   for (int a = 0; a < 3; ++a) require_positive(spec.size[a], g, fmt::format("size[{}]", a));
   const Eigen::Matrix3d r = spec.orientation;
-  require((r.transpose() * r - Eigen::Matrix3d::Identity()).norm() < 1e-9 && r.determinant() > 0.0, g,
-          "orientation must be a rotation matrix");
+  require((r.transpose() * r - Eigen::Matrix3d::Identity()).norm() < 1e-9 && r.determinant() > 0.0, g, "orientation must be a rotation matrix");
   std::vector<Vec3> vertices;
   std::vector<Triangle> triangles;
   append_box(spec.centre, spec.size, r, vertices, triangles);
@@ -182,17 +176,16 @@ TriangleMesh make_cylinder(const CylinderSpec& spec) {
 
 TriangleMesh make_cone(const ConeSpec& spec) {
   constexpr std::string_view g = "cone";
-  require(spec.base_radius >= 0.0 && spec.top_radius >= 0.0 && std::isfinite(spec.base_radius) &&
-              std::isfinite(spec.top_radius),
-          g, "radii must be finite and >= 0");
+  require(spec.base_radius >= 0.0 && spec.top_radius >= 0.0 && std::isfinite(spec.base_radius) && std::isfinite(spec.top_radius), g,
+          "radii must be finite and >= 0");
   require(spec.base_radius > 0.0 || spec.top_radius > 0.0, g, "base_radius and top_radius cannot both be 0");
   require_positive(spec.height, g, "height");
   require(spec.segments >= 3, g, fmt::format("segments must be at least 3, got {}", spec.segments));
   const Eigen::Matrix3d frame = frame_around_axis(unit(spec.axis, g, "axis"));
   std::vector<Vec3> vertices;
   std::vector<Triangle> triangles;
-  revolve(spec.base_centre, frame, {{0.0, spec.base_radius}, {spec.height, spec.top_radius}}, spec.segments,
-          spec.close_base, spec.close_top, vertices, triangles);
+  revolve(spec.base_centre, frame, {{0.0, spec.base_radius}, {spec.height, spec.top_radius}}, spec.segments, spec.close_base, spec.close_top,
+          vertices, triangles);
   return finish(spec.name, std::move(vertices), std::move(triangles), spec.material, spec.normals);
 }
 
@@ -211,8 +204,7 @@ TriangleMesh make_threshing_drum(const ThreshingDrumSpec& spec) {
     require(spec.tooth_root_depth >= 0.0, g, "tooth_root_depth must be >= 0");
     require(spec.tooth_column_stagger >= 0.0, g, "tooth_column_stagger must be >= 0");
     require(spec.teeth_per_column == 1 || spec.tooth_axial_spacing > spec.tooth_width, g,
-            fmt::format("tooth_axial_spacing ({} m) must exceed tooth_width ({} m)", spec.tooth_axial_spacing,
-                        spec.tooth_width));
+            fmt::format("tooth_axial_spacing ({} m) must exceed tooth_width ({} m)", spec.tooth_axial_spacing, spec.tooth_width));
   }
   const Vec3 axis = unit(spec.axis, g, "axis");
   const Eigen::Matrix3d frame = frame_around_axis(axis);
@@ -234,8 +226,7 @@ TriangleMesh make_threshing_drum(const ThreshingDrumSpec& spec) {
     max_shift = std::max(max_shift, shift[static_cast<std::size_t>(c)]);
   }
   const double pattern = (spec.teeth_per_column - 1) * spacing + max_shift;  // first to last centre
-  const double first = std::isnan(spec.first_tooth_position) ? 0.5 * (spec.length - pattern)
-                                                              : spec.first_tooth_position;
+  const double first = std::isnan(spec.first_tooth_position) ? 0.5 * (spec.length - pattern) : spec.first_tooth_position;
   require(first - 0.5 * spec.tooth_width >= 0.0 && first + pattern + 0.5 * spec.tooth_width <= spec.length, g,
           fmt::format("the teeth ({} m from the first to the last centre, {} m wide) do not fit on the {} m "
                       "drum starting at {} m",

@@ -19,11 +19,11 @@ enum class NormalDirection { outward, inward };
 
 // A rectangle of two triangles (one diagonal), normal on the side `normal` points to.
 struct PlateSpec {
-  Vec3 centre = Vec3::Zero();              // m
-  Vec3 normal = Vec3::UnitZ();             // any length, normalised
-  Vec3 length_direction = Vec3::UnitX();   // projected into the plate's plane
-  double length = 1.0;                     // m, along length_direction
-  double width = 1.0;                      // m, along normal x length_direction
+  Vec3 centre = Vec3::Zero();  // m
+  Vec3 normal = Vec3::UnitZ();  // any length, normalised
+  Vec3 length_direction = Vec3::UnitX();  // projected into the plate's plane
+  double length = 1.0;  // m, along length_direction
+  double width = 1.0;  // m, along normal x length_direction
   MaterialIndex material = 0;
   std::string name = "plate";
 };
@@ -32,10 +32,10 @@ TriangleMesh make_plate(const PlateSpec& spec);
 // A closed box of 12 triangles (two per face). orientation's columns are the box's own x, y, z
 // axes (a rotation matrix); size is measured along them.
 struct BoxSpec {
-  Vec3 centre = Vec3::Zero();                             // m
-  Vec3 size = Vec3::Ones();                               // m, full edge lengths
+  Vec3 centre = Vec3::Zero();  // m
+  Vec3 size = Vec3::Ones();  // m, full edge lengths
   Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();
-  NormalDirection normals = NormalDirection::outward;     // inward: a container
+  NormalDirection normals = NormalDirection::outward;  // inward: a container
   MaterialIndex material = 0;
   std::string name = "box";
 };
@@ -44,13 +44,13 @@ TriangleMesh make_box(const BoxSpec& spec);
 // A circular cylinder faceted into `segments` flat strips around the axis (the facets' corners
 // lie on the radius) and `axial_segments` rings along it; ends open or closed by fans.
 struct CylinderSpec {
-  Vec3 base_centre = Vec3::Zero();   // m, centre of the first end
-  Vec3 axis = Vec3::UnitZ();         // from the first end to the second, normalised
-  double radius = 0.1;               // m
-  double length = 0.2;               // m
-  int segments = 32;                 // facets around, >= 3
-  int axial_segments = 1;            // facets along, >= 1
-  bool closed = false;               // true: both ends capped (a solid roller or drum)
+  Vec3 base_centre = Vec3::Zero();  // m, centre of the first end
+  Vec3 axis = Vec3::UnitZ();  // from the first end to the second, normalised
+  double radius = 0.1;  // m
+  double length = 0.2;  // m
+  int segments = 32;  // facets around, >= 3
+  int axial_segments = 1;  // facets along, >= 1
+  bool closed = false;  // true: both ends capped (a solid roller or drum)
   NormalDirection normals = NormalDirection::outward;  // inward: particles inside the tube
   MaterialIndex material = 0;
   std::string name = "cylinder";
@@ -61,13 +61,13 @@ TriangleMesh make_cylinder(const CylinderSpec& spec);
 // axis. A radius may be 0 (apex). A funnel is an open cone with inward normals and the small
 // radius at the base (outlet).
 struct ConeSpec {
-  Vec3 base_centre = Vec3::Zero();   // m
-  Vec3 axis = Vec3::UnitZ();         // from base to top, normalised
-  double base_radius = 0.05;         // m, >= 0
-  double top_radius = 0.15;          // m, >= 0 (not both 0)
-  double height = 0.2;               // m
-  int segments = 32;                 // >= 3
-  bool close_base = false;           // cap the base (ignored where the radius is 0)
+  Vec3 base_centre = Vec3::Zero();  // m
+  Vec3 axis = Vec3::UnitZ();  // from base to top, normalised
+  double base_radius = 0.05;  // m, >= 0
+  double top_radius = 0.15;  // m, >= 0 (not both 0)
+  double height = 0.2;  // m
+  int segments = 32;  // >= 3
+  bool close_base = false;  // cap the base (ignored where the radius is 0)
   bool close_top = false;
   NormalDirection normals = NormalDirection::outward;
   MaterialIndex material = 0;
@@ -88,22 +88,22 @@ TriangleMesh make_cone(const ConeSpec& spec);
 // first_tooth_position NaN (default) centres the tooth pattern on the drum. The default
 // dimensions are placeholders, not a particular machine.
 struct ThreshingDrumSpec {
-  Vec3 base_centre = Vec3::Zero();   // m, centre of the drum's first end
-  Vec3 axis = Vec3::UnitX();         // rotation axis, normalised
-  double radius = 0.25;              // m, drum (cylinder) radius
-  double length = 0.8;               // m
-  int segments = 96;                 // facets round the drum
-  int axial_segments = 1;            // facets along the drum
+  Vec3 base_centre = Vec3::Zero();  // m, centre of the drum's first end
+  Vec3 axis = Vec3::UnitX();  // rotation axis, normalised
+  double radius = 0.25;  // m, drum (cylinder) radius
+  double length = 0.8;  // m
+  int segments = 96;  // facets round the drum
+  int axial_segments = 1;  // facets along the drum
   bool closed_ends = true;
   int tooth_columns = 6;
   int teeth_per_column = 8;
   double tooth_axial_spacing = 0.09;  // m, centre to centre along the axis
-  double tooth_height = 0.06;         // m, radial, drum radius to tooth tip
-  double tooth_width = 0.015;         // m, along the axis
-  double tooth_thickness = 0.01;      // m, tangential
+  double tooth_height = 0.06;  // m, radial, drum radius to tooth tip
+  double tooth_width = 0.015;  // m, along the axis
+  double tooth_thickness = 0.01;  // m, tangential
   double tooth_column_stagger = 0.045;  // m, axial shift of column c+1 against column c
-  double tooth_root_depth = 0.002;    // m, how far the tooth reaches below the drum facets
-  double phase = 0.0;                 // rad, angle of column 0 from the frame's first axis
+  double tooth_root_depth = 0.002;  // m, how far the tooth reaches below the drum facets
+  double phase = 0.0;  // rad, angle of column 0 from the frame's first axis
   double first_tooth_position = std::numeric_limits<double>::quiet_NaN();  // m from base
   MaterialIndex material = 0;
   std::string name = "threshing_drum";
@@ -112,8 +112,8 @@ TriangleMesh make_threshing_drum(const ThreshingDrumSpec& spec);
 
 // Appends a closed box (12 outward triangles): edge lengths `size` along the columns of
 // `orientation`, centred at `centre`.
-void append_box(const Vec3& centre, const Vec3& size, const Eigen::Matrix3d& orientation,
-                std::vector<Vec3>& vertices, std::vector<Triangle>& triangles);
+void append_box(const Vec3& centre, const Vec3& size, const Eigen::Matrix3d& orientation, std::vector<Vec3>& vertices,
+                std::vector<Triangle>& triangles);
 
 // Right-handed orthonormal frame (e1, e2, axis) around a unit axis, chosen deterministically;
 // angles of the generated cylinders are measured from e1 towards e2.

@@ -87,13 +87,10 @@ class CentreGrid {
  private:
   std::array<int, 3> coords(const Vec3& p) const {
     std::array<int, 3> c{};
-    for (int k = 0; k < 3; ++k)
-      c[k] = std::clamp(static_cast<int>(std::floor((p[k] - box_.lower[k]) / cell_)), 0, n_[k] - 1);
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>(std::floor((p[k] - box_.lower[k]) / cell_)), 0, n_[k] - 1);
     return c;
   }
-  std::size_t flat(const std::array<int, 3>& c) const {
-    return (static_cast<std::size_t>(c[2]) * n_[1] + c[1]) * n_[0] + c[0];
-  }
+  std::size_t flat(const std::array<int, 3>& c) const { return (static_cast<std::size_t>(c[2]) * n_[1] + c[1]) * n_[0] + c[0]; }
   const std::vector<Vec3>* centres_;
   BoundingBox box_;
   double cell_ = 1.0;
@@ -102,8 +99,7 @@ class CentreGrid {
 };
 
 // Area-uniform random points on the mesh (triangle by cumulative area, then uniform in it).
-std::vector<Vec3> surface_samples(const TriangleMesh& mesh, std::size_t n, std::uint64_t seed,
-                                  std::vector<std::uint32_t>* triangles = nullptr) {
+std::vector<Vec3> surface_samples(const TriangleMesh& mesh, std::size_t n, std::uint64_t seed, std::vector<std::uint32_t>* triangles = nullptr) {
   std::vector<double> cumulative(mesh.triangle_count());
   double total = 0.0;
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) cumulative[t] = (total += mesh.area(t));
@@ -212,8 +208,8 @@ Vec3 project_near(const TriangleMesh& mesh, const Vec3& q, std::uint32_t& home) 
 
 // Pairwise repulsion towards spacing `target` (Jacobi sweeps in a fixed order), each centre
 // projected back onto the surface; a move that would leave a half-space is not made.
-void relax_on_surface(const TriangleMesh& mesh, std::vector<Vec3>& centres, std::vector<std::uint32_t>& home,
-                      const std::vector<HalfSpace>& keep_to, double target, int sweeps) {
+void relax_on_surface(const TriangleMesh& mesh, std::vector<Vec3>& centres, std::vector<std::uint32_t>& home, const std::vector<HalfSpace>& keep_to,
+                      double target, int sweeps) {
   const std::size_t n = centres.size();
   std::vector<Vec3> shift(n);
   for (int sweep = 0; sweep < sweeps; ++sweep) {
@@ -240,8 +236,7 @@ void relax_on_surface(const TriangleMesh& mesh, std::vector<Vec3>& centres, std:
   }
 }
 
-bool covered(const CentreGrid& grid, const std::vector<Vec3>& centres, const std::vector<double>& radii, double r_max,
-             const Vec3& p) {
+bool covered(const CentreGrid& grid, const std::vector<Vec3>& centres, const std::vector<double>& radii, double r_max, const Vec3& p) {
   bool hit = false;
   grid.for_each_near(p, r_max, [&](std::size_t i) {
     if (!hit && (centres[i] - p).squaredNorm() <= radii[i] * radii[i]) hit = true;
@@ -262,8 +257,7 @@ void report_solid(const TriangleMesh& mesh, const InsideTest& inside, SphereFill
   Rng rng(seed);
   std::size_t in_union = 0, in_both = 0;
   for (std::size_t s = 0; s < samples; ++s) {
-    const Vec3 p(rng.uniform(box.lower.x(), box.upper.x()), rng.uniform(box.lower.y(), box.upper.y()),
-                 rng.uniform(box.lower.z(), box.upper.z()));
+    const Vec3 p(rng.uniform(box.lower.x(), box.upper.x()), rng.uniform(box.lower.y(), box.upper.y()), rng.uniform(box.lower.z(), box.upper.z()));
     if (!covered(grid, f.centres, f.radii, r_max, p)) continue;
     ++in_union;
     if (inside.inside(p)) ++in_both;
@@ -283,8 +277,8 @@ void report_solid(const TriangleMesh& mesh, const InsideTest& inside, SphereFill
 
 // CVT fill with `count` spheres; returns the common radius at which the union of the spheres
 // has the mesh's volume on the construction grid.
-double cvt_fill(const TriangleMesh& mesh, const InsideTest& inside, double volume, std::size_t count,
-                const SolidFillOptions& o, std::vector<Vec3>& centres) {
+double cvt_fill(const TriangleMesh& mesh, const InsideTest& inside, double volume, std::size_t count, const SolidFillOptions& o,
+                std::vector<Vec3>& centres) {
   const double target = std::max(20000.0, static_cast<double>(o.grid_points_per_sphere) * static_cast<double>(count));
   const double spacing = std::cbrt(volume / target);
   const double cell = std::cbrt(volume / static_cast<double>(count));
@@ -310,15 +304,15 @@ double cvt_fill(const TriangleMesh& mesh, const InsideTest& inside, double volum
   };
   std::vector<Vec3> interior, all;
   stratified(o.seed, all, interior);
-  if (interior.size() < count)
-    throw InputError(fmt::format("the solid holds only {} grid points for {} spheres", interior.size(), count));
+  if (interior.size() < count) throw InputError(fmt::format("the solid holds only {} grid points for {} spheres", interior.size(), count));
   if (count <= 3000) {
     centres = farthest_points(interior, count);
   } else {  // seeded distinct picks (farthest-point sampling is O(N M))
     Rng rng(o.seed);
     std::vector<std::size_t> order(interior.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    for (std::size_t i = 0; i < count; ++i) std::swap(order[i], order[i + static_cast<std::size_t>(rng.uniform() * static_cast<double>(order.size() - i))]);
+    for (std::size_t i = 0; i < count; ++i)
+      std::swap(order[i], order[i + static_cast<std::size_t>(rng.uniform() * static_cast<double>(order.size() - i))]);
     centres.clear();
     for (std::size_t i = 0; i < count; ++i) centres.push_back(interior[order[i]]);
   }
@@ -425,9 +419,7 @@ InsideTest::InsideTest(const TriangleMesh& mesh) : mesh_(&mesh), box_(bounding_b
 }
 
 int InsideTest::winding_number(const Vec3& p) const {
-  if (p.x() < box_.lower.x() || p.x() > box_.upper.x() || p.y() < box_.lower.y() || p.y() > box_.upper.y() ||
-      p.z() > box_.upper.z())
-    return 0;
+  if (p.x() < box_.lower.x() || p.x() > box_.upper.x() || p.y() < box_.lower.y() || p.y() > box_.upper.y() || p.z() > box_.upper.z()) return 0;
   const int i = std::clamp(static_cast<int>(std::floor((p.x() - box_.lower.x()) / cell_x_)), 0, nx_ - 1);
   const int j = std::clamp(static_cast<int>(std::floor((p.y() - box_.lower.y()) / cell_y_)), 0, ny_ - 1);
   const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
@@ -527,10 +519,10 @@ Section cross_section(const TriangleMesh& mesh, const Vec3& origin, const Vec3& 
 SphereFill fill_solid(const TriangleMesh& mesh, const SolidFillOptions& o, const std::string& source) {
   const MeshReport report = describe(mesh);
   if (!report.watertight)
-    throw InputError(fmt::format("{}: the mesh is not closed ({} boundary, {} non-manifold, {} inconsistent edges); "
-                                 "filling a solid needs a closed surface (fill an open one as a shell)",
-                                 source, report.boundary_edge_count, report.non_manifold_edge_count,
-                                 report.inconsistent_edge_count));
+    throw InputError(
+        fmt::format("{}: the mesh is not closed ({} boundary, {} non-manifold, {} inconsistent edges); "
+                    "filling a solid needs a closed surface (fill an open one as a shell)",
+                    source, report.boundary_edge_count, report.non_manifold_edge_count, report.inconsistent_edge_count));
   if (o.count == 0 && !(o.radius > 0.0 && std::isfinite(o.radius)))
     throw InputError(fmt::format("{}: give a sphere count > 0 or a radius > 0", source));
   SphereFill f;
@@ -595,8 +587,7 @@ SphereFill fill_shell(const TriangleMesh& mesh, const ShellFillOptions& o, const
     for (const HalfSpace& h : o.keep_to) keep = keep && (raw[s] - h.point).dot(h.normal) >= h.clearance;
     if (keep) cloud.push_back(raw[s]), cloud_triangle.push_back(sample_triangle[s]);
   }
-  if (cloud.size() < 4 * n)
-    throw InputError(fmt::format("{}: too little of the surface is left for {} spheres (half-space clearances)", source, n));
+  if (cloud.size() < 4 * n) throw InputError(fmt::format("{}: too little of the surface is left for {} spheres (half-space clearances)", source, n));
   f.centres = farthest_points(cloud, n);
   std::vector<std::size_t> snapped;
   lloyd(f.centres, cloud, 2.0 * r, std::max(1, o.lloyd_iterations), true, &snapped);
@@ -639,16 +630,15 @@ std::string format_fill_report(const SphereFill& f, bool shell) {
   std::string out = fmt::format("{} spheres, radius {:.6g} to {:.6g} mm\n", f.centres.size(), r_min * 1e3, r_max * 1e3);
   if (shell) {
     out += fmt::format("surface {:.6g} mm^2, wall {:.6g} mm\n", f.mesh_area * 1e6, f.wall * 1e3);
-    out += fmt::format("surface coverage {:.1f} % measured ({} points), {:.1f} % nominal (N pi r^2 / area)\n",
-                       100 * f.surface_coverage, f.samples, 100 * f.nominal_coverage);
-    out += fmt::format("spacing: closest pair {:.3f} x 2r, mean nearest neighbour {:.3f} x 2r\n", f.min_spacing_ratio,
-                       f.mean_spacing_ratio);
+    out += fmt::format("surface coverage {:.1f} % measured ({} points), {:.1f} % nominal (N pi r^2 / area)\n", 100 * f.surface_coverage, f.samples,
+                       100 * f.nominal_coverage);
+    out += fmt::format("spacing: closest pair {:.3f} x 2r, mean nearest neighbour {:.3f} x 2r\n", f.min_spacing_ratio, f.mean_spacing_ratio);
     if (f.wall > 0.0) out += fmt::format("sphere volume / wall volume {:.3f}\n", f.wall_volume_ratio);
   } else {
-    out += fmt::format("mesh volume {:.6g} mm^3, union of spheres {:.6g} mm^3 ({:.1f} %; Monte Carlo, {} points)\n",
-                       f.mesh_volume * 1e9, f.union_volume * 1e9, 100 * f.union_volume / f.mesh_volume, f.samples);
-    out += fmt::format("volume coverage {:.1f} % of the mesh inside the spheres, {:.1f} % (of the mesh volume) outside it\n",
-                       100 * f.volume_coverage, 100 * f.volume_outside);
+    out += fmt::format("mesh volume {:.6g} mm^3, union of spheres {:.6g} mm^3 ({:.1f} %; Monte Carlo, {} points)\n", f.mesh_volume * 1e9,
+                       f.union_volume * 1e9, 100 * f.union_volume / f.mesh_volume, f.samples);
+    out += fmt::format("volume coverage {:.1f} % of the mesh inside the spheres, {:.1f} % (of the mesh volume) outside it\n", 100 * f.volume_coverage,
+                       100 * f.volume_outside);
     out += fmt::format("surface coverage {:.1f} % of the surface inside the spheres; sum of sphere volumes {:.3f} x mesh volume\n",
                        100 * f.surface_coverage, f.sum_volume / f.mesh_volume);
   }

@@ -54,36 +54,36 @@ SolidFillMethod solid_fill_method_from_name(const std::string& name);  // throws
 
 struct SolidFillOptions {
   SolidFillMethod method = SolidFillMethod::cvt;
-  std::size_t count = 0;   // spheres, exactly; 0: from the radius (cvt only)
-  double radius = 0.0;     // m; cvt with count 0: spheres of this radius, count chosen so that
-                           // their union has the mesh's volume
+  std::size_t count = 0;  // spheres, exactly; 0: from the radius (cvt only)
+  double radius = 0.0;  // m; cvt with count 0: spheres of this radius, count chosen so that
+      // their union has the mesh's volume
   std::uint64_t seed = 1;
-  int grid_points_per_sphere = 60;    // cvt: interior grid points per sphere (>= 20 000 in all)
-  int lloyd_iterations = 40;          // cvt
+  int grid_points_per_sphere = 60;  // cvt: interior grid points per sphere (>= 20 000 in all)
+  int lloyd_iterations = 40;  // cvt
   std::size_t coverage_samples = 200000;  // Monte Carlo points for the report (volume and surface)
 };
 
 // A sphere set with its match to the shape.
 struct SphereFill {
-  std::vector<Vec3> centres;    // m, in the mesh's frame
-  std::vector<double> radii;    // m
+  std::vector<Vec3> centres;  // m, in the mesh's frame
+  std::vector<double> radii;  // m
   // Solid fills (volume entries are 0 for shells):
-  double mesh_volume = 0.0;     // m^3, enclosed by the mesh (divergence theorem)
-  double union_volume = 0.0;    // m^3, of the union of the spheres (Monte Carlo)
-  double volume_coverage = 0.0; // fraction of the mesh volume inside some sphere
+  double mesh_volume = 0.0;  // m^3, enclosed by the mesh (divergence theorem)
+  double union_volume = 0.0;  // m^3, of the union of the spheres (Monte Carlo)
+  double volume_coverage = 0.0;  // fraction of the mesh volume inside some sphere
   double volume_outside = 0.0;  // union volume outside the mesh / mesh volume
-  double sum_volume = 0.0;      // m^3, sum of the sphere volumes (overlaps counted twice)
+  double sum_volume = 0.0;  // m^3, sum of the sphere volumes (overlaps counted twice)
   // Both:
-  double mesh_area = 0.0;       // m^2
-  double surface_coverage = 0.0;// solid: fraction of surface points inside the union;
-                                // shell: fraction of surface points within r of a centre
+  double mesh_area = 0.0;  // m^2
+  double surface_coverage = 0.0;  // solid: fraction of surface points inside the union;
+      // shell: fraction of surface points within r of a centre
   // Shells:
-  double wall = 0.0;                 // m
-  double nominal_coverage = 0.0;     // N pi r^2 / area
-  double min_spacing_ratio = 0.0;    // closest pair of centres / (2 r)
-  double mean_spacing_ratio = 0.0;   // mean nearest-neighbour distance / (2 r)
-  double wall_volume_ratio = 0.0;    // sum of sphere volumes / (area x wall)
-  std::size_t samples = 0;           // Monte Carlo points used by the report
+  double wall = 0.0;  // m
+  double nominal_coverage = 0.0;  // N pi r^2 / area
+  double min_spacing_ratio = 0.0;  // closest pair of centres / (2 r)
+  double mean_spacing_ratio = 0.0;  // mean nearest-neighbour distance / (2 r)
+  double wall_volume_ratio = 0.0;  // sum of sphere volumes / (area x wall)
+  std::size_t samples = 0;  // Monte Carlo points used by the report
 };
 
 // Fills a closed mesh. Throws InputError (naming `source`) when the mesh is not watertight, a
@@ -96,7 +96,7 @@ SphereFill fill_solid(const TriangleMesh& mesh, const SolidFillOptions& options,
 struct HalfSpace {
   Vec3 point = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();  // unit
-  double clearance = 0.0;       // m
+  double clearance = 0.0;  // m
 };
 
 // Thin shell: the mesh is the shell's mid-surface (open or closed); one layer of equal spheres
@@ -111,14 +111,14 @@ struct HalfSpace {
 // of pairwise repulsion towards spacing 2r, each centre projected back onto the nearest
 // surface point by a local walk over the triangles (moves leaving a half-space are skipped).
 struct ShellFillOptions {
-  double wall = 0.0;        // m, > 0 unless a radius is given
+  double wall = 0.0;  // m, > 0 unless a radius is given
   std::size_t count = 0;
-  double radius = 0.0;      // m
+  double radius = 0.0;  // m
   std::vector<HalfSpace> keep_to;
   std::uint64_t seed = 1;
-  int cloud_points_per_sphere = 80;   // dense cloud (>= 20 000 in all)
+  int cloud_points_per_sphere = 80;  // dense cloud (>= 20 000 in all)
   int lloyd_iterations = 60;
-  int relaxation_sweeps = 100;        // pairwise repulsion towards spacing 2r after Lloyd
+  int relaxation_sweeps = 100;  // pairwise repulsion towards spacing 2r after Lloyd
   std::size_t coverage_samples = 20000;
 };
 

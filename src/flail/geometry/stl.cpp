@@ -21,7 +21,7 @@ namespace {
 
 constexpr std::size_t binary_header_bytes = 80;
 constexpr std::size_t binary_preamble_bytes = 84;  // header + uint32 facet count
-constexpr std::size_t binary_facet_bytes = 50;     // 12 float32 + uint16 attribute
+constexpr std::size_t binary_facet_bytes = 50;  // 12 float32 + uint16 attribute
 // Coordinates beyond 1000 km (after scaling) are a wrong unit or a damaged file; welding and
 // the triangle grid could not resolve them anyway.
 constexpr double max_coordinate = 1e6;
@@ -38,9 +38,7 @@ void write_le32(std::string& out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xffu));
 }
 
-void write_float(std::string& out, double value) {
-  write_le32(out, std::bit_cast<std::uint32_t>(static_cast<float>(value)));
-}
+void write_float(std::string& out, double value) { write_le32(out, std::bit_cast<std::uint32_t>(static_cast<float>(value))); }
 
 bool iequals(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
@@ -69,21 +67,21 @@ bool looks_like_text(std::string_view data) {
   return true;
 }
 
-void check_corners(const std::filesystem::path& file, std::size_t facet, const std::array<Vec3, 3>& v,
-                   std::string_view where) {
+void check_corners(const std::filesystem::path& file, std::size_t facet, const std::array<Vec3, 3>& v, std::string_view where) {
   for (int k = 0; k < 3; ++k) {
     if (!v[static_cast<std::size_t>(k)].allFinite()) {
       const Vec3& p = v[static_cast<std::size_t>(k)];
-      throw InputError(fmt::format("{}{}: facet {}: vertex {} has a NaN or infinite coordinate ({}, {}, {})",
-                                   display(file), where, facet, k + 1, p.x(), p.y(), p.z()));
+      throw InputError(fmt::format("{}{}: facet {}: vertex {} has a NaN or infinite coordinate ({}, {}, {})", display(file), where, facet, k + 1,
+                                   p.x(), p.y(), p.z()));
     }
   }
   for (int k = 0; k < 3; ++k) {
     const Vec3& p = v[static_cast<std::size_t>(k)];
     if (p.cwiseAbs().maxCoeff() > max_coordinate) {
-      throw InputError(fmt::format("{}{}: facet {}: vertex {} lies {:.3g} m from the origin, beyond the {:.0g} m a machine part "
-                                   "can reach (check the unit scale)",
-                                   display(file), where, facet, k + 1, p.cwiseAbs().maxCoeff(), max_coordinate));
+      throw InputError(
+          fmt::format("{}{}: facet {}: vertex {} lies {:.3g} m from the origin, beyond the {:.0g} m a machine part "
+                      "can reach (check the unit scale)",
+                      display(file), where, facet, k + 1, p.cwiseAbs().maxCoeff(), max_coordinate));
     }
   }
   if (is_degenerate_triangle(v[0], v[1], v[2])) {
@@ -98,17 +96,19 @@ struct Facets {
 
 Facets parse_binary(const std::filesystem::path& file, std::string_view data, double scale) {
   if (data.size() < binary_preamble_bytes) {
-    throw InputError(fmt::format("{}: not an STL file: {} bytes, too short for a binary STL header "
-                                 "(84 bytes) and does not begin with 'solid'",
-                                 display(file), data.size()));
+    throw InputError(
+        fmt::format("{}: not an STL file: {} bytes, too short for a binary STL header "
+                    "(84 bytes) and does not begin with 'solid'",
+                    display(file), data.size()));
   }
   const std::uint64_t declared = read_le32(data.data() + binary_header_bytes);
   const std::uint64_t needed = binary_preamble_bytes + binary_facet_bytes * declared;
   if (data.size() < needed) {
     const std::uint64_t complete = (data.size() - binary_preamble_bytes) / binary_facet_bytes;
-    throw InputError(fmt::format("{}: truncated binary STL: the header declares {} facets ({} bytes) but "
-                                 "the file has {} bytes; facet {} is incomplete",
-                                 display(file), declared, needed, data.size(), complete));
+    throw InputError(
+        fmt::format("{}: truncated binary STL: the header declares {} facets ({} bytes) but "
+                    "the file has {} bytes; facet {} is incomplete",
+                    display(file), declared, needed, data.size(), complete));
   }
   Facets f;
   f.vertices.reserve(3 * declared);
@@ -162,9 +162,7 @@ class Tokens {
   std::size_t line_ = 1;
 };
 
-std::string quoted(std::string_view token) {
-  return token.empty() ? std::string("end of file") : fmt::format("'{}'", token);
-}
+std::string quoted(std::string_view token) { return token.empty() ? std::string("end of file") : fmt::format("'{}'", token); }
 
 Facets parse_ascii(const std::filesystem::path& file, std::string_view data, double scale) {
   Tokens tokens(data);
@@ -255,8 +253,7 @@ TriangleMesh parse_stl(std::string_view data, const std::filesystem::path& file,
     const std::size_t probe = std::min<std::size_t>(data.size(), 4096);
     if (!looks_like_text(data.substr(0, probe))) binary = true;
   }
-  Facets facets = binary ? parse_binary(file, data, options.unit_scale)
-                         : parse_ascii(file, data, options.unit_scale);
+  Facets facets = binary ? parse_binary(file, data, options.unit_scale) : parse_ascii(file, data, options.unit_scale);
   const std::size_t n = facets.vertices.size() / 3;
   if (n == 0) throw InputError(fmt::format("{}: the STL file has no facets", display(file)));
 
@@ -270,16 +267,16 @@ TriangleMesh parse_stl(std::string_view data, const std::filesystem::path& file,
   for (std::size_t i = 0; i < mesh.triangle_count(); ++i) {
     const Triangle& tri = mesh.triangle(i);
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) {
-      throw InputError(fmt::format("{}: facet {}: collapses to a line when vertices closer than {} m are "
-                                   "welded (lower the weld tolerance)",
-                                   display(file), i, options.weld_tolerance));
+      throw InputError(
+          fmt::format("{}: facet {}: collapses to a line when vertices closer than {} m are "
+                      "welded (lower the weld tolerance)",
+                      display(file), i, options.weld_tolerance));
     }
   }
   return mesh;
 }
 
-void write_stl(const TriangleMesh& mesh, const std::filesystem::path& file, StlFormat format,
-               double unit_scale) {
+void write_stl(const TriangleMesh& mesh, const std::filesystem::path& file, StlFormat format, double unit_scale) {
   std::string out;
   std::string name = mesh.name().empty() ? std::string("flail") : mesh.name();
   for (char& c : name) {

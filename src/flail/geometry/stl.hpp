@@ -51,7 +51,6 @@ TriangleMesh parse_stl(std::string_view data, const std::filesystem::path& file,
 // reading). Binary stores float32 (exact for float-representable coordinates); ASCII prints
 // the shortest decimal that reads back as the same double, so an ASCII round trip is exact.
 // Throws InputError if the file cannot be written.
-void write_stl(const TriangleMesh& mesh, const std::filesystem::path& file,
-               StlFormat format = StlFormat::binary, double unit_scale = 1.0);
+void write_stl(const TriangleMesh& mesh, const std::filesystem::path& file, StlFormat format = StlFormat::binary, double unit_scale = 1.0);
 
 }  // namespace flail::geometry

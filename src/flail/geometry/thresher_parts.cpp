@@ -55,13 +55,15 @@ ConcaveGrateLayout concave_grate_layout(const ConcaveGrateSpec& s) {
   if (!(s.angle_to > s.angle_from)) throw InputError("concave: the wrap angle must be > 0");
   for (double x : {s.bar_width, s.bar_depth, s.bar_gap, s.wire_thickness, s.wire_pitch})
     if (!(x > 0.0)) throw InputError("concave: bar width, depth, gap, wire thickness and pitch must be > 0");
-  if (s.wire_pitch <= s.wire_thickness) throw InputError(fmt::format("concave: wire_pitch ({:g} m) must exceed wire_thickness ({:g} m)", s.wire_pitch, s.wire_thickness));
+  if (s.wire_pitch <= s.wire_thickness)
+    throw InputError(fmt::format("concave: wire_pitch ({:g} m) must exceed wire_thickness ({:g} m)", s.wire_pitch, s.wire_thickness));
   ConcaveGrateLayout l;
   const double arc = s.inner_radius * (s.angle_to - s.angle_from);
   // n bars over the arc, first and last centred on its ends: gap = (arc - (n - 1) w) / (n - 1) ... with n - 1 gaps between
   // centres spaced arc / (n - 1): gap = arc / (n - 1) - w >= bar_gap.
   l.bars = static_cast<int>(std::floor(arc / (s.bar_width + s.bar_gap))) + 1;
-  if (l.bars < 2) throw InputError(fmt::format("concave: the {:g} m arc holds fewer than two bars of {:g} m with {:g} m gaps", arc, s.bar_width, s.bar_gap));
+  if (l.bars < 2)
+    throw InputError(fmt::format("concave: the {:g} m arc holds fewer than two bars of {:g} m with {:g} m gaps", arc, s.bar_width, s.bar_gap));
   l.bar_gap = arc / (l.bars - 1) - s.bar_width;
   l.wires = static_cast<int>(std::floor(s.length / s.wire_pitch)) + 1;
   if (l.wires < 2) l.wires = 2;

@@ -15,10 +15,10 @@ namespace flail::geometry {
 struct ArcShellSpec {
   Vec3 base = Vec3::Zero();
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
-  double radius = 0.3;                 // m
-  double length = 1.0;                 // m
+  double radius = 0.3;  // m
+  double length = 1.0;  // m
   double angle_from = 0.0, angle_to = 3.14159265358979323846;  // rad, angle_to > angle_from
-  int segments = 48;                   // facets over the angular range
+  int segments = 48;  // facets over the angular range
   MaterialIndex material = 0;
   std::string name = "cover";
 };
@@ -34,18 +34,18 @@ TriangleMesh make_arc_shell(const ArcShellSpec& spec);
 struct ConcaveGrateSpec {
   Vec3 base = Vec3::Zero();
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
-  double inner_radius = 0.308;         // m
-  double length = 1.28;                // m
+  double inner_radius = 0.308;  // m
+  double length = 1.28;  // m
   double angle_from = 0.0, angle_to = 2.0;  // rad
   double bar_width = 0.008, bar_depth = 0.012, bar_gap = 0.012;  // m
-  double wire_thickness = 0.004, wire_pitch = 0.04;              // m
-  int wire_segments = 24;              // boxes per wire ring
+  double wire_thickness = 0.004, wire_pitch = 0.04;  // m
+  int wire_segments = 24;  // boxes per wire ring
   MaterialIndex material = 0;
   std::string name = "concave";
 };
 struct ConcaveGrateLayout {
   int bars = 0, wires = 0;
-  double bar_gap = 0.0;   // m, tangential opening between bars at the inner radius
+  double bar_gap = 0.0;  // m, tangential opening between bars at the inner radius
   double wire_gap = 0.0;  // m, axial opening between wires
 };
 ConcaveGrateLayout concave_grate_layout(const ConcaveGrateSpec& spec);  // throws InputError if none fits

@@ -58,15 +58,13 @@ namespace flail::geometry {
 // vertex k (corner k).
 enum class TriangleFeature : std::uint8_t { face, edge0, edge1, edge2, vertex0, vertex1, vertex2 };
 
-inline constexpr bool is_edge(TriangleFeature f) {
-  return f == TriangleFeature::edge0 || f == TriangleFeature::edge1 || f == TriangleFeature::edge2;
-}
+inline constexpr bool is_edge(TriangleFeature f) { return f == TriangleFeature::edge0 || f == TriangleFeature::edge1 || f == TriangleFeature::edge2; }
 inline constexpr bool is_vertex(TriangleFeature f) {
   return f == TriangleFeature::vertex0 || f == TriangleFeature::vertex1 || f == TriangleFeature::vertex2;
 }
 // 0 face, 1 edge, 2 vertex: the filter's tie-break between features at equal distance.
 inline constexpr int feature_rank(TriangleFeature f) { return is_edge(f) ? 1 : (is_vertex(f) ? 2 : 0); }
-inline constexpr int edge_index(TriangleFeature f) { return static_cast<int>(f) - 1; }    // edge k
+inline constexpr int edge_index(TriangleFeature f) { return static_cast<int>(f) - 1; }  // edge k
 inline constexpr int vertex_index(TriangleFeature f) { return static_cast<int>(f) - 4; }  // vertex k
 inline constexpr TriangleFeature edge_feature(int k) { return static_cast<TriangleFeature>(1 + k); }
 inline constexpr TriangleFeature vertex_feature(int k) { return static_cast<TriangleFeature>(4 + k); }
@@ -79,8 +77,7 @@ struct ClosestPoint {
 };
 
 // Closest point to p on triangle (a, b, c), Ericson §5.1.5, with feature snapping.
-inline ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
-                                              const Vec3& c) {
+inline ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   constexpr double snap = feature_snap_tolerance;
   const Vec3 ab = b - a;
   const Vec3 ac = c - a;
@@ -138,10 +135,10 @@ inline ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, cons
 
 // One contact of a sphere with a mesh triangle.
 struct TriangleContact {
-  Vec3 point = Vec3::Zero();   // m, closest point on the triangle (the wall's contact point)
-  Vec3 normal = Vec3::UnitZ(); // unit, from the wall towards the sphere centre
-  double overlap = 0.0;        // m, radius - distance > 0
-  double distance = 0.0;       // m, centre to contact point
+  Vec3 point = Vec3::Zero();  // m, closest point on the triangle (the wall's contact point)
+  Vec3 normal = Vec3::UnitZ();  // unit, from the wall towards the sphere centre
+  double overlap = 0.0;  // m, radius - distance > 0
+  double distance = 0.0;  // m, centre to contact point
   std::uint32_t triangle = 0;
   TriangleFeature feature = TriangleFeature::face;
 };
@@ -149,10 +146,8 @@ struct TriangleContact {
 // Raw contact of a sphere (centre x, radius r) with triangle t, if the triangle is nearer than
 // r. Normal (x - q)/|x - q|; when the centre lies on the triangle (|x - q| below 1e-12 r) the
 // face normal is used.
-inline bool sphere_triangle_contact(const TriangleMesh& mesh, std::uint32_t t, const Vec3& centre,
-                                    double radius, TriangleContact& contact) {
-  const ClosestPoint cp =
-      closest_point_on_triangle(centre, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2));
+inline bool sphere_triangle_contact(const TriangleMesh& mesh, std::uint32_t t, const Vec3& centre, double radius, TriangleContact& contact) {
+  const ClosestPoint cp = closest_point_on_triangle(centre, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2));
   const Vec3 d = centre - cp.point;
   const double distance_sq = d.squaredNorm();
   if (!(distance_sq < radius * radius)) return false;
@@ -176,20 +171,16 @@ inline bool key_less(const TriangleContact& x, const TriangleContact& y) {
   return x.triangle < y.triangle;
 }
 
-inline bool has_vertex(const Triangle& tri, std::uint32_t v) {
-  return tri[0] == v || tri[1] == v || tri[2] == v;
-}
+inline bool has_vertex(const Triangle& tri, std::uint32_t v) { return tri[0] == v || tri[1] == v || tri[2] == v; }
 
 // Does triangle u contain the edge or vertex feature f of triangle t?
-inline bool contains_feature(const TriangleMesh& mesh, std::uint32_t u, std::uint32_t t,
-                             TriangleFeature f) {
+inline bool contains_feature(const TriangleMesh& mesh, std::uint32_t u, std::uint32_t t, TriangleFeature f) {
   const Triangle& tri_t = mesh.triangle(t);
   const Triangle& tri_u = mesh.triangle(u);
   if (is_vertex(f)) return has_vertex(tri_u, tri_t[static_cast<std::size_t>(vertex_index(f))]);
   if (is_edge(f)) {
     const int k = edge_index(f);
-    return has_vertex(tri_u, tri_t[static_cast<std::size_t>(k)]) &&
-           has_vertex(tri_u, tri_t[static_cast<std::size_t>((k + 1) % 3)]);
+    return has_vertex(tri_u, tri_t[static_cast<std::size_t>(k)]) && has_vertex(tri_u, tri_t[static_cast<std::size_t>((k + 1) % 3)]);
   }
   return false;
 }
@@ -208,8 +199,7 @@ inline bool flat_neighbours(const TriangleMesh& mesh, std::uint32_t t, std::uint
 // triangles to test (e.g. TriangleGrid::candidates), any order, duplicates allowed. contacts
 // is cleared and filled in ascending triangle order (deterministic). O(k^2) in the number k of
 // raw contacts, which is a handful.
-inline void sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, double radius,
-                                 std::span<const std::uint32_t> candidates,
+inline void sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, double radius, std::span<const std::uint32_t> candidates,
                                  std::vector<TriangleContact>& contacts) {
   contacts.clear();
   TriangleContact c;
@@ -217,13 +207,10 @@ inline void sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, d
     if (sphere_triangle_contact(mesh, t, centre, radius, c)) contacts.push_back(c);
   }
   if (contacts.size() < 2) return;
-  std::sort(contacts.begin(), contacts.end(),
-            [](const TriangleContact& x, const TriangleContact& y) { return x.triangle < y.triangle; });
-  contacts.erase(std::unique(contacts.begin(), contacts.end(),
-                             [](const TriangleContact& x, const TriangleContact& y) {
-                               return x.triangle == y.triangle;
-                             }),
-                 contacts.end());
+  std::sort(contacts.begin(), contacts.end(), [](const TriangleContact& x, const TriangleContact& y) { return x.triangle < y.triangle; });
+  contacts.erase(
+      std::unique(contacts.begin(), contacts.end(), [](const TriangleContact& x, const TriangleContact& y) { return x.triangle == y.triangle; }),
+      contacts.end());
 
   // Decide every drop against the unfiltered set (order-independent), then compact. The
   // flags live on the stack for up to 64 raw contacts, far more than a sphere ever has.
@@ -240,8 +227,7 @@ inline void sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, d
     for (std::size_t j = 0; j < n; ++j) {
       const TriangleContact& cj = contacts[j];
       if (j == i || !detail::key_less(cj, ci)) continue;
-      if ((ci.feature != TriangleFeature::face &&
-           detail::contains_feature(mesh, cj.triangle, ci.triangle, ci.feature)) ||
+      if ((ci.feature != TriangleFeature::face && detail::contains_feature(mesh, cj.triangle, ci.triangle, ci.feature)) ||
           detail::flat_neighbours(mesh, ci.triangle, cj.triangle)) {
         dropped[i] = 1;
         break;
@@ -255,8 +241,7 @@ inline void sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, d
   contacts.resize(kept);
 }
 
-inline std::vector<TriangleContact> sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre,
-                                                         double radius,
+inline std::vector<TriangleContact> sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, double radius,
                                                          std::span<const std::uint32_t> candidates) {
   std::vector<TriangleContact> contacts;
   sphere_mesh_contacts(mesh, centre, radius, candidates, contacts);

@@ -16,12 +16,12 @@ namespace flail {
 struct WallElement {
   enum class Kind { plane, solid_box };
   Kind kind = Kind::plane;
-  Vec3 point = Vec3::Zero();   // m, a point on the plane
-  Vec3 normal = Vec3::UnitZ(); // unit normal pointing to the side where particles live
-  Vec3 lower = Vec3::Zero();   // m, solid box corners
+  Vec3 point = Vec3::Zero();  // m, a point on the plane
+  Vec3 normal = Vec3::UnitZ();  // unit normal pointing to the side where particles live
+  Vec3 lower = Vec3::Zero();  // m, solid box corners
   Vec3 upper = Vec3::Zero();
   MaterialIndex material = 0;
-  std::uint16_t wall = 0;      // index of the user-level wall it belongs to
+  std::uint16_t wall = 0;  // index of the user-level wall it belongs to
 };
 
 struct Wall {
@@ -43,8 +43,14 @@ inline double solid_box_distance(const WallElement& w, const Vec3& x, Vec3& norm
   for (int a = 0; a < 3; ++a) {
     const double to_lower = x[a] - w.lower[a];
     const double to_upper = w.upper[a] - x[a];
-    if (to_lower < best) { best = to_lower; normal = -Vec3::Unit(a); }
-    if (to_upper < best) { best = to_upper; normal = Vec3::Unit(a); }
+    if (to_lower < best) {
+      best = to_lower;
+      normal = -Vec3::Unit(a);
+    }
+    if (to_upper < best) {
+      best = to_upper;
+      normal = Vec3::Unit(a);
+    }
   }
   return -best;
 }

@@ -19,8 +19,7 @@ namespace flail::io {
 // Types written as raw bytes: trivially copyable ones, and Eigen's fixed 3-vectors (three
 // doubles, no padding, but with a user-declared copy constructor).
 template <class T>
-inline constexpr bool raw_bytes =
-    std::is_trivially_copyable_v<T> || std::is_same_v<T, Vec3> || std::is_same_v<T, Eigen::Vector4d>;
+inline constexpr bool raw_bytes = std::is_trivially_copyable_v<T> || std::is_same_v<T, Vec3> || std::is_same_v<T, Eigen::Vector4d>;
 
 template <class T>
 void write_pod(std::ostream& out, const T& value) {
@@ -51,8 +50,7 @@ inline std::uint64_t read_count(std::istream& in, std::uint64_t bytes_per_item, 
   std::uint64_t n = 0;
   read_pod(in, n);
   if (bytes_per_item > 0 && n > remaining_bytes(in) / bytes_per_item) {
-    throw std::runtime_error(std::string("checkpoint is damaged (") + what + " count " + std::to_string(n) +
-                             " exceeds the bytes that remain)");
+    throw std::runtime_error(std::string("checkpoint is damaged (") + what + " count " + std::to_string(n) + " exceeds the bytes that remain)");
   }
   return n;
 }

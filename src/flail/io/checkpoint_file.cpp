@@ -64,8 +64,9 @@ std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_has
 
 CheckpointHeader open_checkpoint(std::string_view bytes, std::uint64_t scenario_hash) {
   if (bytes.substr(0, old_magic.size()) == old_magic) {
-    throw CheckpointError("it was written by an older flail (checkpoint format 2, without header or checksum); this flail "
-                          "reads format 3 only: start the run again");
+    throw CheckpointError(
+        "it was written by an older flail (checkpoint format 2, without header or checksum); this flail "
+        "reads format 3 only: start the run again");
   }
   if (bytes.size() < checkpoint_header_bytes) {
     const std::size_t k = std::min(bytes.size(), magic.size());
@@ -81,8 +82,8 @@ CheckpointHeader open_checkpoint(std::string_view bytes, std::uint64_t scenario_
   CheckpointHeader h;
   h.format_version = get<std::uint32_t>(bytes, 8);
   if (h.format_version != checkpoint_format_version || get<std::uint32_t>(bytes, 12) != checkpoint_header_bytes) {
-    throw CheckpointError(fmt::format("it has checkpoint format version {}; this flail reads version {}", h.format_version,
-                                      checkpoint_format_version));
+    throw CheckpointError(
+        fmt::format("it has checkpoint format version {}; this flail reads version {}", h.format_version, checkpoint_format_version));
   }
   const std::string_view version = bytes.substr(16, version_bytes);
   h.flail_version = std::string(version.substr(0, version.find('\0')));
@@ -100,8 +101,8 @@ CheckpointHeader open_checkpoint(std::string_view bytes, std::uint64_t scenario_
   }
   const std::uint64_t actual = content_hash(bytes.substr(checkpoint_header_bytes));
   if (actual != h.payload_hash) {
-    throw CheckpointError(fmt::format("its state is damaged (checksum {} in the header, {} over the {} bytes of state)",
-                                      hex(h.payload_hash), hex(actual), h.payload_size));
+    throw CheckpointError(fmt::format("its state is damaged (checksum {} in the header, {} over the {} bytes of state)", hex(h.payload_hash),
+                                      hex(actual), h.payload_size));
   }
   if (h.flail_version != flail_version) {
     throw CheckpointError(fmt::format("it was written by flail {}; this is flail {}", h.flail_version, flail_version));

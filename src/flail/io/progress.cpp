@@ -15,8 +15,13 @@ std::string format_duration(double s) {
 }
 
 Progress::Progress(double end_time, double interval, double start_time, std::FILE* out)
-    : end_time_(end_time), start_time_(start_time), interval_(interval), out_(out), terminal_(::isatty(::fileno(out)) != 0),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : end_time_(end_time),
+      start_time_(start_time),
+      interval_(interval),
+      out_(out),
+      terminal_(::isatty(::fileno(out)) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void Progress::update(double t, std::size_t contacts) {
   const auto now = std::chrono::steady_clock::now();
@@ -31,12 +36,12 @@ void Progress::update(double t, std::size_t contacts) {
   if (terminal_) {
     const int width = 30;
     const int filled = static_cast<int>(fraction * width);
-    fmt::print(out_, "\r[{}{}] {:5.1f}%  t = {:.4g} s  contacts {}  elapsed {}  left {}   ",
-               std::string(static_cast<std::size_t>(filled), '#'), std::string(static_cast<std::size_t>(width - filled), ' '),
-               100 * fraction, t, contacts, format_duration(elapsed), format_duration(left));
+    fmt::print(out_, "\r[{}{}] {:5.1f}%  t = {:.4g} s  contacts {}  elapsed {}  left {}   ", std::string(static_cast<std::size_t>(filled), '#'),
+               std::string(static_cast<std::size_t>(width - filled), ' '), 100 * fraction, t, contacts, format_duration(elapsed),
+               format_duration(left));
   } else {
-    fmt::print(out_, "progress {:5.1f}%  t = {:.4g} s  contacts {}  elapsed {}  left {}\n", 100 * fraction, t, contacts,
-               format_duration(elapsed), format_duration(left));
+    fmt::print(out_, "progress {:5.1f}%  t = {:.4g} s  contacts {}  elapsed {}  left {}\n", 100 * fraction, t, contacts, format_duration(elapsed),
+               format_duration(left));
   }
   std::fflush(out_);
 }

@@ -90,7 +90,9 @@ ParticleGroupSpec read_group(const YamlMap& m, std::size_t index) {
       g.count = m.integer("count", 0, 0, 100'000'000);
       g.spacing = m.number("spacing_m", 0.0, Range::non_negative());
       if (g.spacing > 0.0 && g.spacing < 2.0 * g.radius.largest()) {
-        m.fail("spacing_m", fmt::format("{:g} m is smaller than the largest diameter ({:g} m); lattice spheres would overlap", g.spacing, 2.0 * g.radius.largest()));
+        m.fail(
+            "spacing_m",
+            fmt::format("{:g} m is smaller than the largest diameter ({:g} m); lattice spheres would overlap", g.spacing, 2.0 * g.radius.largest()));
       }
       g.jitter = m.number("jitter", 0.0, Range::closed(0.0, 1.0));
     }
@@ -103,7 +105,9 @@ ParticleGroupSpec read_group(const YamlMap& m, std::size_t index) {
   }
   g.contact_radius = m.number("contact_radius_m", 0.0, Range::positive());
   if (m.has("contact_radius_m") && g.contact_radius < largest) {
-    m.fail("contact_radius_m", fmt::format("{:g} m is smaller than the group's largest radius ({:g} m); the contact radius must be >= the physical radius", g.contact_radius, largest));
+    m.fail("contact_radius_m",
+           fmt::format("{:g} m is smaller than the group's largest radius ({:g} m); the contact radius must be >= the physical radius",
+                       g.contact_radius, largest));
   }
   g.contact_radius_scale = m.number("contact_radius_scale", 0.0, Range::closed(1.0, 100.0));
   m.reject_unknown_keys();
@@ -121,7 +125,8 @@ std::vector<bond::BondType> read_bond_types(const YamlMap& root) {
     t.critical_normal_stress = m.number("critical_normal_stress_pa", Range::non_negative());  // 0: breaks at once
     t.critical_shear_stress = m.number("critical_shear_stress_pa", Range::non_negative());
     if (m.has("bonded_disk_radius_m") == m.has("bonded_disk_scale")) {
-      m.fail("bonded_disk_scale", "give exactly one of bonded_disk_radius_m (m, absolute) and bonded_disk_scale (-, times the smaller radius, in (0, 1])");
+      m.fail("bonded_disk_scale",
+             "give exactly one of bonded_disk_radius_m (m, absolute) and bonded_disk_scale (-, times the smaller radius, in (0, 1])");
     }
     t.bonded_disk_radius = m.number("bonded_disk_radius_m", 0.0, Range::positive());
     t.bonded_disk_scale = m.number("bonded_disk_scale", 0.0, Range::left_open(0.0, 1.0));
@@ -152,7 +157,9 @@ BondsSpec read_bonds(const YamlMap& root, const std::vector<bond::BondType>& typ
     }
     std::vector<std::string> names;
     for (const auto& t : types) names.push_back(t.name);
-    where.fail(key, fmt::format("unknown bond type '{}'; defined bond types: {}", name, names.empty() ? std::string("none (add bond_types)") : fmt::format("{}", fmt::join(names, ", "))));
+    where.fail(key,
+               fmt::format("unknown bond type '{}'; defined bond types: {}", name,
+                           names.empty() ? std::string("none (add bond_types)") : fmt::format("{}", fmt::join(names, ", "))));
   };
   b.formation_time = m.number("formation_time_s", 0.0, Range::non_negative());
   b.type = m.text("type", "");
@@ -171,7 +178,8 @@ BondsSpec read_bonds(const YamlMap& root, const std::vector<bond::BondType>& typ
     check_type(e, "type", entry.type);
     e.reject_unknown_keys();
     for (const auto& other : b.list) {
-      if (other.id_a == entry.id_a && other.id_b == entry.id_b) e.fail("ids", fmt::format("particles {} and {} are bonded twice", entry.id_a, entry.id_b));
+      if (other.id_a == entry.id_a && other.id_b == entry.id_b)
+        e.fail("ids", fmt::format("particles {} and {} are bonded twice", entry.id_a, entry.id_b));
     }
     b.list.push_back(entry);
   }
@@ -300,9 +308,11 @@ void read_plant_source(const YamlMap& m, const std::string& file, PlantSpec& p) 
   p.template_file = relative_to_scenario(m.text("template", ""), file);
   p.fidelity = m.choice("fidelity", "coarse", {"full", "medium", "coarse"});
   p.grain_model = m.choice("grain_model", "bonded", {"bonded", "rigid"});
-  if (!p.template_file.empty() && m.has("grain_model")) m.fail("grain_model", "a template file has its own grain model; give it when building the template (flail plant build --grain-model)");
+  if (!p.template_file.empty() && m.has("grain_model"))
+    m.fail("grain_model", "a template file has its own grain model; give it when building the template (flail plant build --grain-model)");
   p.glume_model = m.choice("glume_model", "bonded", {"bonded", "rigid"});
-  if (!p.template_file.empty() && m.has("glume_model")) m.fail("glume_model", "a template file has its own glume model; give it when building the template (flail plant build --glume-model)");
+  if (!p.template_file.empty() && m.has("glume_model"))
+    m.fail("glume_model", "a template file has its own glume model; give it when building the template (flail plant build --glume-model)");
   p.thousand_grain_mass_g = m.number("thousand_grain_mass_g", 48.5, Range::positive());
 }
 
@@ -412,8 +422,9 @@ ThreshingSpec read_threshing(const YamlMap& root) {
       tr.spikelet = static_cast<int>(k.integer("glume", 0, 0, 10000));
       tr.half = static_cast<int>(k.integer("half", 0, 0, 1));
     }
-    tr.label = k.text("label", tr.organ == "grain" ? fmt::format("grain {} of plant {}", tr.spikelet, tr.plant)
-                                                   : fmt::format("glume {} half {} of plant {}", tr.spikelet, tr.half, tr.plant));
+    tr.label = k.text("label",
+                      tr.organ == "grain" ? fmt::format("grain {} of plant {}", tr.spikelet, tr.plant)
+                                          : fmt::format("glume {} half {} of plant {}", tr.spikelet, tr.half, tr.plant));
     k.reject_unknown_keys();
     t.track.push_back(tr);
   }
@@ -427,8 +438,8 @@ void emit_plant_source(YAML::Emitter& e, const PlantSpec& p) {
   if (!p.template_file.empty()) {
     e << YAML::Key << "template" << YAML::Value << std::filesystem::absolute(p.template_file).string();
   } else {
-    e << YAML::Key << "fidelity" << YAML::Value << p.fidelity << YAML::Key << "grain_model" << YAML::Value << p.grain_model
-      << YAML::Key << "glume_model" << YAML::Value << p.glume_model << YAML::Key << "thousand_grain_mass_g" << YAML::Value << p.thousand_grain_mass_g;
+    e << YAML::Key << "fidelity" << YAML::Value << p.fidelity << YAML::Key << "grain_model" << YAML::Value << p.grain_model << YAML::Key
+      << "glume_model" << YAML::Value << p.glume_model << YAML::Key << "thousand_grain_mass_g" << YAML::Value << p.thousand_grain_mass_g;
   }
 }
 
@@ -437,32 +448,30 @@ void emit_threshing(YAML::Emitter& e, const ThreshingSpec& t) {
     if (!f.empty()) e << YAML::Key << "stl" << YAML::Value << std::filesystem::absolute(f).string();
   };
   e << YAML::Key << "threshing" << YAML::Value << YAML::BeginMap << YAML::Key << "material" << YAML::Value << t.material;
-  e << YAML::Key << "drum" << YAML::Value << YAML::BeginMap << YAML::Key << "tip_diameter_m" << YAML::Value << t.tip_diameter
-    << YAML::Key << "length_m" << YAML::Value << t.length << YAML::Key << "speed_rpm" << YAML::Value << t.speed_rpm
-    << YAML::Key << "tooth_columns" << YAML::Value << t.tooth_columns << YAML::Key << "teeth_per_column" << YAML::Value << t.teeth_per_column
-    << YAML::Key << "tooth_height_m" << YAML::Value << t.tooth_height << YAML::Key << "tooth_width_m" << YAML::Value << t.tooth_width
-    << YAML::Key << "tooth_thickness_m" << YAML::Value << t.tooth_thickness << YAML::Key << "tooth_axial_spacing_m" << YAML::Value
-    << t.tooth_axial_spacing << YAML::Key << "tooth_column_stagger_m" << YAML::Value << t.tooth_column_stagger << YAML::Key
-    << "segments" << YAML::Value << t.drum_segments;
+  e << YAML::Key << "drum" << YAML::Value << YAML::BeginMap << YAML::Key << "tip_diameter_m" << YAML::Value << t.tip_diameter << YAML::Key
+    << "length_m" << YAML::Value << t.length << YAML::Key << "speed_rpm" << YAML::Value << t.speed_rpm << YAML::Key << "tooth_columns" << YAML::Value
+    << t.tooth_columns << YAML::Key << "teeth_per_column" << YAML::Value << t.teeth_per_column << YAML::Key << "tooth_height_m" << YAML::Value
+    << t.tooth_height << YAML::Key << "tooth_width_m" << YAML::Value << t.tooth_width << YAML::Key << "tooth_thickness_m" << YAML::Value
+    << t.tooth_thickness << YAML::Key << "tooth_axial_spacing_m" << YAML::Value << t.tooth_axial_spacing << YAML::Key << "tooth_column_stagger_m"
+    << YAML::Value << t.tooth_column_stagger << YAML::Key << "segments" << YAML::Value << t.drum_segments;
   stl(t.drum_stl);
-  e << YAML::EndMap << YAML::Key << "concave" << YAML::Value << YAML::BeginMap << YAML::Key << "clearance_m" << YAML::Value
-    << t.concave_clearance << YAML::Key << "start_deg" << YAML::Value << t.concave_start_deg << YAML::Key << "wrap_deg" << YAML::Value
-    << t.concave_wrap_deg << YAML::Key << "bar_width_m" << YAML::Value << t.bar_width << YAML::Key << "bar_depth_m" << YAML::Value
-    << t.bar_depth << YAML::Key << "bar_gap_m" << YAML::Value << t.bar_gap << YAML::Key << "wire_thickness_m" << YAML::Value
-    << t.wire_thickness << YAML::Key << "wire_pitch_m" << YAML::Value << t.wire_pitch;
+  e << YAML::EndMap << YAML::Key << "concave" << YAML::Value << YAML::BeginMap << YAML::Key << "clearance_m" << YAML::Value << t.concave_clearance
+    << YAML::Key << "start_deg" << YAML::Value << t.concave_start_deg << YAML::Key << "wrap_deg" << YAML::Value << t.concave_wrap_deg << YAML::Key
+    << "bar_width_m" << YAML::Value << t.bar_width << YAML::Key << "bar_depth_m" << YAML::Value << t.bar_depth << YAML::Key << "bar_gap_m"
+    << YAML::Value << t.bar_gap << YAML::Key << "wire_thickness_m" << YAML::Value << t.wire_thickness << YAML::Key << "wire_pitch_m" << YAML::Value
+    << t.wire_pitch;
   stl(t.concave_stl);
-  e << YAML::EndMap << YAML::Key << "cover" << YAML::Value << YAML::BeginMap << YAML::Key << "clearance_m" << YAML::Value
-    << t.cover_clearance << YAML::Key << "start_deg" << YAML::Value << t.cover_start_deg << YAML::Key << "end_deg" << YAML::Value
-    << t.cover_end_deg;
+  e << YAML::EndMap << YAML::Key << "cover" << YAML::Value << YAML::BeginMap << YAML::Key << "clearance_m" << YAML::Value << t.cover_clearance
+    << YAML::Key << "start_deg" << YAML::Value << t.cover_start_deg << YAML::Key << "end_deg" << YAML::Value << t.cover_end_deg;
   stl(t.cover_stl);
   e << YAML::EndMap << YAML::Key << "chute" << YAML::Value << YAML::BeginMap << YAML::Key << "length_m" << YAML::Value << t.chute_length
-    << YAML::EndMap << YAML::Key << "receiver" << YAML::Value << YAML::BeginMap << YAML::Key << "bins" << YAML::Value << t.bins
-    << YAML::Key << "depth_m" << YAML::Value << t.receiver_depth << YAML::EndMap << YAML::Key << "stl_scale" << YAML::Value << t.stl_scale;
+    << YAML::EndMap << YAML::Key << "receiver" << YAML::Value << YAML::BeginMap << YAML::Key << "bins" << YAML::Value << t.bins << YAML::Key
+    << "depth_m" << YAML::Value << t.receiver_depth << YAML::EndMap << YAML::Key << "stl_scale" << YAML::Value << t.stl_scale;
   e << YAML::Key << "feed" << YAML::Value << YAML::BeginMap << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
   emit_plant_source(e, t.plant);
-  e << YAML::EndMap << YAML::Key << "plants" << YAML::Value << t.plants << YAML::Key << "feed_rate_kg_s" << YAML::Value << t.feed_rate
-    << YAML::Key << "speed_m_s" << YAML::Value << t.feed_speed << YAML::Key << "start_s" << YAML::Value << t.feed_start << YAML::Key
-    << "orientation" << YAML::Value << t.orientation << YAML::Key << "cone_angle_deg" << YAML::Value << t.cone_angle_deg << YAML::EndMap;
+  e << YAML::EndMap << YAML::Key << "plants" << YAML::Value << t.plants << YAML::Key << "feed_rate_kg_s" << YAML::Value << t.feed_rate << YAML::Key
+    << "speed_m_s" << YAML::Value << t.feed_speed << YAML::Key << "start_s" << YAML::Value << t.feed_start << YAML::Key << "orientation"
+    << YAML::Value << t.orientation << YAML::Key << "cone_angle_deg" << YAML::Value << t.cone_angle_deg << YAML::EndMap;
   e << YAML::Key << "track_interval_s" << YAML::Value << t.track_interval;
   e << YAML::Key << "stop_when_clear" << YAML::Value << t.stop_when_clear;
   e << YAML::Key << "track" << YAML::Value << YAML::BeginSeq;
@@ -574,7 +583,9 @@ Scenario read(const YamlMap& root) {
       }
     }
     if (!(mat.density > 0.0)) {
-      root.list_of_maps("materials")[k].fail("density_kg_m3", "required key is missing; expected a value in (0, inf) (only the materials of plant organs take their density from the plant)");
+      root.list_of_maps("materials")[k].fail(
+          "density_kg_m3",
+          "required key is missing; expected a value in (0, inf) (only the materials of plant organs take their density from the plant)");
     }
   }
   for (const auto& t : templates) {
@@ -692,22 +703,29 @@ Scenario read(const YamlMap& root) {
     }
     for (const auto& a : used) {
       for (const auto& b : others) {
-        if (!has_pair(a, b)) root.fail("interactions", fmt::format("missing the interaction of materials [{}, {}] (factory '{}' inserts '{}')", a, b, f.name, a));
+        if (!has_pair(a, b))
+          root.fail("interactions", fmt::format("missing the interaction of materials [{}, {}] (factory '{}' inserts '{}')", a, b, f.name, a));
       }
       for (const auto& w : s.walls) {
-        if (!has_pair(a, w.material)) root.fail("interactions", fmt::format("missing the interaction of materials [{}, {}] (factory '{}' and wall '{}')", a, w.material, f.name, w.name));
+        if (!has_pair(a, w.material))
+          root.fail("interactions",
+                    fmt::format("missing the interaction of materials [{}, {}] (factory '{}' and wall '{}')", a, w.material, f.name, w.name));
       }
     }
   }
   for (std::size_t i = 0; i < s.groups.size(); ++i) {
     for (std::size_t j = i; j < s.groups.size(); ++j) {
       if (!has_pair(s.groups[i].material, s.groups[j].material)) {
-        root.fail("interactions", fmt::format("missing the interaction of materials [{}, {}] (particle groups '{}' and '{}' can touch)", s.groups[i].material, s.groups[j].material, s.groups[i].name, s.groups[j].name));
+        root.fail("interactions",
+                  fmt::format("missing the interaction of materials [{}, {}] (particle groups '{}' and '{}' can touch)", s.groups[i].material,
+                              s.groups[j].material, s.groups[i].name, s.groups[j].name));
       }
     }
     for (const auto& w : s.walls) {
       if (!has_pair(s.groups[i].material, w.material)) {
-        root.fail("interactions", fmt::format("missing the interaction of materials [{}, {}] (particle group '{}' and wall '{}')", s.groups[i].material, w.material, s.groups[i].name, w.name));
+        root.fail("interactions",
+                  fmt::format("missing the interaction of materials [{}, {}] (particle group '{}' and wall '{}')", s.groups[i].material, w.material,
+                              s.groups[i].name, w.name));
       }
     }
   }
@@ -728,45 +746,46 @@ Scenario read(const YamlMap& root) {
   return s;
 }
 
-void emit_vec(YAML::Emitter& e, const Vec3& v) {
-  e << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq;
-}
+void emit_vec(YAML::Emitter& e, const Vec3& v) { e << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq; }
 
 void emit_mesh(YAML::Emitter& e, const MeshSpec& g) {
   if (!g.stl.empty()) {
-    e << YAML::Key << "stl" << YAML::Value << std::filesystem::absolute(g.stl).string()
-      << YAML::Key << "stl_scale" << YAML::Value << g.stl_scale;
+    e << YAML::Key << "stl" << YAML::Value << std::filesystem::absolute(g.stl).string() << YAML::Key << "stl_scale" << YAML::Value << g.stl_scale;
   } else {
     e << YAML::Key << "primitive" << YAML::Value << YAML::BeginMap << YAML::Key << "shape" << YAML::Value << g.primitive;
     if (g.primitive == "plate") {
-      e << YAML::Key << "centre_m" << YAML::Value; emit_vec(e, g.centre);
-      e << YAML::Key << "normal" << YAML::Value; emit_vec(e, g.normal);
-      e << YAML::Key << "length_direction" << YAML::Value; emit_vec(e, g.length_direction);
+      e << YAML::Key << "centre_m" << YAML::Value;
+      emit_vec(e, g.centre);
+      e << YAML::Key << "normal" << YAML::Value;
+      emit_vec(e, g.normal);
+      e << YAML::Key << "length_direction" << YAML::Value;
+      emit_vec(e, g.length_direction);
       e << YAML::Key << "length_m" << YAML::Value << g.length << YAML::Key << "width_m" << YAML::Value << g.width;
     } else if (g.primitive == "box") {
-      e << YAML::Key << "centre_m" << YAML::Value; emit_vec(e, g.centre);
-      e << YAML::Key << "size_m" << YAML::Value; emit_vec(e, g.size);
+      e << YAML::Key << "centre_m" << YAML::Value;
+      emit_vec(e, g.centre);
+      e << YAML::Key << "size_m" << YAML::Value;
+      emit_vec(e, g.size);
       e << YAML::Key << "inward" << YAML::Value << g.inward;
     } else {
-      e << YAML::Key << "base_m" << YAML::Value; emit_vec(e, g.base);
-      e << YAML::Key << "axis" << YAML::Value; emit_vec(e, g.axis);
+      e << YAML::Key << "base_m" << YAML::Value;
+      emit_vec(e, g.base);
+      e << YAML::Key << "axis" << YAML::Value;
+      emit_vec(e, g.axis);
       e << YAML::Key << "segments" << YAML::Value << g.segments;
       if (g.primitive == "cone") {
-        e << YAML::Key << "base_radius_m" << YAML::Value << g.radius << YAML::Key << "top_radius_m" << YAML::Value << g.top_radius
-          << YAML::Key << "height_m" << YAML::Value << g.height;
+        e << YAML::Key << "base_radius_m" << YAML::Value << g.radius << YAML::Key << "top_radius_m" << YAML::Value << g.top_radius << YAML::Key
+          << "height_m" << YAML::Value << g.height;
       } else {
         e << YAML::Key << "radius_m" << YAML::Value << g.radius << YAML::Key << "length_m" << YAML::Value << g.length;
       }
       if (g.primitive != "drum") {
         e << YAML::Key << "closed" << YAML::Value << g.closed << YAML::Key << "inward" << YAML::Value << g.inward;
       } else {
-        e << YAML::Key << "tooth_columns" << YAML::Value << g.tooth_columns
-          << YAML::Key << "teeth_per_column" << YAML::Value << g.teeth_per_column
-          << YAML::Key << "tooth_axial_spacing_m" << YAML::Value << g.tooth_axial_spacing
-          << YAML::Key << "tooth_height_m" << YAML::Value << g.tooth_height
-          << YAML::Key << "tooth_width_m" << YAML::Value << g.tooth_width
-          << YAML::Key << "tooth_thickness_m" << YAML::Value << g.tooth_thickness
-          << YAML::Key << "tooth_column_stagger_m" << YAML::Value << g.tooth_column_stagger;
+        e << YAML::Key << "tooth_columns" << YAML::Value << g.tooth_columns << YAML::Key << "teeth_per_column" << YAML::Value << g.teeth_per_column
+          << YAML::Key << "tooth_axial_spacing_m" << YAML::Value << g.tooth_axial_spacing << YAML::Key << "tooth_height_m" << YAML::Value
+          << g.tooth_height << YAML::Key << "tooth_width_m" << YAML::Value << g.tooth_width << YAML::Key << "tooth_thickness_m" << YAML::Value
+          << g.tooth_thickness << YAML::Key << "tooth_column_stagger_m" << YAML::Value << g.tooth_column_stagger;
       }
     }
     e << YAML::EndMap;
@@ -775,27 +794,29 @@ void emit_mesh(YAML::Emitter& e, const MeshSpec& g) {
   for (const auto& m : g.motion) {
     e << YAML::BeginMap;
     if (m.kind == MotionSpec::Kind::rotation) {
-      e << YAML::Key << "type" << YAML::Value << "rotation" << YAML::Key << "axis_point_m" << YAML::Value; emit_vec(e, m.point);
-      e << YAML::Key << "axis" << YAML::Value; emit_vec(e, m.axis);
+      e << YAML::Key << "type" << YAML::Value << "rotation" << YAML::Key << "axis_point_m" << YAML::Value;
+      emit_vec(e, m.point);
+      e << YAML::Key << "axis" << YAML::Value;
+      emit_vec(e, m.axis);
       e << YAML::Key << "angular_velocity_rad_s" << YAML::Value << m.angular_velocity;
     } else {
-      e << YAML::Key << "type" << YAML::Value << "translation" << YAML::Key << "velocity_m_s" << YAML::Value; emit_vec(e, m.velocity);
+      e << YAML::Key << "type" << YAML::Value << "translation" << YAML::Key << "velocity_m_s" << YAML::Value;
+      emit_vec(e, m.velocity);
     }
     e << YAML::Key << "start_s" << YAML::Value << m.start;
     if (std::isfinite(m.stop)) e << YAML::Key << "stop_s" << YAML::Value << m.stop;
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
-  e << YAML::Key << "surface_velocity_m_s" << YAML::Value; emit_vec(e, g.surface_velocity);
+  e << YAML::Key << "surface_velocity_m_s" << YAML::Value;
+  emit_vec(e, g.surface_velocity);
 }
 
 }  // namespace
 
 Scenario read_scenario_file(const std::string& path) { return read(load_yaml_file(path)); }
 
-Scenario read_scenario_string(const std::string& text, const std::string& name) {
-  return read(load_yaml_string(text, name));
-}
+Scenario read_scenario_string(const std::string& text, const std::string& name) { return read(load_yaml_string(text, name)); }
 
 std::string default_scenario_text() { return std::string(embedded::default_scenario); }
 
@@ -805,51 +826,46 @@ std::string write_scenario(const Scenario& s) {
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << s.name;
   e << YAML::Key << "seed" << YAML::Value << s.seed;
-  e << YAML::Key << "time" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "duration_s" << YAML::Value << s.duration
-    << YAML::Key << "time_step_s" << YAML::Value << s.time_step
-    << YAML::Key << "rayleigh_fraction" << YAML::Value << s.rayleigh_fraction
-    << YAML::Key << "force_time_step" << YAML::Value << s.force_time_step << YAML::EndMap;
+  e << YAML::Key << "time" << YAML::Value << YAML::BeginMap << YAML::Key << "duration_s" << YAML::Value << s.duration << YAML::Key << "time_step_s"
+    << YAML::Value << s.time_step << YAML::Key << "rayleigh_fraction" << YAML::Value << s.rayleigh_fraction << YAML::Key << "force_time_step"
+    << YAML::Value << s.force_time_step << YAML::EndMap;
   e << YAML::Key << "gravity_m_s2" << YAML::Value;
   emit_vec(e, s.gravity);
   e << YAML::Key << "materials" << YAML::Value << YAML::BeginSeq;
   for (const auto& m : s.materials) {
-    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << m.name
-      << YAML::Key << "density_kg_m3" << YAML::Value << m.density
-      << YAML::Key << "poisson_ratio" << YAML::Value << m.poisson_ratio
-      << YAML::Key << "shear_modulus_pa" << YAML::Value << m.shear_modulus << YAML::EndMap;
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << m.name << YAML::Key << "density_kg_m3" << YAML::Value << m.density << YAML::Key
+      << "poisson_ratio" << YAML::Value << m.poisson_ratio << YAML::Key << "shear_modulus_pa" << YAML::Value << m.shear_modulus << YAML::EndMap;
   }
   e << YAML::EndSeq;
   e << YAML::Key << "interactions" << YAML::Value << YAML::BeginSeq;
   for (const auto& it : s.interactions) {
-    e << YAML::BeginMap << YAML::Key << "materials" << YAML::Value << YAML::Flow << YAML::BeginSeq
-      << it.material_a << it.material_b << YAML::EndSeq
-      << YAML::Key << "restitution" << YAML::Value << it.values.restitution
-      << YAML::Key << "static_friction" << YAML::Value << it.values.static_friction
-      << YAML::Key << "rolling_friction" << YAML::Value << it.values.rolling_friction << YAML::EndMap;
+    e << YAML::BeginMap << YAML::Key << "materials" << YAML::Value << YAML::Flow << YAML::BeginSeq << it.material_a << it.material_b << YAML::EndSeq
+      << YAML::Key << "restitution" << YAML::Value << it.values.restitution << YAML::Key << "static_friction" << YAML::Value
+      << it.values.static_friction << YAML::Key << "rolling_friction" << YAML::Value << it.values.rolling_friction << YAML::EndMap;
   }
   e << YAML::EndSeq;
-  e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "rolling_model" << YAML::Value
-    << (s.rolling_model == contact::RollingModel::standard ? "standard" : "type_c")
-    << YAML::Key << "rolling_damping_ratio" << YAML::Value << s.rolling_damping_ratio
-    << YAML::Key << "member_damping" << YAML::Value << member_damping_name(s.member_damping) << YAML::EndMap;
-  e << YAML::Key << "neighbour" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "skin_m" << YAML::Value << s.skin << YAML::Key << "prune_fraction" << YAML::Value << s.prune_fraction
-    << YAML::EndMap;
+  e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap << YAML::Key << "rolling_model" << YAML::Value
+    << (s.rolling_model == contact::RollingModel::standard ? "standard" : "type_c") << YAML::Key << "rolling_damping_ratio" << YAML::Value
+    << s.rolling_damping_ratio << YAML::Key << "member_damping" << YAML::Value << member_damping_name(s.member_damping) << YAML::EndMap;
+  e << YAML::Key << "neighbour" << YAML::Value << YAML::BeginMap << YAML::Key << "skin_m" << YAML::Value << s.skin << YAML::Key << "prune_fraction"
+    << YAML::Value << s.prune_fraction << YAML::EndMap;
   e << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
   for (const auto& w : s.walls) {
     if (w.generated) continue;  // written as its `threshing` block
-    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << w.name
-      << YAML::Key << "type" << YAML::Value << w.type << YAML::Key << "material" << YAML::Value << w.material;
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << w.name << YAML::Key << "type" << YAML::Value << w.type << YAML::Key << "material"
+      << YAML::Value << w.material;
     if (w.type == "mesh") {
       emit_mesh(e, w.mesh);
     } else if (w.type == "plane") {
-      e << YAML::Key << "point_m" << YAML::Value; emit_vec(e, w.point);
-      e << YAML::Key << "normal" << YAML::Value; emit_vec(e, w.normal);
+      e << YAML::Key << "point_m" << YAML::Value;
+      emit_vec(e, w.point);
+      e << YAML::Key << "normal" << YAML::Value;
+      emit_vec(e, w.normal);
     } else {
-      e << YAML::Key << "min_m" << YAML::Value; emit_vec(e, w.lower);
-      e << YAML::Key << "max_m" << YAML::Value; emit_vec(e, w.upper);
+      e << YAML::Key << "min_m" << YAML::Value;
+      emit_vec(e, w.lower);
+      e << YAML::Key << "max_m" << YAML::Value;
+      emit_vec(e, w.upper);
       e << YAML::Key << "mode" << YAML::Value << w.box_mode;
     }
     e << YAML::EndMap;
@@ -858,43 +874,48 @@ std::string write_scenario(const Scenario& s) {
   e << YAML::Key << "particles" << YAML::Value << YAML::BeginSeq;
   for (const auto& g : s.groups) {
     if (g.generated) continue;  // written as its `plants` entry
-    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << g.name
-      << YAML::Key << "material" << YAML::Value << g.material
-      << YAML::Key << "fill" << YAML::Value << g.fill;
-    e << YAML::Key << "velocity_m_s" << YAML::Value; emit_vec(e, g.velocity);
-    e << YAML::Key << "angular_velocity_rad_s" << YAML::Value; emit_vec(e, g.angular_velocity);
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << g.name << YAML::Key << "material" << YAML::Value << g.material << YAML::Key << "fill"
+      << YAML::Value << g.fill;
+    e << YAML::Key << "velocity_m_s" << YAML::Value;
+    emit_vec(e, g.velocity);
+    e << YAML::Key << "angular_velocity_rad_s" << YAML::Value;
+    emit_vec(e, g.angular_velocity);
     if (g.fill == "list") {
       e << YAML::Key << "spheres" << YAML::Value << YAML::BeginSeq;
       for (const auto& sp : g.spheres) {
-        e << YAML::BeginMap << YAML::Key << "position_m" << YAML::Value; emit_vec(e, sp.position);
+        e << YAML::BeginMap << YAML::Key << "position_m" << YAML::Value;
+        emit_vec(e, sp.position);
         e << YAML::Key << "radius_m" << YAML::Value << sp.radius;
-        e << YAML::Key << "velocity_m_s" << YAML::Value; emit_vec(e, sp.velocity);
-        e << YAML::Key << "angular_velocity_rad_s" << YAML::Value; emit_vec(e, sp.angular_velocity);
+        e << YAML::Key << "velocity_m_s" << YAML::Value;
+        emit_vec(e, sp.velocity);
+        e << YAML::Key << "angular_velocity_rad_s" << YAML::Value;
+        emit_vec(e, sp.angular_velocity);
         if (sp.body >= 0) e << YAML::Key << "body" << YAML::Value << sp.body;
         e << YAML::EndMap;
       }
       e << YAML::EndSeq;
     } else {
-      e << YAML::Key << "radius" << YAML::Value << YAML::BeginMap
-        << YAML::Key << "distribution" << YAML::Value << g.radius.kind;
+      e << YAML::Key << "radius" << YAML::Value << YAML::BeginMap << YAML::Key << "distribution" << YAML::Value << g.radius.kind;
       if (g.radius.kind == "fixed") {
         e << YAML::Key << "value_m" << YAML::Value << g.radius.value;
       } else if (g.radius.kind == "uniform") {
         e << YAML::Key << "min_m" << YAML::Value << g.radius.min << YAML::Key << "max_m" << YAML::Value << g.radius.max;
       } else {
-        e << YAML::Key << "mean_m" << YAML::Value << g.radius.mean << YAML::Key << "std_m" << YAML::Value << g.radius.std_dev
-          << YAML::Key << "min_m" << YAML::Value << g.radius.min << YAML::Key << "max_m" << YAML::Value << g.radius.max;
+        e << YAML::Key << "mean_m" << YAML::Value << g.radius.mean << YAML::Key << "std_m" << YAML::Value << g.radius.std_dev << YAML::Key << "min_m"
+          << YAML::Value << g.radius.min << YAML::Key << "max_m" << YAML::Value << g.radius.max;
       }
       e << YAML::EndMap;
       e << YAML::Key << "region" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value << g.region.type;
       if (g.region.type == "box") {
-        e << YAML::Key << "min_m" << YAML::Value; emit_vec(e, g.region.lower);
-        e << YAML::Key << "max_m" << YAML::Value; emit_vec(e, g.region.upper);
+        e << YAML::Key << "min_m" << YAML::Value;
+        emit_vec(e, g.region.lower);
+        e << YAML::Key << "max_m" << YAML::Value;
+        emit_vec(e, g.region.upper);
       } else {
-        e << YAML::Key << "base_m" << YAML::Value; emit_vec(e, g.region.base);
-        e << YAML::Key << "axis" << YAML::Value << g.region.axis
-          << YAML::Key << "radius_m" << YAML::Value << g.region.radius
-          << YAML::Key << "height_m" << YAML::Value << g.region.height;
+        e << YAML::Key << "base_m" << YAML::Value;
+        emit_vec(e, g.region.base);
+        e << YAML::Key << "axis" << YAML::Value << g.region.axis << YAML::Key << "radius_m" << YAML::Value << g.region.radius << YAML::Key
+          << "height_m" << YAML::Value << g.region.height;
       }
       e << YAML::EndMap;
       e << YAML::Key << "count" << YAML::Value << g.count;
@@ -910,26 +931,22 @@ std::string write_scenario(const Scenario& s) {
   if (!s.bond_types.empty()) {
     e << YAML::Key << "bond_types" << YAML::Value << YAML::BeginSeq;
     for (const auto& t : s.bond_types) {
-      e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << t.name
-        << YAML::Key << "normal_stiffness_per_area_n_m3" << YAML::Value << t.normal_stiffness_per_area
-        << YAML::Key << "shear_stiffness_per_area_n_m3" << YAML::Value << t.shear_stiffness_per_area
-        << YAML::Key << "critical_normal_stress_pa" << YAML::Value << t.critical_normal_stress
-        << YAML::Key << "critical_shear_stress_pa" << YAML::Value << t.critical_shear_stress;
+      e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << t.name << YAML::Key << "normal_stiffness_per_area_n_m3" << YAML::Value
+        << t.normal_stiffness_per_area << YAML::Key << "shear_stiffness_per_area_n_m3" << YAML::Value << t.shear_stiffness_per_area << YAML::Key
+        << "critical_normal_stress_pa" << YAML::Value << t.critical_normal_stress << YAML::Key << "critical_shear_stress_pa" << YAML::Value
+        << t.critical_shear_stress;
       if (t.bonded_disk_radius > 0.0) {
         e << YAML::Key << "bonded_disk_radius_m" << YAML::Value << t.bonded_disk_radius;
       } else {
         e << YAML::Key << "bonded_disk_scale" << YAML::Value << t.bonded_disk_scale;
       }
-      e << YAML::Key << "damping_ratio" << YAML::Value << t.damping_ratio
-        << YAML::Key << "break_criterion" << YAML::Value
-        << (t.break_criterion == bond::BreakCriterion::potyondy_cundall ? "potyondy_cundall" : "edem_compatible")
-        << YAML::EndMap;
+      e << YAML::Key << "damping_ratio" << YAML::Value << t.damping_ratio << YAML::Key << "break_criterion" << YAML::Value
+        << (t.break_criterion == bond::BreakCriterion::potyondy_cundall ? "potyondy_cundall" : "edem_compatible") << YAML::EndMap;
     }
     e << YAML::EndSeq;
   }
   if (s.bonds.any() || s.bonds.formation_time != 0.0 || !s.bonds.breakable) {
-    e << YAML::Key << "bonds" << YAML::Value << YAML::BeginMap
-      << YAML::Key << "formation_time_s" << YAML::Value << s.bonds.formation_time;
+    e << YAML::Key << "bonds" << YAML::Value << YAML::BeginMap << YAML::Key << "formation_time_s" << YAML::Value << s.bonds.formation_time;
     if (!s.bonds.type.empty()) e << YAML::Key << "type" << YAML::Value << s.bonds.type;
     e << YAML::Key << "time_step_fraction" << YAML::Value << s.bonds.time_step_fraction;
     e << YAML::Key << "contact_while_bonded" << YAML::Value << s.bonds.contact_while_bonded;
@@ -937,8 +954,8 @@ std::string write_scenario(const Scenario& s) {
     e << YAML::Key << "list" << YAML::Value << YAML::BeginSeq;
     for (const auto& b : s.bonds.list) {
       if (b.generated) continue;
-      e << YAML::BeginMap << YAML::Key << "ids" << YAML::Value << YAML::Flow << YAML::BeginSeq << b.id_a << b.id_b
-        << YAML::EndSeq << YAML::Key << "type" << YAML::Value << b.type << YAML::EndMap;
+      e << YAML::BeginMap << YAML::Key << "ids" << YAML::Value << YAML::Flow << YAML::BeginSeq << b.id_a << b.id_b << YAML::EndSeq << YAML::Key
+        << "type" << YAML::Value << b.type << YAML::EndMap;
     }
     e << YAML::EndSeq << YAML::EndMap;
   }
@@ -975,20 +992,18 @@ std::string write_scenario(const Scenario& s) {
     emit_vec(e, f.velocity);
     e << YAML::Key << "orientation" << YAML::Value << f.orientation << YAML::Key << "direction" << YAML::Value;
     emit_vec(e, f.direction);
-    e << YAML::Key << "cone_angle_deg" << YAML::Value << f.cone_angle_deg << YAML::Key << "spin" << YAML::Value << f.spin
-      << YAML::Key << "seed" << YAML::Value << f.seed << YAML::Key << "attempts" << YAML::Value << f.attempts << YAML::EndMap;
+    e << YAML::Key << "cone_angle_deg" << YAML::Value << f.cone_angle_deg << YAML::Key << "spin" << YAML::Value << f.spin << YAML::Key << "seed"
+      << YAML::Value << f.seed << YAML::Key << "attempts" << YAML::Value << f.attempts << YAML::EndMap;
   }
   e << YAML::EndSeq;
   if (s.threshing.enabled) emit_threshing(e, s.threshing);
-  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "interval_s" << YAML::Value << s.output_interval
-    << YAML::Key << "vtk" << YAML::Value << s.write_vtk
-    << YAML::Key << "probes" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "interval_s" << YAML::Value << s.output_interval << YAML::Key << "vtk"
+    << YAML::Value << s.write_vtk << YAML::Key << "probes" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (auto p : s.probes) e << p;
-  e << YAML::EndSeq << YAML::Key << "progress_interval_s" << YAML::Value << s.progress_interval
-    << YAML::Key << "checkpoint_every" << YAML::Value << s.checkpoint_every << YAML::EndMap;
-  e << YAML::Key << "divergence" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "max_overlap_fraction" << YAML::Value << s.max_overlap_fraction << YAML::EndMap;
+  e << YAML::EndSeq << YAML::Key << "progress_interval_s" << YAML::Value << s.progress_interval << YAML::Key << "checkpoint_every" << YAML::Value
+    << s.checkpoint_every << YAML::EndMap;
+  e << YAML::Key << "divergence" << YAML::Value << YAML::BeginMap << YAML::Key << "max_overlap_fraction" << YAML::Value << s.max_overlap_fraction
+    << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

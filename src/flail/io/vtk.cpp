@@ -84,16 +84,17 @@ void write_particles_vtp(const std::string& path, const ParticleStore& p, const 
       << fmt::format("        <DataArray type=\"Int64\" Name=\"id\" format=\"appended\" offset=\"{}\"/>\n", off_id)
       << fmt::format("        <DataArray type=\"Float64\" Name=\"radius\" format=\"appended\" offset=\"{}\"/>\n", off_radius)
       << fmt::format("        <DataArray type=\"Int32\" Name=\"material\" format=\"appended\" offset=\"{}\"/>\n", off_material)
-      << fmt::format("        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n", off_velocity)
-      << fmt::format("        <DataArray type=\"Float64\" Name=\"angular_velocity\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n", off_omega)
+      << fmt::format("        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n",
+                     off_velocity)
+      << fmt::format("        <DataArray type=\"Float64\" Name=\"angular_velocity\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n",
+                     off_omega)
       << "      </PointData>\n"
       << "      <Points>\n"
       << fmt::format("        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n", off_points)
       << "      </Points>\n"
       << "      <Verts>\n"
       << fmt::format("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n", off_conn)
-      << fmt::format("        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n", off_offs)
-      << "      </Verts>\n"
+      << fmt::format("        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n", off_offs) << "      </Verts>\n"
       << "    </Piece>\n"
       << "  </PolyData>\n"
       << "  <AppendedData encoding=\"raw\">\n   _";
@@ -103,8 +104,7 @@ void write_particles_vtp(const std::string& path, const ParticleStore& p, const 
   write_file_atomic(path, content);
 }
 
-void write_mesh_vtp(const std::string& path, const std::vector<Vec3>& vertices,
-                    const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+void write_mesh_vtp(const std::string& path, const std::vector<Vec3>& vertices, const std::vector<std::array<std::uint32_t, 3>>& triangles) {
   Appended data;
   std::vector<double> points(3 * vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i)
@@ -120,7 +120,8 @@ void write_mesh_vtp(const std::string& path, const std::vector<Vec3>& vertices,
   std::string content = fmt::format(
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
       "  <PolyData>\n    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"{}\">\n"
-      "      <Points>\n        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n      </Points>\n"
+      "      <Points>\n        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n      "
+      "</Points>\n"
       "      <Polys>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n"
       "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n      </Polys>\n"
       "    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"raw\">\n   _",
@@ -160,7 +161,8 @@ void write_bond_lines_vtp(const std::string& path, const std::vector<Vec3>& ends
       "        <DataArray type=\"Float64\" Name=\"normal_stress_ratio\" format=\"appended\" offset=\"{}\"/>\n"
       "        <DataArray type=\"Float64\" Name=\"shear_stress_ratio\" format=\"appended\" offset=\"{}\"/>\n"
       "      </CellData>\n"
-      "      <Points>\n        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n      </Points>\n"
+      "      <Points>\n        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n      "
+      "</Points>\n"
       "      <Lines>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n"
       "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n      </Lines>\n"
       "    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"raw\">\n   _",
@@ -170,8 +172,7 @@ void write_bond_lines_vtp(const std::string& path, const std::vector<Vec3>& ends
   write_file_atomic(path, content);
 }
 
-void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& frames,
-               const std::vector<std::string>& part_prefixes) {
+void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& frames, const std::vector<std::string>& part_prefixes) {
   std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const auto& [t, file] = frames[k];

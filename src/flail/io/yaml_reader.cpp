@@ -13,11 +13,16 @@ namespace {
 
 std::string kind_of(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return fmt::format("'{}'", n.Scalar());
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "an undefined value";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return fmt::format("'{}'", n.Scalar());
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -30,12 +35,10 @@ std::string format_number(double v) {
 }  // namespace
 
 std::string Range::describe() const {
-  return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", format_number(lo), format_number(hi),
-                     hi_open ? ")" : "]");
+  return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", format_number(lo), format_number(hi), hi_open ? ")" : "]");
 }
 
-YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string path) : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 std::string YamlMap::where(const YAML::Node& n) const {
   const YAML::Mark m = n.Mark();
@@ -43,9 +46,7 @@ std::string YamlMap::where(const YAML::Node& n) const {
   return fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1);
 }
 
-std::string YamlMap::key_path(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
+std::string YamlMap::key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 void YamlMap::fail(const std::string& key, const std::string& what) const {
   YAML::Node v = node_[key];
@@ -57,9 +58,7 @@ void YamlMap::fail_here(const std::string& what) const {
   throw InputError(fmt::format("{}: {}: {}", where(node_), path_.empty() ? "(top level)" : path_, what));
 }
 
-bool YamlMap::has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
-}
+bool YamlMap::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull(); }
 
 YAML::Node YamlMap::value(const std::string& key) const {
   used_.insert(key);
@@ -87,8 +86,7 @@ double YamlMap::number(const std::string& key, double fallback, Range range) con
   return out;
 }
 
-std::uint64_t YamlMap::integer(const std::string& key, std::uint64_t fallback, std::uint64_t lo,
-                               std::uint64_t hi) const {
+std::uint64_t YamlMap::integer(const std::string& key, std::uint64_t fallback, std::uint64_t lo, std::uint64_t hi) const {
   if (!has(key)) {
     used_.insert(key);
     return fallback;
@@ -132,8 +130,7 @@ std::string YamlMap::text(const std::string& key, const std::string& fallback) c
   return v.Scalar();
 }
 
-std::string YamlMap::choice(const std::string& key, const std::string& fallback,
-                            const std::vector<std::string>& allowed) const {
+std::string YamlMap::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) const {
   const std::string v = text(key, fallback);
   for (const auto& a : allowed) {
     if (a == v) return v;
@@ -231,8 +228,7 @@ std::vector<double> YamlMap::list_of_numbers(const std::string& key, Range range
   const YAML::Node v = value(key);
   if (!v.IsDefined() || v.IsNull()) return out;
   if (!v.IsSequence()) fail(key, fmt::format("expected a list of numbers in {}, got {}", range.describe(), kind_of(v)));
-  for (std::size_t i = 0; i < v.size(); ++i)
-    out.push_back(element_number(v[i], where(v[i]), fmt::format("{}[{}]", key_path(key), i), range));
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(element_number(v[i], where(v[i]), fmt::format("{}[{}]", key_path(key), i), range));
   return out;
 }
 
@@ -245,8 +241,7 @@ std::vector<std::vector<double>> YamlMap::list_of_number_lists(const std::string
     const std::string p = fmt::format("{}[{}]", key_path(key), i);
     if (!v[i].IsSequence()) throw InputError(fmt::format("{}: {}: expected a list of numbers, got {}", where(v[i]), p, kind_of(v[i])));
     std::vector<double> row;
-    for (std::size_t j = 0; j < v[i].size(); ++j)
-      row.push_back(element_number(v[i][j], where(v[i][j]), fmt::format("{}[{}]", p, j), range));
+    for (std::size_t j = 0; j < v[i].size(); ++j) row.push_back(element_number(v[i][j], where(v[i][j]), fmt::format("{}[{}]", p, j), range));
     out.push_back(std::move(row));
   }
   return out;
@@ -262,8 +257,7 @@ std::vector<std::vector<std::string>> YamlMap::list_of_text_lists(const std::str
     if (!v[i].IsSequence()) throw InputError(fmt::format("{}: {}: expected a list of names, got {}", where(v[i]), p, kind_of(v[i])));
     std::vector<std::string> row;
     for (std::size_t j = 0; j < v[i].size(); ++j) {
-      if (!v[i][j].IsScalar())
-        throw InputError(fmt::format("{}: {}[{}]: expected a name, got {}", where(v[i][j]), p, j, kind_of(v[i][j])));
+      if (!v[i][j].IsScalar()) throw InputError(fmt::format("{}: {}[{}]: expected a name, got {}", where(v[i][j]), p, j, kind_of(v[i][j])));
       row.push_back(v[i][j].Scalar());
     }
     out.push_back(std::move(row));

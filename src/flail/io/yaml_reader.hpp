@@ -38,13 +38,11 @@ class YamlMap {
   bool has(const std::string& key) const;
   double number(const std::string& key, Range range) const;
   double number(const std::string& key, double fallback, Range range) const;
-  std::uint64_t integer(const std::string& key, std::uint64_t fallback, std::uint64_t lo,
-                        std::uint64_t hi) const;
+  std::uint64_t integer(const std::string& key, std::uint64_t fallback, std::uint64_t lo, std::uint64_t hi) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string text(const std::string& key) const;
   std::string text(const std::string& key, const std::string& fallback) const;
-  std::string choice(const std::string& key, const std::string& fallback,
-                     const std::vector<std::string>& allowed) const;
+  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) const;
   Vec3 vector3(const std::string& key) const;
   Vec3 vector3(const std::string& key, const Vec3& fallback) const;
   YamlMap map(const std::string& key) const;

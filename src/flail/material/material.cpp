@@ -18,10 +18,9 @@ double damping_factor_from_restitution(double restitution) {
 
 PairParameters mix(const Material& a, const Material& b, const Interaction& interaction) {
   PairParameters p;
-  const double inv_e = (1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus() +
-                       (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus();
-  const double inv_g =
-      (2.0 - a.poisson_ratio) / a.shear_modulus + (2.0 - b.poisson_ratio) / b.shear_modulus;
+  const double inv_e =
+      (1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus() + (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus();
+  const double inv_g = (2.0 - a.poisson_ratio) / a.shear_modulus + (2.0 - b.poisson_ratio) / b.shear_modulus;
   p.effective_youngs = 1.0 / inv_e;
   p.effective_shear = 1.0 / inv_g;
   p.tangential_damping_scale = std::sqrt(4.0 * p.effective_shear / p.effective_youngs);
@@ -65,8 +64,7 @@ MaterialIndex MaterialTable::index_of(const std::string& name) const {
   throw InputError(fmt::format("unknown material '{}'", name));
 }
 
-void MaterialTable::set_interaction(MaterialIndex a, MaterialIndex b,
-                                    const Interaction& interaction) {
+void MaterialTable::set_interaction(MaterialIndex a, MaterialIndex b, const Interaction& interaction) {
   const std::size_t n = materials_.size();
   interactions_[a * n + b] = interaction;
   interactions_[b * n + a] = interaction;
@@ -74,9 +72,7 @@ void MaterialTable::set_interaction(MaterialIndex a, MaterialIndex b,
   defined_[b * n + a] = true;
 }
 
-bool MaterialTable::has_interaction(MaterialIndex a, MaterialIndex b) const {
-  return defined_[static_cast<std::size_t>(a) * materials_.size() + b];
-}
+bool MaterialTable::has_interaction(MaterialIndex a, MaterialIndex b) const { return defined_[static_cast<std::size_t>(a) * materials_.size() + b]; }
 
 const Interaction& MaterialTable::interaction(MaterialIndex a, MaterialIndex b) const {
   return interactions_[static_cast<std::size_t>(a) * materials_.size() + b];

@@ -11,7 +11,7 @@ using MaterialIndex = std::uint16_t;
 // Intrinsic parameters as EDEM takes them: density, Poisson's ratio, shear modulus.
 struct Material {
   std::string name;
-  double density = 0.0;        // kg/m^3
+  double density = 0.0;  // kg/m^3
   double poisson_ratio = 0.0;  // -
   double shear_modulus = 0.0;  // Pa
 
@@ -21,16 +21,16 @@ struct Material {
 
 // Interaction parameters of one material pair (particle-particle or particle-wall alike).
 struct Interaction {
-  double restitution = 0.5;       // coefficient of restitution, (0, 1]
-  double static_friction = 0.5;   // sliding friction coefficient, >= 0
+  double restitution = 0.5;  // coefficient of restitution, (0, 1]
+  double static_friction = 0.5;  // sliding friction coefficient, >= 0
   double rolling_friction = 0.0;  // rolling friction coefficient, >= 0 (dimensionless)
 };
 
 // Mixed parameters of a pair, computed once per material pair (physics.md §1.1, §1.3).
 struct PairParameters {
   double effective_youngs = 0.0;  // E*: 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j
-  double effective_shear = 0.0;   // G*: 1/G* = (2-nu_i)/G_i + (2-nu_j)/G_j
-  double damping_factor = 0.0;    // 2 sqrt(5/6) |beta|, beta = ln e / sqrt(ln^2 e + pi^2)
+  double effective_shear = 0.0;  // G*: 1/G* = (2-nu_i)/G_i + (2-nu_j)/G_j
+  double damping_factor = 0.0;  // 2 sqrt(5/6) |beta|, beta = ln e / sqrt(ln^2 e + pi^2)
   // sqrt(St / Sn) = sqrt(4 G* / E*), the same for every overlap: the tangential dashpot
   // sqrt(St m*) is this times the normal one, sqrt(Sn m*) (one square root less per contact).
   double tangential_damping_scale = 0.0;
@@ -59,9 +59,7 @@ class MaterialTable {
 
   // Mixed parameters; call finalise() after the last change.
   void finalise();
-  const PairParameters& pair(MaterialIndex a, MaterialIndex b) const {
-    return pairs_[static_cast<std::size_t>(a) * materials_.size() + b];
-  }
+  const PairParameters& pair(MaterialIndex a, MaterialIndex b) const { return pairs_[static_cast<std::size_t>(a) * materials_.size() + b]; }
 
  private:
   std::vector<Material> materials_;

@@ -118,7 +118,7 @@ Extent extent_of(std::size_t n, Value&& value) {
   if (threads == 1) {
     scan(0, n, part[0].value);
   } else {
-#pragma omp parallel num_threads(static_cast<int>(threads))
+#pragma omp parallel num_threads(static_cast <int>(threads))
     {
       const auto team = static_cast<std::size_t>(omp_get_num_threads());
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
@@ -147,9 +147,7 @@ Vec3 box_centre(std::span<const Vec3> values) {
   return 0.5 * (e.lo + e.hi);
 }
 
-Displacements NeighbourSearch::displacements(const ParticleStore& p) const {
-  return displacement_extent(p.position, p.position_at_build);
-}
+Displacements NeighbourSearch::displacements(const ParticleStore& p) const { return displacement_extent(p.position, p.position_at_build); }
 
 bool NeighbourSearch::needs_rebuild(const ParticleStore& p) const {
   if (rebuilds_ == 0 || list_.row_offset.size() != p.size() + 1) return true;
@@ -207,7 +205,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       if (blocks == 1) {
         collect(0, 0, n);
       } else {
-#pragma omp parallel num_threads(static_cast<int>(blocks))
+#pragma omp parallel num_threads(static_cast <int>(blocks))
         {
           const auto team = static_cast<std::size_t>(omp_get_num_threads());
           const auto me = static_cast<std::size_t>(omp_get_thread_num());
@@ -314,7 +312,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       block_start[0] = 0;
       build_block(0, 0, n);
     } else {
-#pragma omp parallel num_threads(static_cast<int>(threads))
+#pragma omp parallel num_threads(static_cast <int>(threads))
       {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto me = static_cast<std::size_t>(omp_get_thread_num());
@@ -357,8 +355,10 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
     std::vector<std::pair<std::uint64_t, Index>> small;  // (fine cell, particle), sorted
     std::vector<Index> large;
     for (std::size_t i = 0; i < n; ++i) {
-      if (p.radius[i] <= median_radius) small.emplace_back(fine_key(fine_coords(i)), static_cast<Index>(i));
-      else large.push_back(static_cast<Index>(i));
+      if (p.radius[i] <= median_radius)
+        small.emplace_back(fine_key(fine_coords(i)), static_cast<Index>(i));
+      else
+        large.push_back(static_cast<Index>(i));
     }
     std::sort(small.begin(), small.end());
     std::vector<std::uint64_t> cell_key;
@@ -422,7 +422,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       small_pairs(0, cells, found[0].value);
       large_pairs(0, large.size(), found[0].value);
     } else {
-#pragma omp parallel num_threads(static_cast<int>(threads))
+#pragma omp parallel num_threads(static_cast <int>(threads))
       {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto me = static_cast<std::size_t>(omp_get_thread_num());
@@ -441,9 +441,7 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
         for (const auto& [i, j] : f.value) list_.partner[fill[i]++] = j;
     }
     found.clear();
-    parallel_for(n, [&](std::size_t i) {
-      std::sort(list_.partner.begin() + list_.row_offset[i], list_.partner.begin() + list_.row_offset[i + 1]);
-    });
+    parallel_for(n, [&](std::size_t i) { std::sort(list_.partner.begin() + list_.row_offset[i], list_.partner.begin() + list_.row_offset[i + 1]); });
   }
   // Histories zeroed in parallel (their capacity is reused; resize fills only growth).
   const std::size_t pairs = list_.row_offset[n];
@@ -477,7 +475,8 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       if (k < 0) return;  // moved apart beyond the list range: contact over
       list_.tangential_history[static_cast<std::size_t>(k)] = sign * c.tangential;
       list_.history_set[static_cast<std::size_t>(k)] = 1;
-      if (settings_.rolling_history) list_.rolling_history[static_cast<std::size_t>(k)] = q < part_rolling.size() ? Vec3(sign * part_rolling[q]) : Vec3::Zero();
+      if (settings_.rolling_history)
+        list_.rolling_history[static_cast<std::size_t>(k)] = q < part_rolling.size() ? Vec3(sign * part_rolling[q]) : Vec3::Zero();
     });
   }
 
@@ -499,9 +498,8 @@ bool NeighbourSearch::insert_pairs(std::vector<std::pair<Index, Index>> pairs) {
     if (a > b) std::swap(a, b);
   if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& q) { return q.second >= n; })) return false;
   std::erase_if(pairs, [&](const auto& q) { return q.first == q.second; });
-  if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& q) {
-        return slab_of(list_.slab_start, q.second) > slab_of(list_.slab_start, q.first) + 1;
-      }))
+  if (std::any_of(pairs.begin(), pairs.end(),
+                  [&](const auto& q) { return slab_of(list_.slab_start, q.second) > slab_of(list_.slab_start, q.first) + 1; }))
     return false;
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
@@ -572,9 +570,8 @@ void NeighbourList::mark_histories() {
 }
 
 std::size_t NeighbourList::bytes() const {
-  return row_offset.capacity() * sizeof(std::uint32_t) + partner.capacity() * sizeof(Index) +
-         tangential_history.capacity() * sizeof(Vec3) + rolling_history.capacity() * sizeof(Vec3) +
-         history_set.capacity() + slab_start.capacity() * sizeof(std::uint32_t);
+  return row_offset.capacity() * sizeof(std::uint32_t) + partner.capacity() * sizeof(Index) + tangential_history.capacity() * sizeof(Vec3) +
+      rolling_history.capacity() * sizeof(Vec3) + history_set.capacity() + slab_start.capacity() * sizeof(std::uint32_t);
 }
 
 std::vector<std::pair<ParticleId, ParticleId>> brute_force_pairs(const ParticleStore& p, double skin) {
@@ -606,8 +603,8 @@ std::vector<std::pair<ParticleId, ParticleId>> list_pairs(const ParticleStore& p
 
 namespace flail {
 
-std::vector<std::size_t> balanced_split(std::span<const std::uint32_t> slab_start, std::span<const double> slab_cost,
-                                        std::size_t threads, std::size_t n, std::span<const double> speed) {
+std::vector<std::size_t> balanced_split(std::span<const std::uint32_t> slab_start, std::span<const double> slab_cost, std::size_t threads,
+                                        std::size_t n, std::span<const double> speed) {
   const std::size_t slabs = slab_start.empty() ? 0 : slab_start.size() - 1;
   if (threads <= 1 || slabs == 0) return {0, n};
   std::vector<std::size_t> split(threads + 1, n);
@@ -634,8 +631,8 @@ std::vector<std::size_t> balanced_split(std::span<const std::uint32_t> slab_star
   return split;
 }
 
-void update_share_speeds(std::span<const std::size_t> split, std::span<const std::uint32_t> slab_start,
-                         std::span<const double> slab_cost, std::span<const double> busy, std::vector<double>& speed) {
+void update_share_speeds(std::span<const std::size_t> split, std::span<const std::uint32_t> slab_start, std::span<const double> slab_cost,
+                         std::span<const double> busy, std::vector<double>& speed) {
   const std::size_t shares = split.empty() ? 0 : split.size() - 1;
   if (shares < 2 || speed.size() != shares || busy.size() != shares) return;
   std::vector<double> cost(shares, 0.0);

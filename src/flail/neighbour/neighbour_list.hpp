@@ -36,14 +36,14 @@ namespace flail {
 
 struct Displacements {
   double largest = 0.0;  // m
-  double spread = 0.0;   // m
+  double spread = 0.0;  // m
 };
 
 struct NeighbourList {
   std::vector<std::uint32_t> row_offset;  // size n+1: pairs of i are [row_offset[i], row_offset[i+1])
-  std::vector<Index> partner;             // j of each pair
-  std::vector<Vec3> tangential_history;   // m, accumulated tangential displacement xi of each pair
-  std::vector<Vec3> rolling_history;      // N m, type C spring torque (empty unless enabled)
+  std::vector<Index> partner;  // j of each pair
+  std::vector<Vec3> tangential_history;  // m, accumulated tangential displacement xi of each pair
+  std::vector<Vec3> rolling_history;  // N m, type C spring torque (empty unless enabled)
   // 1 where the pair's histories may be non-zero (set by the contact pass, cleared when it
   // zeroes them as the pair opens): the pass reads one byte per apart pair, not 24 or 48.
   std::vector<std::uint8_t> history_set;
@@ -59,7 +59,7 @@ struct NeighbourList {
 };
 
 struct NeighbourSettings {
-  double skin = 0.0;         // m, extra distance beyond contact kept in the list
+  double skin = 0.0;  // m, extra distance beyond contact kept in the list
   bool rolling_history = false;
 };
 
@@ -127,11 +127,9 @@ Vec3 box_centre(std::span<const Vec3> values);
 // Reference O(N^2) search: every pair (i < j) closer than r_i + r_j + skin and not members
 // of one rigid body, as (id, id)
 // pairs with the smaller id first, sorted. Used by tests to check the fast search.
-std::vector<std::pair<ParticleId, ParticleId>> brute_force_pairs(const ParticleStore& particles,
-                                                                 double skin);
+std::vector<std::pair<ParticleId, ParticleId>> brute_force_pairs(const ParticleStore& particles, double skin);
 
 // The same pair set read back from a NeighbourList.
-std::vector<std::pair<ParticleId, ParticleId>> list_pairs(const ParticleStore& particles,
-                                                          const NeighbourList& list);
+std::vector<std::pair<ParticleId, ParticleId>> list_pairs(const ParticleStore& particles, const NeighbourList& list);
 
 }  // namespace flail

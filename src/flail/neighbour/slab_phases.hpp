@@ -30,14 +30,14 @@ struct SlabWork {
 // has one entry per slab. {0, n} for one thread or no slabs. With `speed` (one entry per
 // thread: cost done per second, measured), each share's cost is proportional to its thread's
 // speed instead: cores of a shared machine need not run equally fast.
-std::vector<std::size_t> balanced_split(std::span<const std::uint32_t> slab_start, std::span<const double> slab_cost,
-                                        std::size_t threads, std::size_t n, std::span<const double> speed = {});
+std::vector<std::size_t> balanced_split(std::span<const std::uint32_t> slab_start, std::span<const double> slab_cost, std::size_t threads,
+                                        std::size_t n, std::span<const double> speed = {});
 
 // After a pass split by `split` over slabs of cost `slab_cost`, in which thread t was busy
 // busy[t] seconds: moves each thread's speed (cost per second, relative to the mean) a fifth
 // of the way to the measured one, for the next split. Unchanged when a share had no work.
-void update_share_speeds(std::span<const std::size_t> split, std::span<const std::uint32_t> slab_start,
-                         std::span<const double> slab_cost, std::span<const double> busy, std::vector<double>& speed);
+void update_share_speeds(std::span<const std::size_t> split, std::span<const std::uint32_t> slab_start, std::span<const double> slab_cost,
+                         std::span<const double> busy, std::vector<double>& speed);
 
 // body(slab, share_thread) for every slab: the even slabs, a barrier, the odd slabs, with
 // thread t taking the slabs that start in its share (split.size() - 1 shares; a smaller team
@@ -46,7 +46,7 @@ template <class Body>
 void slab_phases(std::span<const std::uint32_t> slab_start, std::span<const std::size_t> split, Body&& body) {
   const std::size_t slabs = slab_start.empty() ? 0 : slab_start.size() - 1;
   const std::size_t shares = split.size() - 1;
-#pragma omp parallel num_threads(static_cast<int>(shares))
+#pragma omp parallel num_threads(static_cast <int>(shares))
   {
     const auto team = static_cast<std::size_t>(omp_get_num_threads());
     const auto me = static_cast<std::size_t>(omp_get_thread_num());

@@ -10,8 +10,7 @@
 
 namespace flail {
 
-Index ParticleStore::add_sphere(ParticleId pid, MaterialIndex mat, double r, double density,
-                                const Vec3& x, const Vec3& v, const Vec3& w) {
+Index ParticleStore::add_sphere(ParticleId pid, MaterialIndex mat, double r, double density, const Vec3& x, const Vec3& v, const Vec3& w) {
   const double m = density * (4.0 / 3.0) * pi * r * r * r;
   id.push_back(pid);
   material.push_back(mat);
@@ -49,8 +48,7 @@ void ParticleStore::permute(std::span<const Index> new_order) {
 
 std::size_t ParticleStore::bytes() const {
   std::size_t total = 0;
-  const_cast<ParticleStore*>(this)->for_each_field(
-      [&](auto& field) { total += field.capacity() * sizeof(field[0]); });
+  const_cast<ParticleStore*>(this)->for_each_field([&](auto& field) { total += field.capacity() * sizeof(field[0]); });
   return total;
 }
 

@@ -19,9 +19,12 @@ PartKind part_kind_from_name(const std::string& name) {
 
 const char* part_kind_name(PartKind kind) {
   switch (kind) {
-    case PartKind::glume_with_grain: return "glume_with_grain";
-    case PartKind::half_glume: return "half_glume";
-    case PartKind::grain: return "grain";
+    case PartKind::glume_with_grain:
+      return "glume_with_grain";
+    case PartKind::half_glume:
+      return "half_glume";
+    case PartKind::grain:
+      return "grain";
   }
   return "?";
 }
@@ -30,9 +33,12 @@ PlantPart cut_part(const PlantTemplate& plant, PartKind kind, int spikelet, int 
   auto wanted = [&](const PlantSphere& s) {
     if (s.instance != spikelet) return false;
     switch (kind) {
-      case PartKind::glume_with_grain: return s.organ == Organ::grain || s.organ == Organ::glume;
-      case PartKind::half_glume: return s.organ == Organ::glume && s.half == half;
-      case PartKind::grain: return s.organ == Organ::grain;
+      case PartKind::glume_with_grain:
+        return s.organ == Organ::grain || s.organ == Organ::glume;
+      case PartKind::half_glume:
+        return s.organ == Organ::glume && s.half == half;
+      case PartKind::grain:
+        return s.organ == Organ::grain;
     }
     return false;
   };

@@ -11,8 +11,8 @@ namespace flail::plant {
 
 enum class PartKind {
   glume_with_grain,  // the grain and both half glumes of one spikelet
-  half_glume,        // one half glume
-  grain,             // one grain
+  half_glume,  // one half glume
+  grain,  // one grain
 };
 PartKind part_kind_from_name(const std::string& name);  // throws InputError if unknown
 const char* part_kind_name(PartKind kind);
@@ -25,9 +25,9 @@ struct PlantPart {
   PartKind kind = PartKind::glume_with_grain;
   std::vector<PlantSphere> spheres;
   std::vector<PlantBond> bonds;
-  std::vector<Material> materials;          // those the part's spheres use
-  std::vector<InteractionSpec> interactions; // the template's, between those materials
-  std::vector<bond::BondType> bond_types;   // those the part's bonds use
+  std::vector<Material> materials;  // those the part's spheres use
+  std::vector<InteractionSpec> interactions;  // the template's, between those materials
+  std::vector<bond::BondType> bond_types;  // those the part's bonds use
 };
 
 // Cuts the part of spikelet `spikelet` (and half `half` for a half glume) out of a

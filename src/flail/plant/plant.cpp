@@ -32,8 +32,7 @@ double union_volume(const std::vector<const PlantSphere*>& members) {
   std::vector<long long> key;
   for (const auto* s : members) key.push_back(std::llround(s->radius * 1e12));
   for (std::size_t i = 0; i < members.size(); ++i)
-    for (std::size_t j = i + 1; j < members.size(); ++j)
-      key.push_back(std::llround((members[i]->position - members[j]->position).norm() * 1e12));
+    for (std::size_t j = i + 1; j < members.size(); ++j) key.push_back(std::llround((members[i]->position - members[j]->position).norm() * 1e12));
   const std::lock_guard<std::mutex> lock(mutex);
   const auto it = cache.find(key);
   if (it != cache.end()) return it->second;
@@ -56,10 +55,14 @@ double body_volume(const PlantTemplate& t, Organ organ, int instance, int half =
 
 const char* organ_name(Organ organ) {
   switch (organ) {
-    case Organ::stem: return "stem";
-    case Organ::rachis: return "rachis";
-    case Organ::grain: return "grain";
-    case Organ::glume: return "glume";
+    case Organ::stem:
+      return "stem";
+    case Organ::rachis:
+      return "rachis";
+    case Organ::grain:
+      return "grain";
+    case Organ::glume:
+      return "glume";
   }
   return "?";
 }
@@ -72,9 +75,12 @@ Organ organ_from_name(const std::string& name) {
 
 const char* fidelity_name(Fidelity f) {
   switch (f) {
-    case Fidelity::full: return "full";
-    case Fidelity::medium: return "medium";
-    case Fidelity::coarse: return "coarse";
+    case Fidelity::full:
+      return "full";
+    case Fidelity::medium:
+      return "medium";
+    case Fidelity::coarse:
+      return "coarse";
   }
   return "?";
 }
@@ -88,9 +94,12 @@ Fidelity fidelity_from_name(const std::string& name) {
 
 int half_glume_spheres(Fidelity f) {
   switch (f) {
-    case Fidelity::full: return 280;   // the study's half glume (§2.2)
-    case Fidelity::medium: return 120;
-    case Fidelity::coarse: return 60;  // largest sphere that still clears the grain
+    case Fidelity::full:
+      return 280;  // the study's half glume (§2.2)
+    case Fidelity::medium:
+      return 120;
+    case Fidelity::coarse:
+      return 60;  // largest sphere that still clears the grain
   }
   return 280;
 }
@@ -112,18 +121,17 @@ GlumeModel glume_model_from_name(const std::string& name) {
 }
 
 std::size_t PlantTemplate::bond_count(const std::string& type) const {
-  return static_cast<std::size_t>(std::count_if(bonds.begin(), bonds.end(),
-                                                [&](const PlantBond& b) { return b.type == type; }));
+  return static_cast<std::size_t>(std::count_if(bonds.begin(), bonds.end(), [&](const PlantBond& b) { return b.type == type; }));
 }
 
 std::vector<Material> default_materials() {
   // Densities here are the organs' physical ones; the builder replaces them by sphere
   // densities that keep each organ's mass. Stiffness: see docs/plant.md §4.
   return {
-      {"stem", 250.0, 0.3, 2.67e8},    // G: lower bound of wheat straw 267-547 MPa [S1]
+      {"stem", 250.0, 0.3, 2.67e8},  // G: lower bound of wheat straw 267-547 MPa [S1]
       {"rachis", 500.0, 0.3, 2.67e8},  // placeholder: as the stem
-      {"glume", 400.0, 0.3, 1.0e7},    // placeholder (no published values, physics.md §4)
-      {"grain", 1350.0, 0.3, 2.0e7},   // G from E 37-75 MPa, nu 0.22-0.3 [W1][W4]
+      {"glume", 400.0, 0.3, 1.0e7},  // placeholder (no published values, physics.md §4)
+      {"grain", 1350.0, 0.3, 2.0e7},  // G from E 37-75 MPa, nu 0.22-0.3 [W1][W4]
       {"steel", 7850.0, 0.3, 7.9e10},  // Q235 (physics.md §4)
   };
 }
@@ -131,26 +139,22 @@ std::vector<Material> default_materials() {
 std::vector<InteractionSpec> default_interactions() {
   const Interaction study_glume_steel{0.488, 0.625, 0.048};  // seed paper §3.1 (calibrated)
   const Interaction study_glume_glume{0.232, 0.966, 0.059};  // seed paper §3.2.3 (calibrated)
-  const Interaction straw_steel{0.482, 0.271, 0.093};        // straw-45 steel [S2]
-  const Interaction straw_straw{0.479, 0.227, 0.136};        // straw-straw [S2]
-  const Interaction grain_placeholder{0.5, 0.4, 0.01};       // placeholder, mu_s within [W3]
-  const Interaction grain_steel{0.5, 0.331, 0.01};           // mu_s: black steel [W5]; e, mu_r placeholders
+  const Interaction straw_steel{0.482, 0.271, 0.093};  // straw-45 steel [S2]
+  const Interaction straw_straw{0.479, 0.227, 0.136};  // straw-straw [S2]
+  const Interaction grain_placeholder{0.5, 0.4, 0.01};  // placeholder, mu_s within [W3]
+  const Interaction grain_steel{0.5, 0.331, 0.01};  // mu_s: black steel [W5]; e, mu_r placeholders
   return {
-      {"glume", "steel", study_glume_steel},  {"glume", "glume", study_glume_glume},
-      {"glume", "grain", study_glume_glume},  {"glume", "stem", study_glume_glume},
-      {"glume", "rachis", study_glume_glume}, {"stem", "steel", straw_steel},
-      {"rachis", "steel", straw_steel},       {"stem", "stem", straw_straw},
-      {"stem", "rachis", straw_straw},        {"rachis", "rachis", straw_straw},
-      {"grain", "steel", grain_steel},        {"grain", "grain", grain_placeholder},
-      {"grain", "stem", grain_placeholder},   {"grain", "rachis", grain_placeholder},
-      {"steel", "steel", {0.5, 0.3, 0.0}},
+      {"glume", "steel", study_glume_steel}, {"glume", "glume", study_glume_glume},  {"glume", "grain", study_glume_glume},
+      {"glume", "stem", study_glume_glume},  {"glume", "rachis", study_glume_glume}, {"stem", "steel", straw_steel},
+      {"rachis", "steel", straw_steel},      {"stem", "stem", straw_straw},          {"stem", "rachis", straw_straw},
+      {"rachis", "rachis", straw_straw},     {"grain", "steel", grain_steel},        {"grain", "grain", grain_placeholder},
+      {"grain", "stem", grain_placeholder},  {"grain", "rachis", grain_placeholder}, {"steel", "steel", {0.5, 0.3, 0.0}},
   };
 }
 
 const std::vector<std::string>& bond_type_names() {
-  static const std::vector<std::string> names{"stem",         "rachis",         "stem_rachis",
-                                              "glume_rachis", "half_glume_half_glume",
-                                              "glume_grain",  "grain_internal", "glume_internal"};
+  static const std::vector<std::string> names{"stem",        "rachis",         "stem_rachis",   "glume_rachis", "half_glume_half_glume",
+                                              "glume_grain", "grain_internal", "glume_internal"};
   return names;
 }
 
@@ -169,12 +173,9 @@ std::vector<bond::BondType> default_bond_types() {
   };
   return {
       make("stem", 1e10, 5e9, 2.12e7, 4.91e6),  // strengths: straw tensile/shear lower bounds [S1]
-      make("rachis", 1e10, 5e9, 2.12e7, 4.91e6),
-      make("stem_rachis", 1e10, 5e9, 2.12e7, 4.91e6),
-      make("glume_rachis", 5e9, 2.5e9, 2e6, 2e6),
-      make("half_glume_half_glume", 5e9, 2.5e9, 1e6, 1e6),
-      make("glume_grain", 5e9, 2.5e9, 5e5, 5e5),
-      make("grain_internal", 1e10, 5e9, 4.88e6, 4.88e6),  // whole-grain failure strength [W2]
+      make("rachis", 1e10, 5e9, 2.12e7, 4.91e6),    make("stem_rachis", 1e10, 5e9, 2.12e7, 4.91e6),
+      make("glume_rachis", 5e9, 2.5e9, 2e6, 2e6),   make("half_glume_half_glume", 5e9, 2.5e9, 1e6, 1e6),
+      make("glume_grain", 5e9, 2.5e9, 5e5, 5e5),    make("grain_internal", 1e10, 5e9, 4.88e6, 4.88e6),  // whole-grain failure strength [W2]
       make("glume_internal", 5e9, 2.5e9, 5e6, 5e6),
   };
 }
@@ -188,8 +189,7 @@ struct Builder {
 
   void bond(std::uint32_t a, std::uint32_t b, const std::string& type) {
     if (a > b) std::swap(a, b);
-    if (a == b || !bonded.insert({a, b}).second)
-      throw InputError(fmt::format("plant: internal error: bond {}-{} ({}) twice", a, b, type));
+    if (a == b || !bonded.insert({a, b}).second) throw InputError(fmt::format("plant: internal error: bond {}-{} ({}) twice", a, b, type));
     t.bonds.push_back({a, b, type});
   }
   std::uint32_t add(Organ organ, int instance, int half, const Vec3& x, double r) {
@@ -240,8 +240,7 @@ PlantTemplate build_plant(const PlantParameters& p) {
   if (p.grain_density <= 0.0) check_positive(p.thousand_grain_mass, "thousand-grain mass");
   if (p.stem_spheres < 2 || p.rachis_spheres < 2 || p.grain_spheres < 2 || p.grain_count < 1)
     throw InputError("plant: stem and rachis need >= 2 spheres, grains >= 2 spheres, and at least one grain");
-  if (2.0 * p.glume_wall >= std::min(p.glume_width, p.glume_height))
-    throw InputError("plant: the glume wall is thicker than half the glume");
+  if (2.0 * p.glume_wall >= std::min(p.glume_width, p.glume_height)) throw InputError("plant: the glume wall is thicker than half the glume");
 
   Builder b{p, {}, {}};
   PlantTemplate& t = b.t;
@@ -279,8 +278,7 @@ PlantTemplate build_plant(const PlantParameters& p) {
 
   // Half glume in its frame: mid-surface semi-axes (outer - wall/2).
   const int n_half = p.half_glume_spheres_override > 0 ? p.half_glume_spheres_override : half_glume_spheres(p.fidelity);
-  const HalfShell shell{(p.glume_length - p.glume_wall) / 2.0, (p.glume_width - p.glume_wall) / 2.0,
-                        (p.glume_height - p.glume_wall) / 2.0};
+  const HalfShell shell{(p.glume_length - p.glume_wall) / 2.0, (p.glume_width - p.glume_wall) / 2.0, (p.glume_height - p.glume_wall) / 2.0};
   const HalfShellFill fill = fill_half_shell(shell, n_half);
   t.shell = {n_half, fill.radius, fill.area, fill.nominal_coverage, fill.measured_coverage, fill.min_spacing_ratio};
 
@@ -288,7 +286,7 @@ PlantTemplate build_plant(const PlantParameters& p) {
   const double outer_a = p.glume_length / 2.0;
   for (int k = 0; k < p.grain_count; ++k) {
     const double zk = z0 + p.rachis_length * (k + 0.5) / p.grain_count;
-    const double side = (k % 2 == 0) ? 1.0 : -1.0;               // +y / -y
+    const double side = (k % 2 == 0) ? 1.0 : -1.0;  // +y / -y
     const double spread = ((k / 2) % 2 == 0 ? 1.0 : -1.0) * p.side_spread;  // turn about z
     const Vec3 w(side * std::sin(spread), side * std::cos(spread), 0.0);  // horizontal side direction
     const Vec3 e1 = (std::sin(p.spikelet_angle) * w + std::cos(p.spikelet_angle) * Vec3::UnitZ()).normalized();
@@ -326,8 +324,7 @@ PlantTemplate build_plant(const PlantParameters& p) {
     const Vec3 centre = Vec3(0, 0, zk) + off_hi * w + outer_a * e1;
 
     const auto grain_begin = static_cast<std::uint32_t>(t.spheres.size());
-    for (std::size_t g = 0; g < grain_local.size(); ++g)
-      b.add(Organ::grain, k, -1, local_to_world(centre, grain_local[g]), grain_radius[g]);
+    for (std::size_t g = 0; g < grain_local.size(); ++g) b.add(Organ::grain, k, -1, local_to_world(centre, grain_local[g]), grain_radius[g]);
     if (rigid_grains)
       for (std::uint32_t g = grain_begin; g < t.spheres.size(); ++g) t.spheres[g].body = k;
     const auto grain_end = static_cast<std::uint32_t>(t.spheres.size());
@@ -345,19 +342,16 @@ PlantTemplate build_plant(const PlantParameters& p) {
         for (std::uint32_t g = half_begin[half]; g < half_begin[half + 1]; ++g) t.spheres[g].body = p.grain_count + 2 * k + half;
     if (!rigid_grains) b.neighbour_bonds(grain_begin, grain_end, p.chain_bond_factor, "grain_internal");
     if (!rigid_glumes)
-      for (int half = 0; half < 2; ++half)
-        b.neighbour_bonds(half_begin[half], half_begin[half + 1], p.shell_bond_factor, "glume_internal");
+      for (int half = 0; half < 2; ++half) b.neighbour_bonds(half_begin[half], half_begin[half + 1], p.shell_bond_factor, "glume_internal");
     // Seam: stations evenly spaced in angle around the split ellipse of the mid-surface.
     for (int s = 0; s < p.seam_stations; ++s) {
       const double psi = 2.0 * pi * (s + 0.5) / p.seam_stations;
       const Vec3 station = local_to_world(centre, Vec3(shell.a * std::cos(psi), shell.b * std::sin(psi), 0.0));
-      b.bond(b.nearest(half_begin[0], half_begin[1], station), b.nearest(half_begin[1], half_begin[2], station),
-             "half_glume_half_glume");
+      b.bond(b.nearest(half_begin[0], half_begin[1], station), b.nearest(half_begin[1], half_begin[2], station), "half_glume_half_glume");
     }
     // Grain: its two end spheres to the nearest sphere of each half.
     for (const std::uint32_t g : {grain_begin, grain_end - 1})
-      for (int half = 0; half < 2; ++half)
-        b.bond(g, b.nearest(half_begin[half], half_begin[half + 1], t.spheres[g].position), "glume_grain");
+      for (int half = 0; half < 2; ++half) b.bond(g, b.nearest(half_begin[half], half_begin[half + 1], t.spheres[g].position), "glume_grain");
     // Rachis: each half's sphere closest to the rachis surface, to that rachis sphere.
     for (int half = 0; half < 2; ++half) {
       double best = std::numeric_limits<double>::infinity();
@@ -374,8 +368,8 @@ PlantTemplate build_plant(const PlantParameters& p) {
   // Densities that keep each organ's mass: organ mass / volume of one instance's spheres.
   const double stem_mass = p.stem_density * pi * rs * rs * p.stem_length;
   const double rachis_mass = p.rachis_density * pi * rr * rr * p.rachis_length;
-  const double grain_mass = p.grain_density > 0.0 ? p.grain_density * 4.0 / 3.0 * pi * ga * p.grain_width / 2.0 * p.grain_height / 2.0
-                                                  : p.thousand_grain_mass / 1000.0;
+  const double grain_mass =
+      p.grain_density > 0.0 ? p.grain_density * 4.0 / 3.0 * pi * ga * p.grain_width / 2.0 * p.grain_height / 2.0 : p.thousand_grain_mass / 1000.0;
   const double A = p.glume_length / 2, B = p.glume_width / 2, C = p.glume_height / 2, w = p.glume_wall;
   const double half_glume_mass = p.glume_density * 4.0 / 3.0 * pi * (A * B * C - (A - w) * (B - w) * (C - w)) / 2.0;
   auto volume_of = [&](Organ organ) {
@@ -392,7 +386,11 @@ PlantTemplate build_plant(const PlantParameters& p) {
   }
 
   // Unbonded spheres of different organ instances must not touch.
-  struct Group { std::uint32_t begin, end; Vec3 centre; double reach; };
+  struct Group {
+    std::uint32_t begin, end;
+    Vec3 centre;
+    double reach;
+  };
   std::vector<Group> groups;
   for (std::uint32_t i = 0; i < t.spheres.size();) {
     std::uint32_t j = i;
@@ -418,8 +416,8 @@ PlantTemplate build_plant(const PlantParameters& p) {
           const auto& si = t.spheres[i];
           const auto& sj = t.spheres[j];
           if ((si.position - sj.position).norm() < si.radius + sj.radius - 1e-12 && !b.bonded.count({i, j}))
-            throw InputError(fmt::format("plant: spheres {} ({} {}) and {} ({} {}) overlap; change the spikelet angle or spread",
-                                         i, organ_name(si.organ), si.instance, j, organ_name(sj.organ), sj.instance));
+            throw InputError(fmt::format("plant: spheres {} ({} {}) and {} ({} {}) overlap; change the spikelet angle or spread", i,
+                                         organ_name(si.organ), si.instance, j, organ_name(sj.organ), sj.instance));
         }
     }
 
@@ -435,8 +433,10 @@ double organ_mass(const PlantTemplate& t, Organ organ, int instance, int half) {
   std::map<std::pair<int, int>, std::vector<const PlantSphere*>> bodies;  // (instance, body) -> members
   for (const auto& s : t.spheres)
     if (s.organ == organ && (instance < 0 || s.instance == instance) && (half < 0 || s.half == half)) {
-      if (s.body >= 0) bodies[{s.instance, s.body}].push_back(&s);
-      else mass += density.at(s.material) * sphere_volume(s.radius);
+      if (s.body >= 0)
+        bodies[{s.instance, s.body}].push_back(&s);
+      else
+        mass += density.at(s.material) * sphere_volume(s.radius);
     }
   for (const auto& [key, members] : bodies) mass += density.at(members.front()->material) * union_volume(members);
   return mass;
@@ -466,7 +466,8 @@ std::vector<OrganSummary> summarise(const PlantTemplate& t) {
 
 std::string format_organ_table(const PlantTemplate& t) {
   std::ostringstream out;
-  out << fmt::format("plant ({} fidelity, {} grains, {} glumes): {} spheres, {} bonds\n", t.fidelity, t.grain_model, t.glume_model, t.spheres.size(), t.bonds.size());
+  out << fmt::format("plant ({} fidelity, {} grains, {} glumes): {} spheres, {} bonds\n", t.fidelity, t.grain_model, t.glume_model, t.spheres.size(),
+                     t.bonds.size());
   out << fmt::format("{:<8} {:>9} {:>8} {:>12} {:>14} {:>7}\n", "organ", "instances", "spheres", "mass_g", "mass_each_mg", "bonds");
   double total = 0.0;
   for (const auto& r : t.organs) {
@@ -479,10 +480,11 @@ std::string format_organ_table(const PlantTemplate& t) {
   std::map<std::string, std::size_t> count;
   for (const auto& bt : t.bond_types) out << fmt::format("  {:<22} {:>7}\n", bt.name, t.bond_count(bt.name));
   if (t.shell.spheres > 0)
-    out << fmt::format("half glume: {} spheres of radius {:.4f} mm on {:.3f} mm^2; coverage {:.1f} % nominal, {:.1f} % measured; "
-                       "closest pair {:.2f} x 2r\n",
-                       t.shell.spheres, t.shell.sphere_radius * 1e3, t.shell.mid_surface_area * 1e6,
-                       100 * t.shell.nominal_coverage, 100 * t.shell.measured_coverage, t.shell.min_spacing_ratio);
+    out << fmt::format(
+        "half glume: {} spheres of radius {:.4f} mm on {:.3f} mm^2; coverage {:.1f} % nominal, {:.1f} % measured; "
+        "closest pair {:.2f} x 2r\n",
+        t.shell.spheres, t.shell.sphere_radius * 1e3, t.shell.mid_surface_area * 1e6, 100 * t.shell.nominal_coverage, 100 * t.shell.measured_coverage,
+        t.shell.min_spacing_ratio);
   return out.str();
 }
 

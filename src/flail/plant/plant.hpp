@@ -25,7 +25,7 @@ Organ organ_from_name(const std::string& name);  // throws InputError if unknown
 enum class Fidelity { full, medium, coarse };
 const char* fidelity_name(Fidelity f);
 Fidelity fidelity_from_name(const std::string& name);  // throws InputError if unknown
-int half_glume_spheres(Fidelity f);                     // 280 | 120 | 60
+int half_glume_spheres(Fidelity f);  // 280 | 120 | 60
 
 // How a grain's spheres hold together: bonded (grain_internal parallel bonds between
 // neighbours) or rigid (one rigid multi-sphere body per grain, no internal bonds; cheaper and
@@ -60,7 +60,7 @@ struct PlantParameters {
   GrainModel grain_model = GrainModel::bonded;
   GlumeModel glume_model = GlumeModel::bonded;
   double thousand_grain_mass = 48.5e-3;  // kg per 1000 grains (Zhengmai 1860, §2.1)
-  double grain_density = 0.0;            // kg/m^3 of the ellipsoid; > 0 overrides the TGM
+  double grain_density = 0.0;  // kg/m^3 of the ellipsoid; > 0 overrides the TGM
   // Glume: thin-walled elliptic shell (Table 1), split in its middle plane into two halves.
   double glume_length = 10e-3, glume_width = 4e-3, glume_height = 4e-3, glume_wall = 0.2e-3;
   int half_glume_spheres_override = 0;  // 0: from the fidelity
@@ -72,23 +72,23 @@ struct PlantParameters {
   // rachis so that neighbours on one side do not overlap; the glume axis leans away from
   // the rachis axis by spikelet_angle.
   double spikelet_angle = 40.0 * 3.14159265358979323846 / 180.0;  // rad, from the rachis axis
-  double side_spread = 35.0 * 3.14159265358979323846 / 180.0;     // rad, about the rachis
+  double side_spread = 35.0 * 3.14159265358979323846 / 180.0;  // rad, about the rachis
   double clearance = 0.02e-3;  // m, smallest gap between unbonded spheres of different organs
   // Bond topology (docs/plant.md §3).
   double chain_bond_factor = 1.05;  // stem, rachis, grain: d < f (ri + rj)
   double shell_bond_factor = 1.35;  // half glume: d < f (ri + rj)
-  int seam_stations = 8;            // half glume <-> half glume bonds per glume
+  int seam_stations = 8;  // half glume <-> half glume bonds per glume
 };
 
 struct PlantSphere {
   Organ organ = Organ::stem;
-  int instance = 0;   // grain / glume: spikelet index 0..n-1; stem, rachis: 0
-  int half = -1;      // glume: 0 (z' > 0 in the glume frame) or 1; other organs: -1
+  int instance = 0;  // grain / glume: spikelet index 0..n-1; stem, rachis: 0
+  int half = -1;  // glume: 0 (z' > 0 in the glume frame) or 1; other organs: -1
   Vec3 position = Vec3::Zero();
   double radius = 0.0;
   std::string material;
-  int body = -1;      // rigid body label (rigid grain: the spikelet index k; rigid half glume:
-                      // grain count + 2 k + half); -1: a free sphere
+  int body = -1;  // rigid body label (rigid grain: the spikelet index k; rigid half glume:
+      // grain count + 2 k + half); -1: a free sphere
 };
 
 struct PlantBond {
@@ -98,21 +98,21 @@ struct PlantBond {
 
 // One row of the organ table.
 struct OrganSummary {
-  std::string organ;         // stem | rachis | grain | glume
+  std::string organ;  // stem | rachis | grain | glume
   std::string material;
-  int instances = 0;         // glume: half glumes
+  int instances = 0;  // glume: half glumes
   std::size_t spheres = 0;
-  double mass = 0.0;         // kg, all instances
-  std::size_t bonds = 0;     // bonds inside the organ (its internal bond type)
+  double mass = 0.0;  // kg, all instances
+  std::size_t bonds = 0;  // bonds inside the organ (its internal bond type)
 };
 
 struct ShellFillReport {
-  int spheres = 0;              // per half glume
-  double sphere_radius = 0.0;   // m
-  double mid_surface_area = 0.0;// m^2, half shell
-  double nominal_coverage = 0.0;// N pi r^2 / area
-  double measured_coverage = 0.0;// fraction of surface sample points within r of a centre
-  double min_spacing_ratio = 0.0;// smallest centre distance / (2 r) inside a half
+  int spheres = 0;  // per half glume
+  double sphere_radius = 0.0;  // m
+  double mid_surface_area = 0.0;  // m^2, half shell
+  double nominal_coverage = 0.0;  // N pi r^2 / area
+  double measured_coverage = 0.0;  // fraction of surface sample points within r of a centre
+  double min_spacing_ratio = 0.0;  // smallest centre distance / (2 r) inside a half
 };
 
 struct PlantTemplate {
@@ -126,7 +126,7 @@ struct PlantTemplate {
   std::vector<PlantSphere> spheres;  // index = template id
   std::vector<PlantBond> bonds;
   std::vector<OrganSummary> organs;
-  ShellFillReport shell;             // how the half glumes were filled (builder only)
+  ShellFillReport shell;  // how the half glumes were filled (builder only)
   std::size_t bond_count(const std::string& type) const;
 };
 

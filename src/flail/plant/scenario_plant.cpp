@@ -41,9 +41,10 @@ void add_plant_definitions(const PlantTemplate& plant, Scenario& scenario) {
     // The scenario may override an organ's stiffness (poisson_ratio, shear_modulus_pa) by
     // name, not its density: the builder's sphere density keeps the organ's mass.
     if (organ_material && it->density != m.density)
-      throw InputError(fmt::format("plant: the scenario already has a material '{}' with another density ({:g} kg/m^3, "
-                                   "the plant's {:g}); leave density_kg_m3 out to take the plant's, or rename the material",
-                                   m.name, it->density, m.density));
+      throw InputError(
+          fmt::format("plant: the scenario already has a material '{}' with another density ({:g} kg/m^3, "
+                      "the plant's {:g}); leave density_kg_m3 out to take the plant's, or rename the material",
+                      m.name, it->density, m.density));
   }
   for (const auto& i : plant.interactions) {
     const bool known = std::any_of(scenario.interactions.begin(), scenario.interactions.end(), [&](const InteractionSpec& x) {
@@ -57,8 +58,7 @@ void add_plant_definitions(const PlantTemplate& plant, Scenario& scenario) {
   }
 }
 
-void add_plant_to_scenario(const PlantTemplate& plant, const Eigen::Isometry3d& placement, Scenario& scenario,
-                           const std::string& name_prefix) {
+void add_plant_to_scenario(const PlantTemplate& plant, const Eigen::Isometry3d& placement, Scenario& scenario, const std::string& name_prefix) {
   add_plant_definitions(plant, scenario);
   // Groups in organ order; the template id -> scenario id map follows the creation order.
   const std::size_t base = scenario_particle_count(scenario);
@@ -84,8 +84,9 @@ void add_plant_to_scenario(const PlantTemplate& plant, const Eigen::Isometry3d& 
     }
     if (group.spheres.empty()) continue;
     group.radius.kind = "fixed";
-    group.radius.value = std::max_element(group.spheres.begin(), group.spheres.end(),
-                                          [](const SphereSpec& a, const SphereSpec& b) { return a.radius < b.radius; })->radius;
+    group.radius.value = std::max_element(group.spheres.begin(), group.spheres.end(), [](const SphereSpec& a, const SphereSpec& b) {
+                           return a.radius < b.radius;
+                         })->radius;
     scenario.groups.push_back(std::move(group));
   }
   for (const auto& b : plant.bonds) scenario.bonds.list.push_back({id_of[b.a], id_of[b.b], b.type});
@@ -101,10 +102,9 @@ InsertTemplate make_insert_template(const PlantTemplate& plant, const std::strin
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < plant.spheres.size(); ++i) {
     const PlantSphere& s = plant.spheres[i];
-    const bool take = part == "plant" ||
-                      (part == "glume_with_grain" && s.instance == 0 && (s.organ == Organ::grain || s.organ == Organ::glume)) ||
-                      (part == "half_glume" && s.instance == 0 && s.organ == Organ::glume && s.half == 0) ||
-                      (part == "grain" && s.instance == 0 && s.organ == Organ::grain);
+    const bool take = part == "plant" || (part == "glume_with_grain" && s.instance == 0 && (s.organ == Organ::grain || s.organ == Organ::glume)) ||
+        (part == "half_glume" && s.instance == 0 && s.organ == Organ::glume && s.half == 0) ||
+        (part == "grain" && s.instance == 0 && s.organ == Organ::grain);
     if (take) keep.push_back(i);
   }
   if (keep.empty()) throw InputError(fmt::format("plant template has no spheres for the part '{}'", part));

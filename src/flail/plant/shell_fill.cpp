@@ -96,7 +96,6 @@ HalfShellFill fill_half_shell(const HalfShell& shell, int spheres) {
   return out;
 }
 
-
 namespace {
 
 // Ellipsoid surface x = -a cos(phi), y = b sin(phi) cos(theta), z = c sin(phi) sin(theta);
@@ -122,8 +121,10 @@ geometry::TriangleMesh ellipsoid_surface(double a, double b, double c, int rings
     const Vec3 m = (v[p] + v[q] + v[s]) / 3.0;
     const Vec3 n = (v[q] - v[p]).cross(v[s] - v[p]);
     const Vec3 grad(m.x() / (a * a), m.y() / (b * b), m.z() / (c * c));
-    if (n.dot(grad) >= 0.0) t.push_back({p, q, s});
-    else t.push_back({p, s, q});
+    if (n.dot(grad) >= 0.0)
+      t.push_back({p, q, s});
+    else
+      t.push_back({p, s, q});
   };
   for (int j = 0; j < segments; ++j) {
     add(south, at(1, j), at(1, j + 1));

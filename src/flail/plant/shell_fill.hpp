@@ -25,12 +25,12 @@ struct HalfShell {
 };
 
 struct HalfShellFill {
-  std::vector<Vec3> centres;      // in the shell frame, z >= r (the half's side)
-  double radius = 0.0;            // m
-  double area = 0.0;              // m^2, half mid-surface
+  std::vector<Vec3> centres;  // in the shell frame, z >= r (the half's side)
+  double radius = 0.0;  // m
+  double area = 0.0;  // m^2, half mid-surface
   double nominal_coverage = 0.0;  // N pi r^2 / area
-  double measured_coverage = 0.0; // fraction of area-uniform surface samples within r of a centre
-  double min_spacing_ratio = 0.0; // smallest centre distance / 2r
+  double measured_coverage = 0.0;  // fraction of area-uniform surface samples within r of a centre
+  double min_spacing_ratio = 0.0;  // smallest centre distance / 2r
 };
 
 // Closed ellipsoid with semi-axes a (x), b (y), c (z) about the origin, outward normals;

@@ -18,9 +18,7 @@ using nlohmann::json;
 
 namespace {
 
-const char* criterion_name(bond::BreakCriterion c) {
-  return c == bond::BreakCriterion::edem_compatible ? "edem_compatible" : "potyondy_cundall";
-}
+const char* criterion_name(bond::BreakCriterion c) { return c == bond::BreakCriterion::edem_compatible ? "edem_compatible" : "potyondy_cundall"; }
 
 json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
@@ -95,13 +93,14 @@ std::string write_template_json(const PlantTemplate& t) {
   j["units"] = "SI (m, kg, Pa)";
   json materials = json::array();
   for (const auto& m : t.materials)
-    materials.push_back({{"name", m.name}, {"density_kg_m3", m.density}, {"poisson_ratio", m.poisson_ratio},
-                         {"shear_modulus_pa", m.shear_modulus}});
+    materials.push_back({{"name", m.name}, {"density_kg_m3", m.density}, {"poisson_ratio", m.poisson_ratio}, {"shear_modulus_pa", m.shear_modulus}});
   j["materials"] = materials;
   json interactions = json::array();
   for (const auto& i : t.interactions)
-    interactions.push_back({{"materials", {i.material_a, i.material_b}}, {"restitution", i.values.restitution},
-                            {"static_friction", i.values.static_friction}, {"rolling_friction", i.values.rolling_friction}});
+    interactions.push_back({{"materials", {i.material_a, i.material_b}},
+                            {"restitution", i.values.restitution},
+                            {"static_friction", i.values.static_friction},
+                            {"rolling_friction", i.values.rolling_friction}});
   j["interactions"] = interactions;
   json types = json::array();
   for (const auto& b : t.bond_types)
@@ -117,14 +116,23 @@ std::string write_template_json(const PlantTemplate& t) {
   j["bond_types"] = types;
   json organs = json::array();
   for (const auto& o : t.organs)
-    organs.push_back({{"organ", o.organ}, {"material", o.material}, {"instances", o.instances}, {"spheres", o.spheres},
-                      {"mass_kg", o.mass}, {"internal_bonds", o.bonds}});
+    organs.push_back({{"organ", o.organ},
+                      {"material", o.material},
+                      {"instances", o.instances},
+                      {"spheres", o.spheres},
+                      {"mass_kg", o.mass},
+                      {"internal_bonds", o.bonds}});
   j["organs"] = organs;
   json spheres = json::array();
   for (std::size_t i = 0; i < t.spheres.size(); ++i) {
     const auto& s = t.spheres[i];
-    json e = {{"id", i}, {"organ", organ_name(s.organ)}, {"instance", s.instance}, {"half", s.half},
-              {"position_m", vec(s.position)}, {"radius_m", s.radius}, {"material", s.material}};
+    json e = {{"id", i},
+              {"organ", organ_name(s.organ)},
+              {"instance", s.instance},
+              {"half", s.half},
+              {"position_m", vec(s.position)},
+              {"radius_m", s.radius},
+              {"material", s.material}};
     if (s.body >= 0) e["body"] = s.body;
     spheres.push_back(e);
   }
@@ -146,8 +154,7 @@ PlantTemplate read_template_json(const std::string& text, const std::string& sou
   if (!j.is_object()) r.fail("(top level)", "expected an object");
   if (r.string(j, "format", "") != "flail-plant-template") r.fail("format", "expected \"flail-plant-template\"");
   const auto version = r.integer(j, "format_version", "");
-  if (version != 1 && version != 2)
-    r.fail("format_version", fmt::format("this flail reads versions 1 and 2 (got {})", version));
+  if (version != 1 && version != 2) r.fail("format_version", fmt::format("this flail reads versions 1 and 2 (got {})", version));
   PlantTemplate t;
   t.format_version = static_cast<int>(version);
   t.fidelity = r.string(j, "fidelity", "");
@@ -204,8 +211,10 @@ PlantTemplate read_template_json(const std::string& text, const std::string& sou
     b.bonded_disk_scale = r.number(e, "bonded_disk_scale", path, 0.0, false);
     b.damping_ratio = r.number(e, "damping_ratio", path, 0.0, false);
     const std::string criterion = r.string(e, "break_criterion", path);
-    if (criterion == "edem_compatible") b.break_criterion = bond::BreakCriterion::edem_compatible;
-    else if (criterion != "potyondy_cundall") r.fail(path + ".break_criterion", "expected potyondy_cundall or edem_compatible");
+    if (criterion == "edem_compatible")
+      b.break_criterion = bond::BreakCriterion::edem_compatible;
+    else if (criterion != "potyondy_cundall")
+      r.fail(path + ".break_criterion", "expected potyondy_cundall or edem_compatible");
     try {
       bond::validate(b);
     } catch (const InputError& err) {
@@ -253,8 +262,7 @@ PlantTemplate read_template_json(const std::string& text, const std::string& sou
   for (std::size_t i = 0; i < bonds.size(); ++i) {
     const std::string path = fmt::format("bonds[{}]", i);
     const json& ids = r.array(bonds[i], "ids", path);
-    if (ids.size() != 2 || !ids[0].is_number_unsigned() || !ids[1].is_number_unsigned())
-      r.fail(path + ".ids", "expected two sphere ids");
+    if (ids.size() != 2 || !ids[0].is_number_unsigned() || !ids[1].is_number_unsigned()) r.fail(path + ".ids", "expected two sphere ids");
     PlantBond b;
     const auto a = ids[0].get<std::uint64_t>(), c = ids[1].get<std::uint64_t>();
     if (a >= t.spheres.size() || c >= t.spheres.size())

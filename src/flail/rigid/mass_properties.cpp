@@ -100,8 +100,7 @@ double lens_volume(double r1, double r2, double d) {
   const double small = std::min(r1, r2);
   if (d <= std::abs(r1 - r2)) return 4.0 / 3.0 * pi * small * small * small;
   const double gap = r1 + r2 - d;
-  return pi * gap * gap *
-         (d * d + 2.0 * d * (r1 + r2) - 3.0 * (r1 * r1 + r2 * r2) + 6.0 * r1 * r2) / (12.0 * d);
+  return pi * gap * gap * (d * d + 2.0 * d * (r1 + r2) - 3.0 * (r1 * r1 + r2 * r2) + 6.0 * r1 * r2) / (12.0 * d);
 }
 
 namespace {
@@ -148,8 +147,7 @@ MassProperties integrate(std::span<const MemberSphere> spheres, double density, 
 
 }  // namespace
 
-MassProperties multi_sphere_mass_properties(std::span<const MemberSphere> spheres, double density,
-                                            int resolution) {
+MassProperties multi_sphere_mass_properties(std::span<const MemberSphere> spheres, double density, int resolution) {
   std::string key = Memo::key(spheres, density, resolution);
   if (auto hit = memo().find(key)) return *hit;
   MassProperties p = integrate(spheres, density, resolution);
@@ -165,16 +163,14 @@ MassProperties integrate(std::span<const MemberSphere> spheres, double density, 
     throw InputError(fmt::format("rigid body: density = {} kg/m^3; expected a finite value > 0", density));
   }
   if (resolution < 2) {
-    throw InputError(fmt::format("rigid body: mass-property resolution = {}; expected >= 2 cells per radius",
-                                 resolution));
+    throw InputError(fmt::format("rigid body: mass-property resolution = {}; expected >= 2 cells per radius", resolution));
   }
   Vec3 reference = Vec3::Zero();
   double min_radius = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < spheres.size(); ++k) {
     const auto& s = spheres[k];
     if (!(s.radius > 0.0) || !std::isfinite(s.radius) || !s.centre.allFinite()) {
-      throw InputError(fmt::format("rigid body: member sphere {} has radius {} m; expected a finite value > 0",
-                                   k, s.radius));
+      throw InputError(fmt::format("rigid body: member sphere {} has radius {} m; expected a finite value > 0", k, s.radius));
     }
     reference += s.centre;
     min_radius = std::min(min_radius, s.radius);
@@ -207,7 +203,7 @@ MassProperties integrate(std::span<const MemberSphere> spheres, double density, 
   const auto cell_count = static_cast<std::size_t>(cells.x()) * static_cast<std::size_t>(cells.y()) * static_cast<std::size_t>(cells.z());
   auto cell_of = [&](int x, int y, int z) {
     return (static_cast<std::size_t>(x) * static_cast<std::size_t>(cells.y()) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(cells.z()) +
-           static_cast<std::size_t>(z);
+        static_cast<std::size_t>(z);
   };
   std::vector<std::uint32_t> count(cell_count + 1, 0);
   auto for_cells_of = [&](const MemberSphere& sph, auto&& visit_cell) {
@@ -224,8 +220,7 @@ MassProperties integrate(std::span<const MemberSphere> spheres, double density, 
   std::vector<std::uint32_t> listed(count[cell_count]);
   {
     std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
-    for (std::size_t k = 0; k < local.size(); ++k)
-      for_cells_of(local[k], [&](std::size_t c) { listed[fill[c]++] = static_cast<std::uint32_t>(k); });
+    for (std::size_t k = 0; k < local.size(); ++k) for_cells_of(local[k], [&](std::size_t c) { listed[fill[c]++] = static_cast<std::uint32_t>(k); });
   }
   std::vector<std::uint32_t> candidates;
   for (int x = 0; x < cells.x(); ++x) {

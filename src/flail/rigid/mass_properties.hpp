@@ -34,18 +34,18 @@ namespace flail::rigid {
 
 struct MemberSphere {
   Vec3 centre = Vec3::Zero();  // m
-  double radius = 0.0;         // m
+  double radius = 0.0;  // m
 };
 
 struct MassProperties {
-  double volume = 0.0;                                  // m^3, of the union
-  double mass = 0.0;                                    // kg
-  Vec3 centre_of_mass = Vec3::Zero();                   // m, frame of the input centres
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    // kg m^2, about the centre of mass, input axes
-  Vec3 principal_moments = Vec3::Zero();                // kg m^2, ascending
+  double volume = 0.0;  // m^3, of the union
+  double mass = 0.0;  // kg
+  Vec3 centre_of_mass = Vec3::Zero();  // m, frame of the input centres
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2, about the centre of mass, input axes
+  Vec3 principal_moments = Vec3::Zero();  // kg m^2, ascending
   Eigen::Matrix3d principal_axes = Eigen::Matrix3d::Identity();  // columns: body axes in input frame
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body -> input frame
-  std::vector<Vec3> member_positions_body;              // m, each member's centre in the body frame
+  std::vector<Vec3> member_positions_body;  // m, each member's centre in the body frame
 };
 
 // Cells per smallest radius at the finest octree level (rounded up to a power of two).
@@ -53,8 +53,7 @@ inline constexpr int default_mass_resolution = 64;
 
 // Throws InputError when the list is empty, a radius is not > 0, the density is not > 0 or
 // the resolution is < 2.
-MassProperties multi_sphere_mass_properties(std::span<const MemberSphere> spheres, double density,
-                                            int resolution = default_mass_resolution);
+MassProperties multi_sphere_mass_properties(std::span<const MemberSphere> spheres, double density, int resolution = default_mass_resolution);
 
 // Volume of the lens shared by two spheres of radii r1, r2 at centre distance d
 // (0 when apart, the smaller sphere when one contains the other).

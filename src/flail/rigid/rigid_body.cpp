@@ -23,8 +23,7 @@ void rotate_about_body_axis(Quaternion& q, Vec3& l_body, const Vec3& moments, in
 
 }  // namespace
 
-void rotate_free(Quaternion& orientation, const Vec3& angular_momentum,
-                 const Vec3& principal_moments, double dt, int substeps) {
+void rotate_free(Quaternion& orientation, const Vec3& angular_momentum, const Vec3& principal_moments, double dt, int substeps) {
   const int n = substeps < 1 ? 1 : substeps;
   const double h = dt / n;
   Vec3 l_body = orientation.conjugate() * angular_momentum;
@@ -38,15 +37,14 @@ void rotate_free(Quaternion& orientation, const Vec3& angular_momentum,
   orientation.normalize();
 }
 
-void step_rotation(Quaternion& orientation, Vec3& angular_momentum, const Vec3& principal_moments,
-                   const Vec3& torque, double dt) {
+void step_rotation(Quaternion& orientation, Vec3& angular_momentum, const Vec3& principal_moments, const Vec3& torque, double dt) {
   angular_momentum += 0.5 * dt * torque;
   rotate_free(orientation, angular_momentum, principal_moments, dt);
   angular_momentum += 0.5 * dt * torque;
 }
 
-BodyLoad sum_member_loads(const Vec3& centre_of_mass, std::span<const Vec3> member_centres,
-                          std::span<const Vec3> member_forces, std::span<const Vec3> member_torques) {
+BodyLoad sum_member_loads(const Vec3& centre_of_mass, std::span<const Vec3> member_centres, std::span<const Vec3> member_forces,
+                          std::span<const Vec3> member_torques) {
   BodyLoad load;
   for (std::size_t k = 0; k < member_centres.size(); ++k) {
     load.force += member_forces[k];

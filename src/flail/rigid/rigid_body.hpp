@@ -36,63 +36,52 @@ namespace flail::rigid {
 using Quaternion = Eigen::Quaterniond;
 
 struct RigidBodyState {
-  Vec3 position = Vec3::Zero();                        // m, centre of mass
-  Vec3 velocity = Vec3::Zero();                        // m/s
-  Quaternion orientation = Quaternion::Identity();     // body -> lab
-  Vec3 angular_momentum = Vec3::Zero();                // kg m^2/s, lab frame
+  Vec3 position = Vec3::Zero();  // m, centre of mass
+  Vec3 velocity = Vec3::Zero();  // m/s
+  Quaternion orientation = Quaternion::Identity();  // body -> lab
+  Vec3 angular_momentum = Vec3::Zero();  // kg m^2/s, lab frame
 };
 
 // w_body = I^-1 q^-1 L.
-inline Vec3 body_angular_velocity(const Quaternion& q, const Vec3& angular_momentum,
-                                  const Vec3& principal_moments) {
+inline Vec3 body_angular_velocity(const Quaternion& q, const Vec3& angular_momentum, const Vec3& principal_moments) {
   return (q.conjugate() * angular_momentum).cwiseQuotient(principal_moments);
 }
 
 // w = q w_body (lab frame).
-inline Vec3 angular_velocity(const Quaternion& q, const Vec3& angular_momentum,
-                             const Vec3& principal_moments) {
+inline Vec3 angular_velocity(const Quaternion& q, const Vec3& angular_momentum, const Vec3& principal_moments) {
   return q * body_angular_velocity(q, angular_momentum, principal_moments);
 }
 
 // L = q (I w_body), w given in the lab frame.
-inline Vec3 angular_momentum_from(const Quaternion& q, const Vec3& angular_velocity_lab,
-                                  const Vec3& principal_moments) {
+inline Vec3 angular_momentum_from(const Quaternion& q, const Vec3& angular_velocity_lab, const Vec3& principal_moments) {
   return q * (principal_moments.cwiseProduct(q.conjugate() * angular_velocity_lab));
 }
 
 // E_rot = 1/2 L_body . I^-1 L_body.
-inline double rotational_kinetic_energy(const Quaternion& q, const Vec3& angular_momentum,
-                                        const Vec3& principal_moments) {
+inline double rotational_kinetic_energy(const Quaternion& q, const Vec3& angular_momentum, const Vec3& principal_moments) {
   const Vec3 lb = q.conjugate() * angular_momentum;
   return 0.5 * lb.cwiseProduct(lb).cwiseQuotient(principal_moments).sum();
 }
 
 // Torque-free rotation over dt (NO_SQUISH splitting), `substeps` equal sub-steps.
-void rotate_free(Quaternion& orientation, const Vec3& angular_momentum,
-                 const Vec3& principal_moments, double dt, int substeps = 1);
+void rotate_free(Quaternion& orientation, const Vec3& angular_momentum, const Vec3& principal_moments, double dt, int substeps = 1);
 
 // One step with a lab-frame torque held over the step: L += T dt/2, free rotation, L += T dt/2.
-void step_rotation(Quaternion& orientation, Vec3& angular_momentum, const Vec3& principal_moments,
-                   const Vec3& torque, double dt);
+void step_rotation(Quaternion& orientation, Vec3& angular_momentum, const Vec3& principal_moments, const Vec3& torque, double dt);
 
 // Lab-frame centre and velocity of a member sphere at body-frame position r_body.
-inline Vec3 member_position(const RigidBodyState& b, const Vec3& r_body) {
-  return b.position + b.orientation * r_body;
-}
-inline Vec3 member_velocity(const RigidBodyState& b, const Vec3& r_body,
-                            const Vec3& principal_moments) {
-  return b.velocity +
-         angular_velocity(b.orientation, b.angular_momentum, principal_moments)
-             .cross(b.orientation * r_body);
+inline Vec3 member_position(const RigidBodyState& b, const Vec3& r_body) { return b.position + b.orientation * r_body; }
+inline Vec3 member_velocity(const RigidBodyState& b, const Vec3& r_body, const Vec3& principal_moments) {
+  return b.velocity + angular_velocity(b.orientation, b.angular_momentum, principal_moments).cross(b.orientation * r_body);
 }
 
 // Total force and torque about the centre of mass from forces and torques on the members
 // (member_centres in the lab frame). Summed in member order (deterministic).
 struct BodyLoad {
-  Vec3 force = Vec3::Zero();   // N
+  Vec3 force = Vec3::Zero();  // N
   Vec3 torque = Vec3::Zero();  // N m, about the centre of mass
 };
-BodyLoad sum_member_loads(const Vec3& centre_of_mass, std::span<const Vec3> member_centres,
-                          std::span<const Vec3> member_forces, std::span<const Vec3> member_torques);
+BodyLoad sum_member_loads(const Vec3& centre_of_mass, std::span<const Vec3> member_centres, std::span<const Vec3> member_forces,
+                          std::span<const Vec3> member_torques);
 
 }  // namespace flail::rigid

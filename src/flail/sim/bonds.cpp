@@ -13,8 +13,7 @@
 
 namespace flail {
 
-void BondStore::add(ParticleId a, ParticleId b, std::uint32_t type_index, const bond::BondParameters& p,
-                    const bond::BondState& s) {
+void BondStore::add(ParticleId a, ParticleId b, std::uint32_t type_index, const bond::BondParameters& p, const bond::BondState& s) {
   id_a.push_back(a);
   id_b.push_back(b);
   type.push_back(type_index);
@@ -35,9 +34,8 @@ bond::BondStresses BondStore::stresses(std::size_t k, const ParticleStore& p) co
 void BondStore::sort_by_ids() {
   std::vector<std::uint32_t> order(size());
   std::iota(order.begin(), order.end(), std::uint32_t{0});
-  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
-    return std::make_pair(id_a[x], id_b[x]) < std::make_pair(id_a[y], id_b[y]);
-  });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t x, std::uint32_t y) { return std::make_pair(id_a[x], id_b[x]) < std::make_pair(id_a[y], id_b[y]); });
   permute(order);
 }
 
@@ -124,15 +122,13 @@ std::size_t BondStore::remove_broken(double time, const ParticleStore& p, std::v
 }
 
 std::size_t BondStore::bytes() const {
-  return id_a.capacity() * sizeof(ParticleId) * 2 + type.capacity() * 4 +
-         parameters.capacity() * sizeof(bond::BondParameters) + constants.capacity() * sizeof(bond::BondConstants) +
-         state.capacity() * sizeof(bond::BondState) +
-         (index_a.capacity() + index_b.capacity()) * sizeof(Index) + (row_offset.capacity() + entry.capacity()) * 4 +
-         slab_bond_start.capacity() * 4 + failure.capacity();
+  return id_a.capacity() * sizeof(ParticleId) * 2 + type.capacity() * 4 + parameters.capacity() * sizeof(bond::BondParameters) +
+      constants.capacity() * sizeof(bond::BondConstants) + state.capacity() * sizeof(bond::BondState) +
+      (index_a.capacity() + index_b.capacity()) * sizeof(Index) + (row_offset.capacity() + entry.capacity()) * 4 + slab_bond_start.capacity() * 4 +
+      failure.capacity();
 }
 
-std::vector<std::pair<ParticleId, ParticleId>> overlapping_contact_spheres(
-    const ParticleStore& p, const std::vector<double>& contact_radius_by_id) {
+std::vector<std::pair<ParticleId, ParticleId>> overlapping_contact_spheres(const ParticleStore& p, const std::vector<double>& contact_radius_by_id) {
   std::vector<std::pair<ParticleId, ParticleId>> pairs;
   const std::size_t n = p.size();
   if (n < 2) return pairs;
@@ -194,8 +190,7 @@ inline bond::BondPair pair_of(const ParticleStore& p, Index i, Index j) {
 }
 
 // Bond k's step: its pair's kinematics from the store (m*, I* only for a damped bond).
-inline bond::BondFailure bond_step(BondStore& b, const ParticleStore& p, std::size_t k, double dt,
-                                   bond::BondLoad& load) {
+inline bond::BondFailure bond_step(BondStore& b, const ParticleStore& p, std::size_t k, double dt, bond::BondLoad& load) {
   const Index i = b.index_a[k], j = b.index_b[k];
   const bond::BondConstants& c = b.constants[k];
   bond::BondPair pair = pair_of(p, i, j);
@@ -210,13 +205,12 @@ inline bond::BondFailure bond_step(BondStore& b, const ParticleStore& p, std::si
 
 // Bonds k0 and k1: both in the two lanes when neither is damped nor breaks, else one after
 // the other (bitwise the same loads either way).
-inline void bond_step2(BondStore& b, const ParticleStore& p, std::size_t k0, std::size_t k1, double dt, bond::BondLoad& l0,
-                       bond::BondLoad& l1) {
+inline void bond_step2(BondStore& b, const ParticleStore& p, std::size_t k0, std::size_t k1, double dt, bond::BondLoad& l0, bond::BondLoad& l1) {
   const bond::BondConstants& c0 = b.constants[k0];
   const bond::BondConstants& c1 = b.constants[k1];
   if (!(c0.damping_ratio > 0.0) && !(c1.damping_ratio > 0.0) &&
-      bond::parallel_bond_step2(c0, c1, pair_of(p, b.index_a[k0], b.index_b[k0]), pair_of(p, b.index_a[k1], b.index_b[k1]), dt,
-                                b.state[k0], b.state[k1], l0, l1)) {
+      bond::parallel_bond_step2(c0, c1, pair_of(p, b.index_a[k0], b.index_b[k0]), pair_of(p, b.index_a[k1], b.index_b[k1]), dt, b.state[k0],
+                                b.state[k1], l0, l1)) {
     b.failure[k0] = bond::BondFailure::none;
     b.failure[k1] = bond::BondFailure::none;
     return;
@@ -283,8 +277,7 @@ void BondStore::bucket_by_slab(std::span<const std::uint32_t> slab_start) {
   bucketed = true;
 }
 
-std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const std::uint32_t> slab_start,
-                      std::vector<double>* share_speed) {
+std::size_t bond_pass(BondStore& b, ParticleStore& p, double dt, std::span<const std::uint32_t> slab_start, std::vector<double>* share_speed) {
   const std::size_t m = b.size();
   if (m == 0) return 0;
   const std::size_t n = p.size();

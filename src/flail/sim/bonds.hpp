@@ -25,12 +25,12 @@ namespace flail {
 
 // One broken bond, for the break log (bond_breaks.csv).
 struct BondBreak {
-  double time = 0.0;                  // s
-  ParticleId id_a = 0, id_b = 0;      // id_a < id_b
-  std::uint32_t type = 0;             // index into the scenario's bond_types
+  double time = 0.0;  // s
+  ParticleId id_a = 0, id_b = 0;  // id_a < id_b
+  std::uint32_t type = 0;  // index into the scenario's bond_types
   bond::BondFailure criterion = bond::BondFailure::none;  // normal | shear
-  double normal_stress = 0.0;         // Pa, sigma_max at break (the criterion's definition)
-  double shear_stress = 0.0;          // Pa, tau_max at break
+  double normal_stress = 0.0;  // Pa, sigma_max at break (the criterion's definition)
+  double shear_stress = 0.0;  // Pa, tau_max at break
 };
 
 // Intact bonds as a structure of arrays, sorted by (id_a, id_b) with id_a < id_b. Sphere i of
@@ -41,8 +41,8 @@ struct BondBreak {
 struct BondStore {
   // Persistent (checkpointed).
   std::vector<ParticleId> id_a, id_b;
-  std::vector<std::uint32_t> type;                 // index into the bond types
-  std::vector<bond::BondParameters> parameters;    // resolved for the pair at formation
+  std::vector<std::uint32_t> type;  // index into the bond types
+  std::vector<bond::BondParameters> parameters;  // resolved for the pair at formation
   std::vector<bond::BondState> state;
 
   // Derived from `parameters` (kept in step by add/sort/remove; rebuild_constants() after
@@ -50,9 +50,9 @@ struct BondStore {
   std::vector<bond::BondConstants> constants;
 
   // Derived (rebuilt by refresh()).
-  std::vector<Index> index_a, index_b;             // particle indices of id_a, id_b
-  std::vector<std::uint32_t> row_offset;           // CSR by particle index, size n + 1
-  std::vector<std::uint32_t> entry;                // 2 k + side (side 0: sphere i, 1: sphere j)
+  std::vector<Index> index_a, index_b;  // particle indices of id_a, id_b
+  std::vector<std::uint32_t> row_offset;  // CSR by particle index, size n + 1
+  std::vector<std::uint32_t> entry;  // 2 k + side (side 0: sphere i, 1: sphere j)
 
   // The pass's failure verdicts (one per bond).
   std::vector<bond::BondFailure> failure;
@@ -80,8 +80,7 @@ struct BondStore {
   bool empty() const { return id_a.empty(); }
 
   // Appends a bond between particles a < b (ids) with its resolved parameters and state.
-  void add(ParticleId a, ParticleId b, std::uint32_t type_index, const bond::BondParameters& p,
-           const bond::BondState& s);
+  void add(ParticleId a, ParticleId b, std::uint32_t type_index, const bond::BondParameters& p, const bond::BondState& s);
 
   // Sorts the bonds by (id_a, id_b) (formation order does not matter; the pass then orders
   // them by slab, bucket_by_slab()).
@@ -107,8 +106,8 @@ struct BondStore {
 // ids. Cell grid of edge 2 max(Rc) over the particles' bounding box, O(N log N) (cells are
 // sorted, neighbour cells found by binary search), independent of the neighbour list and
 // so of its skin.
-std::vector<std::pair<ParticleId, ParticleId>> overlapping_contact_spheres(
-    const ParticleStore& particles, const std::vector<double>& contact_radius_by_id);
+std::vector<std::pair<ParticleId, ParticleId>> overlapping_contact_spheres(const ParticleStore& particles,
+                                                                           const std::vector<double>& contact_radius_by_id);
 
 // One bond pass: each bond's result for the current positions and the half-step velocities
 // (`dt` is the span its incremental loads integrate over: the time step, or 0 for the state

@@ -38,8 +38,7 @@ Eigen::Quaterniond draw_orientation(const FactorySpec& f, Rng& rng) {
     // Uniform on SO(3) (Shoemake's method).
     const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
     const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-    return Eigen::Quaterniond(a * std::sin(2 * pi * u2), a * std::cos(2 * pi * u2), b * std::sin(2 * pi * u3),
-                              b * std::cos(2 * pi * u3))
+    return Eigen::Quaterniond(a * std::sin(2 * pi * u2), a * std::cos(2 * pi * u2), b * std::sin(2 * pi * u3), b * std::cos(2 * pi * u3))
         .normalized();
   }
   Vec3 axis = dir;

@@ -22,9 +22,9 @@ std::vector<double> factory_times(const FactorySpec& factory);
 std::uint64_t factory_copy_seed(std::uint64_t factory_seed, std::uint64_t copy);
 
 struct Placement {
-  Vec3 position = Vec3::Zero();                                // m, template origin in the lab
+  Vec3 position = Vec3::Zero();  // m, template origin in the lab
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  int attempts = 0;                                            // tries used
+  int attempts = 0;  // tries used
 };
 
 // A pose whose spheres overlap none of `particles` (nor each other's copies placed before

@@ -56,9 +56,7 @@ Vec3 Motion::angular_velocity(double t) const {
 double Motion::speed_bound(double reach) const {
   double bound = 0.0;
   for (const auto& m : steps_) {
-    bound += m.kind == MotionSpec::Kind::rotation
-                 ? std::abs(m.angular_velocity) * (reach + m.point.norm())
-                 : m.velocity.norm();
+    bound += m.kind == MotionSpec::Kind::rotation ? std::abs(m.angular_velocity) * (reach + m.point.norm()) : m.velocity.norm();
   }
   return bound;
 }

@@ -17,11 +17,11 @@ namespace flail {
 struct MotionSpec {
   enum class Kind { rotation, translation };
   Kind kind = Kind::rotation;
-  Vec3 point = Vec3::Zero();       // m, a point on the rotation axis (at time 0)
-  Vec3 axis = Vec3::UnitZ();       // unit rotation axis
-  double angular_velocity = 0.0;   // rad/s about axis (right-hand rule)
-  Vec3 velocity = Vec3::Zero();    // m/s, translation
-  double start = 0.0;              // s
+  Vec3 point = Vec3::Zero();  // m, a point on the rotation axis (at time 0)
+  Vec3 axis = Vec3::UnitZ();  // unit rotation axis
+  double angular_velocity = 0.0;  // rad/s about axis (right-hand rule)
+  Vec3 velocity = Vec3::Zero();  // m/s, translation
+  double start = 0.0;  // s
   double stop = std::numeric_limits<double>::infinity();  // s
   bool active(double t) const { return t > start && t < stop; }
   double elapsed(double t) const { return std::clamp(t, start, stop) - start; }

@@ -63,8 +63,8 @@ rigid::MassProperties RigidShapeCache::mass_properties(std::span<const rigid::Me
   return at_density(s.unit, density);
 }
 
-std::vector<RigidBody> make_rigid_bodies(const Scenario& s, const std::vector<std::size_t>& group_ends,
-                                         const MaterialTable& materials, ParticleStore& p, RigidShapeCache& cache) {
+std::vector<RigidBody> make_rigid_bodies(const Scenario& s, const std::vector<std::size_t>& group_ends, const MaterialTable& materials,
+                                         ParticleStore& p, RigidShapeCache& cache) {
   std::vector<RigidBody> bodies;
   std::size_t begin = 0;
   for (std::size_t gi = 0; gi < s.groups.size(); ++gi) {
@@ -79,8 +79,7 @@ std::vector<RigidBody> make_rigid_bodies(const Scenario& s, const std::vector<st
         const SphereSpec& first = g.spheres[ids.front() - begin];
         const double density = materials[p.material[ids.front()]].density;
         try {
-          bodies.push_back(make_rigid_body(ids, p, density, first.velocity, first.angular_velocity,
-                                           static_cast<std::int32_t>(bodies.size()), cache));
+          bodies.push_back(make_rigid_body(ids, p, density, first.velocity, first.angular_velocity, static_cast<std::int32_t>(bodies.size()), cache));
         } catch (const InputError& e) {
           throw InputError(fmt::format("{}: particles group '{}': body {}: {}", s.source, g.name, label, e.what()));
         }
@@ -105,8 +104,8 @@ RigidBody rigid_body_shape(const std::vector<ParticleId>& members, const std::ve
   return b;
 }
 
-RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& p, double density, const Vec3& velocity,
-                          const Vec3& angular_velocity, std::int32_t index, RigidShapeCache& cache) {
+RigidBody make_rigid_body(const std::vector<std::size_t>& ids, ParticleStore& p, double density, const Vec3& velocity, const Vec3& angular_velocity,
+                          std::int32_t index, RigidShapeCache& cache) {
   std::vector<ParticleId> members;
   std::vector<rigid::MemberSphere> spheres;
   for (std::size_t i : ids) {
@@ -138,8 +137,8 @@ double member_least_mass(const RigidBody& b, std::size_t k) {
   return 1.0 / (1.0 / b.mass + std::max(0.0, largest));
 }
 
-double advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>& index_by_id, double span, double dt,
-                          const Vec3& gravity, const Vec3& u, std::span<StiffnessTensor> member_stiffness, StiffnessTensor* stiffness) {
+double advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>& index_by_id, double span, double dt, const Vec3& gravity,
+                          const Vec3& u, std::span<StiffnessTensor> member_stiffness, StiffnessTensor* stiffness) {
   rigid::RigidBodyState& st = b.state;
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   double rolling = 0.0;

@@ -20,12 +20,12 @@
 namespace flail {
 
 struct RigidBody {
-  std::vector<ParticleId> members;       // ids of the member spheres
-  std::vector<Vec3> member_offsets;      // m, member centres in the body (principal) frame
-  double reach = 0.0;                    // m, largest distance of a member centre from the centre of mass
-  double mass = 0.0;                     // kg, of the union of the spheres
-  Vec3 principal_moments = Vec3::Zero(); // kg m^2
-  rigid::RigidBodyState state;           // centre of mass, velocity (half step), orientation, L
+  std::vector<ParticleId> members;  // ids of the member spheres
+  std::vector<Vec3> member_offsets;  // m, member centres in the body (principal) frame
+  double reach = 0.0;  // m, largest distance of a member centre from the centre of mass
+  double mass = 0.0;  // kg, of the union of the spheres
+  Vec3 principal_moments = Vec3::Zero();  // kg m^2
+  rigid::RigidBodyState state;  // centre of mass, velocity (half step), orientation, L
 };
 
 // Mass properties of the bodies a run has met, so that a congruent copy (the same radii in
@@ -42,7 +42,7 @@ class RigidShapeCache {
  public:
   rigid::MassProperties mass_properties(std::span<const rigid::MemberSphere> spheres, double density);
   std::size_t shapes() const { return shapes_.size(); }  // integrations so far
-  std::size_t hits() const { return hits_; }              // copies fitted
+  std::size_t hits() const { return hits_; }  // copies fitted
 
  private:
   struct Shape {
@@ -55,8 +55,8 @@ class RigidShapeCache {
 
 // Bodies of the scenario's `body` labels (per group), their mass properties, and the members'
 // inverse mass set to the body's (m* of their contacts). group_ends: from create_particles.
-std::vector<RigidBody> make_rigid_bodies(const Scenario& scenario, const std::vector<std::size_t>& group_ends,
-                                         const MaterialTable& materials, ParticleStore& particles, RigidShapeCache& cache);
+std::vector<RigidBody> make_rigid_bodies(const Scenario& scenario, const std::vector<std::size_t>& group_ends, const MaterialTable& materials,
+                                         ParticleStore& particles, RigidShapeCache& cache);
 
 // The shape of a body (members, mass, principal moments, member offsets, centre of mass and
 // orientation at the spheres' current positions); velocity and angular momentum left zero.
@@ -96,8 +96,7 @@ struct StiffnessTensor {
 // *stiffness (member order) and cleared. Returns a bound of |v - u| over the members after
 // the step, |v_body - u| + |omega| reach (the sweep's spread for the rebuild criterion);
 // NaN when the body's state is not finite.
-double advance_rigid_body(RigidBody& body, ParticleStore& particles, const std::vector<Index>& index_by_id,
-                          double span, double dt, const Vec3& gravity, const Vec3& u,
-                          std::span<StiffnessTensor> member_stiffness = {}, StiffnessTensor* stiffness = nullptr);
+double advance_rigid_body(RigidBody& body, ParticleStore& particles, const std::vector<Index>& index_by_id, double span, double dt,
+                          const Vec3& gravity, const Vec3& u, std::span<StiffnessTensor> member_stiffness = {}, StiffnessTensor* stiffness = nullptr);
 
 }  // namespace flail

@@ -8,9 +8,12 @@ namespace flail {
 
 const char* member_damping_name(MemberDamping m) {
   switch (m) {
-    case MemberDamping::contact_point: return "contact_point";
-    case MemberDamping::body: return "body";
-    case MemberDamping::shared: return "shared";
+    case MemberDamping::contact_point:
+      return "contact_point";
+    case MemberDamping::body:
+      return "body";
+    case MemberDamping::shared:
+      return "shared";
   }
   return "contact_point";
 }

@@ -30,23 +30,23 @@ struct InteractionSpec {
 
 // A triangle-mesh wall: from an STL file or a generated primitive, with prescribed motion.
 struct MeshSpec {
-  std::string stl;             // file (relative paths: to the scenario file's folder)
-  double stl_scale = 1.0;      // m per file unit (0.001 for mm)
-  std::string primitive;       // plate | box | cylinder | cone | drum (when no stl)
+  std::string stl;  // file (relative paths: to the scenario file's folder)
+  double stl_scale = 1.0;  // m per file unit (0.001 for mm)
+  std::string primitive;  // plate | box | cylinder | cone | drum (when no stl)
   Vec3 centre = Vec3::Zero();  // plate, box: centre (m)
-  Vec3 normal = Vec3::UnitZ(); // plate normal
+  Vec3 normal = Vec3::UnitZ();  // plate normal
   Vec3 length_direction = Vec3::UnitX();  // plate: direction of `length`
-  double length = 0.1;         // plate length, cylinder/drum length (m)
-  double width = 0.1;          // plate width (m)
+  double length = 0.1;  // plate length, cylinder/drum length (m)
+  double width = 0.1;  // plate width (m)
   Vec3 size = Vec3::Constant(0.1);  // box edge lengths (m)
-  Vec3 base = Vec3::Zero();    // cylinder, cone, drum: centre of the first end (m)
-  Vec3 axis = Vec3::UnitZ();   // cylinder, cone, drum axis
-  double radius = 0.05;        // cylinder, drum radius; cone base radius (m)
-  double top_radius = 0.05;    // cone top radius (m)
-  double height = 0.1;         // cone height (m)
-  int segments = 32;           // facets around
-  bool closed = false;         // cylinder, cone: capped ends
-  bool inward = false;         // box, cylinder, cone: normals into the enclosed space
+  Vec3 base = Vec3::Zero();  // cylinder, cone, drum: centre of the first end (m)
+  Vec3 axis = Vec3::UnitZ();  // cylinder, cone, drum axis
+  double radius = 0.05;  // cylinder, drum radius; cone base radius (m)
+  double top_radius = 0.05;  // cone top radius (m)
+  double height = 0.1;  // cone height (m)
+  int segments = 32;  // facets around
+  bool closed = false;  // cylinder, cone: capped ends
+  bool inward = false;  // box, cylinder, cone: normals into the enclosed space
   // drum: tooth layout (see geometry/primitives.hpp ThreshingDrumSpec)
   int tooth_columns = 6;
   int teeth_per_column = 8;
@@ -63,28 +63,28 @@ struct WallSpec {
   std::string type = "plane";  // plane | box | mesh
   MeshSpec mesh;
   std::string material;
-  Vec3 point = Vec3::Zero();   // plane: a point on it (m)
-  Vec3 normal = Vec3::UnitZ(); // plane: normal towards the particles
-  Vec3 lower = Vec3::Zero();   // box: corners (m)
+  Vec3 point = Vec3::Zero();  // plane: a point on it (m)
+  Vec3 normal = Vec3::UnitZ();  // plane: normal towards the particles
+  Vec3 lower = Vec3::Zero();  // box: corners (m)
   Vec3 upper = Vec3::Zero();
   std::string box_mode = "container";  // container (particles inside) | solid (obstacle)
-  bool generated = false;      // added by a `threshing` block (not written back: the block is)
+  bool generated = false;  // added by a `threshing` block (not written back: the block is)
 };
 
 struct SizeDistribution {
   std::string kind = "fixed";  // fixed | uniform | normal
-  double value = 1e-3;         // fixed radius (m)
-  double min = 0.0, max = 0.0; // uniform bounds; normal truncation bounds (m)
+  double value = 1e-3;  // fixed radius (m)
+  double min = 0.0, max = 0.0;  // uniform bounds; normal truncation bounds (m)
   double mean = 0.0, std_dev = 0.0;  // normal (m)
   double largest() const { return kind == "fixed" ? value : max; }
   double smallest() const { return kind == "fixed" ? value : min; }
 };
 
 struct RegionSpec {
-  std::string type = "box";   // box | cylinder
+  std::string type = "box";  // box | cylinder
   Vec3 lower = Vec3::Zero(), upper = Vec3::Zero();  // box
-  Vec3 base = Vec3::Zero();   // cylinder: centre of the base disc (m)
-  std::string axis = "z";     // cylinder axis: x | y | z
+  Vec3 base = Vec3::Zero();  // cylinder: centre of the base disc (m)
+  std::string axis = "z";  // cylinder axis: x | y | z
   double radius = 0.0, height = 0.0;  // cylinder (m)
 };
 
@@ -102,17 +102,17 @@ struct ParticleGroupSpec {
   std::string fill = "lattice";  // lattice | random | list
   SizeDistribution radius;
   RegionSpec region;
-  std::uint64_t count = 0;       // random: required; lattice: 0 = fill the region
-  double spacing = 0.0;          // lattice spacing (m); 0 = 2.05 x the largest radius
-  double jitter = 0.0;           // lattice: random offset as a fraction of the free gap
+  std::uint64_t count = 0;  // random: required; lattice: 0 = fill the region
+  double spacing = 0.0;  // lattice spacing (m); 0 = 2.05 x the largest radius
+  double jitter = 0.0;  // lattice: random offset as a fraction of the free gap
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
   std::vector<SphereSpec> spheres;  // fill: list
-  bool generated = false;           // added by a `plants` entry (not written back: the entry is)
+  bool generated = false;  // added by a `plants` entry (not written back: the entry is)
   // Contact radius for bond formation (physics.md §3.2): pairs whose contact spheres
   // overlap at the formation time are bonded. At most one of the two is > 0; neither:
   // the contact radius is the physical radius (only touching spheres bond).
-  double contact_radius = 0.0;        // m, absolute (>= the group's largest radius)
+  double contact_radius = 0.0;  // m, absolute (>= the group's largest radius)
   double contact_radius_scale = 0.0;  // -, R_c = scale x R, >= 1
 };
 
@@ -126,13 +126,13 @@ struct BondListEntry {
 // Plants dropped into the scenario (plant/): built at a fidelity or read from a template
 // file, `count` copies at origin + k * spacing, all moving at `velocity`.
 struct PlantSpec {
-  std::string template_file;     // plant.json from `flail plant build`; empty = build
+  std::string template_file;  // plant.json from `flail plant build`; empty = build
   std::string fidelity = "coarse";
   std::string grain_model = "bonded";  // bonded (8 bonded spheres) | rigid (one rigid body per grain)
   std::string glume_model = "bonded";  // bonded (glume_internal bonds) | rigid (one rigid body per half glume)
   double thousand_grain_mass_g = 48.5;  // g per 1000 grains (kept in g so the resolved file round-trips exactly)
   std::uint64_t count = 1;
-  Vec3 origin = Vec3::Zero();    // m, position of the first plant's template origin
+  Vec3 origin = Vec3::Zero();  // m, position of the first plant's template origin
   Vec3 spacing = Vec3(0.02, 0, 0);  // m, between consecutive plants
   Vec3 velocity = Vec3::Zero();  // m/s
 };
@@ -143,24 +143,24 @@ struct PlantSpec {
 // template's bounding-box centre; the template's long axis is +z.
 struct TemplateSphere {
   Vec3 position = Vec3::Zero();  // m
-  double radius = 1e-3;          // m
+  double radius = 1e-3;  // m
   std::string material;
-  long body = -1;                // spheres with the same label >= 0 move as one rigid body
-  double contact_radius = 0.0;   // m, for bond formation (0: the physical radius)
+  long body = -1;  // spheres with the same label >= 0 move as one rigid body
+  double contact_radius = 0.0;  // m, for bond formation (0: the physical radius)
   // Labels for analysis (plants: organ index, spikelet instance, glume half; -1 when none).
   std::int32_t kind = -1, instance = -1, part = -1;
 };
 struct TemplateBond {
   std::uint32_t a = 0, b = 0;  // sphere indices, a < b
-  std::string type;            // bond type name
+  std::string type;  // bond type name
 };
 struct InsertTemplate {
   std::string name;
   std::vector<TemplateSphere> spheres;
   std::vector<TemplateBond> bonds;
   std::vector<std::string> kind_names;  // names of the `kind` labels (plants: organs)
-  double bounding_radius = 0.0;          // m, of the sphere surfaces about the origin
-  double mass = 0.0;                     // kg, sum of the spheres' masses
+  double bounding_radius = 0.0;  // m, of the sphere surfaces about the origin
+  double mass = 0.0;  // kg, sum of the spheres' masses
 };
 
 // A factory (docs/factory.md): inserts copies of a template during the run, `count` copies
@@ -169,21 +169,21 @@ struct InsertTemplate {
 // (up to `attempts` tries per copy, then counted as not placed).
 struct FactorySpec {
   std::string name = "factory";
-  PlantSpec plant;                   // the template (template_file or fidelity, thousand_grain_mass_g)
-  std::string part = "plant";        // plant | glume_with_grain | half_glume | grain
-  std::uint64_t count = 0;           // copies (0: from mass_rate)
-  double mass_rate = 0.0;            // kg/s (used when count = 0)
-  double start = 0.0, end = 0.0;     // s; copies are due at start + k * interval, < end
+  PlantSpec plant;  // the template (template_file or fidelity, thousand_grain_mass_g)
+  std::string part = "plant";  // plant | glume_with_grain | half_glume | grain
+  std::uint64_t count = 0;  // copies (0: from mass_rate)
+  double mass_rate = 0.0;  // kg/s (used when count = 0)
+  double start = 0.0, end = 0.0;  // s; copies are due at start + k * interval, < end
   Vec3 lower = Vec3::Zero(), upper = Vec3::Zero();  // m, region for the template centres
-  Vec3 velocity = Vec3::Zero();      // m/s, initial velocity of every sphere
+  Vec3 velocity = Vec3::Zero();  // m/s, initial velocity of every sphere
   std::string orientation = "aligned";  // aligned | random | cone
-  Vec3 direction = Vec3::UnitX();    // aligned, cone: the template's +z axis points along it
-  double cone_angle_deg = 0.0;       // degrees (kept in degrees so the resolved file round-trips), cone: half angle about `direction`
-  bool spin = true;                  // aligned, cone: random turn about the axis
-  std::uint64_t seed = 0;            // 0: derived from the scenario seed and the factory index
-  int attempts = 200;                // placement tries per copy
-  InsertTemplate resolved;           // built by io/ (not written back)
-  bool generated = false;            // added by a `threshing` block (not written back: the block is)
+  Vec3 direction = Vec3::UnitX();  // aligned, cone: the template's +z axis points along it
+  double cone_angle_deg = 0.0;  // degrees (kept in degrees so the resolved file round-trips), cone: half angle about `direction`
+  bool spin = true;  // aligned, cone: random turn about the axis
+  std::uint64_t seed = 0;  // 0: derived from the scenario seed and the factory index
+  int attempts = 200;  // placement tries per copy
+  InsertTemplate resolved;  // built by io/ (not written back)
+  bool generated = false;  // added by a `threshing` block (not written back: the block is)
 };
 
 // A tangential threshing device and its run (docs/threshing.md; issue 8). io/ expands it into
@@ -192,11 +192,11 @@ struct FactorySpec {
 // crop flows from the front (-x) under the drum to the rear (+x), z up; angles about the
 // axis are measured from +x towards +z (bottom: 270 deg).
 struct ThreshingTrack {
-  std::string label;               // e.g. "grain 5 of plant 0"
-  std::uint64_t plant = 0;         // copy index of the feed factory
-  std::string organ = "grain";     // grain | glume
-  int spikelet = 0;                // 0 .. grains - 1
-  int half = -1;                   // glume: 0 or 1
+  std::string label;  // e.g. "grain 5 of plant 0"
+  std::uint64_t plant = 0;  // copy index of the feed factory
+  std::string organ = "grain";  // grain | glume
+  int spikelet = 0;  // 0 .. grains - 1
+  int half = -1;  // glume: 0 or 1
 };
 struct ThreshingSpec {
   bool enabled = false;
@@ -205,44 +205,44 @@ struct ThreshingSpec {
   double tip_diameter = 0.576, length = 1.28, speed_rpm = 600.0;
   int tooth_columns = 6, teeth_per_column = 10;
   double tooth_height = 0.05, tooth_width = 0.04, tooth_thickness = 0.006;  // radial, axial, tangential (m)
-  double tooth_axial_spacing = 0.12, tooth_column_stagger = 0.06;           // m
+  double tooth_axial_spacing = 0.12, tooth_column_stagger = 0.06;  // m
   int drum_segments = 96;
   // Concave grate below the drum.
-  double concave_clearance = 0.02;                  // m, tooth tip to the grate's inner surface
+  double concave_clearance = 0.02;  // m, tooth tip to the grate's inner surface
   double concave_start_deg = 210.0, concave_wrap_deg = 120.0;
   double bar_width = 0.008, bar_depth = 0.012, bar_gap = 0.012;  // m (axial bars)
-  double wire_thickness = 0.004, wire_pitch = 0.04;              // m (circumferential wires)
+  double wire_thickness = 0.004, wire_pitch = 0.04;  // m (circumferential wires)
   // Upper cover.
   double cover_clearance = 0.02, cover_start_deg = 15.0, cover_end_deg = 180.0;
   // Feed chute in front of the inlet, receiving box under the concave.
-  double chute_length = 0.45;      // m
-  int bins = 8;                    // along the axis
-  double receiver_depth = 0.3;     // m, floor below the grate's lowest point
+  double chute_length = 0.45;  // m
+  int bins = 8;  // along the axis
+  double receiver_depth = 0.3;  // m, floor below the grate's lowest point
   // Parts from CAD instead of the generated ones (empty: generated).
   std::string drum_stl, concave_stl, cover_stl;
-  double stl_scale = 1.0;          // m per file unit
+  double stl_scale = 1.0;  // m per file unit
   // Feed: plants through the inlet.
-  PlantSpec plant;                 // fidelity | template, thousand_grain_mass_g
-  std::uint64_t plants = 100;      // plants fed
-  double feed_rate = 12.0;         // kg/s (the copies' spacing in time: plant mass / rate)
-  double feed_speed = 8.0;         // m/s, towards the drum (+x)
-  double feed_start = 0.0;         // s
+  PlantSpec plant;  // fidelity | template, thousand_grain_mass_g
+  std::uint64_t plants = 100;  // plants fed
+  double feed_rate = 12.0;  // kg/s (the copies' spacing in time: plant mass / rate)
+  double feed_speed = 8.0;  // m/s, towards the drum (+x)
+  double feed_start = 0.0;  // s
   std::string orientation = "aligned";  // aligned (ear first along +x) | cone
   double cone_angle_deg = 10.0;
   std::vector<ThreshingTrack> track;  // empty: defaults (docs/threshing.md)
   // End the run at the first output at which every plant has been fed and no grain is left
   // in the drum (the crop has passed the device), even before time.duration_s.
   bool stop_when_clear = false;
-  double track_interval = 0.0;        // s between rows of tracked.csv; 0: the output interval
+  double track_interval = 0.0;  // s between rows of tracked.csv; 0: the output interval
 };
 
 // Parallel bonds (docs/bonds.md): when and how they form.
 struct BondsSpec {
-  double formation_time = 0.0;      // s; bonds form once, at the first step at or after it
-  std::string type;                 // bond type of automatically formed bonds ("" = none)
+  double formation_time = 0.0;  // s; bonds form once, at the first step at or after it
+  std::string type;  // bond type of automatically formed bonds ("" = none)
   std::vector<BondListEntry> list;  // explicit bonds, formed at the formation time too
   double time_step_fraction = 0.2;  // dt = fraction x the bonds' critical step when
-                                    // time.time_step_s = 0 (physics.md §3.10)
+      // time.time_step_s = 0 (physics.md §3.10)
   // Hertz-Mindlin between two spheres while they are bonded. EDEM's legacy model keeps it
   // (the bond adds to the contact); flail's default skips it, so organs built of
   // overlapping spheres (a rachis of 3 mm spheres every 2 mm) start stress-free. After a
@@ -256,13 +256,13 @@ struct BondsSpec {
 
 struct Scenario {
   std::string name = "scenario";
-  std::string source;            // file it came from (for messages)
+  std::string source;  // file it came from (for messages)
   std::uint64_t seed = 1;
 
-  double duration = 0.1;               // s
-  double time_step = 0.0;              // s; 0 = use rayleigh_fraction
-  double rayleigh_fraction = 0.2;      // dt = fraction x Rayleigh time when time_step = 0
-  bool force_time_step = false;        // allow dt above the Rayleigh time
+  double duration = 0.1;  // s
+  double time_step = 0.0;  // s; 0 = use rayleigh_fraction
+  double rayleigh_fraction = 0.2;  // dt = fraction x Rayleigh time when time_step = 0
+  bool force_time_step = false;  // allow dt above the Rayleigh time
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
 
   std::vector<Material> materials;
@@ -277,7 +277,7 @@ struct Scenario {
   // contacts that carry the body together (a flat landing) damp it as one contact would.
   MemberDamping member_damping = MemberDamping::contact_point;
 
-  double skin = 0.0;                   // m; 0 = 0.2 x the largest radius
+  double skin = 0.0;  // m; 0 = 0.2 x the largest radius
   // Contact passes between full ones test only the candidate pairs whose gap was below this
   // fraction of the skin (Simulation: near lists); 0 tests every candidate at every pass.
   // The forces are the same either way; only the speed differs.
@@ -290,13 +290,13 @@ struct Scenario {
   std::vector<bond::BondType> bond_types;
   BondsSpec bonds;
 
-  double output_interval = 0.01;       // s between snapshots / time-series rows
+  double output_interval = 0.01;  // s between snapshots / time-series rows
   bool write_vtk = true;
-  std::vector<ParticleId> probes;      // particle ids written to probes.csv
-  std::uint64_t checkpoint_every = 10; // outputs between checkpoints (0 = none, except on --stop-after-steps)
+  std::vector<ParticleId> probes;  // particle ids written to probes.csv
+  std::uint64_t checkpoint_every = 10;  // outputs between checkpoints (0 = none, except on --stop-after-steps)
 
-  double max_overlap_fraction = 0.3;   // divergence: overlap / smaller radius beyond this
-  double progress_interval = 5.0;      // s of wall time between progress lines (non-terminal)
+  double max_overlap_fraction = 0.3;  // divergence: overlap / smaller radius beyond this
+  double progress_interval = 5.0;  // s of wall time between progress lines (non-terminal)
 };
 
 }  // namespace flail

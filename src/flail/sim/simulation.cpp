@@ -118,8 +118,7 @@ MeshWall make_mesh_wall(const WallSpec& spec, MaterialIndex material, std::uint1
 
 }  // namespace
 
-Simulation::Simulation(Scenario scenario)
-    : scenario_(std::move(scenario)), search_(NeighbourSettings{}) {
+Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), search_(NeighbourSettings{}) {
   const Scenario& s = scenario_;
   for (const auto& m : s.materials) materials_.add(m);
   for (const auto& it : s.interactions) {
@@ -237,8 +236,8 @@ Simulation::Simulation(Scenario scenario)
   }
   for (ParticleId probe : s.probes) {
     if (probe >= planned_ids) {
-      throw InputError(fmt::format("{}: output.probes: particle id {} does not exist; the scenario creates {} particles (ids 0 to {}){}", s.source, probe,
-                                   planned_ids, planned_ids - 1, s.factories.empty() ? "" : ", factories included"));
+      throw InputError(fmt::format("{}: output.probes: particle id {} does not exist; the scenario creates {} particles (ids 0 to {}){}", s.source,
+                                   probe, planned_ids, planned_ids - 1, s.factories.empty() ? "" : ", factories included"));
     }
   }
 
@@ -272,8 +271,8 @@ Simulation::Simulation(Scenario scenario)
   for (std::size_t k = 0; k < s.bonds.list.size(); ++k) {
     const BondListEntry& e = s.bonds.list[k];
     if (e.id_b >= particles_.size()) {
-      throw InputError(fmt::format("{}: bonds.list[{}]: particle id {} does not exist; the scenario creates {} particles (ids 0 to {})",
-                                   s.source, k, e.id_b, particles_.size(), particles_.size() - 1));
+      throw InputError(fmt::format("{}: bonds.list[{}]: particle id {} does not exist; the scenario creates {} particles (ids 0 to {})", s.source, k,
+                                   e.id_b, particles_.size(), particles_.size() - 1));
     }
   }
   bonds_pending_ = s.bonds.any();
@@ -288,7 +287,9 @@ Simulation::Simulation(Scenario scenario)
       const auto type = static_cast<std::uint32_t>(bond_types_.index_of(b.type));
       const TemplateSphere& sa = t.spheres[b.a];
       const TemplateSphere& sb = t.spheres[b.b];
-      auto mass = [&](const TemplateSphere& x) { return materials_[materials_.index_of(x.material)].density * 4.0 / 3.0 * pi * x.radius * x.radius * x.radius; };
+      auto mass = [&](const TemplateSphere& x) {
+        return materials_[materials_.index_of(x.material)].density * 4.0 / 3.0 * pi * x.radius * x.radius * x.radius;
+      };
       const double ma = mass(sa), mb = mass(sb);
       const bond::BondParameters bp = bond::resolve(bond_types_[type], sa.radius, sb.radius);
       const bond::BondTimeStep ts = bond::bond_critical_time_step(bp, ma, mb, 0.4 * ma * sa.radius * sa.radius, 0.4 * mb * sb.radius * sb.radius,
@@ -314,11 +315,11 @@ Simulation::Simulation(Scenario scenario)
     dt_ = std::min(dt_, s.bonds.time_step_fraction * bond_limit_.time_step);
   }
   if (dt_ > rayleigh_limit_ && !s.force_time_step) {
-    throw InputError(fmt::format(
-        "{}: time: the time step {:.4g} s exceeds the Rayleigh time step {:.4g} s of this scenario "
-        "({}); choose time.time_step_s <= {:.4g} s or "
-        "time.rayleigh_fraction <= 1 (typical 0.1 to 0.4), or set time.force_time_step: true (or --force-dt) to run anyway",
-        s.source, dt_, rayleigh_limit_, smallest_what, rayleigh_limit_));
+    throw InputError(
+        fmt::format("{}: time: the time step {:.4g} s exceeds the Rayleigh time step {:.4g} s of this scenario "
+                    "({}); choose time.time_step_s <= {:.4g} s or "
+                    "time.rayleigh_fraction <= 1 (typical 0.1 to 0.4), or set time.force_time_step: true (or --force-dt) to run anyway",
+                    s.source, dt_, rayleigh_limit_, smallest_what, rayleigh_limit_));
   }
 
   check_bond_time_step("");
@@ -347,19 +348,21 @@ std::vector<Simulation::BondCandidate> Simulation::bond_candidates() const {
   const BondsSpec& spec = scenario_.bonds;
   std::vector<BondCandidate> out;
   for (const auto& e : spec.list) out.push_back({e.id_a, e.id_b, static_cast<std::uint32_t>(bond_types_.index_of(e.type))});
-  std::sort(out.begin(), out.end(), [](const BondCandidate& x, const BondCandidate& y) { return std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b); });
+  std::sort(out.begin(), out.end(),
+            [](const BondCandidate& x, const BondCandidate& y) { return std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b); });
   if (!spec.type.empty()) {
     const auto type = static_cast<std::uint32_t>(bond_types_.index_of(spec.type));
     const std::size_t listed = out.size();
     for (const auto& [a, b] : overlapping_contact_spheres(particles_, contact_radius_by_id_)) {
       if (b >= initial_count_) continue;  // inserted copies bring their own bonds
       const BondCandidate c{a, b, type};
-      const bool in_list = std::binary_search(out.begin(), out.begin() + static_cast<long>(listed), c, [](const BondCandidate& x, const BondCandidate& y) {
-        return std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b);
-      });
+      const bool in_list =
+          std::binary_search(out.begin(), out.begin() + static_cast<long>(listed), c,
+                             [](const BondCandidate& x, const BondCandidate& y) { return std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b); });
       if (!in_list) out.push_back(c);
     }
-    std::sort(out.begin(), out.end(), [](const BondCandidate& x, const BondCandidate& y) { return std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b); });
+    std::sort(out.begin(), out.end(),
+              [](const BondCandidate& x, const BondCandidate& y) { return std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b); });
   }
   return out;
 }
@@ -388,13 +391,13 @@ Simulation::BondLimit Simulation::bond_limit_of(const std::vector<BondCandidate>
 // Refuses a time step above the bonds' critical step, as the Rayleigh check does.
 void Simulation::check_bond_time_step(const char* when) const {
   if (!(dt_ > bond_limit_.time_step) || scenario_.force_time_step) return;
-  throw InputError(fmt::format(
-      "{}: bonds: the time step {:.4g} s exceeds the critical time step {:.4g} s of the bonds{} "
-      "(bond type '{}' between particles {} and {}, {} mode); choose time.time_step_s <= {:.4g} s "
-      "(typical {:g} x that: bonds.time_step_fraction), stiffen less (lower the bond stiffness per area or the bonded disk), "
-      "or set time.force_time_step: true (or --force-dt) to run anyway",
-      scenario_.source, dt_, bond_limit_.time_step, when, bond_types_[bond_limit_.type].name, bond_limit_.a, bond_limit_.b,
-      bond_limit_.mode, bond_limit_.time_step, scenario_.bonds.time_step_fraction));
+  throw InputError(
+      fmt::format("{}: bonds: the time step {:.4g} s exceeds the critical time step {:.4g} s of the bonds{} "
+                  "(bond type '{}' between particles {} and {}, {} mode); choose time.time_step_s <= {:.4g} s "
+                  "(typical {:g} x that: bonds.time_step_fraction), stiffen less (lower the bond stiffness per area or the bonded disk), "
+                  "or set time.force_time_step: true (or --force-dt) to run anyway",
+                  scenario_.source, dt_, bond_limit_.time_step, when, bond_types_[bond_limit_.type].name, bond_limit_.a, bond_limit_.b,
+                  bond_limit_.mode, bond_limit_.time_step, scenario_.bonds.time_step_fraction));
 }
 
 // Forms every bond at the current positions (stress-free: d0 = the current centre distance).
@@ -474,8 +477,7 @@ bool Simulation::insert_due() {
 // Appends one copy's spheres, rigid bodies and bonds. With `restore` (reading a checkpoint)
 // only what the checkpoint does not hold is rebuilt: the bodies' mass properties and the
 // contact radii (the store, the bonds and the body states are read from the file).
-void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& position, const Eigen::Quaterniond& orientation,
-                             bool restore) {
+void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& position, const Eigen::Quaterniond& orientation, bool restore) {
   const FactorySpec& spec = scenario_.factories[f];
   const InsertTemplate& t = spec.resolved;
   ParticleStore& p = particles_;
@@ -707,9 +709,8 @@ void Simulation::rebuild_lists() {
         p.rolling_resistance[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever);
       } else {
         const double rolling_inertia = p.inertia(i) + p.mass(i) * r * r;
-        p.torque[i] += contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r,
-                                                      rolling_inertia, scenario_.rolling_damping_ratio, normal,
-                                                      p.angular_velocity[i], dt, walls_.rolling_history[k]);
+        p.torque[i] += contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
+                                                      scenario_.rolling_damping_ratio, normal, p.angular_velocity[i], dt, walls_.rolling_history[k]);
       }
     }
     ++tally.wall_contacts;
@@ -775,29 +776,38 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
     using contact::LaneContact, contact::LaneParameters, contact::hertz_mindlin_lanes, contact::lane_parameters;
     constexpr int lanes = std::is_same_v<T, double> ? 1 : 2;
     auto gather = [&](const auto& field) {
-      if constexpr (lanes == 1) return T{field[c[0].i]};
-      else return T{field[c[0].i], field[c[1].i]};
+      if constexpr (lanes == 1)
+        return T{field[c[0].i]};
+      else
+        return T{field[c[0].i], field[c[1].i]};
     };
     auto gather_j = [&](const auto& field) {
-      if constexpr (lanes == 1) return T{field[c[0].j]};
-      else return T{field[c[0].j], field[c[1].j]};
+      if constexpr (lanes == 1)
+        return T{field[c[0].j]};
+      else
+        return T{field[c[0].j], field[c[1].j]};
     };
     auto gather3 = [&](const Vec3* field, bool partner_side) {
-      if constexpr (lanes == 1) return v3(field[partner_side ? c[0].j : c[0].i]);
-      else return v3(field[partner_side ? c[0].j : c[0].i], field[partner_side ? c[1].j : c[1].i]);
+      if constexpr (lanes == 1)
+        return v3(field[partner_side ? c[0].j : c[0].i]);
+      else
+        return v3(field[partner_side ? c[0].j : c[0].i], field[partner_side ? c[1].j : c[1].i]);
     };
     // One material: one pair of parameters, packed once for the pass.
     const PairParameters* pp[lanes];
     LaneParameters<T> params;
     if (material_count == 1) {
       for (int l = 0; l < lanes; ++l) pp[l] = pair_table;
-      if constexpr (lanes == 1) params = only_pair1;
-      else params = only_pair2;
+      if constexpr (lanes == 1)
+        params = only_pair1;
+      else
+        params = only_pair2;
     } else {
-      for (int l = 0; l < lanes; ++l)
-        pp[l] = &pair_table[static_cast<std::size_t>(material[c[l].i]) * material_count + material[c[l].j]];
-      if constexpr (lanes == 1) params = lane_parameters(*pp[0]);
-      else params = lane_parameters(*pp[0], *pp[1]);
+      for (int l = 0; l < lanes; ++l) pp[l] = &pair_table[static_cast<std::size_t>(material[c[l].i]) * material_count + material[c[l].j]];
+      if constexpr (lanes == 1)
+        params = lane_parameters(*pp[0]);
+      else
+        params = lane_parameters(*pp[0], *pp[1]);
     }
     const T ri = gather(radius), rj = gather_j(radius);
     const V3<T> d = gather3(x, false) - gather3(x, true);
@@ -807,41 +817,52 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
     const T overlap = reach - dist;
     const T lever_i = ri - 0.5 * overlap;
     const T lever_j = rj - 0.5 * overlap;
-    const V3<T> v_rel = (gather3(v, false) - gather3(v, true)) -
-                        cross(lever_i * gather3(w, false) + lever_j * gather3(w, true), n);
+    const V3<T> v_rel = (gather3(v, false) - gather3(v, true)) - cross(lever_i * gather3(w, false) + lever_j * gather3(w, true), n);
     // R* = ri rj / (ri + rj) and m* = 1 / (1/mi + 1/mj) from one division; a member of a
     // rigid body opposes the mass its body has at the contact point, along n.
     T inv_m_sum = gather(inv_m) + gather_j(inv_m);
     if (have_bodies) {
       for (int l = 0; l < lanes; ++l) {
         Vec3 nl;
-        if constexpr (lanes == 1) nl = vec3(n);
-        else nl = lane(n, l);
+        if constexpr (lanes == 1)
+          nl = vec3(n);
+        else
+          nl = lane(n, l);
         double rl, ol;
-        if constexpr (lanes == 1) rl = ri * rj / reach, ol = overlap;
-        else rl = ri[l] * rj[l] / reach[l], ol = overlap[l];
+        if constexpr (lanes == 1)
+          rl = ri * rj / reach, ol = overlap;
+        else
+          rl = ri[l] * rj[l] / reach[l], ol = overlap[l];
         const double e_star = pp[l]->effective_youngs;
         const double sum = damping_inverse_mass(c[l].i, nl, e_star, rl, ol) + damping_inverse_mass(c[l].j, nl, e_star, rl, ol);
-        if constexpr (lanes == 1) inv_m_sum = sum;
-        else inv_m_sum[l] = sum;
+        if constexpr (lanes == 1)
+          inv_m_sum = sum;
+        else
+          inv_m_sum[l] = sum;
       }
     }
     const T inv_rm = 1.0 / (reach * inv_m_sum);
     const T r_eff = ri * rj * inv_m_sum * inv_rm;
     const T m_eff = reach * inv_rm;
     V3<T> h;
-    if constexpr (lanes == 1) h = v3(history[c[0].k]);
-    else h = v3(history[c[0].k], history[c[1].k]);
+    if constexpr (lanes == 1)
+      h = v3(history[c[0].k]);
+    else
+      h = v3(history[c[0].k], history[c[1].k]);
     const LaneContact<T> res = hertz_mindlin_lanes(params, r_eff, m_eff, n, overlap, v_rel, dt, h);
     const V3<T> n_cross_ft = cross(n, res.tangential);
     for (int l = 0; l < lanes; ++l) {
       auto at = [&](const T& value) {
-        if constexpr (lanes == 1) return value;
-        else return value[l];
+        if constexpr (lanes == 1)
+          return value;
+        else
+          return value[l];
       };
       auto at3 = [&](const V3<T>& value) {
-        if constexpr (lanes == 1) return vec3(value);
-        else return lane(value, l);
+        if constexpr (lanes == 1)
+          return vec3(value);
+        else
+          return lane(value, l);
       };
       const Index i = c[l].i, j = c[l].j;
       const std::uint32_t k = c[l].k;
@@ -863,9 +884,8 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
           const double ii = p.inertia(i) + p.mass(i) * radius[i] * radius[i];
           const double ij = p.inertia(j) + p.mass(j) * radius[j] * radius[j];
           const double rolling_inertia = 1.0 / (1.0 / ii + 1.0 / ij);
-          const Vec3 m = contact::type_c_rolling_torque(q.rolling_friction, at(res.normal_stiffness), at(res.normal_elastic),
-                                                        at(r_eff), rolling_inertia, eta_r, at3(n), w[i] - w[j], dt,
-                                                        rolling_history[k]);
+          const Vec3 m = contact::type_c_rolling_torque(q.rolling_friction, at(res.normal_stiffness), at(res.normal_elastic), at(r_eff),
+                                                        rolling_inertia, eta_r, at3(n), w[i] - w[j], dt, rolling_history[k]);
           t[i] += m;
           t[j] -= m;
         }
@@ -917,8 +937,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
   };
   // Walls first, then the pairs: the same order whichever scan runs. Only the particles
   // with wall candidates are visited.
-  for (auto r = std::lower_bound(walls_.rows.begin(), walls_.rows.end(), begin); r != walls_.rows.end() && *r < end; ++r)
-    wall_contacts(*r, tally);
+  for (auto r = std::lower_bound(walls_.rows.begin(), walls_.rows.end(), begin); r != walls_.rows.end() && *r < end; ++r) wall_contacts(*r, tally);
   if (scan == PairScan::near) {
     // Only the pairs the last full pass kept (in its order); every other candidate is apart.
     // The partners are scattered over two slabs: their positions and radii are prefetched
@@ -978,11 +997,15 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
     };
     const bool exclusions = bi >= 0 || skip_bonded;
     if (scan == PairScan::full_and_keep_near) {
-      if (exclusions) rows.template operator()<true, true>();
-      else rows.template operator()<false, true>();
+      if (exclusions)
+        rows.template operator()<true, true>();
+      else
+        rows.template operator()<false, true>();
     } else {
-      if (exclusions) rows.template operator()<true, false>();
-      else rows.template operator()<false, false>();
+      if (exclusions)
+        rows.template operator()<true, false>();
+      else
+        rows.template operator()<false, false>();
     }
   }
   if (scan == PairScan::full_and_keep_near) near.insert(near.end(), kept, kept + kept_count);
@@ -1096,24 +1119,25 @@ Vec3 Simulation::angular_velocity(std::size_t i) const {
 
 void Simulation::check_health() {
   if (non_finite_ >= 0) {
-    throw DivergenceError(fmt::format("diverged at t = {:.6g} s (step {}): particle {} has a non-finite position or velocity",
-                                      time_, steps_, particles_.id[static_cast<std::size_t>(non_finite_)]));
+    throw DivergenceError(fmt::format("diverged at t = {:.6g} s (step {}): particle {} has a non-finite position or velocity", time_, steps_,
+                                      particles_.id[static_cast<std::size_t>(non_finite_)]));
   }
   if (steps_ == 0 && stats_.max_overlap_fraction > scenario_.max_overlap_fraction) {
     // Not a blow-up: the initial state is wrong (a fill region crossing a wall, say).
     const std::string who = worst_is_wall_ ? fmt::format("particle {} and the wall '{}'", worst_a_, worst_wall_name_)
                                            : fmt::format("particles {} and {}", worst_a_, worst_b_);
-    throw InputError(fmt::format("{}: particles: at t = 0 {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
-                                 "check that the fill regions and listed spheres lie inside the walls and do not overlap",
-                                 scenario_.source, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction));
+    throw InputError(
+        fmt::format("{}: particles: at t = 0 {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
+                    "check that the fill regions and listed spheres lie inside the walls and do not overlap",
+                    scenario_.source, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction));
   }
   if (stats_.max_overlap_fraction > scenario_.max_overlap_fraction) {
     const std::string who = worst_is_wall_ ? fmt::format("particle {} and the wall '{}'", worst_a_, worst_wall_name_)
                                            : fmt::format("particles {} and {}", worst_a_, worst_b_);
-    throw DivergenceError(fmt::format(
-        "diverged at t = {:.6g} s (step {}): {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
-        "the time step {:.3g} s is probably too large for the impact speeds (Rayleigh time {:.3g} s){}",
-        time_, steps_, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction, dt_, rayleigh_, contact_step_hint()));
+    throw DivergenceError(
+        fmt::format("diverged at t = {:.6g} s (step {}): {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
+                    "the time step {:.3g} s is probably too large for the impact speeds (Rayleigh time {:.3g} s){}",
+                    time_, steps_, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction, dt_, rayleigh_, contact_step_hint()));
   }
 }
 
@@ -1131,8 +1155,7 @@ std::string Simulation::contact_step_hint() const {
   double r_eff = p.radius[a], r_small = p.radius[a], m_light = p.mass(a);
   MaterialIndex other = p.material[a];
   if (worst_is_wall_) {
-    const auto spec = std::find_if(scenario_.walls.begin(), scenario_.walls.end(),
-                                   [&](const WallSpec& w) { return w.name == worst_wall_name_; });
+    const auto spec = std::find_if(scenario_.walls.begin(), scenario_.walls.end(), [&](const WallSpec& w) { return w.name == worst_wall_name_; });
     if (spec == scenario_.walls.end() || !materials_.contains(spec->material)) return {};
     other = materials_.index_of(spec->material);
   } else {
@@ -1481,10 +1504,9 @@ EnergyReport Simulation::energy() const {
 std::size_t Simulation::memory_bytes() const {
   std::size_t near = near_.capacity() * sizeof(near_[0]);
   for (const auto& l : near_) near += l.capacity() * sizeof(NearPair);
-  return particles_.bytes() + search_.list().bytes() + near +
-         walls_.row_offset.capacity() * 4 + walls_.element.capacity() * 2 + walls_.rows.capacity() * sizeof(Index) +
-         (walls_.tangential_history.capacity() + walls_.rolling_history.capacity()) * sizeof(Vec3) +
-         index_by_id_.capacity() * sizeof(Index) + bonds_.bytes();
+  return particles_.bytes() + search_.list().bytes() + near + walls_.row_offset.capacity() * 4 + walls_.element.capacity() * 2 +
+      walls_.rows.capacity() * sizeof(Index) + (walls_.tangential_history.capacity() + walls_.rolling_history.capacity()) * sizeof(Vec3) +
+      index_by_id_.capacity() * sizeof(Index) + bonds_.bytes();
 }
 
 }  // namespace flail
@@ -1522,7 +1544,7 @@ void Simulation::mesh_contacts() {
   const bool have_old = old.row_offset.size() == n + 1;
 
   struct alignas(cache_line) Block {  // one per thread, each on its own cache lines
-    MeshContactList part;       // rows of the block (row_offset relative to the block)
+    MeshContactList part;  // rows of the block (row_offset relative to the block)
     std::size_t contacts = 0;
     double worst = 0.0;
     ParticleId worst_id = 0;
@@ -1565,8 +1587,8 @@ void Simulation::mesh_contacts() {
           if (m.surface_velocity != Vec3::Zero()) wall_velocity += m.surface_velocity - m.surface_velocity.dot(normal) * normal;
           const Vec3 v_rel = p.velocity[i] - lever * p.angular_velocity[i].cross(normal) - wall_velocity;
           const PairParameters& pp = materials_.pair(p.material[i], m.material);
-          const auto res = contact::hertz_mindlin(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, c.overlap), normal,
-                                                  c.overlap, v_rel, dt, history);
+          const auto res = contact::hertz_mindlin(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, c.overlap), normal, c.overlap,
+                                                  v_rel, dt, history);
           p.force[i] += res.force;
           p.torque[i] -= lever * normal.cross(res.tangential);
           if (pp.rolling_friction > 0.0) {
@@ -1574,8 +1596,8 @@ void Simulation::mesh_contacts() {
               p.rolling_resistance[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever);
             } else {
               const double rolling_inertia = p.inertia(i) + p.mass(i) * r * r;
-              p.torque[i] += contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r,
-                                                            rolling_inertia, scenario_.rolling_damping_ratio, normal,
+              p.torque[i] += contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
+                                                            scenario_.rolling_damping_ratio, normal,
                                                             p.angular_velocity[i] - m.motion.angular_velocity(t_now), dt, rolling);
             }
           }
@@ -1602,7 +1624,7 @@ void Simulation::mesh_contacts() {
   if (threads == 1) {
     run_block(0, n, blocks[0]);
   } else {
-#pragma omp parallel num_threads(static_cast<int>(threads))
+#pragma omp parallel num_threads(static_cast <int>(threads))
     {
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
       const auto team = static_cast<std::size_t>(omp_get_num_threads());
@@ -1677,7 +1699,8 @@ bool Simulation::mesh_near_valid() {
   const double skin = search_.settings().skin;
   double mesh_moved = 0.0;
   for (std::size_t mi = 0; mi < meshes_.size(); ++mi) {
-    if (meshes_[mi].motion.moves()) mesh_moved = std::max(mesh_moved, mesh_displacement_bound(meshes_[mi].box, near.pose_at_build[mi], meshes_[mi].pose));
+    if (meshes_[mi].motion.moves())
+      mesh_moved = std::max(mesh_moved, mesh_displacement_bound(meshes_[mi].box, near.pose_at_build[mi], meshes_[mi].pose));
   }
   if (near.particle_bound + mesh_moved <= skin) return true;
   // The bound (fastest speed times dt, summed) has passed: the true largest move decides.
@@ -1728,7 +1751,7 @@ void Simulation::build_mesh_near() {
     first[0] = 0;
     run_block(0, n, blocks[0]);
   } else {
-#pragma omp parallel num_threads(static_cast<int>(threads))
+#pragma omp parallel num_threads(static_cast <int>(threads))
     {
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
       const auto team = static_cast<std::size_t>(omp_get_num_threads());
@@ -1786,7 +1809,7 @@ namespace {
 constexpr std::uint64_t state_magic = 0x32544e5054484346ULL;  // "FCHPTNT2"
 // Version 1 (until the rebuild criterion's spread): one displacement bound, any particle's.
 constexpr std::uint64_t state_magic_v1 = 0x31544e5054484346ULL;  // "FCHPTNT1"
-}
+}  // namespace
 
 void Simulation::write_state(std::ostream& out) const {
   io::write_pod(out, state_magic);

@@ -29,7 +29,7 @@ struct WallContactList {
   std::vector<std::uint16_t> element;
   std::vector<Vec3> tangential_history;
   std::vector<Vec3> rolling_history;  // type C only
-  std::vector<Index> rows;            // the particles whose rows are not empty, ascending
+  std::vector<Index> rows;  // the particles whose rows are not empty, ascending
   void index_rows() {
     rows.clear();
     for (std::size_t i = 0; i + 1 < row_offset.size(); ++i)
@@ -42,13 +42,13 @@ struct WallContactList {
 // moving part never needs re-binning.
 struct MeshWall {
   std::string name;
-  std::uint16_t wall = 0;                 // index among the scenario's walls
+  std::uint16_t wall = 0;  // index among the scenario's walls
   geometry::TriangleMesh body;
   geometry::TriangleGrid grid;
-  geometry::BoundingBox box;              // body frame
-  geometry::MeshReport report;            // counts, watertightness, area (printed at start)
+  geometry::BoundingBox box;  // body frame
+  geometry::MeshReport report;  // counts, watertightness, area (printed at start)
   Motion motion;
-  Vec3 surface_velocity = Vec3::Zero();   // conveyor belt (m/s, lab frame)
+  Vec3 surface_velocity = Vec3::Zero();  // conveyor belt (m/s, lab frame)
   MaterialIndex material = 0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // at the current time
 };
@@ -61,8 +61,8 @@ struct MeshContactList {
   std::vector<std::uint32_t> triangle;
   std::vector<Vec3> tangential_history;
   std::vector<Vec3> rolling_history;  // type C only (else empty)
-  std::vector<Vec3> force;            // N, on the particle
-  std::vector<Vec3> point;            // m, contact point (lab)
+  std::vector<Vec3> force;  // N, on the particle
+  std::vector<Vec3> point;  // m, contact point (lab)
 };
 
 // Triangles that may touch each particle (a Verlet list for meshes): for every particle, the
@@ -78,53 +78,53 @@ struct MeshNearList {
   std::vector<std::uint32_t> row_offset;  // size n + 1 when valid, else empty
   std::vector<std::uint16_t> mesh;
   std::vector<std::uint32_t> triangle;
-  std::vector<Vec3> position_at_build;          // m, lab, per particle
-  std::vector<Eigen::Isometry3d> pose_at_build; // per mesh
-  double particle_bound = 0.0;                  // m, bound of any particle's move since the build
+  std::vector<Vec3> position_at_build;  // m, lab, per particle
+  std::vector<Eigen::Isometry3d> pose_at_build;  // per mesh
+  double particle_bound = 0.0;  // m, bound of any particle's move since the build
   std::size_t builds = 0;
 };
 
 // Load on one machine part from the current contacts (rolling-friction torques excluded,
 // as in EDEM's default geometry torque).
 struct MeshLoad {
-  Vec3 force = Vec3::Zero();    // N
-  Vec3 torque = Vec3::Zero();   // N m, about the part's first rotation axis point (or origin)
-  double axial_torque = 0.0;    // N m, about that axis
-  double power = 0.0;           // W, torque . angular velocity (power the part puts in)
+  Vec3 force = Vec3::Zero();  // N
+  Vec3 torque = Vec3::Zero();  // N m, about the part's first rotation axis point (or origin)
+  double axial_torque = 0.0;  // N m, about that axis
+  double power = 0.0;  // W, torque . angular velocity (power the part puts in)
 };
 
 struct StepStatistics {
-  std::size_t contacts = 0;        // particle-particle pairs in contact
-  std::size_t wall_contacts = 0;   // particle-wall pairs in contact
-  double max_overlap_fraction = 0; // largest overlap / smaller radius
+  std::size_t contacts = 0;  // particle-particle pairs in contact
+  std::size_t wall_contacts = 0;  // particle-wall pairs in contact
+  double max_overlap_fraction = 0;  // largest overlap / smaller radius
 };
 
 struct EnergyReport {
   double kinetic_translational = 0.0;  // J
-  double kinetic_rotational = 0.0;     // J
-  double gravitational = 0.0;          // J, -m g.x relative to the origin
-  double elastic = 0.0;                // J, Hertz normal energy stored in contacts
-  double bond_elastic = 0.0;           // J, stored in the intact bonds (bond::bond_elastic_energy)
+  double kinetic_rotational = 0.0;  // J
+  double gravitational = 0.0;  // J, -m g.x relative to the origin
+  double elastic = 0.0;  // J, Hertz normal energy stored in contacts
+  double bond_elastic = 0.0;  // J, stored in the intact bonds (bond::bond_elastic_energy)
   double total() const { return kinetic_translational + kinetic_rotational + gravitational + elastic + bond_elastic; }
 };
 
 // One copy of a template that a factory inserted (docs/factory.md).
 struct InsertedCopy {
-  std::uint32_t factory = 0;    // index among the scenario's factories
-  std::uint64_t copy = 0;       // index among the factory's due copies
-  double time = 0.0;            // s
-  ParticleId first_id = 0;      // its spheres have ids first_id + template index
-  Vec3 position = Vec3::Zero(); // m, template origin
+  std::uint32_t factory = 0;  // index among the scenario's factories
+  std::uint64_t copy = 0;  // index among the factory's due copies
+  double time = 0.0;  // s
+  ParticleId first_id = 0;  // its spheres have ids first_id + template index
+  Vec3 position = Vec3::Zero();  // m, template origin
   Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);  // quaternion (x, y, z, w)
-  std::uint32_t first_body = 0; // index of its first rigid body (if any)
+  std::uint32_t first_body = 0;  // index of its first rigid body (if any)
 };
 
 // Progress of one factory.
 struct FactoryStatus {
   std::uint64_t planned = 0;  // copies due over the whole run
-  std::uint64_t next = 0;     // copies due so far (the next one's index)
+  std::uint64_t next = 0;  // copies due so far (the next one's index)
   std::uint64_t placed = 0;
-  std::uint64_t failed = 0;   // due but not placed (no free pose in `attempts` tries)
+  std::uint64_t failed = 0;  // due but not placed (no free pose in `attempts` tries)
 };
 
 // Rayleigh time step of one sphere (EDEM; physics.md §1.6):
@@ -228,8 +228,7 @@ class Simulation {
       wall_contacts += o.wall_contacts;
       // Ties broken by ids so the reported pair does not depend on the thread count.
       if (o.worst_fraction > worst_fraction ||
-          (o.worst_fraction == worst_fraction && o.worst_fraction > 0.0 &&
-           std::make_pair(o.worst_a, o.worst_b) < std::make_pair(worst_a, worst_b))) {
+          (o.worst_fraction == worst_fraction && o.worst_fraction > 0.0 && std::make_pair(o.worst_a, o.worst_b) < std::make_pair(worst_a, worst_b))) {
         worst_fraction = o.worst_fraction;
         worst_a = o.worst_a;
         worst_b = o.worst_b;
@@ -259,13 +258,12 @@ class Simulation {
   bool list_excludes_bonds() const;
 
   bool insert_due();
-  void insert_copy(std::uint32_t factory, std::uint64_t copy, const Vec3& position, const Eigen::Quaterniond& orientation,
-                   bool restore);
+  void insert_copy(std::uint32_t factory, std::uint64_t copy, const Vec3& position, const Eigen::Quaterniond& orientation, bool restore);
   void rebuild_lists();
   void place_meshes(double t);
   void mesh_contacts();
-  void build_mesh_near();     // MeshNearList at the current positions and poses
-  bool mesh_near_valid();    // false: the list may miss a triangle now (or is empty): build it again
+  void build_mesh_near();  // MeshNearList at the current positions and poses
+  bool mesh_near_valid();  // false: the list may miss a triangle now (or is empty): build it again
   void compute_forces();
   void balance_threads(bool pruned);  // pruned: the pass tests the near lists only
   // The threads' shares of the particles (slab_phases.hpp): those of the last force pass when
@@ -343,11 +341,11 @@ class Simulation {
   MeshContactList mesh_contacts_;
   MeshNearList mesh_near_;
   std::size_t mesh_contact_count_ = 0;
-  double mesh_worst_ = 0.0;          // largest mesh overlap fraction of the step
+  double mesh_worst_ = 0.0;  // largest mesh overlap fraction of the step
   ParticleId mesh_worst_id_ = 0;
   std::size_t mesh_worst_mesh_ = 0;
-  std::string worst_wall_name_;     // the wall of the worst overlap, for messages
-  std::vector<std::size_t> split_;           // the threads' shares (balance_threads())
+  std::string worst_wall_name_;  // the wall of the worst overlap, for messages
+  std::vector<std::size_t> split_;  // the threads' shares (balance_threads())
   // Pruned contact passes (pair_rows()). A full pass tests every candidate pair of the list and
   // keeps, per slab, those whose gap is below near_margin_; the passes after it test only
   // those, while near_drift_ (how much any gap can have closed since: twice the sum of the
@@ -357,21 +355,21 @@ class Simulation {
   // make the next pass a full one.
   std::vector<std::vector<NearPair>> near_;  // per slab (one list when the pass runs serially)
   bool near_valid_ = false;
-  double near_drift_ = 0.0;   // m
+  double near_drift_ = 0.0;  // m
   double near_margin_ = 0.0;  // m, neighbour.prune_fraction of the skin
   PairPassCounts pass_counts_;
   std::vector<std::uint32_t> slab_contacts_;  // contacts each slab's rows had at the last pass
-  std::vector<double> slab_cost_;            // scratch of balance_threads()
-  std::vector<double> share_speed_;          // the threads' relative speeds in the contact pass,
-  std::vector<double> bond_share_speed_;     // and in the bond pass (update_share_speeds())
+  std::vector<double> slab_cost_;  // scratch of balance_threads()
+  std::vector<double> share_speed_;  // the threads' relative speeds in the contact pass,
+  std::vector<double> bond_share_speed_;  // and in the bond pass (update_share_speeds())
   std::vector<Index> index_by_id_;
   bond::BondTypeTable bond_types_;
   BondStore bonds_;
   std::vector<BondBreak> bond_breaks_;
   std::vector<double> contact_radius_by_id_;  // m
-  bool bonds_pending_ = false;               // bonds configured and not yet formed
+  bool bonds_pending_ = false;  // bonds configured and not yet formed
   BondLimit bond_limit_;
-  BondLimit template_bond_limit_;            // bonds of the factories' templates
+  BondLimit template_bond_limit_;  // bonds of the factories' templates
   bool uses_bonds_ = false;
   std::vector<std::vector<double>> factory_times_;
   std::vector<std::uint64_t> factory_seed_;
@@ -396,7 +394,7 @@ class Simulation {
   // common to all (pairs' list valid while below skin/2), and of any displacement (walls'
   // lists, valid while below the skin).
   double spread_bound_ = 0.0;  // m
-  double wall_bound_ = 0.0;    // m
+  double wall_bound_ = 0.0;  // m
   // The velocity the spread is measured from until the next build: the centre of the
   // velocities' bounding box at the build (any vector is valid; this one keeps the spread
   // small when the particles move together).

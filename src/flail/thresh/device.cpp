@@ -22,10 +22,14 @@ void need(bool ok, const std::string& source, const std::string& key, const std:
 
 const char* place_name(Place p) {
   switch (p) {
-    case Place::drum: return "in_drum";
-    case Place::concave: return "through_concave";
-    case Place::outlet: return "straw_outlet";
-    case Place::inlet: return "inlet";
+    case Place::drum:
+      return "in_drum";
+    case Place::concave:
+      return "through_concave";
+    case Place::outlet:
+      return "straw_outlet";
+    case Place::inlet:
+      return "inlet";
   }
   return "?";
 }
@@ -35,7 +39,9 @@ DeviceGeometry device_geometry(const ThreshingSpec& s) {
   DeviceGeometry g;
   g.tip_radius = 0.5 * s.tip_diameter;
   g.drum_radius = g.tip_radius - s.tooth_height;
-  if (!(g.drum_radius > 0.0)) throw InputError(fmt::format("threshing.drum.tooth_height_m ({:g} m) must be smaller than the tip radius ({:g} m)", s.tooth_height, g.tip_radius));
+  if (!(g.drum_radius > 0.0))
+    throw InputError(
+        fmt::format("threshing.drum.tooth_height_m ({:g} m) must be smaller than the tip radius ({:g} m)", s.tooth_height, g.tip_radius));
   g.concave_radius = g.tip_radius + s.concave_clearance;
   g.concave_outer = g.concave_radius + s.bar_depth;
   g.cover_radius = g.tip_radius + s.cover_clearance;
@@ -50,7 +56,8 @@ DeviceGeometry device_geometry(const ThreshingSpec& s) {
   g.base = Vec3(0.0, s.length, 0.0);
   // The chute is level with the grate's front end, which must lie in the front lower quadrant.
   if (!(s.concave_start_deg > 180.0 && s.concave_start_deg < 270.0))
-    throw InputError(fmt::format("threshing.concave.start_deg: {:g} must lie in (180, 270) (front lower quadrant; the crop enters above it)", s.concave_start_deg));
+    throw InputError(fmt::format("threshing.concave.start_deg: {:g} must lie in (180, 270) (front lower quadrant; the crop enters above it)",
+                                 s.concave_start_deg));
   if (!(s.concave_start_deg + s.concave_wrap_deg < 360.0 + s.cover_start_deg))
     throw InputError("threshing.concave.wrap_deg: the grate would run into the cover (start_deg + wrap_deg must stay below 360 + cover.start_deg)");
   if (!(s.cover_end_deg <= s.concave_start_deg && s.cover_end_deg > s.cover_start_deg))

@@ -11,22 +11,22 @@
 namespace flail::thresh {
 
 struct DeviceGeometry {
-  double tip_radius = 0.0;        // m, tooth tips
-  double drum_radius = 0.0;       // m, drum tube (tip radius - tooth height)
-  double concave_radius = 0.0;    // m, grate inner surface
-  double concave_outer = 0.0;     // m, grate outer surface
-  double cover_radius = 0.0;      // m
+  double tip_radius = 0.0;  // m, tooth tips
+  double drum_radius = 0.0;  // m, drum tube (tip radius - tooth height)
+  double concave_radius = 0.0;  // m, grate inner surface
+  double concave_outer = 0.0;  // m, grate outer surface
+  double cover_radius = 0.0;  // m
   double concave_from = 0.0, concave_to = 0.0;  // rad
-  double length = 0.0;            // m, along y
+  double length = 0.0;  // m, along y
   int bins = 1;
-  double floor_z = 0.0;           // m, receiving box floor
-  double chute_z = 0.0;           // m, top of the feed chute (level with the grate's start)
-  double chute_front_x = 0.0;     // m, the chute's end at the inlet
+  double floor_z = 0.0;  // m, receiving box floor
+  double chute_z = 0.0;  // m, top of the feed chute (level with the grate's start)
+  double chute_front_x = 0.0;  // m, the chute's end at the inlet
   double housing_min_x = 0.0, housing_max_x = 0.0, housing_max_z = 0.0;
-  double omega = 0.0;             // rad/s, drum angular speed (about -y: the bottom moves to +x)
+  double omega = 0.0;  // rad/s, drum angular speed (about -y: the bottom moves to +x)
   geometry::ConcaveGrateLayout grate;
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  // (x, z, -y): angles from +x towards +z
-  Vec3 base = Vec3::Zero();       // (0, length, 0): the parts run from y = length to 0 along -y
+  Vec3 base = Vec3::Zero();  // (0, length, 0): the parts run from y = length to 0 along -y
 };
 
 // Derived dimensions; throws InputError (naming the key) for a device that does not fit.

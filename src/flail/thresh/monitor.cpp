@@ -93,7 +93,8 @@ ThreshingMonitor::ThreshingMonitor(const Scenario& s) : scenario_(&s), geometry_
   }
   for (const auto& tr : specs) {
     if (tr.spikelet >= spikelets_)
-      throw InputError(fmt::format("threshing.track '{}': spikelet {} does not exist; the plant has {} (0 to {})", tr.label, tr.spikelet, spikelets_, spikelets_ - 1));
+      throw InputError(fmt::format("threshing.track '{}': spikelet {} does not exist; the plant has {} (0 to {})", tr.label, tr.spikelet, spikelets_,
+                                   spikelets_ - 1));
     Track k;
     k.spec = tr;
     k.spheres = tr.organ == "grain" ? grain_spheres_[static_cast<std::size_t>(tr.spikelet)]
@@ -253,7 +254,8 @@ std::string ThreshingMonitor::traces_rows(const Simulation& sim) const {
     if (it == cs.end()) continue;  // not fed yet
     Vec3 v;
     const Vec3 x = centre(sim, it->first, t.spheres, &v);
-    const std::size_t cell = static_cast<std::size_t>(it - cs.begin()) * static_cast<std::size_t>(spikelets_) + static_cast<std::size_t>(t.spec.spikelet);
+    const std::size_t cell =
+        static_cast<std::size_t>(it - cs.begin()) * static_cast<std::size_t>(spikelets_) + static_cast<std::size_t>(t.spec.spikelet);
     const int free = t.spec.organ == "grain" ? (grain[cell] == 0 ? 1 : 0) : (seam[cell] == 0 ? 1 : 0);
     out += fmt::format("{:.9g},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},{}\n", sim.time(), t.spec.label, t.spec.plant,
                        it->first + t.spheres.front(), v.norm(), v.x(), v.y(), v.z(), x.x(), x.y(), x.z(), free);
@@ -398,19 +400,22 @@ void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simu
       if (fed[k] > 0) shares += fmt::format("{} {} {} {}\n", time[k], un[k] / fed[k], ra[k] / fed[k], fr[k] / fed[k]);
     }
   }
-  const bool nt_png = plot("set xlabel 'time (s)'\nset ylabel 'share of the grains fed (%)'\nset key top right\nset grid\n"
-                           "plot 'data.dat' using 1:(100*$2) with lines lw 2 title 'not threshed (glume halves bonded)', "
-                           "'' using 1:(100*$3) with lines lw 2 title 'attached to the rachis', '' using 1:(100*$4) with lines lw 2 title 'free of the glume'\n",
-                           shares.empty() ? std::string("0 0 0 0\n") : shares, "non_threshing.png");
+  const bool nt_png = plot(
+      "set xlabel 'time (s)'\nset ylabel 'share of the grains fed (%)'\nset key top right\nset grid\n"
+      "plot 'data.dat' using 1:(100*$2) with lines lw 2 title 'not threshed (glume halves bonded)', "
+      "'' using 1:(100*$3) with lines lw 2 title 'attached to the rachis', '' using 1:(100*$4) with lines lw 2 title 'free of the glume'\n",
+      shares.empty() ? std::string("0 0 0 0\n") : shares, "non_threshing.png");
   std::string bins_data;
   const auto& bins = s["grains"]["through_concave_by_bin"];
   for (std::size_t b = 0; b < bins.size(); ++b) bins_data += fmt::format("{} {}\n", b, bins[b].get<std::size_t>());
-  const bool bins_png = plot("set xlabel 'receiving-box bin along the axis'\nset ylabel 'grains'\nset style fill solid 0.6\nset boxwidth 0.8\n"
-                             "set yrange [0:*]\nset grid ytics\nplot 'data.dat' using 1:2 with boxes notitle\n",
-                             bins_data, "grain_bins.png");
-  const bool drum_png = plot("set xlabel 'time (s)'\nset ylabel 'drum torque (N m)'\nset y2label 'drum power (W)'\nset ytics nomirror\nset y2tics\nset grid\n"
-                             "plot 'data.dat' using 1:2 with lines lw 2 title 'torque', '' using 1:3 axes x1y2 with lines lw 2 title 'power'\n",
-                             drum_data, "drum_torque_power.png");
+  const bool bins_png = plot(
+      "set xlabel 'receiving-box bin along the axis'\nset ylabel 'grains'\nset style fill solid 0.6\nset boxwidth 0.8\n"
+      "set yrange [0:*]\nset grid ytics\nplot 'data.dat' using 1:2 with boxes notitle\n",
+      bins_data, "grain_bins.png");
+  const bool drum_png = plot(
+      "set xlabel 'time (s)'\nset ylabel 'drum torque (N m)'\nset y2label 'drum power (W)'\nset ytics nomirror\nset y2tics\nset grid\n"
+      "plot 'data.dat' using 1:2 with lines lw 2 title 'torque', '' using 1:3 axes x1y2 with lines lw 2 title 'power'\n",
+      drum_data, "drum_torque_power.png");
   // Velocity traces: one block per label, separation times marked.
   std::map<std::string, std::string> blocks;
   std::vector<std::string> order;
@@ -437,8 +442,9 @@ void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simu
     if (t.contains("separation_time_s") && !t["separation_time_s"].is_null())
       arrows += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead dt 2 lc rgb 'gray'\n", t["separation_time_s"].get<double>());
   }
-  const bool traces_png = !order.empty() && plot("set xlabel 'time (s)'\nset ylabel 'speed (m/s)'\nset grid\nset key outside bottom center horizontal\n" + arrows + trace_plot + "\n",
-                                                 trace_data, "velocity_traces.png");
+  const bool traces_png = !order.empty() &&
+      plot("set xlabel 'time (s)'\nset ylabel 'speed (m/s)'\nset grid\nset key outside bottom center horizontal\n" + arrows + trace_plot + "\n",
+           trace_data, "velocity_traces.png");
 
   std::string md;
   md += fmt::format("# Threshing report: {}\n\n", scenario_->name);
@@ -456,14 +462,15 @@ void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simu
   }
   md += fmt::format("| plants fed | {} of {} |\n\n", s["plants_fed"].get<std::size_t>(), scenario_->threshing.plants);
   md += "## Non-threshing rate\n\n";
-  md += fmt::format("Grains whose two half glumes are still bonded to each other, over all grains fed: **{}** ({} of {}).\n"
-                    "Still attached to the rachis: {} ({}). Free of their glume: {} ({}).\n"
-                    "The bench value of the study at 12 kg/s and 600 r/min is 8.25 %.\n\n",
-                    percent(s["non_threshing_rate"].get<double>()), s["unthreshed_grains"].get<std::size_t>(), s["grains_fed"].get<std::size_t>(),
-                    s["attached_to_rachis"].get<std::size_t>(),
-                    percent(s["grains_fed"].get<std::size_t>() ? s["attached_to_rachis"].get<double>() / s["grains_fed"].get<double>() : 0.0),
-                    s["free_grains"].get<std::size_t>(),
-                    percent(s["grains_fed"].get<std::size_t>() ? s["free_grains"].get<double>() / s["grains_fed"].get<double>() : 0.0));
+  md += fmt::format(
+      "Grains whose two half glumes are still bonded to each other, over all grains fed: **{}** ({} of {}).\n"
+      "Still attached to the rachis: {} ({}). Free of their glume: {} ({}).\n"
+      "The bench value of the study at 12 kg/s and 600 r/min is 8.25 %.\n\n",
+      percent(s["non_threshing_rate"].get<double>()), s["unthreshed_grains"].get<std::size_t>(), s["grains_fed"].get<std::size_t>(),
+      s["attached_to_rachis"].get<std::size_t>(),
+      percent(s["grains_fed"].get<std::size_t>() ? s["attached_to_rachis"].get<double>() / s["grains_fed"].get<double>() : 0.0),
+      s["free_grains"].get<std::size_t>(),
+      percent(s["grains_fed"].get<std::size_t>() ? s["free_grains"].get<double>() / s["grains_fed"].get<double>() : 0.0));
   if (nt_png) md += "![non-threshing rate over time](non_threshing.png)\n\n";
   md += "Time series: `threshing.csv`.\n\n";
   auto fate_table = [&](const char* what, const nlohmann::ordered_json& f) {
@@ -488,25 +495,27 @@ void ThreshingMonitor::write_report(const std::filesystem::path& dir, const Simu
       power_sum += power[k];
     }
     const double n = static_cast<double>(std::max<std::size_t>(1, time.size()));
-    md += fmt::format("Mean over the outputs: torque {:.4g} N m, power {:.4g} W (positive power: the drum works on the crop). Series: `threshing.csv`, "
-                      "all parts: `mesh_forces.csv`.\n\n",
-                      torque_sum / n, power_sum / n);
+    md += fmt::format(
+        "Mean over the outputs: torque {:.4g} N m, power {:.4g} W (positive power: the drum works on the crop). Series: `threshing.csv`, "
+        "all parts: `mesh_forces.csv`.\n\n",
+        torque_sum / n, power_sum / n);
   }
   if (drum_png) md += "![drum torque and power](drum_torque_power.png)\n\n";
   md += "## Velocity traces\n\n| tracked | first particle id | separated | separation time (s) |\n|---|---|---|---|\n";
   for (const auto& t : s["tracked"]) {
-    md += fmt::format("| {} | {} | {} | {} |\n", t["label"].get<std::string>(),
-                      t.contains("particle_ids") ? std::to_string(t["particle_ids"][0].get<ParticleId>()) : "not fed",
-                      t.value("separated", false) ? "yes" : "no",
-                      t.contains("separation_time_s") && !t["separation_time_s"].is_null() ? fmt::format("{:.4g}", t["separation_time_s"].get<double>()) : "-");
+    md += fmt::format(
+        "| {} | {} | {} | {} |\n", t["label"].get<std::string>(),
+        t.contains("particle_ids") ? std::to_string(t["particle_ids"][0].get<ParticleId>()) : "not fed", t.value("separated", false) ? "yes" : "no",
+        t.contains("separation_time_s") && !t["separation_time_s"].is_null() ? fmt::format("{:.4g}", t["separation_time_s"].get<double>()) : "-");
   }
   md += "\nSpeeds of the centres of the tracked grains and half glumes (dashed: separation). Data: `tracked.csv`.\n\n";
   if (traces_png) md += "![velocity traces](velocity_traces.png)\n\n";
   md += "## Bond breaks\n\n| bond type | breaks |\n|---|---|\n";
   for (const auto& [k, v] : s["bond_breaks_by_type"].items()) md += fmt::format("| {} | {} |\n", k, v.get<std::size_t>());
   md += "\nEvery break: `bond_breaks.csv` (time, particles, type, criterion, stresses).\n\n";
-  md += "## Files\n\n`summary.json` (this report's numbers under `threshing`), `threshing.csv`, `tracked.csv`, `bond_breaks.csv`, "
-        "`mesh_forces.csv`, `particles.pvd` (ParaView: particles, drum, concave, cover, bonds).\n";
+  md +=
+      "## Files\n\n`summary.json` (this report's numbers under `threshing`), `threshing.csv`, `tracked.csv`, `bond_breaks.csv`, "
+      "`mesh_forces.csv`, `particles.pvd` (ParaView: particles, drum, concave, cover, bonds).\n";
   if (!notes.empty()) {
     md += "\n## Notes\n\n";
     for (const auto& n : notes) md += "- " + n + "\n";

@@ -19,31 +19,31 @@ namespace flail::thresh {
 
 struct FateCounts {
   std::array<std::size_t, place_count> count{};  // by Place
-  std::array<double, place_count> mass{};        // kg, by Place
-  std::vector<std::size_t> bin_count;            // through the concave, per axial bin
-  std::vector<double> bin_mass;                  // kg
+  std::array<double, place_count> mass{};  // kg, by Place
+  std::vector<std::size_t> bin_count;  // through the concave, per axial bin
+  std::vector<double> bin_mass;  // kg
 };
 
 struct ThreshingState {
   double time = 0.0;
   std::size_t plants_fed = 0;
   std::size_t grains_fed = 0;
-  std::size_t unthreshed = 0;          // half glumes still bonded to each other
+  std::size_t unthreshed = 0;  // half glumes still bonded to each other
   std::size_t attached_to_rachis = 0;  // glume still bonded to the rachis
-  std::size_t free_grains = 0;         // no glume-grain bond left
+  std::size_t free_grains = 0;  // no glume-grain bond left
   FateCounts grains, half_glumes, straw;  // straw: stem and rachis spheres
   // Per plant fed, in feed order: its index in the feed and its unthreshed grains (each plant
   // carries grains_fed / plants_fed grains), for the bootstrap interval over plants.
   std::vector<std::size_t> plant_index, unthreshed_by_plant;
-  double drum_torque = 0.0;            // N m about the drum axis (load on the drum)
-  double drum_power = 0.0;             // W the drum puts in
+  double drum_torque = 0.0;  // N m about the drum axis (load on the drum)
+  double drum_power = 0.0;  // W the drum puts in
   double non_threshing_rate() const { return grains_fed ? static_cast<double>(unthreshed) / static_cast<double>(grains_fed) : 0.0; }
   // The crop has passed the drum (threshing.stop_when_clear): every plant fed, grains fed, and
   // every grain either through the concave or out at the straw outlet: none in the drum and
   // none in front of it (on the chute still, or thrown back out of the inlet).
   bool crop_passed(std::size_t plants) const {
     return plants_fed == plants && grains_fed > 0 && grains.count[static_cast<std::size_t>(Place::drum)] == 0 &&
-           grains.count[static_cast<std::size_t>(Place::inlet)] == 0;
+        grains.count[static_cast<std::size_t>(Place::inlet)] == 0;
   }
 };
 
@@ -90,12 +90,12 @@ class ThreshingMonitor {
   DeviceGeometry geometry_;
   std::size_t factory_ = 0;
   int spikelets_ = 0;
-  std::vector<std::vector<std::uint32_t>> grain_spheres_;      // per spikelet
+  std::vector<std::vector<std::uint32_t>> grain_spheres_;  // per spikelet
   std::vector<std::array<std::vector<std::uint32_t>, 2>> glume_spheres_;  // per spikelet, half
   std::vector<std::uint32_t> straw_spheres_;
-  std::vector<double> sphere_mass_;                            // kg, per template index
-  long glume_kind_ = -1;                                       // `kind` label of glume spheres
-  long seam_type_ = -1, rachis_type_ = -1, grain_type_ = -1;   // bond type indices
+  std::vector<double> sphere_mass_;  // kg, per template index
+  long glume_kind_ = -1;  // `kind` label of glume spheres
+  long seam_type_ = -1, rachis_type_ = -1, grain_type_ = -1;  // bond type indices
   std::size_t drum_mesh_ = 0;
   std::vector<Track> tracks_;
 };
