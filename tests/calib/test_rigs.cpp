@@ -124,8 +124,8 @@ TEST(AccumulationRig, ASphereCarriedUpByTheCylinderDoesNotHoldTheLiftUp) {
   EXPECT_TRUE(carried_by_cylinder(0.045, r, 0.51 * lift, edge, lift));
   EXPECT_FALSE(carried_by_cylinder(edge + 0.5 * r, r, lift, edge, lift));
   // A plug: more than max_carried_fraction of the spheres carried off (group C: 7740 of 12000).
-  EXPECT_FALSE(fill_jammed(60, 12000, 0.05));    // one glume of 200
-  EXPECT_FALSE(fill_jammed(600, 12000, 0.05));   // 5 %: still read
+  EXPECT_FALSE(fill_jammed(60, 12000, 0.05));  // one glume of 200
+  EXPECT_FALSE(fill_jammed(600, 12000, 0.05));  // 5 %: still read
   EXPECT_TRUE(fill_jammed(601, 12000, 0.05));
   EXPECT_TRUE(fill_jammed(7740, 12000, 0.05));
   EXPECT_FALSE(fill_jammed(0, 12000, 0.0));

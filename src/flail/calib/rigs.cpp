@@ -636,8 +636,7 @@ double pile_top(const ParticleStore& p, double edge, double lift_speed) {
 }
 
 ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
-                                   const std::filesystem::path& folder, std::size_t* jammed,
-                                   std::size_t* spheres) {
+                                   const std::filesystem::path& folder, std::size_t* jammed, std::size_t* spheres) {
   const Specimen sp = make_specimen(spec.specimen);
   const Scenario s = accumulation_scenario(spec, seed, sp);
   const AccumulationSettings& set = spec.accumulation;
@@ -762,9 +761,10 @@ RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesyste
       // Most of the fill rose with the cylinder: what lies on the floor is not the material's pile.
       for (auto& [name, value] : out.values)
         if (name != "pile_height_mm") value = nan_value;
-      out.note += fmt::format("; {:.3g} % of the spheres, more than max_carried_fraction {:.3g} %: the fill jammed in the cylinder as a plug, "
-                              "no angle read (a wider cylinder, or fewer specimens)",
-                              100.0 * static_cast<double>(jammed) / static_cast<double>(spheres), 100.0 * spec.accumulation.max_carried_fraction);
+      out.note += fmt::format(
+          "; {:.3g} % of the spheres, more than max_carried_fraction {:.3g} %: the fill jammed in the cylinder as a plug, "
+          "no angle read (a wider cylinder, or fewer specimens)",
+          100.0 * static_cast<double>(jammed) / static_cast<double>(spheres), 100.0 * spec.accumulation.max_carried_fraction);
     }
   } else {
     throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", spec.rig));

@@ -202,8 +202,7 @@ double pile_top(const ParticleStore& p, double edge, double lift_speed);
 // Funnel: spheres still above the outlet at the end are left out of the pile (`jammed`);
 // cylinder: so are spheres wholly above its lower edge at the end (carried off in it).
 ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr, std::string* scenario_yaml = nullptr,
-                                   const std::filesystem::path& folder = {}, std::size_t* jammed = nullptr,
-                                   std::size_t* spheres = nullptr);
+                                   const std::filesystem::path& folder = {}, std::size_t* jammed = nullptr, std::size_t* spheres = nullptr);
 
 // The scenario a rig runs (tilting mode for the incline), for `flail calibrate rig`.
 Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed);
