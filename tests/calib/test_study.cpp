@@ -80,6 +80,7 @@ TEST(StudyRunner, EachStepGetsTheCalibratedValuesOfTheStepsBeforeItAndTheChainRe
   // campaign text is not the chain's any more is reported stale, not complete. (--step takes
   // one name: the study file may follow it.)
   ASSERT_EQ(run_flail(fmt::format("study --step bounce {} --out {}", ci_study, dir.string()), log), 0) << read_text(log);
+  EXPECT_NE(read_text(log).find("step bounce done (the others as their folders hold them)"), std::string::npos) << read_text(log);
   EXPECT_EQ(nlohmann::json::parse(read_text(dir / "report.json"))["steps"][1]["status"], "complete");
   std::ofstream(dir / "incline-sliding" / "campaign.yaml", std::ios::app) << "# edited\n";
   ASSERT_EQ(run_flail(fmt::format("study {} --out {} --step bounce", ci_study, dir.string()), log), 0) << read_text(log);

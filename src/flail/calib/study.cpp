@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -405,9 +406,15 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
       "`campaign.yaml` (the text that ran, with the fed values), `results.csv` and the runs.\n";
   io::write_file_atomic((out / "report.md").string(), md);
   io::write_file_atomic((out / "report.json").string(), j.dump(2) + "\n");
-  outcome.message = outcome.complete
-      ? fmt::format("study '{}' complete: {}", study.name, (out / "report.md").string())
-      : fmt::format("study '{}' stopped; run the same command to continue: {}", study.name, (out / "report.md").string());
+  if (outcome.complete) {
+    outcome.message = fmt::format("study '{}' complete: {}", study.name, (out / "report.md").string());
+  } else if (!stopped) {
+    // --step: the steps asked for ran to the end; the report gives every step's status.
+    outcome.message = fmt::format("study '{}': step{} {} done (the others as their folders hold them): {}", study.name,
+                                  options.only.size() > 1 ? "s" : "", fmt::join(options.only, ", "), (out / "report.md").string());
+  } else {
+    outcome.message = fmt::format("study '{}' stopped; run the same command to continue: {}", study.name, (out / "report.md").string());
+  }
   return outcome;
 }
 
