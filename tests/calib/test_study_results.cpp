@@ -148,3 +148,46 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
   }
   EXPECT_GE(complete, 3u) << "Tables 2-4 at least";
 }
+
+// The campaigns beside the chain (docs/study.md §3.4, §3.5): the pile-size pair and the
+// 20-plant threshing bench. Each committed report's point mean, sd and n are those of its
+// results.csv, its campaign.yaml is the scenario file's text, and (threshing) the pooled
+// rate of the bootstrap table is the grain-weighted mean of the runs' rates.
+TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
+  struct Side {
+    const char* folder;
+    const char* campaign;
+  };
+  for (const Side& side : {Side{"pile-size/pile-100", "pile-size/pile-100.yaml"}, Side{"pile-size/pile-200", "pile-size/pile-200.yaml"},
+                           Side{"threshing-20-plants", "threshing-20-plants.yaml"}}) {
+    const fs::path dir = results / side.folder;
+    ASSERT_TRUE(fs::exists(dir / "report.json")) << dir;
+    EXPECT_EQ(read_text(dir / "campaign.yaml"), read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "study" / side.campaign)) << side.folder;
+    const auto report = nlohmann::json::parse(read_text(dir / "report.json"));
+    const flail::doe::CsvTable t = flail::doe::read_csv(dir / "results.csv");
+    const std::string response = report["response"].get<std::string>();
+    const auto status = t.column_index("status"), value = t.column_index(response), phase = t.column_index("phase");
+    std::vector<double> v;
+    for (const auto& row : t.rows) {
+      EXPECT_EQ(row[status], "ok") << side.folder;
+      double x = 0;
+      if (row[phase] == "design" && flail::doe::parse_number(row[value], x)) v.push_back(x);
+    }
+    ASSERT_EQ(report["points"].size(), 1u) << side.folder;
+    const Stats s = stats(v);
+    EXPECT_EQ(report["points"][0]["n"].get<std::size_t>(), s.n) << side.folder;
+    EXPECT_GE(s.n, 2u) << side.folder;
+    expect_close(report["points"][0]["mean"].get<double>(), s.mean, std::string(side.folder) + " mean");
+    expect_close(report["points"][0]["sd"].get<double>(), s.sd, std::string(side.folder) + " sd");
+    if (report.contains("non_threshing_bootstrap")) {
+      const auto& b = report["non_threshing_bootstrap"][0];
+      const std::vector<double> grains = t.numeric_column("grains_fed");
+      double pooled = 0, total = 0;
+      for (std::size_t i = 0; i < v.size(); ++i) pooled += v[i] * grains[i], total += grains[i];
+      expect_close(b["rate_pct"].get<double>(), pooled / total, "pooled rate");
+      EXPECT_LE(b["ci95_low_pct"].get<double>(), b["rate_pct"].get<double>());
+      EXPECT_GE(b["ci95_high_pct"].get<double>(), b["rate_pct"].get<double>());
+      EXPECT_EQ(b["runs"].get<std::size_t>(), v.size());
+    }
+  }
+}
