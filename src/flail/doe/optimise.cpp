@@ -48,17 +48,7 @@ double objective(const std::vector<double>& x, std::vector<double>& grad, void* 
   return value;
 }
 
-double sphere_constraint(const std::vector<double>& x, std::vector<double>& grad, void* data) {
-  const double r = *static_cast<double*>(data);
-  double s = 0.0;
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    s += x[j] * x[j];
-    if (!grad.empty()) grad[j] = 2.0 * x[j];
-  }
-  return s - r * r;  // <= 0 inside
-}
-
-// Goal::Target, second stage: least ||x||^2 subject to yhat(x) = target.
+// ||x||^2: the sphere region's constraint, and the Target goal's second-stage objective.
 double squared_norm(const std::vector<double>& x, std::vector<double>& grad, void*) {
   double s = 0.0;
   for (std::size_t j = 0; j < x.size(); ++j) {
@@ -68,6 +58,12 @@ double squared_norm(const std::vector<double>& x, std::vector<double>& grad, voi
   return s;
 }
 
+double sphere_constraint(const std::vector<double>& x, std::vector<double>& grad, void* data) {
+  const double r = *static_cast<double*>(data);
+  return squared_norm(x, grad, nullptr) - r * r;  // <= 0 inside
+}
+
+// Goal::Target, second stage: the constraint yhat(x) = target (least ||x||^2 subject to it).
 double on_target(const std::vector<double>& x, std::vector<double>& grad, void* data) {
   const auto& p = *static_cast<Problem*>(data);
   if (!grad.empty()) grad = p.model->gradient(x);
@@ -139,9 +135,8 @@ Optimum optimise(const ResponseSurface& model, const OptimiseOptions& options) {
       double least = squared_norm(best.coded, unused, nullptr);
       search(true, [&](const std::vector<double>& x, double value) {
         const double miss = std::abs(model.predict(x) - options.target);
-        double n2 = 0.0;
-        for (const double v : x) n2 += v * v;
-        const bool inside = options.region == Region::Cube || n2 <= radius * radius * (1.0 + 1e-9);
+        std::vector<double> no_gradient;
+        const bool inside = options.region == Region::Cube || squared_norm(x, no_gradient, nullptr) <= radius * radius * (1.0 + 1e-9);
         if (miss <= tol && inside && value < least) {
           least = value;
           best.coded = x;
