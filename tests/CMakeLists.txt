@@ -13,7 +13,7 @@ function(flail_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive LABELS ${label})
 endfunction()
 
-flail_test(unit_tests unit/test_material.cpp unit/test_hertz_mindlin.cpp unit/test_rolling.cpp
+flail_test(unit_tests unit/test_material.cpp unit/test_hertz_mindlin.cpp unit/test_linear_spring.cpp unit/test_rolling.cpp
            unit/test_neighbour.cpp unit/test_scenario.cpp unit/test_fill.cpp)
 flail_test(verification_tests verification/test_impact.cpp verification/test_rolling_sliding.cpp
            verification/test_energy.cpp verification/test_determinism.cpp verification/test_meshes.cpp verification/test_rigid_loop.cpp

@@ -6,7 +6,6 @@
 #include <random>
 
 #include "flail/contact/hertz_mindlin.hpp"
-#include "flail/contact/hertz_mindlin_lanes.hpp"
 
 using namespace flail;
 using flail::contact::hertz_mindlin;
@@ -15,6 +14,57 @@ namespace {
 PairParameters params(double e = 0.5, double mu = 0.5) {
   return mix(Material{"a", 2500, 0.25, 1e8}, Material{"b", 2500, 0.25, 1e8}, Interaction{e, mu, 0.0});
 }
+// The law as it was first written, with Eigen vectors and branches (the template in
+// contact/hertz_mindlin.hpp must give exactly this: the scalar path, the SSE2 lanes and this
+// plain form are one law).
+contact::ContactResult plain_hertz_mindlin(const PairParameters& p, double effective_radius, double effective_mass, const Vec3& normal,
+                                           double overlap, const Vec3& relative_velocity, double dt, Vec3& tangential_history) {
+  contact::ContactResult r;
+  const double contact_radius = std::sqrt(effective_radius * overlap);  // a = sqrt(R* dn)
+  const double normal_stiffness = 2.0 * p.effective_youngs * contact_radius;  // Sn
+  const double tangential_stiffness = 8.0 * p.effective_shear * contact_radius;  // St
+
+  const double normal_speed = relative_velocity.dot(normal);
+  const double normal_elastic = (4.0 / 3.0) * p.effective_youngs * contact_radius * overlap;
+  const double normal_dashpot = p.damping_factor * std::sqrt(normal_stiffness * effective_mass);
+  const double normal_damping = -normal_dashpot * normal_speed;
+  const double normal_total = normal_elastic + normal_damping;
+
+  // Tangential: rotate history into the current contact plane, keeping its length (a zero
+  // history stays zero: its projection is zero too).
+  const double old_length_sq = tangential_history.squaredNorm();
+  tangential_history -= tangential_history.dot(normal) * normal;
+  const double new_length_sq = tangential_history.squaredNorm();
+  if (old_length_sq > 0.0 && new_length_sq > 0.0) tangential_history *= std::sqrt(old_length_sq / new_length_sq);
+  const Vec3 tangential_velocity = relative_velocity - normal_speed * normal;
+  tangential_history += tangential_velocity * dt;
+
+  Vec3 tangential_force = -tangential_stiffness * tangential_history;
+  const double friction_limit = p.static_friction * std::max(normal_total, 0.0);
+  const double spring_sq = tangential_force.squaredNorm();
+  if (spring_sq > friction_limit * friction_limit) {
+    // Sliding: spring force at the Coulomb limit, history consistent with it.
+    r.sliding = true;
+    if (spring_sq > 0.0) {
+      tangential_force *= friction_limit / std::sqrt(spring_sq);
+      tangential_history = tangential_force * (-1.0 / tangential_stiffness);
+    }
+  } else {
+    // Tangential dashpot damping_factor sqrt(St m*) = damping_factor sqrt(Sn m*) sqrt(St/Sn).
+    tangential_force -= (normal_dashpot * p.tangential_damping_scale) * tangential_velocity;
+    const double total_sq = tangential_force.squaredNorm();
+    if (total_sq > friction_limit * friction_limit) {
+      tangential_force *= friction_limit / std::sqrt(total_sq);
+    }
+  }
+
+  r.tangential = tangential_force;
+  r.force = normal_total * normal + tangential_force;
+  r.normal_elastic = normal_elastic;
+  r.normal_stiffness = normal_stiffness;
+  return r;
+}
+
 }  // namespace
 
 TEST(HertzMindlin, StaticNormalForceIsHertz) {
@@ -112,9 +162,10 @@ TEST(HertzMindlin, TangentialDashpotIsDampingFactorTimesSqrtStM) {
   EXPECT_FALSE(res.sliding);
 }
 
-// The pair pass computes contacts two at a time (contact/hertz_mindlin_lanes.hpp): each lane
-// must give exactly the one-contact law, and that law exactly hertz_mindlin(), over sticking,
-// sliding, capped-dashpot, turning-history and fresh contacts alike.
+// The pair pass computes contacts two at a time (the template in contact/hertz_mindlin.hpp): each lane
+// must give exactly the one-contact law, and that law exactly the plain Eigen form (and the
+// Vec3 adapter hertz_mindlin()), over sticking, sliding, capped-dashpot, turning-history and
+// fresh contacts alike.
 TEST(HertzMindlinLanes, EitherLaneEqualsTheScalarLawBitwise) {
   using simd::Lanes;
   std::mt19937_64 rng(7);
@@ -135,11 +186,18 @@ TEST(HertzMindlinLanes, EitherLaneEqualsTheScalarLawBitwise) {
       d[l] = 1e-5 * (1.1 + u(rng));
     }
     const double dt = 2e-6;
-    // Eigen law, one contact at a time.
-    contact::HertzMindlinResult ref[2];
+    // Plain Eigen law and the Vec3 adapter, one contact at a time.
+    contact::ContactResult ref[2];
     Vec3 ref_h[2] = {h[0], h[1]};
     for (int l = 0; l < 2; ++l) {
-      ref[l] = hertz_mindlin(l == 0 ? pa : pb, r[l], m[l], n[l], d[l], v[l], dt, ref_h[l]);
+      ref[l] = plain_hertz_mindlin(l == 0 ? pa : pb, r[l], m[l], n[l], d[l], v[l], dt, ref_h[l]);
+      Vec3 adapter_h = h[l];
+      const auto adapter = hertz_mindlin(l == 0 ? pa : pb, r[l], m[l], n[l], d[l], v[l], dt, adapter_h);
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_EQ(adapter.force[a], ref[l].force[a]) << "trial " << trial << " lane " << l;
+        ASSERT_EQ(adapter_h[a], ref_h[l][a]);
+      }
+      ASSERT_EQ(adapter.sliding, ref[l].sliding);
       if (h[l] == Vec3::Zero()) ++fresh;
       ref[l].sliding ? ++sliding : ++sticking;
     }

@@ -41,7 +41,7 @@ TEST(Scenario, DefaultsAreFilledIn) {
   const Scenario s = io::read_scenario_string(base_yaml, "s.yaml");
   EXPECT_EQ(s.rayleigh_fraction, 0.2);
   EXPECT_EQ(s.gravity, Vec3(0, 0, -9.81));
-  EXPECT_EQ(s.rolling_model, contact::RollingModel::standard);
+  EXPECT_EQ(s.contact.rolling_model, contact::RollingModel::standard);
   EXPECT_EQ(s.prune_fraction, 0.25);
   EXPECT_EQ(s.groups.at(0).spheres.size(), 1u);
 }
@@ -79,23 +79,41 @@ TEST_P(ScenarioRejects, WithFileLineKeyAndExpectation) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, ScenarioRejects,
-    ::testing::Values(BadCase{"poisson_ratio: 0.25", "poisson_ratio: 0.7",
-                              "s.yaml:3:54: materials[0].poisson_ratio: 0.7 is out of range; expected a value in (-1, 0.5)"},
-                      BadCase{"poisson_ratio: 0.25", "poisson_ratio: -1", "expected a value in (-1, 0.5)"},
-                      BadCase{"restitution: 0.5", "restitution: 0", "interactions[0].restitution: 0 is out of range; expected a value in (0, 1]"},
-                      BadCase{"restitution: 0.5", "restitution: 1.2", "expected a value in (0, 1]"},
-                      BadCase{"radius_m: 0.001", "radius_m: -0.001", "radius_m: -0.001 is out of range; expected a value in (0, inf]"},
-                      BadCase{"density_kg_m3: 2500", "density_kg_m3: -5", "materials[0].density_kg_m3: -5 is out of range"},
-                      BadCase{"density_kg_m3: 2500", "density_kg_m3: heavy", "density_kg_m3: expected a number in (0, inf], got 'heavy'"},
-                      BadCase{"static_friction: 0.5", "static_friction: -0.1", "static_friction: -0.1 is out of range; expected a value in [0, inf]"},
-                      BadCase{"shear_modulus_pa: 1.0e8", "shear_mod_pa: 1.0e8", "shear_modulus_pa: required key is missing"},
-                      BadCase{"[ball, ball]", "[ball, rubber]", "unknown material 'rubber'; defined materials: ball"},
-                      BadCase{"fill: list", "fill: poured", "fill: 'poured' is not one of: lattice, random, list"},
-                      BadCase{"position_m: [0, 0, 0]", "position_m: [0, 0]", "position_m: expected a list of three numbers"},
-                      BadCase{"name: t", "name: t\ntime: {duration_s: -1}", "time.duration_s: -1 is out of range"},
-                      BadCase{"name: t", "name: t\ntime: {duraton_s: 1}", "time.duraton_s: unknown key"},
-                      BadCase{"name: t", "name: t\nneighbour: {prune_fraction: 1.5}",
-                              "neighbour.prune_fraction: 1.5 is out of range; expected a value in [0, 1]"}));
+    ::testing::Values(
+        BadCase{"poisson_ratio: 0.25", "poisson_ratio: 0.7",
+                "s.yaml:3:54: materials[0].poisson_ratio: 0.7 is out of range; expected a value in (-1, 0.5)"},
+        BadCase{"poisson_ratio: 0.25", "poisson_ratio: -1", "expected a value in (-1, 0.5)"},
+        BadCase{"restitution: 0.5", "restitution: 0", "interactions[0].restitution: 0 is out of range; expected a value in (0, 1]"},
+        BadCase{"restitution: 0.5", "restitution: 1.2", "expected a value in (0, 1]"},
+        BadCase{"radius_m: 0.001", "radius_m: -0.001", "radius_m: -0.001 is out of range; expected a value in (0, inf]"},
+        BadCase{"density_kg_m3: 2500", "density_kg_m3: -5", "materials[0].density_kg_m3: -5 is out of range"},
+        BadCase{"density_kg_m3: 2500", "density_kg_m3: heavy", "density_kg_m3: expected a number in (0, inf], got 'heavy'"},
+        BadCase{"static_friction: 0.5", "static_friction: -0.1", "static_friction: -0.1 is out of range; expected a value in [0, inf]"},
+        BadCase{"shear_modulus_pa: 1.0e8", "shear_mod_pa: 1.0e8", "shear_modulus_pa: required key is missing"},
+        BadCase{"[ball, ball]", "[ball, rubber]", "unknown material 'rubber'; defined materials: ball"},
+        BadCase{"fill: list", "fill: poured", "fill: 'poured' is not one of: lattice, random, list"},
+        BadCase{"position_m: [0, 0, 0]", "position_m: [0, 0]", "position_m: expected a list of three numbers"},
+        BadCase{"name: t", "name: t\ntime: {duration_s: -1}", "time.duration_s: -1 is out of range"},
+        BadCase{"name: t", "name: t\ntime: {duraton_s: 1}", "time.duraton_s: unknown key"},
+        BadCase{"name: t", "name: t\nneighbour: {prune_fraction: 1.5}", "neighbour.prune_fraction: 1.5 is out of range; expected a value in [0, 1]"},
+        BadCase{"name: t", "name: t\ncontact: {normal_model: hooke}", "contact.normal_model: 'hooke' is not one of: hertz_mindlin, linear_spring"},
+        BadCase{"name: t", "name: t\ncontact: {normal_model: linear_spring, characteristic_velocity_m_s: 0}",
+                "contact.characteristic_velocity_m_s: 0 is out of range; expected a value in (0, inf]"},
+        BadCase{"name: t", "name: t\ncontact: {normal_model: linear_spring, member_damping: shared}",
+                "contact.member_damping: 'shared' weighs a member's contacts by their Hertz stiffness"}));
+
+TEST(Scenario, ContactLawIsReadAndWrittenBack) {
+  const Scenario s =
+      io::read_scenario_string(std::string(base_yaml) + "contact: {normal_model: linear_spring, characteristic_velocity_m_s: 2.5}\n", "s.yaml");
+  EXPECT_EQ(s.contact.normal_model, contact::NormalModel::linear_spring);
+  EXPECT_EQ(s.contact.characteristic_velocity, 2.5);
+  const std::string text = io::write_scenario(s);
+  EXPECT_NE(text.find("normal_model: linear_spring"), std::string::npos) << text;
+  const Scenario back = io::read_scenario_string(text, "resolved");
+  EXPECT_EQ(back.contact.normal_model, contact::NormalModel::linear_spring);
+  EXPECT_EQ(back.contact.characteristic_velocity, 2.5);
+  EXPECT_EQ(io::read_scenario_string(base_yaml, "s.yaml").contact.normal_model, contact::NormalModel::hertz_mindlin);
+}
 
 TEST(Scenario, MissingInteractionIsNamed) {
   const std::string yaml = replace(base_yaml, "particles:", "walls:\n  - {type: plane, material: steel}\nparticles:");

@@ -274,11 +274,7 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   r.physics.rayleigh_fraction = time.number("rayleigh_fraction", r.physics.rayleigh_fraction, Range::left_open(0, 1));
   r.physics.time_step = time.number("time_step_s", 0.0, Range::non_negative());
   time.reject_unknown_keys();
-  const YamlMap contact = top.map("contact");
-  r.physics.rolling_model = contact.choice("rolling_model", "standard", {"standard", "type_c"}) == "type_c" ? contact::RollingModel::type_c
-                                                                                                            : contact::RollingModel::standard;
-  r.physics.member_damping = member_damping_from(contact.choice("member_damping", "contact_point", {"contact_point", "body", "shared"}));
-  contact.reject_unknown_keys();
+  r.physics.contact = io::read_contact_block(top.map("contact"), r.physics.contact);
   r.physics.gravity = top.vector3("gravity_m_s2", r.physics.gravity);
   const YamlMap divergence = top.map("divergence");
   r.physics.max_overlap_fraction = divergence.number("max_overlap_fraction", r.physics.max_overlap_fraction, Range::left_open(0, 2));

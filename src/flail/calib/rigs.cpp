@@ -34,8 +34,7 @@ Scenario base_scenario(const RigSpec& spec, std::uint64_t seed, const std::strin
   s.seed = seed;
   s.time_step = spec.physics.time_step;
   s.rayleigh_fraction = spec.physics.rayleigh_fraction;
-  s.rolling_model = spec.physics.rolling_model;
-  s.member_damping = spec.physics.member_damping;
+  s.contact = spec.physics.contact;
   s.max_overlap_fraction = spec.physics.max_overlap_fraction;
   s.gravity = spec.physics.gravity;
   s.materials = spec.physics.materials;

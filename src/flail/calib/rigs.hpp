@@ -15,7 +15,6 @@
 
 #include "flail/calib/repose.hpp"
 #include "flail/calib/specimen.hpp"
-#include "flail/contact/rolling_friction.hpp"
 #include "flail/particles/particle_store.hpp"
 #include "flail/sim/scenario.hpp"
 
@@ -27,8 +26,7 @@ struct RigPhysics {
   std::vector<InteractionSpec> interactions;  // win over the specimen's
   double rayleigh_fraction = 0.1;  // dt = fraction x Rayleigh time
   double time_step = 0.0;  // s; > 0 overrides rayleigh_fraction
-  contact::RollingModel rolling_model = contact::RollingModel::standard;
-  MemberDamping member_damping = MemberDamping::contact_point;
+  ContactSpec contact;  // the campaign's contact block
   Vec3 gravity = Vec3(0, 0, -9.81);
   double max_overlap_fraction = 0.3;  // divergence: a run stops beyond this overlap / radius
   // Threshing: bond type name -> its critical normal and shear stress (Pa), set together.

@@ -86,5 +86,8 @@ template <class M>
 requires(sizeof(M) == 16) inline bool any_lane(M m) { return (m[0] | m[1]) != 0; }
 inline Lanes lane_max(Lanes a, Lanes b) { return a < b ? b : a; }  // std::max's rule, per lane
 inline double lane_max(double a, double b) { return std::max(a, b); }
+// x^y lane by lane (std::pow on each: a lane's value does not depend on its partner).
+inline double lane_pow(double x, double y) { return std::pow(x, y); }
+inline Lanes lane_pow(Lanes x, double y) { return Lanes{std::pow(x[0], y), std::pow(x[1], y)}; }
 
 }  // namespace flail::simd

@@ -620,12 +620,7 @@ Scenario read(const YamlMap& root) {
     s.interactions.push_back(it);
   }
 
-  const YamlMap contact = root.map("contact");
-  const std::string rolling = contact.choice("rolling_model", "standard", {"standard", "type_c"});
-  s.rolling_model = rolling == "standard" ? contact::RollingModel::standard : contact::RollingModel::type_c;
-  s.rolling_damping_ratio = contact.number("rolling_damping_ratio", 0.3, Range::non_negative());
-  s.member_damping = member_damping_from(contact.choice("member_damping", "contact_point", {"contact_point", "body", "shared"}));
-  contact.reject_unknown_keys();
+  s.contact = read_contact_block(root.map("contact"), ContactSpec{});
 
   const YamlMap neighbour = root.map("neighbour");
   s.skin = neighbour.number("skin_m", 0.0, Range::non_negative());
@@ -814,6 +809,29 @@ void emit_mesh(YAML::Emitter& e, const MeshSpec& g) {
 
 }  // namespace
 
+ContactSpec read_contact_block(const YamlMap& m, const ContactSpec& defaults) {
+  ContactSpec c = defaults;
+  auto names = [](const auto& table) {
+    std::vector<std::string> out;
+    for (const auto& e : table) out.emplace_back(e.name);
+    return out;
+  };
+  const std::string normal =
+      m.choice("normal_model", std::string(contact::model_name(contact::normal_models, c.normal_model)), names(contact::normal_models));
+  c.normal_model = contact::find_model(contact::normal_models, normal)->model;
+  c.characteristic_velocity = m.number("characteristic_velocity_m_s", c.characteristic_velocity, Range::positive());
+  const std::string rolling =
+      m.choice("rolling_model", std::string(contact::model_name(contact::rolling_models, c.rolling_model)), names(contact::rolling_models));
+  c.rolling_model = contact::find_model(contact::rolling_models, rolling)->model;
+  c.rolling_damping_ratio = m.number("rolling_damping_ratio", c.rolling_damping_ratio, Range::non_negative());
+  c.member_damping = member_damping_from(m.choice("member_damping", member_damping_name(c.member_damping), {"contact_point", "body", "shared"}));
+  if (c.normal_model == contact::NormalModel::linear_spring && c.member_damping == MemberDamping::shared)
+    m.fail("member_damping",
+           "'shared' weighs a member's contacts by their Hertz stiffness; with normal_model linear_spring use contact_point or body");
+  m.reject_unknown_keys();
+  return c;
+}
+
 Scenario read_scenario_file(const std::string& path) { return read(load_yaml_file(path)); }
 
 Scenario read_scenario_string(const std::string& text, const std::string& name) { return read(load_yaml_string(text, name)); }
@@ -844,9 +862,12 @@ std::string write_scenario(const Scenario& s) {
       << it.values.static_friction << YAML::Key << "rolling_friction" << YAML::Value << it.values.rolling_friction << YAML::EndMap;
   }
   e << YAML::EndSeq;
-  e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap << YAML::Key << "rolling_model" << YAML::Value
-    << (s.rolling_model == contact::RollingModel::standard ? "standard" : "type_c") << YAML::Key << "rolling_damping_ratio" << YAML::Value
-    << s.rolling_damping_ratio << YAML::Key << "member_damping" << YAML::Value << member_damping_name(s.member_damping) << YAML::EndMap;
+  e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "normal_model" << YAML::Value << std::string(contact::model_name(contact::normal_models, s.contact.normal_model));
+  e << YAML::Key << "characteristic_velocity_m_s" << YAML::Value << s.contact.characteristic_velocity;
+  e << YAML::Key << "rolling_model" << YAML::Value << std::string(contact::model_name(contact::rolling_models, s.contact.rolling_model));
+  e << YAML::Key << "rolling_damping_ratio" << YAML::Value << s.contact.rolling_damping_ratio;
+  e << YAML::Key << "member_damping" << YAML::Value << member_damping_name(s.contact.member_damping) << YAML::EndMap;
   e << YAML::Key << "neighbour" << YAML::Value << YAML::BeginMap << YAML::Key << "skin_m" << YAML::Value << s.skin << YAML::Key << "prune_fraction"
     << YAML::Value << s.prune_fraction << YAML::EndMap;
   e << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;

@@ -16,6 +16,12 @@ double damping_factor_from_restitution(double restitution) {
   return 2.0 * std::sqrt(5.0 / 6.0) * std::abs(beta);
 }
 
+double damping_ratio_from_restitution(double restitution) {
+  if (restitution >= 1.0) return 0.0;
+  const double log_e = std::log(restitution);
+  return std::abs(log_e / std::sqrt(log_e * log_e + pi * pi));
+}
+
 PairParameters mix(const Material& a, const Material& b, const Interaction& interaction) {
   PairParameters p;
   const double inv_e =
@@ -25,6 +31,7 @@ PairParameters mix(const Material& a, const Material& b, const Interaction& inte
   p.effective_shear = 1.0 / inv_g;
   p.tangential_damping_scale = std::sqrt(4.0 * p.effective_shear / p.effective_youngs);
   p.damping_factor = damping_factor_from_restitution(interaction.restitution);
+  p.damping_ratio = damping_ratio_from_restitution(interaction.restitution);
   p.static_friction = interaction.static_friction;
   p.rolling_friction = interaction.rolling_friction;
   p.restitution = interaction.restitution;

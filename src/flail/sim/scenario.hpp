@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "flail/bond/bond_types.hpp"
-#include "flail/contact/rolling_friction.hpp"
+#include "flail/contact/laws.hpp"
 #include "flail/core/types.hpp"
 #include "flail/material/material.hpp"
 #include "flail/sim/motion.hpp"
@@ -18,6 +18,22 @@ namespace flail {
 enum class MemberDamping { contact_point, body, shared };
 const char* member_damping_name(MemberDamping m);
 MemberDamping member_damping_from(const std::string& name);  // one of the names; InputError otherwise
+
+// The `contact` block of a scenario or a campaign (the models by name: contact/laws.hpp's
+// table; io::read_contact_block reads it for both).
+struct ContactSpec {
+  contact::NormalModel normal_model = contact::NormalModel::hertz_mindlin;
+  double characteristic_velocity = 1.0;  // m/s: the impact speed at which linear_spring's kn matches Hertz's peak overlap
+  contact::RollingModel rolling_model = contact::RollingModel::standard;
+  double rolling_damping_ratio = 0.3;  // type C viscous damping ratio eta_r
+  // The mass m* that damps a contact of a rigid body's member sphere (docs/calibration.md §3, contact.member_damping):
+  // contact_point: the mass the body opposes at the contact point, 1/M + (r x n)^T I^-1 (r x n);
+  // body: the body's mass M (LIGGGHTS' multisphere, EDEM's multi-sphere particles);
+  // shared: contact_point times the contact's share S / (n^T K n) of the body's normal
+  // stiffness K = sum S_k n_k n_k^T over its contacts at the last pass, so that k member
+  // contacts that carry the body together (a flat landing) damp it as one contact would.
+  MemberDamping member_damping = MemberDamping::contact_point;
+};
 
 namespace geometry {
 class TriangleMesh;
@@ -267,15 +283,7 @@ struct Scenario {
 
   std::vector<Material> materials;
   std::vector<InteractionSpec> interactions;
-  contact::RollingModel rolling_model = contact::RollingModel::standard;
-  double rolling_damping_ratio = 0.3;  // type C viscous damping ratio eta_r
-  // The mass m* that damps a contact of a rigid body's member sphere (docs/calibration.md §3, contact.member_damping):
-  // contact_point: the mass the body opposes at the contact point, 1/M + (r x n)^T I^-1 (r x n);
-  // body: the body's mass M (LIGGGHTS' multisphere, EDEM's multi-sphere particles);
-  // shared: contact_point times the contact's share S / (n^T K n) of the body's normal
-  // stiffness K = sum S_k n_k n_k^T over its contacts at the last pass, so that k member
-  // contacts that carry the body together (a flat landing) damp it as one contact would.
-  MemberDamping member_damping = MemberDamping::contact_point;
+  ContactSpec contact;
 
   double skin = 0.0;  // m; 0 = 0.2 x the largest radius
   // Contact passes between full ones test only the candidate pairs whose gap was below this

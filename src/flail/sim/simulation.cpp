@@ -10,9 +10,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
-#include "flail/contact/hertz_mindlin.hpp"
-#include "flail/contact/hertz_mindlin_lanes.hpp"
-#include "flail/contact/rolling_friction.hpp"
+#include "flail/contact/laws.hpp"
 #include "flail/core/error.hpp"
 #include "flail/core/parallel.hpp"
 #include "flail/core/rng.hpp"
@@ -324,8 +322,10 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), sear
 
   check_bond_time_step("");
 
-  type_c_ = s.rolling_model == contact::RollingModel::type_c;
-  member_damping_ = s.member_damping;
+  type_c_ = s.contact.rolling_model == contact::RollingModel::type_c;
+  member_damping_ = s.contact.member_damping;
+  law_.model = s.contact.normal_model;
+  law_.characteristic_velocity = s.contact.characteristic_velocity;
   NeighbourSettings ns;
   ns.skin = s.skin > 0.0 ? s.skin : 0.2 * largest;
   ns.rolling_history = type_c_;
@@ -700,8 +700,8 @@ void Simulation::rebuild_lists() {
     const double lever = r - overlap;  // contact point on the wall surface
     const Vec3 v_rel = p.velocity[i] - lever * p.angular_velocity[i].cross(normal);
     const PairParameters& pp = materials_.pair(p.material[i], w.material);
-    const auto res = contact::hertz_mindlin(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, overlap), normal, overlap, v_rel, dt,
-                                            walls_.tangential_history[k]);
+    const auto res =
+        law_(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, overlap), normal, overlap, v_rel, dt, walls_.tangential_history[k]);
     p.force[i] += res.force;
     p.torque[i] -= lever * normal.cross(res.tangential);
     if (pp.rolling_friction > 0.0) {
@@ -709,8 +709,9 @@ void Simulation::rebuild_lists() {
         p.rolling_resistance[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever);
       } else {
         const double rolling_inertia = p.inertia(i) + p.mass(i) * r * r;
-        p.torque[i] += contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
-                                                      scenario_.rolling_damping_ratio, normal, p.angular_velocity[i], dt, walls_.rolling_history[k]);
+        p.torque[i] +=
+            contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
+                                           scenario_.contact.rolling_damping_ratio, normal, p.angular_velocity[i], dt, walls_.rolling_history[k]);
       }
     }
     ++tally.wall_contacts;
@@ -724,14 +725,15 @@ void Simulation::rebuild_lists() {
   }
 }
 
-// Contacts of the rows of particles [begin, end): walls, then pairs (Hertz-Mindlin and
+// Contacts of the rows of particles [begin, end): walls, then pairs (the contact law and
 // rolling friction). Writes to the row's particles and their partners.
-void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan) {
+template <class Law>
+void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan) {
   ParticleStore& p = particles_;
   NeighbourList& list = search_.list();
   const double dt = dt_;
   const bool type_c = type_c_;
-  const double eta_r = scenario_.rolling_damping_ratio;
+  const double eta_r = scenario_.contact.rolling_damping_ratio;
   // Raw pointers (see step()): stops the compiler reloading base addresses per pair.
   const Vec3* __restrict x = p.position.data();
   const Vec3* __restrict v = p.velocity.data();
@@ -773,7 +775,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
   // The contacts found[q .. q + lanes): T = double for one, simd::Lanes for two.
   auto contacts = [&]<class T>(const Found* c) {
     using namespace simd;
-    using contact::LaneContact, contact::LaneParameters, contact::hertz_mindlin_lanes, contact::lane_parameters;
+    using contact::LaneContact, contact::LaneParameters, contact::lane_parameters;
     constexpr int lanes = std::is_same_v<T, double> ? 1 : 2;
     auto gather = [&](const auto& field) {
       if constexpr (lanes == 1)
@@ -849,7 +851,7 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
       h = v3(history[c[0].k]);
     else
       h = v3(history[c[0].k], history[c[1].k]);
-    const LaneContact<T> res = hertz_mindlin_lanes(params, r_eff, m_eff, n, overlap, v_rel, dt, h);
+    const LaneContact<T> res = law(params, r_eff, m_eff, n, overlap, v_rel, dt, h);
     const V3<T> n_cross_ft = cross(n, res.tangential);
     for (int l = 0; l < lanes; ++l) {
       auto at = [&](const T& value) {
@@ -1010,6 +1012,10 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
   }
   if (scan == PairScan::full_and_keep_near) near.insert(near.end(), kept, kept + kept_count);
   flush();
+}
+
+void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan) {
+  law_.with_law([&](const auto& law) { pair_rows_with(law, begin, end, tally, near, scan); });
 }
 
 // The threads' shares of the particles for this step's contact pass and the next sweep
@@ -1481,7 +1487,10 @@ EnergyReport Simulation::energy() const {
       if (p.body[i] >= 0 && p.body[j] == p.body[i]) continue;
       if (skip_bonded && bonds_.joins(static_cast<Index>(i), j)) continue;
       const double r_eff = p.radius[i] * p.radius[j] / reach;
-      e.elastic += contact::hertz_elastic_energy(materials_.pair(p.material[i], p.material[j]), r_eff, reach - dist);
+      // m* of the particles' own masses (linear_spring's kn; a rigid member's contact in the
+      // pass may see another mass, contact.member_damping): Hertz does not use it.
+      const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+      e.elastic += law_.elastic_energy(materials_.pair(p.material[i], p.material[j]), r_eff, m_eff, reach - dist);
     }
   }
   for (std::size_t i = 0; i + 1 < walls_.row_offset.size(); ++i) {
@@ -1489,7 +1498,7 @@ EnergyReport Simulation::energy() const {
       const WallElement& w = elements_[walls_.element[k]];
       Vec3 normal = Vec3::UnitZ();
       const double overlap = p.radius[i] - wall_distance(w, p.position[i], normal);
-      if (overlap > 0.0) e.elastic += contact::hertz_elastic_energy(materials_.pair(p.material[i], w.material), p.radius[i], overlap);
+      if (overlap > 0.0) e.elastic += law_.elastic_energy(materials_.pair(p.material[i], w.material), p.radius[i], p.mass(i), overlap);
     }
   }
   // Intact bonds: axial, shear, twisting and bending springs (indices refreshed after every
@@ -1587,8 +1596,8 @@ void Simulation::mesh_contacts() {
           if (m.surface_velocity != Vec3::Zero()) wall_velocity += m.surface_velocity - m.surface_velocity.dot(normal) * normal;
           const Vec3 v_rel = p.velocity[i] - lever * p.angular_velocity[i].cross(normal) - wall_velocity;
           const PairParameters& pp = materials_.pair(p.material[i], m.material);
-          const auto res = contact::hertz_mindlin(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, c.overlap), normal, c.overlap,
-                                                  v_rel, dt, history);
+          const auto res =
+              law_(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, c.overlap), normal, c.overlap, v_rel, dt, history);
           p.force[i] += res.force;
           p.torque[i] -= lever * normal.cross(res.tangential);
           if (pp.rolling_friction > 0.0) {
@@ -1597,7 +1606,7 @@ void Simulation::mesh_contacts() {
             } else {
               const double rolling_inertia = p.inertia(i) + p.mass(i) * r * r;
               p.torque[i] += contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
-                                                            scenario_.rolling_damping_ratio, normal,
+                                                            scenario_.contact.rolling_damping_ratio, normal,
                                                             p.angular_velocity[i] - m.motion.angular_velocity(t_now), dt, rolling);
             }
           }

@@ -278,6 +278,9 @@ class Simulation {
   };
   enum class PairScan { full, full_and_keep_near, near };
   void pair_rows(Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan);
+  // pair_rows() with the scenario's contact law (contact/laws.hpp) compiled in.
+  template <class Law>
+  void pair_rows_with(const Law& law, Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan);
   void wall_contacts(std::size_t i, ForceTally& tally);
   // 1/m that particle i opposes to a contact along the unit normal n (through its centre):
   // 1/m for a free sphere; for a member of a rigid body, 1/M + (r x n)^T I^-1 (r x n) with r
@@ -332,6 +335,7 @@ class Simulation {
   // the last pass (summed into their body's and cleared when the bodies advance, so
   // stiffness_pending_ says whether they hold a pass not yet summed); per body, of its
   // members' contacts at the pass before the one being computed.
+  contact::ContactLaw law_;  // contact.normal_model and its settings
   MemberDamping member_damping_ = MemberDamping::contact_point;
   std::vector<StiffnessTensor> member_stiffness_;
   std::vector<StiffnessTensor> body_stiffness_;
