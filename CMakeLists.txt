@@ -13,6 +13,7 @@ option(FLAIL_BUILD_TESTS "Build the test suite" ON)
 option(FLAIL_BUILD_BENCH "Build the benchmarks" ON)
 option(FLAIL_BUILD_FUZZ "Build the libFuzzer harnesses (clang; the sanitize preset)" OFF)
 
+include(GNUInstallDirs)
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -36,6 +37,28 @@ add_compile_options($<$<CONFIG:Release>:-O3> -fno-fast-math -ffp-contract=off -f
 
 add_subdirectory(src/flail)
 add_subdirectory(apps/flail)
+
+# cmake --install: the flail command, the libraries, their headers and a CMake package, so
+# another project can use the library: find_package(flail) and link flail::core (the DEM
+# core), flail::doe (statistics), flail::calib (rigs and campaigns).
+include(CMakePackageConfigHelpers)
+get_property(FLAIL_WITH_MPI GLOBAL PROPERTY FLAIL_WITH_MPI)
+if(NOT FLAIL_WITH_MPI)
+  set(FLAIL_WITH_MPI OFF)
+endif()
+set_target_properties(flail_core PROPERTIES EXPORT_NAME core)
+set_target_properties(flail_doe PROPERTIES EXPORT_NAME doe)
+set_target_properties(flail_calib PROPERTIES EXPORT_NAME calib)
+install(TARGETS flail RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS flail_core flail_doe flail_calib EXPORT flailTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/flail DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/generated/flail/io/default_scenario.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flail/io)
+install(EXPORT flailTargets NAMESPACE flail:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flail)
+configure_package_config_file(cmake/flailConfig.cmake.in ${PROJECT_BINARY_DIR}/flailConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flail)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/flailConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/flailConfig.cmake ${PROJECT_BINARY_DIR}/flailConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flail)
 
 if(FLAIL_BUILD_TESTS)
   enable_testing()

@@ -29,3 +29,11 @@ foreach(dir geometry bond plant calib regression)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The installed package: `cmake --install` into a fresh prefix, then a project outside the
+# tree finds it with find_package(flail) and settles 100 spheres through the library API
+# (tests/install/consumer/settle100.cpp checks the result). Release tree only (label install).
+add_test(NAME Install.AnOutsideProjectFindsTheInstalledLibraryAndSettles100Spheres
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+set_tests_properties(Install.AnOutsideProjectFindsTheInstalledLibraryAndSettles100Spheres PROPERTIES LABELS install TIMEOUT 900)

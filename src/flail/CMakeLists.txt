@@ -16,10 +16,12 @@ file(GLOB FLAIL_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_library(flail_core STATIC ${FLAIL_CORE_SOURCES})
-target_include_directories(flail_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# Headers from the source tree when building, from <prefix>/include once installed
+# (cmake --install; find_package(flail): cmake/flailConfig.cmake.in).
+target_include_directories(flail_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(flail_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE flail_warnings PkgConfig::XXHASH)
+  PRIVATE $<BUILD_INTERFACE:flail_warnings> PkgConfig::XXHASH)
 
 # Design of experiments and statistics (independent of the physics).
 add_subdirectory(doe)
@@ -30,7 +32,7 @@ target_link_libraries(flail_core PUBLIC flail_doe)
 file(READ ${PROJECT_SOURCE_DIR}/scenarios/default.yaml FLAIL_DEFAULT_SCENARIO)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/default.yaml)
 configure_file(io/default_scenario.hpp.in ${PROJECT_BINARY_DIR}/generated/flail/io/default_scenario.hpp @ONLY)
-target_include_directories(flail_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(flail_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 
 # Calibration rigs and campaigns (uses the core and the DOE library).
 add_subdirectory(calib)

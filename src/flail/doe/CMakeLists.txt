@@ -10,7 +10,7 @@ add_library(flail_doe STATIC
   paper_report.cpp
   json.cpp
   bootstrap.cpp)
-target_include_directories(flail_doe PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(flail_doe PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Debian ships the NLopt C library and the C++ wrapper as two CMake packages; nlopt.hpp is
 # header-only over the C API, so either target works.
 if(TARGET NLopt::nlopt_cxx)
@@ -20,4 +20,4 @@ else()
 endif()
 target_link_libraries(flail_doe
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE ${FLAIL_DOE_NLOPT} Boost::headers fmt::fmt flail_warnings)
+  PRIVATE ${FLAIL_DOE_NLOPT} Boost::headers fmt::fmt $<BUILD_INTERFACE:flail_warnings>)
