@@ -11,18 +11,18 @@ namespace flail::contact {
 
 template <class T>
 struct LaneParameters {
-  // E*, G*, Tsuji damping factor 2 sqrt(5/6)|beta|, sqrt(St/Sn), mu_s, damping ratio |beta|
-  T youngs, shear, damping, tangential_scale, friction, damping_ratio;
+  // E*, G*, Tsuji damping factor 2 sqrt(5/6)|beta|, sqrt(St/Sn), mu_s (the pair pass packs
+  // these per contact: a field more costs the Hertz pass its loads)
+  T youngs, shear, damping, tangential_scale, friction;
 };
 
 inline LaneParameters<double> lane_parameters(const PairParameters& p) {
-  return {p.effective_youngs, p.effective_shear, p.damping_factor, p.tangential_damping_scale, p.static_friction, p.damping_ratio};
+  return {p.effective_youngs, p.effective_shear, p.damping_factor, p.tangential_damping_scale, p.static_friction};
 }
 inline LaneParameters<simd::Lanes> lane_parameters(const PairParameters& a, const PairParameters& b) {
   using simd::Lanes;
-  return {Lanes{a.effective_youngs, b.effective_youngs}, Lanes{a.effective_shear, b.effective_shear},
-          Lanes{a.damping_factor, b.damping_factor},     Lanes{a.tangential_damping_scale, b.tangential_damping_scale},
-          Lanes{a.static_friction, b.static_friction},   Lanes{a.damping_ratio, b.damping_ratio}};
+  return {Lanes{a.effective_youngs, b.effective_youngs}, Lanes{a.effective_shear, b.effective_shear}, Lanes{a.damping_factor, b.damping_factor},
+          Lanes{a.tangential_damping_scale, b.tangential_damping_scale}, Lanes{a.static_friction, b.static_friction}};
 }
 
 template <class T>

@@ -60,6 +60,11 @@ struct HertzMindlinLaw {
                                                    double dt, simd::V3<T>& history) const {
     return hertz_mindlin_lanes(p, r, m, n, overlap, v, dt, history);
   }
+  // One contact in Vec3 form (walls, meshes).
+  [[gnu::always_inline]] ContactResult operator()(const PairParameters& p, double r, double m, const Vec3& n, double overlap, const Vec3& v,
+                                                  double dt, Vec3& history) const {
+    return hertz_mindlin(p, r, m, n, overlap, v, dt, history);
+  }
   double elastic_energy(const PairParameters& p, double r, double /*m*/, double overlap) const { return hertz_elastic_energy(p, r, overlap); }
 };
 
@@ -69,6 +74,10 @@ struct LinearSpringLaw {
   [[gnu::always_inline]] LaneContact<T> operator()(const LaneParameters<T>& p, T r, T m, const simd::V3<T>& n, T overlap, const simd::V3<T>& v,
                                                    double dt, simd::V3<T>& history) const {
     return linear_spring_lanes(p, characteristic_velocity, r, m, n, overlap, v, dt, history);
+  }
+  [[gnu::always_inline]] ContactResult operator()(const PairParameters& p, double r, double m, const Vec3& n, double overlap, const Vec3& v,
+                                                  double dt, Vec3& history) const {
+    return linear_spring(p, characteristic_velocity, r, m, n, overlap, v, dt, history);
   }
   double elastic_energy(const PairParameters& p, double r, double m, double overlap) const {
     return linear_elastic_energy(p, characteristic_velocity, r, m, overlap);

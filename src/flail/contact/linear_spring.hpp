@@ -37,7 +37,8 @@ template <class T>
   const T stiffness = linear_normal_stiffness(p.youngs, lane_sqrt(effective_radius), effective_mass, characteristic_velocity);
   const T normal_speed = dot(relative_velocity, normal);
   const T normal_elastic = stiffness * overlap;
-  const T dashpot = 2.0 * p.damping_ratio * lane_sqrt(stiffness * effective_mass);
+  // 2 zeta = damping / sqrt(5/6): the Tsuji factor 2 sqrt(5/6)|beta| without its Hertz factor.
+  const T dashpot = (p.damping * (1.0 / std::sqrt(5.0 / 6.0))) * lane_sqrt(stiffness * effective_mass);
   const T normal_total = normal_elastic + -dashpot * normal_speed;
   const V3<T> tangential_velocity = relative_velocity - normal_speed * normal;
   const Tangential<T> t =

@@ -262,6 +262,8 @@ class Simulation {
   void rebuild_lists();
   void place_meshes(double t);
   void mesh_contacts();
+  template <class Law>
+  void mesh_contacts_with(const Law& law);
   void build_mesh_near();  // MeshNearList at the current positions and poses
   bool mesh_near_valid();  // false: the list may miss a triangle now (or is empty): build it again
   void compute_forces();
@@ -281,7 +283,8 @@ class Simulation {
   // pair_rows() with the scenario's contact law (contact/laws.hpp) compiled in.
   template <class Law>
   void pair_rows_with(const Law& law, Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan);
-  void wall_contacts(std::size_t i, ForceTally& tally);
+  template <class Law>
+  void wall_contacts(const Law& law, std::size_t i, ForceTally& tally);
   // 1/m that particle i opposes to a contact along the unit normal n (through its centre):
   // 1/m for a free sphere; for a member of a rigid body, 1/M + (r x n)^T I^-1 (r x n) with r
   // from the body's centre of mass to the member's centre (the contact point lies on the

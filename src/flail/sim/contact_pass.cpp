@@ -1,0 +1,453 @@
+// The contact pass of Simulation: walls, then pairs, row by row, with the scenario's contact
+// law compiled in (contact/laws.hpp), and the threads' shares of the rows.
+#include "flail/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <type_traits>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "flail/contact/laws.hpp"
+#include "flail/core/error.hpp"
+#include "flail/core/parallel.hpp"
+#include "flail/core/rng.hpp"
+#include "flail/create/fill.hpp"
+#include "flail/geometry/primitives.hpp"
+#include "flail/geometry/stl.hpp"
+#include "flail/geometry/triangle_contact.hpp"
+#include "flail/io/binary_stream.hpp"
+#include "flail/neighbour/slab_phases.hpp"
+#include "flail/sim/factory.hpp"
+
+namespace flail {
+
+// Contacts of particle i with the walls. Writes only to particle i.
+template <class Law>
+[[gnu::always_inline]] inline void Simulation::wall_contacts(const Law& law, std::size_t i, ForceTally& tally) {
+  ParticleStore& p = particles_;
+  const double dt = dt_;
+  const bool type_c = type_c_;
+  const double r = p.radius[i];
+  for (std::uint32_t k = walls_.row_offset[i]; k < walls_.row_offset[i + 1]; ++k) {
+    const WallElement& w = elements_[walls_.element[k]];
+    Vec3 normal = Vec3::UnitZ();
+    const double dist = wall_distance(w, p.position[i], normal);
+    const double overlap = r - dist;
+    if (overlap <= 0.0) {
+      walls_.tangential_history[k].setZero();
+      if (type_c) walls_.rolling_history[k].setZero();
+      continue;
+    }
+    const double lever = r - overlap;  // contact point on the wall surface
+    const Vec3 v_rel = p.velocity[i] - lever * p.angular_velocity[i].cross(normal);
+    const PairParameters& pp = materials_.pair(p.material[i], w.material);
+    const auto res =
+        law(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, overlap), normal, overlap, v_rel, dt, walls_.tangential_history[k]);
+    p.force[i] += res.force;
+    p.torque[i] -= lever * normal.cross(res.tangential);
+    if (pp.rolling_friction > 0.0) {
+      if (!type_c) {
+        p.rolling_resistance[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever);
+      } else {
+        const double rolling_inertia = p.inertia(i) + p.mass(i) * r * r;
+        p.torque[i] +=
+            contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
+                                           scenario_.contact.rolling_damping_ratio, normal, p.angular_velocity[i], dt, walls_.rolling_history[k]);
+      }
+    }
+    ++tally.wall_contacts;
+    const double fraction = overlap / r;
+    if (fraction > tally.worst_fraction) {
+      tally.worst_fraction = fraction;
+      tally.worst_a = p.id[i];
+      tally.worst_is_wall = true;
+      tally.worst_wall = w.wall;
+    }
+  }
+}
+
+// Contacts of the rows of particles [begin, end): walls, then pairs (the contact law and
+// rolling friction). Writes to the row's particles and their partners.
+template <class Law>
+void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan) {
+  ParticleStore& p = particles_;
+  NeighbourList& list = search_.list();
+  const double dt = dt_;
+  const bool type_c = type_c_;
+  const double eta_r = scenario_.contact.rolling_damping_ratio;
+  // Raw pointers (see step()): stops the compiler reloading base addresses per pair.
+  const Vec3* __restrict x = p.position.data();
+  const Vec3* __restrict v = p.velocity.data();
+  const Vec3* __restrict w = p.angular_velocity.data();
+  Vec3* __restrict f = p.force.data();
+  Vec3* __restrict t = p.torque.data();
+  double* __restrict rr = p.rolling_resistance.data();
+  const double* __restrict radius = p.radius.data();
+  const double* __restrict inv_m = p.inv_mass.data();
+  const MaterialIndex* __restrict material = p.material.data();
+  const std::int32_t* __restrict body = p.body.data();
+  const bool skip_bonded = !bonds_.empty() && !scenario_.bonds.contact_while_bonded;
+  const std::uint32_t* __restrict row = list.row_offset.data();
+  const Index* __restrict partner = list.partner.data();
+  Vec3* __restrict history = list.tangential_history.data();
+  Vec3* __restrict rolling_history = type_c ? list.rolling_history.data() : nullptr;
+  std::uint8_t* __restrict history_set = list.history_set.data();
+  // Two passes. A tight pass over each row's candidate partners keeps the touching ones (most
+  // candidates are apart; the pass holds few values, so nothing spills to the stack) in a
+  // buffer that spans rows. The contact law then runs on the buffer two contacts at a time,
+  // one per SSE2 lane (a row seldom has two contacts; its square roots and divisions are most
+  // of a contact's cost), and the loads are added in buffer order. The buffer fills and
+  // empties at the same contacts for any thread count (pair_rows runs on whole slabs), and a
+  // contact's loads are bitwise the same in either lane or alone: the sums do not depend on
+  // the thread count.
+  struct Found {
+    Index i, j;
+    std::uint32_t k;
+  };
+  constexpr std::size_t capacity = 64;
+  Found found[capacity];
+  std::size_t pending = 0;
+  if (begin >= end) return;
+  const PairParameters* pair_table = &materials_.pair(0, 0);  // particles exist, so materials do
+  const bool have_bodies = !bodies_.empty();
+  const std::size_t material_count = materials_.size();
+  const contact::LaneParameters<double> only_pair1 = contact::lane_parameters(*pair_table);
+  const contact::LaneParameters<simd::Lanes> only_pair2 = contact::lane_parameters(*pair_table, *pair_table);
+  // The contacts found[q .. q + lanes): T = double for one, simd::Lanes for two.
+  auto contacts = [&]<class T>(const Found* c) {
+    using namespace simd;
+    using contact::LaneContact, contact::LaneParameters, contact::lane_parameters;
+    constexpr int lanes = std::is_same_v<T, double> ? 1 : 2;
+    auto gather = [&](const auto& field) {
+      if constexpr (lanes == 1)
+        return T{field[c[0].i]};
+      else
+        return T{field[c[0].i], field[c[1].i]};
+    };
+    auto gather_j = [&](const auto& field) {
+      if constexpr (lanes == 1)
+        return T{field[c[0].j]};
+      else
+        return T{field[c[0].j], field[c[1].j]};
+    };
+    auto gather3 = [&](const Vec3* field, bool partner_side) {
+      if constexpr (lanes == 1)
+        return v3(field[partner_side ? c[0].j : c[0].i]);
+      else
+        return v3(field[partner_side ? c[0].j : c[0].i], field[partner_side ? c[1].j : c[1].i]);
+    };
+    // One material: one pair of parameters, packed once for the pass.
+    const PairParameters* pp[lanes];
+    LaneParameters<T> params;
+    if (material_count == 1) {
+      for (int l = 0; l < lanes; ++l) pp[l] = pair_table;
+      if constexpr (lanes == 1)
+        params = only_pair1;
+      else
+        params = only_pair2;
+    } else {
+      for (int l = 0; l < lanes; ++l) pp[l] = &pair_table[static_cast<std::size_t>(material[c[l].i]) * material_count + material[c[l].j]];
+      if constexpr (lanes == 1)
+        params = lane_parameters(*pp[0]);
+      else
+        params = lane_parameters(*pp[0], *pp[1]);
+    }
+    const T ri = gather(radius), rj = gather_j(radius);
+    const V3<T> d = gather3(x, false) - gather3(x, true);
+    const T reach = ri + rj;
+    const T dist = lane_sqrt(dot(d, d));
+    const V3<T> n = (1.0 / dist) * d;
+    const T overlap = reach - dist;
+    const T lever_i = ri - 0.5 * overlap;
+    const T lever_j = rj - 0.5 * overlap;
+    const V3<T> v_rel = (gather3(v, false) - gather3(v, true)) - cross(lever_i * gather3(w, false) + lever_j * gather3(w, true), n);
+    // R* = ri rj / (ri + rj) and m* = 1 / (1/mi + 1/mj) from one division; a member of a
+    // rigid body opposes the mass its body has at the contact point, along n.
+    T inv_m_sum = gather(inv_m) + gather_j(inv_m);
+    if (have_bodies) {
+      for (int l = 0; l < lanes; ++l) {
+        Vec3 nl;
+        if constexpr (lanes == 1)
+          nl = vec3(n);
+        else
+          nl = lane(n, l);
+        double rl, ol;
+        if constexpr (lanes == 1)
+          rl = ri * rj / reach, ol = overlap;
+        else
+          rl = ri[l] * rj[l] / reach[l], ol = overlap[l];
+        const double e_star = pp[l]->effective_youngs;
+        const double sum = damping_inverse_mass(c[l].i, nl, e_star, rl, ol) + damping_inverse_mass(c[l].j, nl, e_star, rl, ol);
+        if constexpr (lanes == 1)
+          inv_m_sum = sum;
+        else
+          inv_m_sum[l] = sum;
+      }
+    }
+    const T inv_rm = 1.0 / (reach * inv_m_sum);
+    const T r_eff = ri * rj * inv_m_sum * inv_rm;
+    const T m_eff = reach * inv_rm;
+    V3<T> h;
+    if constexpr (lanes == 1)
+      h = v3(history[c[0].k]);
+    else
+      h = v3(history[c[0].k], history[c[1].k]);
+    const LaneContact<T> res = law(params, r_eff, m_eff, n, overlap, v_rel, dt, h);
+    const V3<T> n_cross_ft = cross(n, res.tangential);
+    for (int l = 0; l < lanes; ++l) {
+      auto at = [&](const T& value) {
+        if constexpr (lanes == 1)
+          return value;
+        else
+          return value[l];
+      };
+      auto at3 = [&](const V3<T>& value) {
+        if constexpr (lanes == 1)
+          return vec3(value);
+        else
+          return lane(value, l);
+      };
+      const Index i = c[l].i, j = c[l].j;
+      const std::uint32_t k = c[l].k;
+      history[k] = at3(h);
+      history_set[k] = 1;
+      const Vec3 force = at3(res.force);
+      f[i] += force;
+      f[j] -= force;
+      const Vec3 nf = at3(n_cross_ft);
+      const double li = at(lever_i), lj = at(lever_j);
+      t[i] -= li * nf;
+      t[j] -= lj * nf;
+      const PairParameters& q = *pp[l];
+      if (q.rolling_friction > 0.0) {
+        if (!type_c) {
+          rr[i] += contact::standard_rolling_magnitude(q.rolling_friction, at(res.normal_elastic), li);
+          rr[j] += contact::standard_rolling_magnitude(q.rolling_friction, at(res.normal_elastic), lj);
+        } else {
+          const double ii = p.inertia(i) + p.mass(i) * radius[i] * radius[i];
+          const double ij = p.inertia(j) + p.mass(j) * radius[j] * radius[j];
+          const double rolling_inertia = 1.0 / (1.0 / ii + 1.0 / ij);
+          const Vec3 m = contact::type_c_rolling_torque(q.rolling_friction, at(res.normal_stiffness), at(res.normal_elastic), at(r_eff),
+                                                        rolling_inertia, eta_r, at3(n), w[i] - w[j], dt, rolling_history[k]);
+          t[i] += m;
+          t[j] -= m;
+        }
+      }
+      ++tally.contacts;
+      const double smaller = std::min(radius[i], radius[j]);
+      const double dn = at(overlap);
+      if (dn > tally.worst_fraction * smaller) {  // divides only for a new worst
+        tally.worst_fraction = std::max(tally.worst_fraction, dn / smaller);
+        tally.worst_a = p.id[i];
+        tally.worst_b = p.id[j];
+        tally.worst_is_wall = false;
+      }
+    }
+  };
+  auto flush = [&] {
+    std::size_t q = 0;
+    for (; q + 1 < pending; q += 2) {
+      if (q + 5 < pending) {  // the partners' loads and stores of the pair after next
+        for (std::size_t a = q + 4; a < q + 6; ++a) {
+          const Index j = found[a].j;
+          __builtin_prefetch(&f[j], 1);
+          __builtin_prefetch(&t[j], 1);
+          __builtin_prefetch(&v[j]);
+          __builtin_prefetch(&w[j]);
+          __builtin_prefetch(&history[found[a].k], 1);
+        }
+      }
+      contacts.template operator()<simd::Lanes>(found + q);
+    }
+    if (q < pending) contacts.template operator()<double>(found + q);
+    pending = 0;
+  };
+  // The touching test is a 0/1 count, not a branch (about a quarter of the candidates touch,
+  // in no learnable order); rows that may hold excluded pairs (rigid members, intact bonds)
+  // take the scan with the exclusion test, the others the scan without it.
+  auto forget = [&](std::uint32_t k) {  // the contact opened: its history is forgotten
+    history[k].setZero();
+    if (type_c) rolling_history[k].setZero();
+    history_set[k] = 0;
+  };
+  // A tested candidate: into the buffer if touching (a 0/1 count), its history forgotten if
+  // the contact opened.
+  auto tested = [&](Index i, Index j, std::uint32_t k, std::uint32_t touching) {
+    found[pending] = {i, j, k};  // kept only when touching
+    pending += touching;
+    if (history_set[k] > touching) forget(k);
+    if (pending == capacity) flush();
+  };
+  // Walls first, then the pairs: the same order whichever scan runs. Only the particles
+  // with wall candidates are visited.
+  for (auto r = std::lower_bound(walls_.rows.begin(), walls_.rows.end(), begin); r != walls_.rows.end() && *r < end; ++r) wall_contacts(law, *r, tally);
+  if (scan == PairScan::near) {
+    // Only the pairs the last full pass kept (in its order); every other candidate is apart.
+    // The partners are scattered over two slabs: their positions and radii are prefetched
+    // eight pairs ahead.
+    const NearPair* const first = near.data();
+    const std::size_t count = near.size();
+    for (std::size_t q = 0; q < count; ++q) {
+      if (q + 8 < count) {
+        __builtin_prefetch(&x[first[q + 8].j]);
+        __builtin_prefetch(&radius[first[q + 8].j]);
+      }
+      const NearPair* e = first + q;
+      const Index i = e->i;
+      const std::uint32_t k = e->k;
+      const Index j = e->j;
+      const Vec3 d = x[i] - x[j];
+      const double reach = radius[i] + radius[j];
+      tested(i, j, k, d.squaredNorm() < reach * reach ? 1u : 0u);
+    }
+    flush();
+    return;
+  }
+  // The full scan; with `keep`, the pairs closer than the margin (excluded ones left out) are
+  // kept for the pruned passes, through a small buffer appended without a branch.
+  const double margin = near_margin_;
+  NearPair kept[capacity];
+  std::size_t kept_count = 0;
+  if (scan == PairScan::full_and_keep_near) near.clear();
+  for (Index i = begin; i < end; ++i) {
+    const Vec3 xi = x[i];
+    const double ri = radius[i];
+    const std::int32_t bi = body[i];
+    // Members of one rigid body do not collide; an intact bond carries its pair (neither is
+    // listed by a rebuild; lists read from older checkpoints may still hold them).
+    auto rows = [&]<bool exclusions, bool keep>() {
+      for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+        const Index j = partner[k];
+        const Vec3 d = xi - x[j];
+        const double reach = ri + radius[j];
+        const double d_sq = d.squaredNorm();
+        std::uint32_t touching = d_sq < reach * reach ? 1u : 0u;
+        std::uint32_t close = 0;
+        if constexpr (keep) close = d_sq < (reach + margin) * (reach + margin) ? 1u : 0u;
+        if constexpr (exclusions) {
+          if ((keep ? close : touching) && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = close = 0;
+        }
+        tested(i, j, k, touching);
+        if constexpr (keep) {
+          kept[kept_count] = {i, k, j};
+          kept_count += close;
+          if (kept_count == capacity) {
+            near.insert(near.end(), kept, kept + capacity);
+            kept_count = 0;
+          }
+        }
+      }
+    };
+    const bool exclusions = bi >= 0 || skip_bonded;
+    if (scan == PairScan::full_and_keep_near) {
+      if (exclusions)
+        rows.template operator()<true, true>();
+      else
+        rows.template operator()<false, true>();
+    } else {
+      if (exclusions)
+        rows.template operator()<true, false>();
+      else
+        rows.template operator()<false, false>();
+    }
+  }
+  if (scan == PairScan::full_and_keep_near) near.insert(near.end(), kept, kept + kept_count);
+  flush();
+}
+
+void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan) {
+  law_.with_law([&](const auto& law) { pair_rows_with(law, begin, end, tally, near, scan); });
+}
+
+// The threads' shares of the particles for this step's contact pass and the next sweep
+// (slab_phases.hpp): the work of each slab estimated from its particles, candidate pairs and
+// the contacts it had at the last pass. (The bond pass balances its bonds by itself.)
+void Simulation::balance_threads(bool pruned) {
+  const std::size_t n = particles_.size();
+  const NeighbourList& list = search_.list();
+  const std::size_t slabs = list.slab_count();
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (slab_contacts_.size() != slabs) slab_contacts_.assign(slabs, 0);
+  slab_cost_.resize(slabs);
+  for (std::size_t s = 0; s < slabs; ++s) {
+    const std::uint32_t a = list.slab_start[s], b = list.slab_start[s + 1];
+    const double tested = pruned ? static_cast<double>(near_[s].size()) : list.row_offset[b] - list.row_offset[a];
+    slab_cost_[s] = SlabWork::per_particle * (b - a) + SlabWork::per_candidate * tested + SlabWork::per_contact * slab_contacts_[s];
+  }
+  if (share_speed_.size() != threads) share_speed_.assign(threads, 1.0);
+  split_ = balanced_split(list.slab_start, slab_cost_, threads, n, share_speed_);
+}
+
+std::vector<std::size_t> Simulation::thread_split() const {
+  const std::size_t n = particles_.size();
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (split_.size() == threads + 1 && split_.back() == n) return split_;
+  std::vector<std::size_t> even(threads + 1);
+  for (std::size_t t = 0; t <= threads; ++t) even[t] = n * t / threads;
+  return even;
+}
+
+// Contact forces and torques of the current positions. Forces, torques and rolling sums
+// must be zero on entry.
+void Simulation::compute_forces() {
+  const std::size_t n = particles_.size();
+  const auto& slab_start = search_.list().slab_start;
+  ForceTally total;
+  // A pruned pass while the near lists are valid and no gap can have closed by the margin
+  // (with a tenth of it spare for round-off), else a full one that builds them again.
+  const std::size_t lists = n < parallel_threshold ? 1 : search_.list().slab_count();
+  const bool prune = bodies_.empty() && near_margin_ > 0.0;
+  const bool use_near = prune && near_valid_ && near_.size() == lists && near_drift_ < 0.9 * near_margin_;
+  const PairScan scan = use_near ? PairScan::near : prune ? PairScan::full_and_keep_near : PairScan::full;
+  if (use_near) {
+    ++pass_counts_.pruned;
+    for (const auto& l : near_) pass_counts_.pruned_tests += l.size();
+  } else {
+    ++pass_counts_.full;
+    near_.resize(prune ? lists : 0);
+    near_drift_ = 0.0;
+    near_valid_ = prune;
+  }
+  std::vector<NearPair> none;  // no near lists kept
+  if (n < parallel_threshold) {
+    pair_rows(0, static_cast<Index>(n), total, prune ? near_[0] : none, scan);
+  } else {
+    // Even slabs, then odd slabs (slab_phases.hpp), each thread on its own share of the
+    // particles, the share it sweeps at the next step; the tallies merged in thread order.
+    balance_threads(use_near);
+    std::vector<PerThread<ForceTally>> tallies(split_.size() - 1);
+    std::vector<PerThread<double>> busy(split_.size() - 1);
+    slab_phases(slab_start, split_, [&](std::size_t s, std::size_t me) {
+      ForceTally& mine = tallies[me].value;
+      const std::size_t before = mine.contacts + mine.wall_contacts;
+      const double start = omp_get_wtime();
+      pair_rows(slab_start[s], slab_start[s + 1], mine, prune ? near_[s] : none, scan);
+      busy[me].value += omp_get_wtime() - start;
+      slab_contacts_[s] = static_cast<std::uint32_t>(mine.contacts + mine.wall_contacts - before);
+    });
+    for (const auto& t : tallies) total.merge(t.value);
+    update_share_speeds(split_, slab_start, slab_cost_, values_of(busy), share_speed_);
+  }
+  stats_.contacts = total.contacts;
+  stats_.wall_contacts = total.wall_contacts;
+  stats_.max_overlap_fraction = total.worst_fraction;
+  worst_a_ = total.worst_a;
+  worst_b_ = total.worst_b;
+  worst_is_wall_ = total.worst_is_wall;
+  if (worst_is_wall_ && total.worst_wall < scenario_.walls.size()) worst_wall_name_ = scenario_.walls[total.worst_wall].name;
+  stats_.wall_contacts += mesh_contact_count_;
+  if (mesh_worst_ > stats_.max_overlap_fraction) {
+    stats_.max_overlap_fraction = mesh_worst_;
+    worst_a_ = mesh_worst_id_;
+    worst_wall_name_ = meshes_[mesh_worst_mesh_].name;
+    worst_is_wall_ = true;
+  }
+  mesh_worst_ = 0.0;
+}
+
+}  // namespace flail
