@@ -48,18 +48,7 @@ template <class Law>
     const PairParameters& pp = materials_.pair(p.material[i], w.material);
     const auto res =
         law(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, overlap), normal, overlap, v_rel, dt, walls_.tangential_history[k]);
-    p.force[i] += res.force;
-    p.torque[i] -= lever * normal.cross(res.tangential);
-    if (pp.rolling_friction > 0.0) {
-      if (!type_c) {
-        p.rolling_resistance[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever);
-      } else {
-        const double rolling_inertia = p.inertia(i) + p.mass(i) * r * r;
-        p.torque[i] +=
-            contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
-                                           scenario_.contact.rolling_damping_ratio, normal, p.angular_velocity[i], dt, walls_.rolling_history[k]);
-      }
-    }
+    add_wall_loads(i, pp, res, normal, lever, p.angular_velocity[i], type_c ? &walls_.rolling_history[k] : nullptr);
     ++tally.wall_contacts;
     const double fraction = overlap / r;
     if (fraction > tally.worst_fraction) {
@@ -285,7 +274,8 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
   };
   // Walls first, then the pairs: the same order whichever scan runs. Only the particles
   // with wall candidates are visited.
-  for (auto r = std::lower_bound(walls_.rows.begin(), walls_.rows.end(), begin); r != walls_.rows.end() && *r < end; ++r) wall_contacts(law, *r, tally);
+  for (auto r = std::lower_bound(walls_.rows.begin(), walls_.rows.end(), begin); r != walls_.rows.end() && *r < end; ++r)
+    wall_contacts(law, *r, tally);
   if (scan == PairScan::near) {
     // Only the pairs the last full pass kept (in its order); every other candidate is apart.
     // The partners are scattered over two slabs: their positions and radii are prefetched

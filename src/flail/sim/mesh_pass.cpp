@@ -103,18 +103,7 @@ void Simulation::mesh_contacts_with(const Law& law) {
           const PairParameters& pp = materials_.pair(p.material[i], m.material);
           const auto res =
               law(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, c.overlap), normal, c.overlap, v_rel, dt, history);
-          p.force[i] += res.force;
-          p.torque[i] -= lever * normal.cross(res.tangential);
-          if (pp.rolling_friction > 0.0) {
-            if (!type_c) {
-              p.rolling_resistance[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever);
-            } else {
-              const double rolling_inertia = p.inertia(i) + p.mass(i) * r * r;
-              p.torque[i] += contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
-                                                            scenario_.contact.rolling_damping_ratio, normal,
-                                                            p.angular_velocity[i] - m.motion.angular_velocity(t_now), dt, rolling);
-            }
-          }
+          add_wall_loads(i, pp, res, normal, lever, p.angular_velocity[i] - m.motion.angular_velocity(t_now), &rolling);
           b.part.mesh.push_back(static_cast<std::uint16_t>(mi));
           b.part.triangle.push_back(c.triangle);
           b.part.tangential_history.push_back(history);

@@ -315,6 +315,25 @@ class Simulation {
     const double translation = carried > stiffness ? particles_.inv_mass[i] * (carried / stiffness) : particles_.inv_mass[i];
     return translation + (contact_inverse_mass(i, n) - particles_.inv_mass[i]);
   }
+  // A wall or mesh contact's loads on particle i: the contact force, its torque about the
+  // centre (lever: centre to contact point) and the rolling friction of the scenario's model
+  // (relative_spin: i's spin minus the wall's; rolling_history: type C's spring torque, null
+  // for the standard model).
+  void add_wall_loads(std::size_t i, const PairParameters& pp, const contact::ContactResult& res, const Vec3& normal, double lever,
+                      const Vec3& relative_spin, Vec3* rolling_history) {
+    ParticleStore& p = particles_;
+    p.force[i] += res.force;
+    p.torque[i] -= lever * normal.cross(res.tangential);
+    if (pp.rolling_friction <= 0.0) return;
+    if (!type_c_) {
+      p.rolling_resistance[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever);
+      return;
+    }
+    const double r = p.radius[i];
+    const double rolling_inertia = p.inertia(i) + p.mass(i) * r * r;
+    p.torque[i] += contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
+                                                  scenario_.contact.rolling_damping_ratio, normal, relative_spin, dt_, *rolling_history);
+  }
   Vec3 rolling_torque(std::size_t i, double span) const;
   void check_health();
   std::string contact_step_hint() const;  // for an overlap divergence: the worst contact's own step limit
