@@ -1,6 +1,7 @@
-// Regression tier: stored digests of the state after a fixed number of steps of four
-// scenarios (settling beads, a bonded beam that breaks, two rigid-glume plants on a plate,
-// the threshing CI scenario), on 1 and 2 threads. A change that keeps the results bitwise
+// Regression tier: stored digests of the state after a fixed number of steps of five
+// scenarios (settling beads with Hertz-Mindlin and standard rolling, and with the linear
+// spring-dashpot law and type C rolling; a bonded beam that breaks; two rigid-glume plants on
+// a plate; the threshing CI scenario), on 1 and 2 threads. A change that keeps the results bitwise
 // the same keeps every digest; one that changes them on purpose regenerates the file:
 //
 //   FLAIL_UPDATE_REFERENCE=1 ./build/release/tests/regression/regression_tests
@@ -80,7 +81,10 @@ struct Case {
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 const Case cases[] = {
-    {"settling", "tests/regression/scenarios/settling.yaml", 600},
+    // 30 000 steps (0.05 s): past the first impacts (284 pairs and 97 wall contacts at the end;
+    // at 600 steps the beads were still falling freely, and the digest checked no contact law).
+    {"settling", "tests/regression/scenarios/settling.yaml", 30000},
+    {"settling_linear_type_c", "tests/regression/scenarios/settling-linear-type-c.yaml", 30000},
     {"bonded_beam", "tests/regression/scenarios/bonded-beam.yaml", 3000},
     {"rigid_plants", "tests/regression/scenarios/rigid-plants.yaml", 1000},
     {"threshing_ci", "scenarios/threshing/ci.yaml", 400},

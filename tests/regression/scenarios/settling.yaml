@@ -1,4 +1,4 @@
-# Regression: the built-in default (glass beads settling in a steel box), 600 steps.
+# Regression: the built-in default (glass beads settling in a steel box), 30 000 steps.
 # Used by tests/regression (the state digest after the steps is stored in reference.txt).
 name: regression-settling
 seed: 7
