@@ -139,6 +139,21 @@ TEST_P(Regression, StateDigestMatchesTheStoredReferenceOnOneAndTwoThreads) {
   EXPECT_EQ(one, it->second) << c.name << ": the state after " << c.steps << " steps differs from the stored reference";
 }
 
+// step() initialises a simulation that was not: the factory copies that initialise() inserts
+// at t = 0 are swept in the first step either way (before the sweep had its own file,
+// sim/integrator.cpp, a first step that initialised by itself swept only the particles there
+// before, so a library user who did not call initialise() got other results than `flail run`).
+TEST(Regression, AStepThatInitialisesGivesWhatAnExplicitInitialiseGives) {
+  const auto scenario = flail::io::read_scenario_file((fs::path(FLAIL_SOURCE_DIR) / "scenarios/threshing/ci.yaml").string());
+  omp_set_num_threads(1);
+  flail::Simulation implicit(scenario), explicit_first(scenario);
+  explicit_first.initialise();
+  ASSERT_GT(explicit_first.particles().size(), 0u);
+  implicit.run_steps(50);
+  explicit_first.run_steps(50);
+  EXPECT_EQ(digest(implicit), digest(explicit_first));
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenarios, Regression, ::testing::ValuesIn(cases),
                          [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
 

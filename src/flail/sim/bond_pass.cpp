@@ -113,4 +113,36 @@ bool Simulation::bond_forces(double span) {
   return false;
 }
 
+// One step's bonds: formed when their time has come (stress-free, integrating nothing on
+// that step), their loads, and the neighbour list told of those formed or broken.
+void Simulation::bond_step() {
+  const double dt = dt_;
+  // Bonds: loads at x(n+1) with the half-step velocities v(n+1/2), whose v dt is exactly the
+  // displacement of this step (incremental shear, twist and bending). On the step of
+  // formation the new bonds are stress-free and integrate nothing.
+  double bond_span = dt;
+  bool formed = false;
+  if (bonds_pending_ && time_ + 1e-9 * dt_ >= scenario_.bonds.formation_time) {
+    form_bonds();
+    bond_span = 0.0;
+    formed = true;
+  }
+  const std::size_t breaks_before = bond_breaks_.size();
+  const bool broke = bond_forces(bond_span);
+  // The list leaves bonded pairs out: new bonds leave it (a rebuild), the pairs of broken
+  // ones come into their rows for the next step's contact pass, the first that should see
+  // them (no rebuild: a plant run breaks bonds at thousands of steps).
+  if (list_excludes_bonds()) {
+    if (formed) {
+      rebuild_lists();
+    } else if (broke) {
+      std::vector<std::pair<Index, Index>> released;
+      for (std::size_t q = breaks_before; q < bond_breaks_.size(); ++q)
+        released.emplace_back(index_by_id_[bond_breaks_[q].id_a], index_by_id_[bond_breaks_[q].id_b]);
+      if (!search_.insert_pairs(std::move(released))) rebuild_lists();
+      near_valid_ = false;  // the new pairs are in no near list
+    }
+  }
+}
+
 }  // namespace flail

@@ -545,207 +545,25 @@ void Simulation::initialise() {
 }
 
 void Simulation::step() {
-  ParticleStore& p = particles_;
-  const std::size_t n = p.size();
   if (!forces_ready_) initialise();
   // Velocity Verlet written as leapfrog: the second half kick of the last step and the
   // first half kick of this one are one update, v(n+1/2) = v(n-1/2) + dt a(n), so the
   // particles are swept once per step. Between steps the store holds half-step
   // velocities; velocity(i) and angular_velocity(i) give the synchronised ones. The very
   // first kick is a half kick. The rolling torque is capped for the length of the kick.
-  const double dt = dt_;
   const double span = half_step_ ? dt_ : 0.5 * dt_;
-  const Vec3 g = scenario_.gravity;
-  const double pair_limit = 0.5 * search_.settings().skin, wall_limit = search_.settings().skin;
-  // Raw pointers: the compiler cannot otherwise tell that writing a force does not move
-  // the vectors' storage, and would reload every base address in every iteration.
-  Vec3* __restrict x = p.position.data();
-  Vec3* __restrict v = p.velocity.data();
-  Vec3* __restrict w = p.angular_velocity.data();
-  Vec3* __restrict f = p.force.data();
-  Vec3* __restrict t = p.torque.data();
-  double* __restrict rr = p.rolling_resistance.data();
-  const double* __restrict inv_m = p.inv_mass.data();
-  const double* __restrict inv_i = p.inv_inertia.data();
-  // Rigid bodies first: they read and clear their members' forces and place them. Each body
-  // writes only its own members, so bodies run in parallel with the same results.
-  // The members skip the sweep below: each body bounds its members' |v - u| for the rebuild
-  // criterion (body_fastest) and says whether its state is finite.
-  double body_fastest = 0.0;
-  std::size_t bad_body = bodies_.size();
-  if (!bodies_.empty()) {
-    const auto nb = static_cast<std::ptrdiff_t>(bodies_.size());
-    const bool gather = stiffness_pending_;
-    if (gather) body_stiffness_.resize(bodies_.size());
-    auto advance = [&](std::size_t k) {
-      return advance_rigid_body(bodies_[k], p, index_by_id_, span, dt, g, reference_velocity_,
-                                gather ? std::span<StiffnessTensor>(member_stiffness_) : std::span<StiffnessTensor>(),
-                                gather ? &body_stiffness_[k] : nullptr);
-    };
-    if (p.size() < parallel_threshold || nb < 8) {
-      for (std::size_t k = 0; k < bodies_.size(); ++k) {
-        const double bound = advance(k);
-        if (!(bound >= 0.0)) bad_body = std::min(bad_body, k);
-        body_fastest = std::max(body_fastest, bound);
-      }
-    } else {
-#pragma omp parallel for schedule(static) reduction(max : body_fastest) reduction(min : bad_body)
-      for (std::ptrdiff_t k = 0; k < nb; ++k) {
-        const double bound = advance(static_cast<std::size_t>(k));
-        if (!(bound >= 0.0)) bad_body = std::min(bad_body, static_cast<std::size_t>(k));
-        body_fastest = std::max(body_fastest, bound);
-      }
-    }
-    stiffness_pending_ = false;
-  }
-  const std::int32_t* __restrict member_of = p.body.data();
-  // Runs the kick and drift over [begin, end); returns the largest squared speed and records
-  // a non-finite particle (NaN and infinities propagate into the sums; the culprit is
-  // searched only when one is found). The pointers are copied into the lambda's own locals:
-  // Eigen's vector stores may alias anything, so pointers read through a capture would be
-  // loaded again after every store (measured: the sweep was a third of the settling run).
-  const Vec3 u = reference_velocity_;
-  auto sweep = [=, this](std::size_t begin, std::size_t end, std::size_t& first_bad) {
-    Vec3* __restrict xs = x;
-    Vec3* __restrict vs = v;
-    Vec3* __restrict ws = w;
-    Vec3* __restrict fs = f;
-    Vec3* __restrict ts = t;
-    double* __restrict rs = rr;
-    const double* __restrict im = inv_m;
-    const double* __restrict ii = inv_i;
-    const std::int32_t* __restrict body = member_of;
-    const Vec3 gravity = g;
-    const double kick = span, drift = dt;
-    double fastest = 0.0;
-    Vec3 sum_x = Vec3::Zero(), sum_v = Vec3::Zero(), sum_w = Vec3::Zero();
-    auto rolling = [&](std::size_t i) {
-      if (rs[i] > 0.0) ts[i] += contact::sphere_rolling_torque(rs[i], ws[i], ts[i], ii[i], kick);
-    };
-    auto one = [&](std::size_t i) {
-      if (body[i] >= 0) return;  // members move with their body, which bounds their speed
-      rolling(i);
-      vs[i] += kick * (im[i] * fs[i] + gravity);
-      ws[i] += (kick * ii[i]) * ts[i];
-      xs[i] += drift * vs[i];
-      fs[i].setZero();
-      ts[i].setZero();
-      rs[i] = 0.0;
-      fastest = std::max(fastest, (vs[i] - u).squaredNorm());
-      sum_x += xs[i];
-      sum_v += vs[i];
-      sum_w += ws[i];
-    };
-    // Two free particles at a time: their six coordinates of a field are three SSE2 registers,
-    // and each coordinate gets the same IEEE operations in the same order as in one(), so the
-    // results are bitwise those of one() whichever particles are paired.
-    using simd::Lanes;
-    auto load = [](const double* a) {
-      Lanes r;
-      std::memcpy(&r, a, sizeof r);
-      return r;
-    };
-    auto store = [](double* a, const Lanes& r) { std::memcpy(a, &r, sizeof r); };
-    const Lanes k2 = {kick, kick}, d2 = {drift, drift}, zero = {0.0, 0.0};
-    const Lanes g0 = {gravity.x(), gravity.y()}, g1 = {gravity.z(), gravity.x()}, g2 = {gravity.y(), gravity.z()};
-    Lanes fastest2 = zero, check = zero;
-    const Lanes u0 = {u.x(), u.y()}, u1 = {u.z(), u.x()}, u2 = {u.y(), u.z()};
-    std::size_t pair = begin;
-    for (; pair + 1 < end; pair += 2) {
-      const std::size_t i = pair;
-      if (!((body[i] & body[i + 1]) < 0)) {  // not both free
-        one(i);
-        one(i + 1);
-        continue;
-      }
-      rolling(i);
-      rolling(i + 1);
-      double* X = xs[i].data();
-      double* V = vs[i].data();
-      double* W = ws[i].data();
-      double* F = fs[i].data();
-      double* T = ts[i].data();
-      const Lanes m = load(im + i), m0 = simd::shuffle<0, 0>(m, m), m2 = simd::shuffle<1, 1>(m, m);
-      const Lanes s = k2 * load(ii + i), s0 = simd::shuffle<0, 0>(s, s), s2 = simd::shuffle<1, 1>(s, s);
-      const Lanes v0 = load(V) + k2 * (m0 * load(F) + g0);
-      const Lanes v1 = load(V + 2) + k2 * (m * load(F + 2) + g1);
-      const Lanes v2 = load(V + 4) + k2 * (m2 * load(F + 4) + g2);
-      const Lanes w0 = load(W) + s0 * load(T), w1 = load(W + 2) + s * load(T + 2), w2 = load(W + 4) + s2 * load(T + 4);
-      const Lanes x0 = load(X) + d2 * v0, x1 = load(X + 2) + d2 * v1, x2 = load(X + 4) + d2 * v2;
-      store(V, v0), store(V + 2, v1), store(V + 4, v2);
-      store(W, w0), store(W + 2, w1), store(W + 4, w2);
-      store(X, x0), store(X + 2, x1), store(X + 4, x2);
-      store(F, zero), store(F + 2, zero), store(F + 4, zero);
-      store(T, zero), store(T + 2, zero), store(T + 4, zero);
-      store(rs + i, zero);
-      // |v - u|^2 of both as (x^2 + y^2) + z^2, as squaredNorm() sums a Vec3.
-      const Lanes e0 = v0 - u0, e1 = v1 - u1, e2 = v2 - u2;
-      const Lanes sq0 = e0 * e0, sq1 = e1 * e1, sq2 = e2 * e2;
-      const Lanes sq = (simd::shuffle<0, 3>(sq0, sq1) + simd::shuffle<1, 2>(sq0, sq2)) + simd::shuffle<0, 3>(sq1, sq2);
-      fastest2 = fastest2 < sq ? sq : fastest2;
-      check += ((x0 + x1) + (x2 + v0)) + ((v1 + v2) + (w0 + (w1 + w2)));
-    }
-    if (pair < end) one(pair);
-    fastest = std::max({fastest, fastest2[0], fastest2[1]});
-    if (!(sum_x + sum_v + sum_w).allFinite() || !std::isfinite(check[0] + check[1])) {
-      for (std::size_t i = begin; i < end; ++i) {
-        if (!xs[i].allFinite() || !vs[i].allFinite() || !ws[i].allFinite()) {
-          first_bad = std::min(first_bad, i);
-          break;
-        }
-      }
-    }
-    return fastest;
-  };
-  double fastest_sq = 0.0;  // of the velocities' deviation from u
-  std::size_t first_bad = n;
-  if (n < parallel_threshold) {
-    fastest_sq = sweep(0, n, first_bad);
-  } else {
-    // The shares of the last force pass (balance_threads()), so each thread sweeps the
-    // particles whose contacts it computed.
-    const std::vector<std::size_t> share = thread_split();
-#pragma omp parallel reduction(max : fastest_sq) reduction(min : first_bad)
-    {
-      const auto team = static_cast<std::size_t>(omp_get_num_threads());
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      const std::size_t shares = share.size() - 1;
-      if (team == shares) {
-        fastest_sq = sweep(share[me], share[me + 1], first_bad);
-      } else {
-        fastest_sq = sweep(n * me / team, n * (me + 1) / team, first_bad);
-      }
-    }
-  }
-  // Rebuild criterion (neighbour_list.hpp): the pairs' list holds while the displacements
-  // since the build stay within skin/2 of a vector common to all (spread_bound_), the walls'
-  // lists while no particle moved a whole skin (wall_bound_: they list the elements within
-  // radius + skin). This step moved each particle by v dt, which lies within `spread` of the
-  // common u dt (u: the reference velocity, fixed at the build), and within |u| dt + spread
-  // of where it was. The exact test, which reads every particle's position at the build,
-  // runs only once a bound passes its limit, and then tightens both.
-  fastest_sq = std::max(fastest_sq, body_fastest * body_fastest);
-  if (bad_body < bodies_.size()) first_bad = std::min(first_bad, static_cast<std::size_t>(index_by_id_[bodies_[bad_body].members.front()]));
-  const double spread = std::sqrt(fastest_sq) * dt;
-  const double furthest = u.norm() * dt + spread;  // no particle moved further this step
-  spread_bound_ += spread;
-  wall_bound_ += furthest;
-  near_drift_ += 2.0 * spread;  // two particles closing on each other
-  mesh_near_.particle_bound += furthest;
-  bool moved = false;
-  if (spread_bound_ > pair_limit || wall_bound_ > wall_limit) {
-    const Displacements d = search_.displacements(p);
-    spread_bound_ = d.spread;
-    wall_bound_ = d.largest;
-    moved = spread_bound_ > pair_limit || wall_bound_ > wall_limit;
-  }
+  // 1. Sweep (integrator.cpp): rigid bodies, then free particles; the rebuild bounds.
+  const Sweep swept = sweep(span);
+  bool moved = advance_rebuild_bounds(swept.fastest_sq);
   half_step_ = true;
   ++steps_;
   time_ = static_cast<double>(steps_) * dt_;
-  non_finite_ = first_bad < n ? static_cast<long>(first_bad) : -1;
+  non_finite_ = swept.first_bad < particles_.size() ? static_cast<long>(swept.first_bad) : -1;
   if (non_finite_ >= 0) check_health();
+  // 2. Factories (insertion.cpp), 3. neighbour rebuild when due.
   if (!factory_times_.empty() && insert_due()) moved = true;
   if (moved) rebuild_lists();
+  // 4. Mesh contacts (mesh_pass.cpp) at the new poses, 5. walls and pairs (contact_pass.cpp).
   place_meshes(time_);
   update_body_frames();
   if (member_damping_ == MemberDamping::shared && !bodies_.empty()) {
@@ -755,32 +573,8 @@ void Simulation::step() {
   mesh_contacts();
   compute_forces();
   stiffness_pending_ = member_damping_ == MemberDamping::shared && !bodies_.empty();
-  // Bonds: loads at x(n+1) with the half-step velocities v(n+1/2), whose v dt is exactly the
-  // displacement of this step (incremental shear, twist and bending). On the step of
-  // formation the new bonds are stress-free and integrate nothing.
-  double bond_span = dt;
-  bool formed = false;
-  if (bonds_pending_ && time_ + 1e-9 * dt_ >= scenario_.bonds.formation_time) {
-    form_bonds();
-    bond_span = 0.0;
-    formed = true;
-  }
-  const std::size_t breaks_before = bond_breaks_.size();
-  const bool broke = bond_forces(bond_span);
-  // The list leaves bonded pairs out: new bonds leave it (a rebuild), the pairs of broken
-  // ones come into their rows for the next step's contact pass, the first that should see
-  // them (no rebuild: a plant run breaks bonds at thousands of steps).
-  if (list_excludes_bonds()) {
-    if (formed) {
-      rebuild_lists();
-    } else if (broke) {
-      std::vector<std::pair<Index, Index>> released;
-      for (std::size_t q = breaks_before; q < bond_breaks_.size(); ++q)
-        released.emplace_back(index_by_id_[bond_breaks_[q].id_a], index_by_id_[bond_breaks_[q].id_b]);
-      if (!search_.insert_pairs(std::move(released))) rebuild_lists();
-      near_valid_ = false;  // the new pairs are in no near list
-    }
-  }
+  // 6. Bonds (bond_pass.cpp), 7. health.
+  bond_step();
   check_health();
 }
 

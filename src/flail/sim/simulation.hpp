@@ -253,6 +253,16 @@ class Simulation {
   std::vector<BondCandidate> bond_candidates() const;
   BondLimit bond_limit_of(const std::vector<BondCandidate>& bonds) const;
   void check_bond_time_step(const char* when) const;
+  // The integrator sweep (integrator.cpp): largest squared |v - u| and first non-finite particle.
+  struct Sweep {
+    double fastest_sq = 0.0;
+    std::size_t first_bad = 0;
+  };
+  Sweep sweep(double span);
+  Sweep advance_bodies(double span);  // fastest_sq: the bodies' largest |v - u| bound (not squared); first_bad: a bad body
+  double sweep_range(std::size_t begin, std::size_t end, double span, std::size_t& first_bad);
+  bool advance_rebuild_bounds(double fastest_sq);
+  void bond_step();
   void form_bonds();
   bool bond_forces(double span);  // true when a bond broke
   bool list_excludes_bonds() const;
