@@ -101,6 +101,29 @@ TEST(CampaignFile, ReadsTheDesignAndSeeds) {
   EXPECT_EQ(r.physics.interactions[0].values.restitution, 0.6);
 }
 
+// The campaign's contact block is the scenario's (io::read_contact_block): the rig's runs use
+// the law and rolling model it names, and its errors are the scenario's.
+TEST(CampaignFile, ContactBlockIsTheScenariosAndReachesTheRig) {
+  std::string text = block_campaign;
+  text.insert(text.find("materials:"), "contact: {normal_model: linear_spring, characteristic_velocity_m_s: 1.4, rolling_model: type_c}\n");
+  const Campaign c = read_campaign_string(text, "block.yaml");
+  const Scenario s = rig_scenario(rig_at(c, {0.6}), 11);
+  EXPECT_EQ(s.contact.normal_model, contact::NormalModel::linear_spring);
+  EXPECT_EQ(s.contact.characteristic_velocity, 1.4);
+  EXPECT_EQ(s.contact.rolling_model, contact::RollingModel::type_c);
+  EXPECT_EQ(rig_scenario(rig_at(read_campaign_string(block_campaign, "block.yaml"), {0.6}), 11).contact.normal_model,
+            contact::NormalModel::hertz_mindlin);
+  std::string bad = block_campaign;
+  bad.insert(bad.find("materials:"), "contact: {normal_model: hooke}\n");
+  try {
+    read_campaign_string(bad, "block.yaml");
+    ADD_FAILURE() << "an unknown law was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("block.yaml:6:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("contact.normal_model: 'hooke' is not one of: hertz_mindlin, linear_spring"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CampaignFile, StudyCcdMapsCodedLevelsThroughTable6) {
   const Campaign c = read_campaign_file(std::string(FLAIL_SOURCE_DIR) + "/scenarios/calibration/accumulation-ccd.yaml");
   ASSERT_EQ(c.design.points.size(), 23u);
