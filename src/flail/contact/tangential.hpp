@@ -15,6 +15,9 @@
 //      viscous tangential term is dropped for that step (LIGGGHTS' choice, which keeps the
 //      sliding force exactly at the Coulomb value). In a sticking step the damped total is
 //      capped at mu_s |Fn| as well, so |Ft| <= mu_s |Fn| always holds.
+#include <cmath>
+#include <type_traits>
+
 #include "flail/core/lanes.hpp"
 
 namespace flail::contact {
@@ -40,12 +43,31 @@ template <class T>
   const V3<T> projected = history - dot(history, normal) * normal;
   const T new_length_sq = dot(projected, projected);
   const auto rescale = (old_length_sq > 0.0) & (new_length_sq > 0.0);
-  const T factor = lane_sqrt(lane_select(rescale, old_length_sq, splat<T>(1.0)) / lane_select(rescale, new_length_sq, splat<T>(1.0)));
+  T factor;
+  if constexpr (std::is_same_v<T, double>) {
+    factor = rescale ? std::sqrt(old_length_sq / new_length_sq) : 1.0;  // one contact: the work only where it is needed
+  } else {
+    factor = lane_sqrt(lane_select(rescale, old_length_sq, splat<T>(1.0)) / lane_select(rescale, new_length_sq, splat<T>(1.0)));
+  }
   const V3<T> spring_history = factor * projected + splat<T>(dt) * tangential_velocity;
 
   const V3<T> spring = -stiffness * spring_history;
   const T limit_sq = friction_limit * friction_limit;
   const T spring_sq = dot(spring, spring);
+  if constexpr (std::is_same_v<T, double>) {
+    // One contact (walls, meshes): the same operations as the lanes below, as branches, so
+    // that a contact computes only the path it takes.
+    if (spring_sq > limit_sq) {
+      const V3<T> at_limit = (friction_limit / std::sqrt(spring_sq)) * spring;
+      history = (-1.0 / stiffness) * at_limit;
+      return {at_limit, true};
+    }
+    history = spring_history;
+    const V3<T> damped = spring - dashpot * tangential_velocity;
+    const T damped_sq = dot(damped, damped);
+    if (damped_sq > limit_sq) return {(friction_limit / std::sqrt(damped_sq)) * damped, false};
+    return {damped, false};
+  }
   // Sliding (then spring_sq > limit_sq >= 0): the spring force at the Coulomb limit, the
   // history consistent with it. Its square root and divisions run only when a lane needs them
   // (most contacts stick): the selects below pick the same values either way.

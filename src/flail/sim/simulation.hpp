@@ -329,8 +329,8 @@ class Simulation {
   // centre (lever: centre to contact point) and the rolling friction of the scenario's model
   // (relative_spin: i's spin minus the wall's; rolling_history: type C's spring torque, null
   // for the standard model).
-  void add_wall_loads(std::size_t i, const PairParameters& pp, const contact::ContactResult& res, const Vec3& normal, double lever,
-                      const Vec3& relative_spin, Vec3* rolling_history) {
+  [[gnu::always_inline]] void add_wall_loads(std::size_t i, const PairParameters& pp, const contact::ContactResult& res, const Vec3& normal,
+                                             double lever, const Vec3& relative_spin, Vec3* rolling_history) {
     ParticleStore& p = particles_;
     p.force[i] += res.force;
     p.torque[i] -= lever * normal.cross(res.tangential);
