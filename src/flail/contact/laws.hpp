@@ -3,7 +3,7 @@
 // name (contact.normal_model, contact.rolling_model), as LAMMPS' granular sub-model registry.
 // Adding a law: its header (the law as a template on the number type, as hertz_mindlin.hpp
 // and linear_spring.hpp), one row in normal_models below, one Law functor, one case in
-// with_law(). The contact pass (sim/simulation.cpp) is a template on the Law; the scenario
+// with_law(). The contact passes (sim/contact_pass.cpp, mesh_pass.cpp) are templates on the Law; the scenario
 // reader takes the names from this table.
 #include <array>
 #include <string_view>
@@ -84,20 +84,12 @@ struct LinearSpringLaw {
   }
 };
 
-// The law a scenario chose, for the passes that take one contact at a time (walls, meshes).
+// The law a scenario chose: with_law() hands the passes its functor (they are templates on
+// it); one contact or the energy of one through the same functors.
 struct ContactLaw {
   NormalModel model = NormalModel::hertz_mindlin;
   double characteristic_velocity = 1.0;  // m/s (linear_spring)
 
-  [[gnu::always_inline]] ContactResult operator()(const PairParameters& p, double r, double m, const Vec3& n, double overlap, const Vec3& v,
-                                                  double dt, Vec3& history) const {
-    if (model == NormalModel::linear_spring) return linear_spring(p, characteristic_velocity, r, m, n, overlap, v, dt, history);
-    return hertz_mindlin(p, r, m, n, overlap, v, dt, history);
-  }
-  double elastic_energy(const PairParameters& p, double r, double m, double overlap) const {
-    if (model == NormalModel::linear_spring) return linear_elastic_energy(p, characteristic_velocity, r, m, overlap);
-    return hertz_elastic_energy(p, r, overlap);
-  }
   // Calls f with the law's functor (HertzMindlinLaw or LinearSpringLaw).
   template <class F>
   decltype(auto) with_law(F&& f) const {
@@ -108,6 +100,13 @@ struct ContactLaw {
         break;
     }
     return f(HertzMindlinLaw{});
+  }
+  ContactResult operator()(const PairParameters& p, double r, double m, const Vec3& n, double overlap, const Vec3& v, double dt,
+                           Vec3& history) const {
+    return with_law([&](const auto& law) { return law(p, r, m, n, overlap, v, dt, history); });
+  }
+  double elastic_energy(const PairParameters& p, double r, double m, double overlap) const {
+    return with_law([&](const auto& law) { return law.elastic_energy(p, r, m, overlap); });
   }
 };
 
