@@ -87,13 +87,14 @@ TEST_P(LinearImpact, LastsPiOverOmegaAndRestitutesE) {
   const PairParameters p = params(e);
   const double r = 1e-3, m = 1e-5, velocity = 1.0;
   const double kn = contact::linear_normal_stiffness(p, r, m, velocity);
-  const double t_c = contact::linear_contact_time(kn, m, p.damping_ratio);
+  const double zeta = damping_ratio_from_restitution(e);
+  const double t_c = contact::linear_contact_time(kn, m, zeta);
   const Impact got = integrate(p, r, m, velocity, velocity, t_c / 5000.0);
   EXPECT_NEAR(got.contact_time / t_c, 1.0, 1e-3) << got.contact_time << " vs " << t_c;
   EXPECT_NEAR(got.restitution / e, 1.0, 1e-3) << got.restitution;
   if (e == 1.0) {
     EXPECT_NEAR(got.peak_overlap / (velocity * std::sqrt(m / kn)), 1.0, 1e-3);  // energy: kn d^2 = m v^2
-    EXPECT_NEAR(std::log(e), -M_PI * p.damping_ratio / std::sqrt(1 - p.damping_ratio * p.damping_ratio), 1e-12);
+    EXPECT_NEAR(std::log(e), -M_PI * zeta / std::sqrt(1 - zeta * zeta), 1e-12);
   }
 }
 
@@ -105,7 +106,7 @@ TEST(LinearSpring, ContactTimeDoesNotDependOnTheImpactSpeed) {
   const PairParameters p = params(0.6);
   const double r = 1e-3, m = 1e-5, velocity = 1.0;
   const double kn = contact::linear_normal_stiffness(p, r, m, velocity);
-  const double t_c = contact::linear_contact_time(kn, m, p.damping_ratio);
+  const double t_c = contact::linear_contact_time(kn, m, damping_ratio_from_restitution(0.6));
   const Impact slow = integrate(p, r, m, velocity, 0.1, t_c / 5000.0);
   const Impact fast = integrate(p, r, m, velocity, 5.0, t_c / 5000.0);
   EXPECT_NEAR(slow.contact_time / fast.contact_time, 1.0, 1e-3);
@@ -133,7 +134,7 @@ TEST(LinearSpring, StickingTangentialForceIsSpringPlusDashpot) {
   Vec3 h = Vec3::Zero();
   const auto res = contact::linear_spring(p, 1.0, r, m, Vec3::UnitZ(), d, Vec3(vt, 0, 0), dt, h);
   const double kn = contact::linear_normal_stiffness(p, r, m, 1.0);
-  const double gn = 2.0 * p.damping_ratio * std::sqrt(kn * m);
+  const double gn = 2.0 * damping_ratio_from_restitution(0.5) * std::sqrt(kn * m);
   EXPECT_FALSE(res.sliding);
   EXPECT_NEAR(res.tangential.x() / (-kn * vt * dt - gn * vt), 1.0, 1e-12);
 }

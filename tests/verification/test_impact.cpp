@@ -159,7 +159,7 @@ TEST_P(LinearRebound, HeightIsRestitutionSquaredTimesDropHeight) {
   const double r = 1e-3, m = 2500 * 4.0 / 3.0 * pi * r * r * r;
   const PairParameters pp = mix(Material{"", 2500, 0.25, test::Materials{}.shear}, Material{"", 7850, 0.25, 7.9e10}, Interaction{e, 0, 0});
   const double kn = contact::linear_normal_stiffness(pp, r, m, std::sqrt(2 * 9.81 * h));
-  EXPECT_NEAR(contact_time / contact::linear_contact_time(kn, m, pp.damping_ratio), 1.0, 0.02) << contact_time;
+  EXPECT_NEAR(contact_time / contact::linear_contact_time(kn, m, damping_ratio_from_restitution(e)), 1.0, 0.02) << contact_time;
 }
 
 INSTANTIATE_TEST_SUITE_P(Restitution, LinearRebound, ::testing::Values(0.3, 0.8));
@@ -169,7 +169,7 @@ TEST(LinearHeadOn, LastsPiOverOmegaAtEverySpeedAndRestitutesE) {
   const double m = 2500 * 4.0 / 3.0 * pi * r * r * r;
   const PairParameters pp = mix(Material{"", 2500, 0.25, 1e8}, Material{"", 2500, 0.25, 1e8}, Interaction{e, 0, 0});
   const double kn = contact::linear_normal_stiffness(pp, 0.5 * r, 0.5 * m, 1.0);
-  const double t_c = contact::linear_contact_time(kn, 0.5 * m, pp.damping_ratio);
+  const double t_c = contact::linear_contact_time(kn, 0.5 * m, damping_ratio_from_restitution(e));
   for (const double v : {0.2, 1.0}) {
     const Pair p = head_on(e, v, "linear_spring", 1.0);
     EXPECT_NEAR(p.contact_time / t_c, 1.0, 0.02) << "v = " << v << ": " << p.contact_time << " vs " << t_c;

@@ -31,7 +31,6 @@ PairParameters mix(const Material& a, const Material& b, const Interaction& inte
   p.effective_shear = 1.0 / inv_g;
   p.tangential_damping_scale = std::sqrt(4.0 * p.effective_shear / p.effective_youngs);
   p.damping_factor = damping_factor_from_restitution(interaction.restitution);
-  p.damping_ratio = damping_ratio_from_restitution(interaction.restitution);
   p.static_friction = interaction.static_friction;
   p.rolling_friction = interaction.rolling_friction;
   p.restitution = interaction.restitution;

@@ -31,9 +31,6 @@ struct PairParameters {
   double effective_youngs = 0.0;  // E*: 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j
   double effective_shear = 0.0;  // G*: 1/G* = (2-nu_i)/G_i + (2-nu_j)/G_j
   double damping_factor = 0.0;  // 2 sqrt(5/6) |beta|, beta = ln e / sqrt(ln^2 e + pi^2)
-  // |beta|: the damping ratio zeta of a linear spring-dashpot that restitutes e
-  // (e = exp(-pi zeta / sqrt(1 - zeta^2))); contact/linear_spring.hpp uses it.
-  double damping_ratio = 0.0;
   // sqrt(St / Sn) = sqrt(4 G* / E*), the same for every overlap: the tangential dashpot
   // sqrt(St m*) is this times the normal one, sqrt(Sn m*) (one square root less per contact).
   double tangential_damping_scale = 0.0;
@@ -44,7 +41,8 @@ struct PairParameters {
 
 // Tsuji et al. (1992) / EDEM: beta = ln e / sqrt(ln^2 e + pi^2); returns 2 sqrt(5/6) |beta|.
 double damping_factor_from_restitution(double restitution);
-// |beta| = |ln e| / sqrt(ln^2 e + pi^2) (0 for e = 1).
+// |beta| = |ln e| / sqrt(ln^2 e + pi^2) (0 for e = 1): the damping ratio zeta of a linear
+// spring-dashpot that restitutes e, e = exp(-pi zeta / sqrt(1 - zeta^2)).
 double damping_ratio_from_restitution(double restitution);
 
 PairParameters mix(const Material& a, const Material& b, const Interaction& interaction);
