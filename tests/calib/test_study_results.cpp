@@ -149,7 +149,7 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
   EXPECT_GE(complete, 3u) << "Tables 2-4 at least";
 }
 
-// The campaigns beside the chain (docs/study.md §3.4, §3.5): the pile-size pair and the
+// The campaigns beside the chain (docs/study.md §3.4, §3.5): the three pile sizes and the
 // 20-plant threshing bench. Each committed report's point mean, sd and n are those of its
 // results.csv, its campaign.yaml is the scenario file's text, and (threshing) the pooled
 // rate of the bootstrap table is the grain-weighted mean of the runs' rates.
@@ -159,7 +159,7 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
     const char* campaign;
   };
   for (const Side& side : {Side{"pile-size/pile-100", "pile-size/pile-100.yaml"}, Side{"pile-size/pile-200", "pile-size/pile-200.yaml"},
-                           Side{"threshing-20-plants", "threshing-20-plants.yaml"}}) {
+                           Side{"pile-size/pile-1000", "pile-size/pile-1000.yaml"}, Side{"threshing-20-plants", "threshing-20-plants.yaml"}}) {
     const fs::path dir = results / side.folder;
     ASSERT_TRUE(fs::exists(dir / "report.json")) << dir;
     EXPECT_EQ(read_text(dir / "campaign.yaml"), read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "study" / side.campaign)) << side.folder;

@@ -4,8 +4,10 @@
 # at Table 6's levels, 8 factorial + 6 axial + 9 centre points in Table 7's order; the
 # response surface is fitted to Y = relative error (%) of the angle to the measured
 # 22.86 deg, ANOVA, optimum (least Y within the alpha sphere), verification at the optimum.
-# Reduced scale (docs/study.md §4): the pile of 200 half glumes, one run per design point (the study's nine centre points
-# give the repeat scatter) and three verification repeats, instead of five repeats each.
+# Full scale, for a bigger machine (docs/study.md §4): 1 000 half glumes in a cylinder of
+# radius 20 mm, five repeats per design point and five verification repeats (115 + 5 piles;
+# one pile took 27-31 min on one core of the 2-core machine: scenarios/study/pile-size/
+# pile-1000.yaml). The reduced campaign that ran is ../accumulation-ccd.yaml.
 name: study-full-accumulation-ccd
 rig: accumulation
 specimen: {kind: half_glume, fidelity: coarse}

@@ -4,11 +4,12 @@
 # cylinder is lifted at 50 mm/s only until it clears the pile, and the angle of repose is
 # measured on the binary side view once the pile is at rest. Five groups A-E from
 # (0.20, 0.85, 0.055) by (0.05, 0.05, 0.005); Y = relative error to the measured 22.86 deg.
-# Reduced scale (docs/study.md §4): 200 half glumes of coarse fidelity (the study gives no
-# count) in a column tall enough to collapse into a cone about 21 mm high, one run per group
-# (the study: five repeats; full/accumulation-steepest-ascent.yaml). The glume-steel values
-# are fed by the study chain (scenarios/study/study.yaml); those here are flail's calibrated
-# ones rounded.
+# Full scale, for a bigger machine (docs/study.md §4): 1 000 half glumes of coarse fidelity
+# (the study gives no count) in a cylinder of radius 20 mm, five repeats per group (25 piles;
+# one pile took 27-31 min on one core of the 2-core machine: scenarios/study/pile-size/
+# pile-1000.yaml). The reduced campaign that ran is ../accumulation-steepest-ascent.yaml. The
+# glume-steel values are fed by the study chain (scenarios/study/study.yaml); those here are
+# flail's calibrated ones rounded.
 name: study-full-accumulation-steepest-ascent
 rig: accumulation
 specimen: {kind: half_glume, fidelity: coarse}
