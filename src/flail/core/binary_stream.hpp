@@ -113,7 +113,6 @@ class StateWriter {
     }
   }
   void flag(bool value) { write_pod(out_, static_cast<std::uint8_t>(value)); }
-  std::ostream& stream() { return out_; }
 
  private:
   std::ostream& out_;
@@ -136,7 +135,6 @@ class StateReader {
     read_pod(in_, byte);
     value = byte != 0;
   }
-  std::istream& stream() { return in_; }
 
  private:
   std::istream& in_;
