@@ -344,21 +344,28 @@ std::vector<Eigen::Isometry3d> fill_by_bounding_spheres(const AccumulationSettin
   return poses;
 }
 
+// An open mesh of the container's material about the vertical axis through the origin, its
+// base at height z, facing inward (the cylinder and the funnel's cone).
+WallSpec open_vertical_mesh(const char* name, const char* primitive, const AccumulationSettings& a, double z, double radius) {
+  WallSpec w;
+  w.name = name;
+  w.type = "mesh";
+  w.material = a.cylinder_material;
+  w.mesh.primitive = primitive;
+  w.mesh.base = Vec3(0, 0, z);
+  w.mesh.axis = Vec3::UnitZ();
+  w.mesh.radius = radius;
+  w.mesh.segments = a.cylinder_segments;
+  w.mesh.closed = false;
+  w.mesh.inward = true;
+  return w;
+}
+
 // The cylinder (open, inward), lifted at lift_speed from the settle time; the run lasts
 // until the lift has cleared the cylinder's height plus the rest time.
 void add_lifted_cylinder(Scenario& s, const AccumulationSettings& a, double floor_z) {
-  WallSpec cyl;
-  cyl.name = "cylinder";
-  cyl.type = "mesh";
-  cyl.material = a.cylinder_material;
-  cyl.mesh.primitive = "cylinder";
-  cyl.mesh.base = Vec3(0, 0, floor_z);
-  cyl.mesh.axis = Vec3::UnitZ();
-  cyl.mesh.radius = a.cylinder_radius;
+  WallSpec cyl = open_vertical_mesh("cylinder", "cylinder", a, floor_z, a.cylinder_radius);
   cyl.mesh.length = a.cylinder_height;
-  cyl.mesh.segments = a.cylinder_segments;
-  cyl.mesh.closed = false;
-  cyl.mesh.inward = true;
   MotionSpec lift;
   lift.kind = MotionSpec::Kind::translation;
   lift.velocity = Vec3(0, 0, a.lift_speed);
@@ -371,19 +378,9 @@ void add_lifted_cylinder(Scenario& s, const AccumulationSettings& a, double floo
 
 // Open cone, outlet down, held shut by a gate plate that slides away at the settle time.
 void add_funnel_and_gate(Scenario& s, const AccumulationSettings& a, double floor_z) {
-  WallSpec cone;
-  cone.name = "funnel";
-  cone.type = "mesh";
-  cone.material = a.cylinder_material;
-  cone.mesh.primitive = "cone";
-  cone.mesh.base = Vec3(0, 0, floor_z + a.outlet_height);
-  cone.mesh.axis = Vec3::UnitZ();
-  cone.mesh.radius = a.funnel_outlet_radius;
+  WallSpec cone = open_vertical_mesh("funnel", "cone", a, floor_z + a.outlet_height, a.funnel_outlet_radius);
   cone.mesh.top_radius = a.funnel_top_radius;
   cone.mesh.height = a.funnel_height;
-  cone.mesh.segments = a.cylinder_segments;
-  cone.mesh.closed = false;
-  cone.mesh.inward = true;
   s.walls.push_back(cone);
   WallSpec gate;
   gate.name = "gate";
