@@ -4,6 +4,9 @@
 // 1e-4 at most, rigid/mass_properties.hpp); a mirror image or other radii do not fit.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -77,4 +80,37 @@ TEST(RigidShapeCache, AMirrorImageOrOtherRadiiAreNewShapes) {
   cache.mass_properties(moved(mirror, shift), 1000.0);
   EXPECT_EQ(cache.shapes(), 3u);
   EXPECT_EQ(cache.hits(), 1u);
+}
+
+// MemberStiffness (contact.member_damping: shared): a body's sum over its members skips those
+// that had no contact; the sum equals, bit for bit, the sum over every member in member order
+// (components of both signs, the untouched members' +0.0 included), and it clears what it
+// took. The test can fail: a skipped touched member, or a sum that started from anything but
+// +0.0, changes the bits.
+TEST(MemberStiffness, TheSumOverTouchedMembersIsTheFullSumBitForBit) {
+  MemberStiffness m;
+  m.reset(64);
+  const std::vector<std::size_t> members = {3, 17, 5, 40, 41, 9, 63, 0};
+  const Vec3 n1 = Vec3(0.3, -0.8, 0.52).normalized();
+  const Vec3 n2 = Vec3(-0.9, 0.1, -0.42).normalized();
+  m.add(17, 1.7e5, n1);
+  m.add(17, 3.1e4, n2);
+  m.add(41, 2.2e5, n2);
+  m.add(0, 9.9e3, n1);
+  StiffnessTensor full;
+  for (std::size_t i : members) full.add(m.tensor[i]);
+  StiffnessTensor taken;
+  for (std::size_t i : members) m.take(i, taken);
+  for (auto [a, b] :
+       {std::pair{full.xx, taken.xx}, {full.yy, taken.yy}, {full.zz, taken.zz}, {full.xy, taken.xy}, {full.xz, taken.xz}, {full.yz, taken.yz}})
+    EXPECT_EQ(std::signbit(a), std::signbit(b)) << a;
+  EXPECT_EQ(0, std::memcmp(&full, &taken, sizeof(StiffnessTensor)));
+  EXPECT_LT(taken.xy, 0.0);  // both signs occur
+  EXPECT_GT(taken.xx, 0.0);
+  // Cleared: a second sum is +0.0 everywhere, and nothing is flagged.
+  StiffnessTensor again;
+  for (std::size_t i : members) m.take(i, again);
+  const StiffnessTensor zero{};
+  EXPECT_EQ(0, std::memcmp(&zero, &again, sizeof(StiffnessTensor)));
+  for (std::size_t i = 0; i < m.size(); ++i) EXPECT_EQ(0, m.touched[i]) << i;
 }

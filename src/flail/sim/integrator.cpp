@@ -28,8 +28,7 @@ Simulation::Sweep Simulation::advance_bodies(double span) {
     const bool gather = stiffness_pending_;
     if (gather) body_stiffness_.resize(bodies_.size());
     auto advance = [&](std::size_t k) {
-      return advance_rigid_body(bodies_[k], p, index_by_id_, span, dt, g, reference_velocity_,
-                                gather ? std::span<StiffnessTensor>(member_stiffness_) : std::span<StiffnessTensor>(),
+      return advance_rigid_body(bodies_[k], p, index_by_id_, span, dt, g, reference_velocity_, gather ? &member_stiffness_ : nullptr,
                                 gather ? &body_stiffness_[k] : nullptr);
     };
     if (p.size() < parallel_threshold || nb < 8) {

@@ -138,11 +138,11 @@ double member_least_mass(const RigidBody& b, std::size_t k) {
 }
 
 double advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>& index_by_id, double span, double dt, const Vec3& gravity,
-                          const Vec3& u, std::span<StiffnessTensor> member_stiffness, StiffnessTensor* stiffness) {
+                          const Vec3& u, MemberStiffness* member_stiffness, StiffnessTensor* stiffness) {
   rigid::RigidBodyState& st = b.state;
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   double rolling = 0.0;
-  const bool gather = !member_stiffness.empty();
+  const bool gather = member_stiffness != nullptr;
   if (gather) *stiffness = StiffnessTensor{};
   for (ParticleId id : b.members) {
     const std::size_t i = index_by_id[id];
@@ -152,10 +152,7 @@ double advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Inde
     p.force[i].setZero();
     p.torque[i].setZero();
     p.rolling_resistance[i] = 0.0;
-    if (gather) {
-      stiffness->add(member_stiffness[i]);
-      member_stiffness[i] = StiffnessTensor{};
-    }
+    if (gather) member_stiffness->take(i, *stiffness);
   }
   // Standard rolling friction on the body: opposes its spin, never reverses it in one kick
   // (the cap uses the smallest principal moment, the most easily stopped axis).

@@ -89,14 +89,40 @@ struct StiffnessTensor {
   }
 };
 
+// The members' stiffness tensors of one contact pass (per store index), with a flag per
+// member that says whether its tensor holds anything: most members of a pile touch nothing in
+// a pass, and the bodies' sums skip them without loading their 48 bytes (a skipped tensor is
+// all +0.0, and adding +0.0 to a sum that started at +0.0 leaves it bitwise as it is, so the
+// sums are those of the full loop).
+struct MemberStiffness {
+  std::vector<StiffnessTensor> tensor;
+  std::vector<std::uint8_t> touched;
+  std::size_t size() const { return tensor.size(); }
+  void reset(std::size_t n) {
+    tensor.assign(n, StiffnessTensor{});
+    touched.assign(n, 0);
+  }
+  void add(std::size_t i, double s, const Vec3& n) {
+    tensor[i].add(s, n);
+    touched[i] = 1;
+  }
+  // Adds member i's tensor to *sum and clears it.
+  void take(std::size_t i, StiffnessTensor& sum) {
+    if (!touched[i]) return;
+    sum.add(tensor[i]);
+    tensor[i] = StiffnessTensor{};
+    touched[i] = 0;
+  }
+};
+
 // Sums the members' loads, kicks the body over `span` (dt, or dt/2 on the first step),
 // rotates and drifts it over dt, and places the members with the body's velocity field;
 // clears the members' forces. index_by_id maps ids to store indices. With member_stiffness
-// (not empty), the members' stiffness tensors of the last contact pass are summed into
+// (not null), the members' stiffness tensors of the last contact pass are summed into
 // *stiffness (member order) and cleared. Returns a bound of |v - u| over the members after
 // the step, |v_body - u| + |omega| reach (the sweep's spread for the rebuild criterion);
 // NaN when the body's state is not finite.
 double advance_rigid_body(RigidBody& body, ParticleStore& particles, const std::vector<Index>& index_by_id, double span, double dt,
-                          const Vec3& gravity, const Vec3& u, std::span<StiffnessTensor> member_stiffness = {}, StiffnessTensor* stiffness = nullptr);
+                          const Vec3& gravity, const Vec3& u, MemberStiffness* member_stiffness = nullptr, StiffnessTensor* stiffness = nullptr);
 
 }  // namespace flail

@@ -587,7 +587,7 @@ void Simulation::initialise() {
   place_meshes(time_);
   update_body_frames();
   if (member_damping_ == MemberDamping::shared && !bodies_.empty()) {
-    if (member_stiffness_.size() != particles_.size()) member_stiffness_.assign(particles_.size(), StiffnessTensor{});
+    if (member_stiffness_.size() != particles_.size()) member_stiffness_.reset(particles_.size());
     body_stiffness_.resize(bodies_.size());
   }
   mesh_contacts();
@@ -621,7 +621,7 @@ void Simulation::step() {
   place_meshes(time_);
   update_body_frames();
   if (member_damping_ == MemberDamping::shared && !bodies_.empty()) {
-    if (member_stiffness_.size() != particles_.size()) member_stiffness_.assign(particles_.size(), StiffnessTensor{});
+    if (member_stiffness_.size() != particles_.size()) member_stiffness_.reset(particles_.size());
     body_stiffness_.resize(bodies_.size());
   }
   mesh_contacts();

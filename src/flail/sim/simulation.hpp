@@ -336,14 +336,14 @@ class Simulation {
   // share s M of the body's mass, and its own lever turns the body. One contact (s = 1) is
   // contact_point; k equal contacts carrying the body together (a flat landing) damp it as one
   // contact of k times the stiffness would. The contact's own S = 2 E* sqrt(R* overlap) is
-  // recorded for the next pass. Writes only member_stiffness_[i]: call it where particle i's
+  // recorded for the next pass. Writes only member i of member_stiffness_: call it where particle i's
   // loads are written.
   double damping_inverse_mass(std::size_t i, const Vec3& n, double effective_youngs, double effective_radius, double overlap) {
     const std::int32_t b = particles_.body[i];
     if (b < 0 || member_damping_ == MemberDamping::body) return particles_.inv_mass[i];
     if (member_damping_ == MemberDamping::contact_point) return contact_inverse_mass(i, n);
     const double stiffness = 2.0 * effective_youngs * std::sqrt(effective_radius * overlap);
-    member_stiffness_[i].add(stiffness, n);
+    member_stiffness_.add(i, stiffness, n);
     const double carried = body_stiffness_[static_cast<std::size_t>(b)].along(n);
     const double translation = carried > stiffness ? particles_.inv_mass[i] * (carried / stiffness) : particles_.inv_mass[i];
     return translation + (contact_inverse_mass(i, n) - particles_.inv_mass[i]);
@@ -392,7 +392,7 @@ class Simulation {
   // members' contacts at the pass before the one being computed.
   contact::ContactLaw law_;  // contact.normal_model and its settings
   MemberDamping member_damping_ = MemberDamping::contact_point;
-  std::vector<StiffnessTensor> member_stiffness_;
+  MemberStiffness member_stiffness_;
   std::vector<StiffnessTensor> body_stiffness_;
   bool stiffness_pending_ = false;
   void update_body_frames();

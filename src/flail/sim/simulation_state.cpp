@@ -186,7 +186,7 @@ void Simulation::serialise(Archive& a, Self& s) {
     if constexpr (reading) {
       a(s.body_stiffness_);
       if (s.body_stiffness_.size() != s.bodies_.size()) throw std::runtime_error("checkpoint is damaged (body stiffness)");
-      s.member_stiffness_.assign(s.particles_.size(), StiffnessTensor{});
+      s.member_stiffness_.reset(s.particles_.size());
       s.stiffness_pending_ = false;
     } else {
       // The stiffness the next pass will use: the bodies' sums of the last pass if the bodies
@@ -195,7 +195,7 @@ void Simulation::serialise(Archive& a, Self& s) {
       if (s.stiffness_pending_) {
         next.assign(s.bodies_.size(), StiffnessTensor{});
         for (std::size_t k = 0; k < s.bodies_.size(); ++k)
-          for (ParticleId id : s.bodies_[k].members) next[k].add(s.member_stiffness_[s.index_by_id_[id]]);
+          for (ParticleId id : s.bodies_[k].members) next[k].add(s.member_stiffness_.tensor[s.index_by_id_[id]]);
       }
       a(next);
     }
