@@ -35,6 +35,10 @@ void add_calibrate_command(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--overwrite", options->run.overwrite, "Replace the contents of a folder that holds something else");
   cmd->add_flag("--quiet,-q", options->run.quiet, "No progress lines");
+  cmd->add_option("--progress-s", options->run.progress_interval,
+                  "Seconds of wall time between the lines on the runs under way (simulated time, stage, time left); 0: only a line per finished run")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--stop-after-runs", options->run.stop_after_runs, "Stop after this many new runs per process (continue by running again)");
   cmd->add_flag("--print-scenario", options->print_scenario, "Print the scenario of the first run (the rig with its settings) and exit");
   cmd->add_flag("--reanalyse", options->reanalyse,
@@ -92,6 +96,10 @@ void add_study_command(CLI::App& app) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("--quiet,-q", options->run.quiet, "No progress lines");
+  cmd->add_option("--progress-s", options->run.progress_interval,
+                  "Seconds of wall time between the lines on the runs under way (simulated time, stage, time left); 0: only a line per finished run")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--stop-after-runs", options->run.stop_after_runs, "Stop each campaign after this many new runs (continue by running again)");
   cmd->footer("Exit codes: 0 success (also when stopped: the message says so), 2 bad input (study or campaign files, options, folders).");
   cmd->callback([options] {

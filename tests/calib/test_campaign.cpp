@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <ostream>
 #include <sstream>
@@ -294,6 +295,47 @@ TEST(CalibrateCli, ForeignFolderIsRefusedWithoutOverwrite) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--overwrite"), std::string::npos) << r.output;
   EXPECT_EQ(read_text(dir / "out" / "keep.txt"), "earlier results");
+  fs::remove_all(dir);
+}
+
+// A run under way is reported every --progress-s of wall time: its folder, the runs done, its
+// simulated time against the run's length, its stage and the time left; --progress-s 0 and -q
+// print none of these lines (the line per finished run stays without -q).
+TEST(CalibrateCli, RunsUnderWayReportTheirSimulatedTimeStageAndTimeLeft) {
+  const fs::path dir = scratch("cli_progress");
+  std::string c = block_campaign;
+  c.replace(c.find("drop_height_mm: 50"), 18, "drop_height_mm: 300");
+  write(dir / "c.yaml", c);
+  const Cli r =
+      flail_cli(fmt::format("calibrate {} --out {} --jobs 1 --stop-after-runs 1 --progress-s 0.002", (dir / "c.yaml").string(), (dir / "a").string()),
+                dir / "log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::regex line(
+      R"(flail calibrate: runs/p001_r1 under way \(0 of 6 done here\): t = ([0-9.e+-]+) of at most ([0-9.e+-]+) s, drop, [0-9]+s so far, at most about [0-9]+s left)");
+  std::size_t lines = 0;
+  double last = 0.0;
+  for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), line); it != std::sregex_iterator(); ++it) {
+    const double t = std::stod((*it)[1]), end = std::stod((*it)[2]);
+    EXPECT_GE(t, last);  // the simulated time only grows
+    EXPECT_GT(end, 0.3);  // a 300 mm drop falls for 0.25 s, and the run watches the rebound
+    EXPECT_LE(t, end);
+    last = t;
+    ++lines;
+  }
+  EXPECT_GE(lines, 2u) << r.output;
+  EXPECT_GT(last, 0.0) << r.output;
+  EXPECT_NE(r.output.find("runs/p001_r1 ok:"), std::string::npos) << r.output;
+  for (auto [quiet, out] : {std::pair{"--progress-s 0", "none"}, {"-q", "quiet"}}) {
+    const Cli q =
+        flail_cli(fmt::format("calibrate {} --out {} --jobs 1 --stop-after-runs 1 {}", (dir / "c.yaml").string(), (dir / out).string(), quiet),
+                  dir / "log2.txt");
+    ASSERT_EQ(q.code, 0) << q.output;
+    EXPECT_EQ(q.output.find("under way"), std::string::npos) << q.output;
+  }
+  const Cli bad = flail_cli(fmt::format("calibrate {} --out {} --progress-s -1", (dir / "c.yaml").string(), (dir / "b").string()), dir / "log3.txt");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.output.find("--progress-s"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "b"));
   fs::remove_all(dir);
 }
 

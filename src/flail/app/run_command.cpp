@@ -529,6 +529,7 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   if (!options.quiet) print_run_header(scenario, options, setup, plan, threads);
 
   io::Progress progress(static_cast<double>(total_steps) * dt, scenario.progress_interval, static_cast<double>(first_step) * dt);
+  if (options.progress) options.progress->started(static_cast<double>(total_steps) * dt);
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
   std::string status = "completed";
@@ -545,7 +546,10 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
       const std::uint64_t chunk = std::min(plan.next_sample(sim.step_count()), stop_at) - sim.step_count();
       for (std::uint64_t s = 0; s < chunk; ++s) {
         sim.step();
-        if (!options.quiet && (s & 63) == 0) progress.update(sim.time(), sim.statistics().contacts);
+        if ((s & 63) == 0) {
+          if (!options.quiet) progress.update(sim.time(), sim.statistics().contacts);
+          io::report(options.progress, sim.time());
+        }
         if (!options.quiet && !estimated && sim.step_count() - first_step >= std::min<std::uint64_t>(32, stop_at - first_step)) {
           estimated = true;
           print_estimate(scenario, sim, first_step, total_steps, start);

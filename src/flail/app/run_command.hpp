@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "flail/output/progress.hpp"
 #include "flail/scenario/scenario.hpp"
 
 namespace flail {
@@ -23,6 +24,7 @@ struct RunOptions {
   bool quiet = false;  // no progress output
   bool resume = false;  // continue the run in out_dir from its latest checkpoint
   std::uint64_t stop_after_steps = 0;  // 0 = run to the end; else checkpoint and stop there
+  io::RunProgress* progress = nullptr;  // not null: the simulated time is kept there (a campaign's progress lines)
 };
 
 struct RunResult {

@@ -486,7 +486,7 @@ std::vector<std::string> rig_outputs(const std::string& rig) {
 }
 
 BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
-                        const std::filesystem::path& folder) {
+                        const std::filesystem::path& folder, io::RunProgress* progress) {
   const Specimen sp = make_specimen(spec.specimen);
   Scenario s = bounce_scenario(spec, seed, sp);
   if (scenario_yaml) *scenario_yaml = io::write_scenario(s);
@@ -498,8 +498,10 @@ BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* tr
   const std::uint64_t steps = steps_for(sim, s.duration);
   const auto trace_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(1e-3 / sim.time_step()));
   if (trace_csv) *trace_csv = "time_s,lowest_point_gap_mm,centre_of_mass_z_mm\n";
+  if (progress) progress->started(s.duration, "drop");
   for (std::uint64_t n = 0; n < steps; ++n) {
     sim.step();
+    if ((n & 255) == 0) io::report(progress, sim.time());
     const double gap = tr.lowest(0);
     const Vec3 com = tr.centre(0);
     const Vec3 v = tr.velocity(0);
@@ -532,7 +534,7 @@ BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* tr
   return out;
 }
 
-double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle) {
+double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle, io::RunProgress* progress) {
   const Specimen sp = make_specimen(spec.specimen);
   const Scenario s = incline_scenario(spec, seed, sp, angle, false);
   Simulation sim(s);
@@ -545,8 +547,10 @@ double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double a
   const auto still_plate = [](const Vec3&) { return Vec3::Zero(); };
   double largest = 0.0;
   const std::uint64_t steps = steps_for(sim, s.duration);
+  if (progress) progress->started(s.duration, "fixed angle");
   for (std::uint64_t k = 0; k < steps; ++k) {
     sim.step();
+    if ((k & 255) == 0) io::report(progress, sim.time());
     if (sim.time() < spec.incline.settle_time) continue;
     if (reference.empty())
       for (std::size_t j = 0; j < n; ++j) reference.push_back(to_plate * tr.centre(j));
@@ -565,7 +569,7 @@ double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double a
 }
 
 InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
-                          const std::filesystem::path& folder) {
+                          const std::filesystem::path& folder, io::RunProgress* progress) {
   const InclineSettings& in = spec.incline;
   const Specimen sp = make_specimen(spec.specimen);
   InclineResult out;
@@ -576,7 +580,7 @@ InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* 
     if (trace_csv) *trace_csv = "run,angle_deg,displacement_mm,moved\n";
     int runs = 0;
     auto moved = [&](double angle) {
-      const double d = incline_displacement_at(spec, seed, angle);
+      const double d = incline_displacement_at(spec, seed, angle, progress);
       ++runs;
       if (trace_csv) *trace_csv += fmt::format("{},{:.6g},{:.6g},{}\n", runs, angle / deg, d * 1e3, d > in.threshold ? 1 : 0);
       return d > in.threshold;
@@ -611,9 +615,11 @@ InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* 
   out.critical_angle = nan_value;
   const bool by_slip = in.criterion == "slip";
   std::vector<double> slip(n, 0.0);
+  if (progress) progress->started(s.duration, "settle");
   for (std::uint64_t k = 0; k < steps; ++k) {
     sim.step();
     const double t = sim.time();
+    if ((k & 255) == 0 && progress) progress->at(t, t < in.settle_time ? "settle" : "tilt");
     if (t < in.settle_time) continue;
     const Eigen::Isometry3d pose = motion.pose(t);
     const Eigen::Isometry3d to_plate = pose.inverse();
@@ -661,7 +667,7 @@ double pile_top(const ParticleStore& p, double edge, double lift_speed) {
 }
 
 ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv, std::string* scenario_yaml,
-                                   const std::filesystem::path& folder, std::size_t* jammed, std::size_t* spheres) {
+                                   const std::filesystem::path& folder, std::size_t* jammed, std::size_t* spheres, io::RunProgress* progress) {
   const Specimen sp = make_specimen(spec.specimen);
   const Scenario s = accumulation_scenario(spec, seed, sp);
   const AccumulationSettings& set = spec.accumulation;
@@ -684,10 +690,15 @@ ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std:
   const double fall_time = std::sqrt(2.0 * (cylinder ? set.cylinder_height : set.outlet_height + set.funnel_height) / s.gravity.norm());
   auto highest_top = [&](double edge = std::numeric_limits<double>::infinity()) { return pile_top(sim.particles(), edge, set.lift_speed); };
   if (trace_csv) *trace_csv = "time_s,phase,cylinder_lift_mm,highest_top_mm,kinetic_energy_j,rms_speed_mm_s\n";
+  static constexpr const char* cylinder_stages[] = {"settle", "lift", "rest"};
+  static constexpr const char* funnel_stages[] = {"settle", "discharge", "rest"};
+  const char* const* stages = cylinder ? cylinder_stages : funnel_stages;
+  if (progress) progress->started(s.duration, stages[0]);
   for (std::uint64_t k = 0; k < steps; ++k) {
     sim.step();
     const double t = sim.time();
     const bool check = k % check_every == 0, trace = trace_csv && k % trace_every == 0;
+    if (check && progress) progress->at(t, stages[phase]);
     if (!check && !trace) continue;
     const EnergyReport e = sim.energy();
     const double kinetic = e.kinetic_translational + e.kinetic_rotational;
@@ -755,22 +766,22 @@ Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed) {
   throw InputError(fmt::format("unknown rig '{}'; expected bounce, incline, accumulation or threshing", spec.rig));
 }
 
-RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder) {
-  if (spec.rig == "threshing") return run_threshing(spec, seed, folder);
+RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder, io::RunProgress* progress) {
+  if (spec.rig == "threshing") return run_threshing(spec, seed, folder, progress);
   RigOutcome out;
   if (spec.rig == "bounce") {
-    const BounceResult b = run_bounce(spec, seed, &out.trace_csv, &out.scenario_yaml, folder);
+    const BounceResult b = run_bounce(spec, seed, &out.trace_csv, &out.scenario_yaml, folder, progress);
     out.values = {{"bounce_height_mm", b.lowest_point_rebound * 1e3},
                   {"com_rebound_mm", b.centre_of_mass_rebound * 1e3},
                   {"com_height_mm", b.centre_of_mass_height * 1e3}};
     if (!b.returned) out.note = "the specimen had not come back to the plate after its first rebound when the run ended";
   } else if (spec.rig == "incline") {
-    const InclineResult r = run_incline(spec, seed, &out.trace_csv, &out.scenario_yaml, folder);
+    const InclineResult r = run_incline(spec, seed, &out.trace_csv, &out.scenario_yaml, folder, progress);
     out.values = {{"critical_angle_deg", r.critical_angle / deg}};
     if (std::isnan(r.critical_angle)) out.note = "no specimen moved beyond the threshold within the angle range";
   } else if (spec.rig == "accumulation") {
     std::size_t jammed = 0, spheres = 0;
-    const ReposeMeasurement m = run_accumulation(spec, seed, &out.trace_csv, &out.scenario_yaml, folder, &jammed, &spheres);
+    const ReposeMeasurement m = run_accumulation(spec, seed, &out.trace_csv, &out.scenario_yaml, folder, &jammed, &spheres, progress);
     const bool plug = spec.accumulation.method == "cylinder" && fill_jammed(jammed, spheres, spec.accumulation.max_carried_fraction);
     out.values = {{"repose_angle_deg", m.mean_angle / deg},
                   {"left_angle_deg", m.left.valid() ? m.left.angle / deg : nan_value},

@@ -15,6 +15,7 @@
 
 #include "flail/calib/repose.hpp"
 #include "flail/calib/specimen.hpp"
+#include "flail/output/progress.hpp"
 #include "flail/particles/particle_store.hpp"
 #include "flail/scenario/scenario.hpp"
 
@@ -161,7 +162,8 @@ struct RigOutcome {
 // Runs the rig with `seed` (orientation, fill); writes extra files (pile.png) into
 // `folder` when it is not empty. Throws InputError on bad settings, DivergenceError when
 // the simulation blows up.
-RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder);
+// With `progress`, the run keeps its simulated time there (flail calibrate's progress lines).
+RigOutcome run_rig(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder, io::RunProgress* progress = nullptr);
 
 // The pieces, for tests.
 struct BounceResult {
@@ -173,7 +175,7 @@ struct BounceResult {
 };
 // With `folder`, the final state is written there as final.vtp (ParaView: Glyph by radius).
 BounceResult run_bounce(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr, std::string* scenario_yaml = nullptr,
-                        const std::filesystem::path& folder = {});
+                        const std::filesystem::path& folder = {}, io::RunProgress* progress = nullptr);
 
 struct InclineResult {
   double critical_angle = 0.0;  // rad (NaN if nothing moved)
@@ -181,11 +183,11 @@ struct InclineResult {
   int runs = 1;  // simulations (bisection: all tries)
 };
 InclineResult run_incline(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr, std::string* scenario_yaml = nullptr,
-                          const std::filesystem::path& folder = {});
+                          const std::filesystem::path& folder = {}, io::RunProgress* progress = nullptr);
 // One fixed-angle run (gravity tilted from start_angle to `angle`, then held; the plate stays
 // level, which is the same problem in the plate's frame): the largest
 // displacement of any specimen relative to the plate after the settling time (m).
-double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle);
+double incline_displacement_at(const RigSpec& spec, std::uint64_t seed, double angle, io::RunProgress* progress = nullptr);
 
 // The lifted cylinder's rule for spheres it carries (a glume wedged against its wall): a sphere
 // wholly above the cylinder's lower edge `edge` and rising faster than half the lift speed is
@@ -200,7 +202,8 @@ double pile_top(const ParticleStore& p, double edge, double lift_speed);
 // Funnel: spheres still above the outlet at the end are left out of the pile (`jammed`);
 // cylinder: so are spheres wholly above its lower edge at the end (carried off in it).
 ReposeMeasurement run_accumulation(const RigSpec& spec, std::uint64_t seed, std::string* trace_csv = nullptr, std::string* scenario_yaml = nullptr,
-                                   const std::filesystem::path& folder = {}, std::size_t* jammed = nullptr, std::size_t* spheres = nullptr);
+                                   const std::filesystem::path& folder = {}, std::size_t* jammed = nullptr, std::size_t* spheres = nullptr,
+                                   io::RunProgress* progress = nullptr);
 
 // The scenario a rig runs (tilting mode for the incline), for `flail calibrate rig`.
 Scenario rig_scenario(const RigSpec& spec, std::uint64_t seed);
@@ -211,6 +214,6 @@ Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed);
 // Runs it with app::run_scenario into `folder` (the threshing run's summary.json,
 // threshing.csv, report.md, ... stay there; a temporary folder when empty) and reads the
 // outputs from its summary.json and threshing.csv. DivergenceError when the run diverged.
-RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder);
+RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const std::filesystem::path& folder, io::RunProgress* progress = nullptr);
 
 }  // namespace flail::calib

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
@@ -20,6 +21,7 @@
 #include "flail/core/error.hpp"
 #include "flail/doe/csv.hpp"
 #include "flail/io/scenario_io.hpp"
+#include "flail/output/progress.hpp"
 #include "flail/output/vtk.hpp"
 #include "flail/sim/simulation.hpp"
 
@@ -177,35 +179,67 @@ class Executor {
     std::vector<RunRecord> fresh(mine.size());
     std::vector<char> ran(mine.size(), 0);  // not vector<bool>: threads write neighbouring elements
     std::mutex print;
-    auto worker = [&]() {
+    // What each worker is running, for the progress lines (slot w: worker w).
+    std::vector<Slot> slots(static_cast<std::size_t>(jobs));
+    std::atomic<std::size_t> finished_runs{0};
+    std::condition_variable all_done;
+    int workers_left = jobs;  // guarded by `print`
+    auto worker = [&](std::size_t w) {
       omp_set_num_threads(1);  // one core per run; the runs are the parallelism
+      Slot& slot = slots[w];
       while (true) {
-        if (stop) return;
+        if (stop) break;
         const std::size_t k = next.fetch_add(1);
-        if (k >= mine.size()) return;
+        if (k >= mine.size()) break;
         if (o_.stop_after_runs > 0 && k >= o_.stop_after_runs) {
           stop = true;  // an interruption, for tests: the rest stays to do
-          return;
+          break;
+        }
+        {
+          std::lock_guard<std::mutex> lock(print);
+          slot.folder = items[mine[k]].folder;
+          slot.start = std::chrono::steady_clock::now();
+          slot.progress.reset();
+          slot.busy = true;
         }
         try {
-          fresh[k] = run_one(items[mine[k]]);
+          fresh[k] = run_one(items[mine[k]], &slot.progress);
         } catch (const std::exception& e) {  // the folder itself (disk full, permissions)
           std::lock_guard<std::mutex> lock(print);
           if (failure.empty()) failure = fmt::format("{}: {}", items[mine[k]].folder, e.what());
           stop = true;
-          return;
+          slot.busy = false;
+          break;
         }
         ran[k] = 1;
+        ++finished_runs;
+        std::lock_guard<std::mutex> lock(print);
+        slot.busy = false;
         if (!o_.quiet) {
-          std::lock_guard<std::mutex> lock(print);
           fmt::print("flail calibrate: {} {}: {} = {} ({:.1f} s){}\n", fresh[k].folder, fresh[k].status, c_.response,
                      csv_number(fresh[k].value(c_.response)), fresh[k].wall_time, fresh[k].note.empty() ? "" : " — " + fresh[k].note);
           std::fflush(stdout);
         }
       }
+      std::lock_guard<std::mutex> lock(print);
+      --workers_left;
+      all_done.notify_all();
     };
     std::vector<std::thread> pool;
-    for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+    for (int t = 0; t < jobs; ++t) pool.emplace_back(worker, static_cast<std::size_t>(t));
+    // This thread prints, every progress_interval, where each run under way stands.
+    const bool lines = !o_.quiet && o_.progress_interval > 0.0;
+    {
+      std::unique_lock<std::mutex> lock(print);
+      const auto interval = std::chrono::duration<double>(lines ? o_.progress_interval : 3600.0);
+      while (workers_left > 0) {
+        if (all_done.wait_for(lock, interval, [&] { return workers_left == 0; })) break;
+        if (!lines) continue;
+        for (const Slot& s : slots)
+          if (s.busy) fmt::print("{}\n", progress_line(s, finished_runs.load(), mine.size()));
+        std::fflush(stdout);
+      }
+    }
     for (auto& t : pool) t.join();
     if (!failure.empty()) throw std::runtime_error(fmt::format("cannot write the run folder {}", failure));
 
@@ -240,14 +274,39 @@ class Executor {
   }
 
  private:
-  RunRecord run_one(const RunRecord& item) const {
+  struct Slot {
+    bool busy = false;  // guarded by the print mutex, as folder and start
+    std::string folder;
+    std::chrono::steady_clock::time_point start;
+    io::RunProgress progress;
+  };
+
+  // "flail calibrate: runs/p003_r2 under way (2 of 5 done): t = 0.213 of at most 0.5 s, lift,
+  // 12m03s so far, at most about 16m left": the time left from the rate so far (set-up
+  // included), to the run's simulated length (a rig that ends at rest may end sooner).
+  static std::string progress_line(const Slot& s, std::size_t done, std::size_t runs) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.start).count();
+    const double t = s.progress.time.load(std::memory_order_relaxed), end = s.progress.end.load(std::memory_order_relaxed);
+    const std::string stage = s.progress.stage.load(std::memory_order_relaxed);
+    const int sims = s.progress.simulations.load(std::memory_order_relaxed);
+    std::string where = fmt::format("flail calibrate: {} under way ({} of {} done here): ", s.folder, done, runs);
+    if (end <= 0.0) return where + fmt::format("setting up, {} so far", io::format_duration(elapsed));
+    where += fmt::format("t = {:.4g} of at most {:.4g} s", t, end);
+    if (!stage.empty()) where += ", " + stage;
+    if (sims > 1) where += fmt::format(" (simulation {})", sims);
+    where += fmt::format(", {} so far", io::format_duration(elapsed));
+    if (t > 0.0 && sims <= 1) where += fmt::format(", at most about {} left", io::format_duration(elapsed * std::max(0.0, end - t) / t));
+    return where;
+  }
+
+  RunRecord run_one(const RunRecord& item, io::RunProgress* progress) const {
     RunRecord r = item;
     const fs::path folder = dir_ / item.folder;
     fs::remove_all(folder);  // an unfinished earlier attempt
     fs::create_directories(folder);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      const RigOutcome out = run_rig(rig_at(c_, item.actual, item.condition), item.seed, folder);
+      const RigOutcome out = run_rig(rig_at(c_, item.actual, item.condition), item.seed, folder, progress);
       r.values = out.values;
       r.note = out.note;
       io::write_file_atomic((folder / "scenario.resolved.yaml").string(), out.scenario_yaml);

@@ -41,6 +41,7 @@ struct CampaignOptions {
   bool overwrite = false;  // replace a folder holding something else
   bool quiet = false;
   std::uint64_t stop_after_runs = 0;  // > 0: stop (per process) after this many new runs (tests)
+  double progress_interval = 60.0;  // s of wall time between the lines on the runs under way; 0: none
 };
 
 struct CampaignOutcome {

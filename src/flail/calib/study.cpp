@@ -388,6 +388,7 @@ StudyOutcome run_study(const Study& study, const StudyOptions& options, Communic
       co.jobs = options.jobs;
       co.quiet = options.quiet;
       co.stop_after_runs = options.stop_after_runs;
+      co.progress_interval = options.progress_interval;
       if (!options.quiet && comm.rank() == 0) {
         fmt::print("flail study: step '{}' ({})\n", step.name, fs::path(r.file).filename().string());
         std::fflush(stdout);

@@ -44,6 +44,7 @@ struct StudyOptions {
   int jobs = 0;
   bool quiet = false;
   std::uint64_t stop_after_runs = 0;  // per campaign (tests)
+  double progress_interval = 60.0;  // s between the lines on the runs under way (CampaignOptions)
   std::vector<std::string> only;  // step names to run (empty: all, in order)
 };
 

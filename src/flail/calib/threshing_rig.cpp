@@ -99,7 +99,7 @@ Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed) {
   return s;
 }
 
-RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const fs::path& folder) {
+RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const fs::path& folder, io::RunProgress* progress) {
   std::optional<TemporaryFolder> temporary;
   fs::path dir = folder;
   if (dir.empty()) {
@@ -109,6 +109,7 @@ RigOutcome run_threshing(const RigSpec& spec, std::uint64_t seed, const fs::path
   app::RunOptions o;
   o.out_dir = dir.string();
   o.quiet = true;
+  o.progress = progress;
   o.threads = spec.threshing.threads;  // 0: the calling thread's OpenMP setting (one per campaign run)
   const app::RunResult r = app::run_scenario(threshing_scenario(spec, seed), o);
   // The run is complete and is never resumed (a campaign redoes an unfinished run): its final

@@ -1,6 +1,7 @@
 #pragma once
 // Progress with an estimate of the time left: a redrawn line on a terminal, plain periodic
 // lines otherwise (logs, CI).
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -23,5 +24,38 @@ class Progress {
 };
 
 std::string format_duration(double seconds);
+
+// Where one run stands, written by the thread that runs it and read by another (the progress
+// lines of `flail calibrate`, which runs several at once and prints for each). `end` is the
+// run's simulated length, an upper bound where the run ends when the specimen is at rest;
+// `stage` a string literal ("settle", "lift", "rest", ...); `simulations` counts the
+// simulations a run has started (an incline bisection runs several).
+struct RunProgress {
+  std::atomic<double> time{0.0};  // s, simulated
+  std::atomic<double> end{0.0};  // s
+  std::atomic<const char*> stage{""};
+  std::atomic<int> simulations{0};
+  void started(double end_time, const char* what = "") {
+    simulations.fetch_add(1, std::memory_order_relaxed);
+    time.store(0.0, std::memory_order_relaxed);
+    end.store(end_time, std::memory_order_relaxed);
+    stage.store(what, std::memory_order_relaxed);
+  }
+  void reset() {
+    simulations.store(0, std::memory_order_relaxed);
+    time.store(0.0, std::memory_order_relaxed);
+    end.store(0.0, std::memory_order_relaxed);
+    stage.store("", std::memory_order_relaxed);
+  }
+  void at(double t) { time.store(t, std::memory_order_relaxed); }
+  void at(double t, const char* what) {
+    time.store(t, std::memory_order_relaxed);
+    stage.store(what, std::memory_order_relaxed);
+  }
+};
+// Reports a progress pointer that may be null.
+inline void report(RunProgress* p, double t) {
+  if (p) p->at(t);
+}
 
 }  // namespace flail::io
