@@ -147,6 +147,20 @@ TEST(CampaignFile, StudyCampaignsAndTheirCiVariantsRead) {
   EXPECT_GE(n, 10);  // five study campaigns, five CI variants
 }
 
+// Every campaign file of the study chain and beside it (scenarios/study/, its full and CI
+// scales, the pile-size and time-step piles, the threshing benches) reads without error.
+TEST(CampaignFile, EveryCampaignFileOfTheStudyReads) {
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(FLAIL_SOURCE_DIR) + "/scenarios/study")) {
+    if (e.path().extension() != ".yaml") continue;
+    const std::string text = read_text(e.path());
+    if (text.find("\nrig:") == std::string::npos) continue;  // the study file and the threshing scenario
+    EXPECT_NO_THROW((void)read_campaign_file(e.path().string())) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 17);
+}
+
 TEST(CampaignFile, ErrorsNameFileLineKeyAndExpectation) {
   auto message = [](const std::string& text) {
     try {

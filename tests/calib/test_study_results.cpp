@@ -149,45 +149,59 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
   EXPECT_GE(complete, 3u) << "Tables 2-4 at least";
 }
 
-// The campaigns beside the chain (docs/study.md §3.4, §3.5): the three pile sizes and the
-// 20-plant threshing bench. Each committed report's point mean, sd and n are those of its
-// results.csv, its campaign.yaml is the scenario file's text, and (threshing) the pooled
-// rate of the bootstrap table is the grain-weighted mean of the runs' rates.
+// The campaigns beside the chain (docs/study.md §2, §3.4, §3.5): the three pile sizes, the
+// 100-glume pile's time-step and stiffness variants, and the 20-plant threshing bench at 600
+// r/min and at 500 and 700 r/min. Each committed report's point means, sds and ns are those of
+// its results.csv, its campaign.yaml is the scenario file's text, and (threshing) the pooled
+// rate of each point's bootstrap row is the grain-weighted mean of its runs' rates.
 TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
   struct Side {
     const char* folder;
     const char* campaign;
   };
-  for (const Side& side : {Side{"pile-size/pile-100", "pile-size/pile-100.yaml"}, Side{"pile-size/pile-200", "pile-size/pile-200.yaml"},
-                           Side{"pile-size/pile-1000", "pile-size/pile-1000.yaml"}, Side{"threshing-20-plants", "threshing-20-plants.yaml"}}) {
+  for (const Side& side :
+       {Side{"pile-size/pile-100", "pile-size/pile-100.yaml"}, Side{"pile-size/pile-200", "pile-size/pile-200.yaml"},
+        Side{"pile-size/pile-1000", "pile-size/pile-1000.yaml"}, Side{"pile-size/pile-100-dt4", "pile-size/pile-100-dt4.yaml"},
+        Side{"pile-size/pile-100-g1mpa", "pile-size/pile-100-g1mpa.yaml"}, Side{"pile-size/pile-100-g100mpa", "pile-size/pile-100-g100mpa.yaml"},
+        Side{"threshing-20-plants", "threshing-20-plants.yaml"}, Side{"threshing-20-plants-speeds", "threshing-20-plants-speeds.yaml"}}) {
     const fs::path dir = results / side.folder;
     ASSERT_TRUE(fs::exists(dir / "report.json")) << dir;
     EXPECT_EQ(read_text(dir / "campaign.yaml"), read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "study" / side.campaign)) << side.folder;
     const auto report = nlohmann::json::parse(read_text(dir / "report.json"));
     const flail::doe::CsvTable t = flail::doe::read_csv(dir / "results.csv");
     const std::string response = report["response"].get<std::string>();
-    const auto status = t.column_index("status"), value = t.column_index(response), phase = t.column_index("phase");
-    std::vector<double> v;
-    for (const auto& row : t.rows) {
+    const auto status = t.column_index("status"), value = t.column_index(response), phase = t.column_index("phase"), point = t.column_index("point");
+    const bool threshing = report.contains("non_threshing_bootstrap");
+    const std::vector<double> grains = threshing ? t.numeric_column("grains_fed") : std::vector<double>{};
+    // Per design point (results.csv's `point`, 1-based; the report's points in that order).
+    std::map<std::size_t, std::vector<double>> v;
+    std::map<std::size_t, std::pair<double, double>> pooled;  // sum of rate x grains, sum of grains
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      const auto& row = t.rows[r];
       EXPECT_EQ(row[status], "ok") << side.folder;
       double x = 0;
-      if (row[phase] == "design" && flail::doe::parse_number(row[value], x)) v.push_back(x);
+      if (row[phase] != "design" || !flail::doe::parse_number(row[value], x)) continue;
+      const auto k = static_cast<std::size_t>(std::stoul(row[point])) - 1;
+      v[k].push_back(x);
+      if (threshing) pooled[k].first += x * grains[r], pooled[k].second += grains[r];
     }
-    ASSERT_EQ(report["points"].size(), 1u) << side.folder;
-    const Stats s = stats(v);
-    EXPECT_EQ(report["points"][0]["n"].get<std::size_t>(), s.n) << side.folder;
-    EXPECT_GE(s.n, 2u) << side.folder;
-    expect_close(report["points"][0]["mean"].get<double>(), s.mean, std::string(side.folder) + " mean");
-    expect_close(report["points"][0]["sd"].get<double>(), s.sd, std::string(side.folder) + " sd");
-    if (report.contains("non_threshing_bootstrap")) {
-      const auto& b = report["non_threshing_bootstrap"][0];
-      const std::vector<double> grains = t.numeric_column("grains_fed");
-      double pooled = 0, total = 0;
-      for (std::size_t i = 0; i < v.size(); ++i) pooled += v[i] * grains[i], total += grains[i];
-      expect_close(b["rate_pct"].get<double>(), pooled / total, "pooled rate");
-      EXPECT_LE(b["ci95_low_pct"].get<double>(), b["rate_pct"].get<double>());
-      EXPECT_GE(b["ci95_high_pct"].get<double>(), b["rate_pct"].get<double>());
-      EXPECT_EQ(b["runs"].get<std::size_t>(), v.size());
+    ASSERT_EQ(report["points"].size(), v.size()) << side.folder;
+    for (const auto& [k, values] : v) {
+      const std::string what = fmt::format("{} point {}", side.folder, k + 1);
+      ASSERT_LT(k, report["points"].size()) << what;
+      const auto& pt = report["points"][k];
+      const Stats st = stats(values);
+      EXPECT_EQ(pt["n"].get<std::size_t>(), st.n) << what;
+      EXPECT_GE(st.n, 2u) << what;  // every point beside the chain has repeats
+      expect_close(pt["mean"].get<double>(), st.mean, what + " mean");
+      expect_close(pt["sd"].get<double>(), st.sd, what + " sd");
+      if (threshing) {
+        const auto& b = report["non_threshing_bootstrap"][k];
+        expect_close(b["rate_pct"].get<double>(), pooled[k].first / pooled[k].second, what + " pooled rate");
+        EXPECT_LE(b["ci95_low_pct"].get<double>(), b["rate_pct"].get<double>()) << what;
+        EXPECT_GE(b["ci95_high_pct"].get<double>(), b["rate_pct"].get<double>()) << what;
+        EXPECT_EQ(b["runs"].get<std::size_t>(), values.size()) << what;
+      }
     }
   }
 }

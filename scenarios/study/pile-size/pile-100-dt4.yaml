@@ -1,0 +1,40 @@
+# Time-step study of the pile (issue #20: "the repose angle at the chosen step equals that at a
+# step four times smaller within the run-to-run scatter"): pile-100.yaml (100 coarse half glumes,
+# cylinder of radius 10 mm, flail's CCD optimum, seeds 1-5: the same fills) at dt = 6.25e-7 s,
+# a quarter of the study's 2.5e-6 s. docs/study.md §2 compares the two with their scatter.
+#
+#   flail calibrate scenarios/study/pile-size/pile-100-dt4.yaml --out runs/pile-size/pile-100-dt4 --jobs 2
+name: study-pile-size-100-dt4
+rig: accumulation
+specimen: {kind: half_glume, fidelity: coarse}
+settings:
+  method: cylinder
+  specimens: 100
+  cylinder_radius_mm: 10
+  cylinder_height_mm: 300
+  fill: members
+  phases: adaptive
+  settle_time_s: 1.5
+  lift_speed_mm_s: 50
+  rest_time_s: 1.5
+  image: {pixel_mm: 0.5, lower_fraction: 0.2, upper_fraction: 0.8}
+time: {time_step_s: 6.25e-7}
+contact: {member_damping: shared}
+divergence: {max_overlap_fraction: 1.0}
+materials:
+  - {name: steel, density_kg_m3: 7850, poisson_ratio: 0.3, shear_modulus_pa: 7.9e10}
+  - {name: glume, poisson_ratio: 0.3, shear_modulus_pa: 1.0e7}
+interactions:
+  - {materials: [glume, steel], restitution: 0.4868, static_friction: 0.6306, rolling_friction: 0.048}
+  - {materials: [glume, glume], restitution: 0.2641, static_friction: 1.043, rolling_friction: 0.0613}
+factors:
+  - {name: X1_restitution, parameter: restitution, pairs: [[glume, glume]]}
+  - {name: X2_static_friction, parameter: static_friction, pairs: [[glume, glume]]}
+  - {name: X3_rolling_friction, parameter: rolling_friction, pairs: [[glume, glume]]}
+design:
+  type: points
+  points: [[0.2641, 1.043, 0.0613]]
+repeats: 5
+seed: 1
+response: repose_angle_deg
+target: {value: 22.86, quantity: glume_glume_repose_angle}
