@@ -158,7 +158,7 @@ TEST(CampaignFile, EveryCampaignFileOfTheStudyReads) {
     EXPECT_NO_THROW((void)read_campaign_file(e.path().string())) << e.path();
     ++n;
   }
-  EXPECT_GE(n, 17);
+  EXPECT_GE(n, 19);
 }
 
 TEST(CampaignFile, ErrorsNameFileLineKeyAndExpectation) {

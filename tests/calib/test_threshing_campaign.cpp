@@ -180,6 +180,25 @@ TEST(ThreshingCampaignFile, FactorsAndOverridesReachTheBondsAndTheDrum) {
   EXPECT_EQ(s3.walls.size(), s.walls.size());
 }
 
+TEST(ThreshingCampaignFile, TheTimeStepSettingOverridesTheScenariosStep) {
+  // A time-step study of the bench (scenarios/study/threshing-dt/): settings.time_step_s
+  // replaces the scenario's time.time_step_s in every run and nothing else; absent, the
+  // scenario's step stays.
+  const Scenario plain = threshing_scenario(rig_at(read_campaign_file(ci_campaign), {2.5e6}, 600.0), 3);
+  const Campaign c = read_here(campaign_text({{"settings:\n", "settings:\n  time_step_s: 1.5e-7\n"}}));
+  EXPECT_EQ(c.rig.threshing.time_step, 1.5e-7);
+  const Scenario s = threshing_scenario(rig_at(c, {2.5e6}, 600.0), 3);
+  EXPECT_EQ(s.time_step, 1.5e-7);
+  EXPECT_NE(plain.time_step, 1.5e-7);
+  EXPECT_EQ(s.duration, plain.duration);
+  EXPECT_EQ(s.threshing.plants, plain.threshing.plants);
+  EXPECT_EQ(s.walls.size(), plain.walls.size());
+  // A negative step is refused with the key's place.
+  const std::string m = error_of(campaign_text({{"settings:\n", "settings:\n  time_step_s: -1.0e-6\n"}}));
+  EXPECT_NE(m.find("time_step_s"), std::string::npos) << m;
+  EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
+}
+
 TEST(ThreshingCampaignFile, RunsUseTheScenarioAsReadWithTheCampaign) {
   // A campaign runs for an hour or more; an edit of its scenario file meanwhile (or a newer
   // flail that rejects a key) must not change, or fail, the runs still to come.

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
+#include "flail/output/progress.hpp"
 
 namespace fs = std::filesystem;
 
@@ -352,4 +353,15 @@ TEST(Restart, RotatingDrumAndRigidBodiesResumeBitwise) {
   }
   const std::string last = nlohmann::json::parse(read(dir / "full" / "summary.json"))["last_snapshot"];
   EXPECT_EQ(read(dir / "split" / last), read(dir / "full" / last));
+}
+
+TEST(Progress, TheTimeLeftIsTheRateSoFarCarriedToTheEnd) {
+  // 30 s for a quarter of the run: 90 s to go; nothing done yet: unknown ("?"); past the end: 0.
+  EXPECT_DOUBLE_EQ(flail::io::time_left(30.0, 0.25), 90.0);
+  EXPECT_DOUBLE_EQ(flail::io::time_left(12.0, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(flail::io::time_left(12.0, 1.5), 0.0);
+  EXPECT_LT(flail::io::time_left(12.0, 0.0), 0.0);
+  EXPECT_EQ(flail::io::format_duration(flail::io::time_left(12.0, 0.0)), "?");
+  EXPECT_EQ(flail::io::format_duration(flail::io::time_left(30.0, 0.25)), "1m30s");
+  EXPECT_EQ(flail::io::format_duration(flail::io::time_left(600.0, 0.1)), "1h30m");
 }

@@ -66,6 +66,7 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     t.duration = m.number("duration_s", t.duration, Range::non_negative());
     t.plants = m.integer("plants", t.plants, 0, 1000000);
     if (m.has("drum_speed_rpm")) t.drum_speed_rpm = m.number("drum_speed_rpm", Range::non_negative());
+    t.time_step = m.number("time_step_s", t.time_step, Range::non_negative());
     t.output_interval = m.number("output_interval_s", t.output_interval, Range::non_negative());
     t.vtk = m.boolean("vtk", t.vtk);
     t.threads = static_cast<int>(m.integer("threads", static_cast<std::uint64_t>(t.threads), 0, 1024));

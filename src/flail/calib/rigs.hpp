@@ -133,6 +133,7 @@ struct ThreshingSettings {
   double duration = 0.0;  // s; > 0 overrides time.duration_s
   std::uint64_t plants = 0;  // > 0 overrides threshing.feed.plants
   double drum_speed_rpm = std::numeric_limits<double>::quiet_NaN();  // finite: overrides threshing.drum.speed_rpm
+  double time_step = 0.0;  // s; > 0 overrides time.time_step_s (a time-step study of the bench)
   double output_interval = 0.0;  // s; > 0 overrides output.interval_s
   bool vtk = false;  // VTK snapshots in each run folder (large; off by default)
   int threads = 0;  // OpenMP threads per run; 0 = the campaign's (one per run)

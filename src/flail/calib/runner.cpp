@@ -142,6 +142,30 @@ class Executor {
   std::vector<RunRecord> execute(const std::vector<RunRecord>& items, bool& stopped) {
     std::vector<RunRecord> done(items.size());
     std::vector<bool> have(items.size(), false);
+    const std::vector<std::size_t> pending = read_back(items, done, have);
+    std::vector<std::size_t> mine;
+    for (std::size_t k = 0; k < pending.size(); ++k)
+      if (static_cast<int>(k % static_cast<std::size_t>(comm_.size())) == comm_.rank()) mine.push_back(pending[k]);
+    if (!o_.quiet && comm_.rank() == 0 && !items.empty())
+      fmt::print("flail calibrate: {} {} runs: {} done before, {} to run on {} process{}\n", items.size(), items.front().phase,
+                 items.size() - pending.size(), pending.size(), comm_.size(), comm_.size() > 1 ? "es" : "");
+    std::fflush(stdout);
+
+    std::vector<RunRecord> fresh(mine.size());
+    std::vector<char> ran(mine.size(), 0);  // not vector<bool>: threads write neighbouring elements
+    const bool stop = run_share(items, mine, fresh, ran);
+    exchange(items, mine, fresh, ran, done, have);
+    stopped = comm_.any(stop);
+    std::vector<RunRecord> out;
+    for (std::size_t i = 0; i < items.size(); ++i)
+      if (have[i]) out.push_back(done[i]);
+    return out;
+  }
+
+ private:
+  // The runs of `items` finished before (result.json of the same run): into `done`, marked in
+  // `have`; returns the indices of the others, to run.
+  std::vector<std::size_t> read_back(const std::vector<RunRecord>& items, std::vector<RunRecord>& done, std::vector<bool>& have) const {
     std::vector<std::size_t> pending;
     for (std::size_t i = 0; i < items.size(); ++i) {
       const fs::path result = dir_ / items[i].folder / "result.json";
@@ -159,14 +183,13 @@ class Executor {
       }
       pending.push_back(i);
     }
-    std::vector<std::size_t> mine;
-    for (std::size_t k = 0; k < pending.size(); ++k)
-      if (static_cast<int>(k % static_cast<std::size_t>(comm_.size())) == comm_.rank()) mine.push_back(pending[k]);
-    if (!o_.quiet && comm_.rank() == 0 && !items.empty())
-      fmt::print("flail calibrate: {} {} runs: {} done before, {} to run on {} process{}\n", items.size(), items.front().phase,
-                 items.size() - pending.size(), pending.size(), comm_.size(), comm_.size() > 1 ? "es" : "");
-    std::fflush(stdout);
+    return pending;
+  }
 
+  // Runs this rank's share (`mine`, indices into `items`) on --jobs workers, their results into
+  // `fresh` (marked in `ran`), printing a line per finished run and, every progress interval,
+  // where each run under way stands. Returns whether it stopped early (--stop-after-runs).
+  bool run_share(const std::vector<RunRecord>& items, const std::vector<std::size_t>& mine, std::vector<RunRecord>& fresh, std::vector<char>& ran) {
     // Default: the hardware threads, shared by the ranks on this machine.
     int local_ranks = 1;
     for (const char* v : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS"})
@@ -176,8 +199,6 @@ class Executor {
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};
     std::string failure;
-    std::vector<RunRecord> fresh(mine.size());
-    std::vector<char> ran(mine.size(), 0);  // not vector<bool>: threads write neighbouring elements
     std::mutex print;
     // What each worker is running, for the progress lines (slot w: worker w).
     std::vector<Slot> slots(static_cast<std::size_t>(jobs));
@@ -242,8 +263,13 @@ class Executor {
     }
     for (auto& t : pool) t.join();
     if (!failure.empty()) throw std::runtime_error(fmt::format("cannot write the run folder {}", failure));
+    return stop.load();
+  }
 
-    // Exchange the new records: everyone gets everyone's.
+  // Exchanges the new records between the ranks (everyone gets everyone's) into `done`/`have`;
+  // rank 0 keeps every result in its own folder.
+  void exchange(const std::vector<RunRecord>& items, const std::vector<std::size_t>& mine, const std::vector<RunRecord>& fresh,
+                const std::vector<char>& ran, std::vector<RunRecord>& done, std::vector<bool>& have) const {
     nlohmann::json mine_json = nlohmann::json::array();
     for (std::size_t k = 0; k < mine.size(); ++k)
       if (ran[k]) mine_json.push_back(nlohmann::json::parse(record_to_json(fresh[k])));
@@ -266,14 +292,8 @@ class Executor {
         }
       }
     }
-    stopped = comm_.any(stop.load());
-    std::vector<RunRecord> out;
-    for (std::size_t i = 0; i < items.size(); ++i)
-      if (have[i]) out.push_back(done[i]);
-    return out;
   }
 
- private:
   struct Slot {
     bool busy = false;  // guarded by the print mutex, as folder and start
     std::string folder;
@@ -281,7 +301,7 @@ class Executor {
     io::RunProgress progress;
   };
 
-  // "flail calibrate: runs/p003_r2 under way (2 of 5 done): t = 0.213 of at most 0.5 s, lift,
+  // "flail calibrate: runs/p003_r2 under way (2 of 5 done here): t = 0.213 of at most 0.5 s, lift,
   // 12m03s so far, at most about 16m left": the time left from the rate so far (set-up
   // included), to the run's simulated length (a rig that ends at rest may end sooner).
   static std::string progress_line(const Slot& s, std::size_t done, std::size_t runs) {
@@ -295,7 +315,7 @@ class Executor {
     if (!stage.empty()) where += ", " + stage;
     if (sims > 1) where += fmt::format(" (simulation {})", sims);
     where += fmt::format(", {} so far", io::format_duration(elapsed));
-    if (t > 0.0 && sims <= 1) where += fmt::format(", at most about {} left", io::format_duration(elapsed * std::max(0.0, end - t) / t));
+    if (t > 0.0 && sims <= 1) where += fmt::format(", at most about {} left", io::format_duration(io::time_left(elapsed, t / end)));
     return where;
   }
 

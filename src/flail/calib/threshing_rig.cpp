@@ -57,6 +57,7 @@ Scenario threshing_scenario(const RigSpec& spec, std::uint64_t seed) {
   s.seed = seed;  // the feed's placement and turn about the stem
   if (t.duration > 0.0) s.duration = t.duration;
   if (t.output_interval > 0.0) s.output_interval = t.output_interval;
+  if (t.time_step > 0.0) s.time_step = t.time_step;
   bool regenerate = false;
   if (t.plants > 0 && t.plants != s.threshing.plants) {
     s.threshing.plants = t.plants;

@@ -154,77 +154,103 @@ bool NeighbourSearch::needs_rebuild(const ParticleStore& p) const {
   return displacements(p).spread > 0.5 * settings_.skin;
 }
 
-std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& exclude) {
-  const std::size_t n = p.size();
-  const double skin = settings_.skin;
-  const Grid grid = make_grid(p, skin);
+namespace {
 
-  // Counting sort of particles by cell (stable, so the order is deterministic).
+// The particles sorted by cell: a counting sort, stable, so the order is deterministic.
+struct CellOrder {
+  std::vector<Index> order;  // new slot -> old index
+  std::vector<std::uint32_t> cell_start;  // cell c holds the new slots [cell_start[c], cell_start[c + 1])
+};
+
+CellOrder sort_by_cell(const ParticleStore& p, const Grid& grid) {
+  const std::size_t n = p.size();
   const long cell_count = grid.count();
   std::vector<long> cell_of(n);
   parallel_for(n, [&](std::size_t i) { cell_of[i] = grid.linear(grid.coords(p.position[i])); });
   std::vector<std::uint32_t> count(static_cast<std::size_t>(cell_count) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++count[static_cast<std::size_t>(cell_of[i]) + 1];
-  std::vector<std::uint32_t> cell_start(count.size(), 0);
-  for (std::size_t c = 1; c < count.size(); ++c) cell_start[c] = cell_start[c - 1] + count[c];
-  std::vector<Index> order(n);
-  {
-    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[static_cast<std::size_t>(cell_of[i])]++] = static_cast<Index>(i);
-  }
-  // Keep only the history of pairs in contact (non-zero history), re-indexed to the new
-  // order; the list is then refilled in place, so a rebuild never holds two full lists.
-  // Collected in blocks of rows, one per thread (kept apart: joining them would hold the
-  // histories twice at the peak); the rolling histories (type C) beside them.
-  struct Carried {
-    Index a, b;  // new indices of the old (i, j)
-    Vec3 tangential;
-  };
-  const std::size_t blocks = n < parallel_threshold ? 1 : static_cast<std::size_t>(omp_get_max_threads());
-  std::vector<PerThread<std::vector<Carried>>> carried(blocks);  // each block on its own cache lines
-  std::vector<PerThread<std::vector<Vec3>>> carried_rolling(blocks);
-  {
-    std::vector<Index> new_of_old(n);
-    parallel_for(n, [&](std::size_t k) { new_of_old[order[k]] = static_cast<Index>(k); });
-    if (list_.row_offset.size() == n + 1) {
-      const bool rolling = settings_.rolling_history && !list_.rolling_history.empty();
-      // Pairs the contact pass has marked hold every non-zero history (a list read from a
-      // checkpoint or filled by hand is marked from its histories first).
-      if (list_.history_set.size() != list_.partner.size()) list_.mark_histories();
-      const std::uint8_t* marked = list_.history_set.data();
-      auto collect = [&](std::size_t block, std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
-          for (std::uint32_t k = list_.row_offset[i]; k < list_.row_offset[i + 1]; ++k) {
-            if (!marked[k]) continue;
-            const bool has_rolling = rolling && list_.rolling_history[k] != Vec3::Zero();
-            if (list_.tangential_history[k] == Vec3::Zero() && !has_rolling) continue;
-            carried[block].value.push_back({new_of_old[i], new_of_old[list_.partner[k]], list_.tangential_history[k]});
-            if (rolling) carried_rolling[block].value.push_back(list_.rolling_history[k]);
-          }
-      };
-      if (blocks == 1) {
-        collect(0, 0, n);
-      } else {
-#pragma omp parallel num_threads(static_cast <int>(blocks))
-        {
-          const auto team = static_cast<std::size_t>(omp_get_num_threads());
-          const auto me = static_cast<std::size_t>(omp_get_thread_num());
-          collect(me, n * me / team, n * (me + 1) / team);
-        }
+  CellOrder out;
+  out.cell_start.assign(count.size(), 0);
+  for (std::size_t c = 1; c < count.size(); ++c) out.cell_start[c] = out.cell_start[c - 1] + count[c];
+  out.order.resize(n);
+  std::vector<std::uint32_t> fill(out.cell_start.begin(), out.cell_start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) out.order[fill[static_cast<std::size_t>(cell_of[i])]++] = static_cast<Index>(i);
+  return out;
+}
+
+// The histories of the pairs in contact (non-zero history), re-indexed to the new order, so
+// that the list can be refilled in place and a rebuild never holds two full lists. Collected
+// in blocks of rows, one per thread (kept apart: joining them would hold the histories twice
+// at the peak); the rolling histories (type C) beside them.
+struct Carried {
+  Index a, b;  // new indices of the old (i, j)
+  Vec3 tangential;
+};
+struct CarriedHistories {
+  std::vector<PerThread<std::vector<Carried>>> pairs;  // each block on its own cache lines
+  std::vector<PerThread<std::vector<Vec3>>> rolling;
+};
+
+CarriedHistories carry_histories(NeighbourList& list, const std::vector<Index>& order, bool rolling_history, std::size_t blocks) {
+  const std::size_t n = order.size();
+  CarriedHistories carried{std::vector<PerThread<std::vector<Carried>>>(blocks), std::vector<PerThread<std::vector<Vec3>>>(blocks)};
+  std::vector<Index> new_of_old(n);
+  parallel_for(n, [&](std::size_t k) { new_of_old[order[k]] = static_cast<Index>(k); });
+  if (list.row_offset.size() != n + 1) return carried;
+  const bool rolling = rolling_history && !list.rolling_history.empty();
+  // Pairs the contact pass has marked hold every non-zero history (a list read from a
+  // checkpoint or filled by hand is marked from its histories first).
+  if (list.history_set.size() != list.partner.size()) list.mark_histories();
+  const std::uint8_t* marked = list.history_set.data();
+  auto collect = [&](std::size_t block, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k) {
+        if (!marked[k]) continue;
+        const bool has_rolling = rolling && list.rolling_history[k] != Vec3::Zero();
+        if (list.tangential_history[k] == Vec3::Zero() && !has_rolling) continue;
+        carried.pairs[block].value.push_back({new_of_old[i], new_of_old[list.partner[k]], list.tangential_history[k]});
+        if (rolling) carried.rolling[block].value.push_back(list.rolling_history[k]);
       }
+  };
+  if (blocks == 1) {
+    collect(0, 0, n);
+  } else {
+#pragma omp parallel num_threads(static_cast <int>(blocks))
+    {
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      collect(me, n * me / team, n * (me + 1) / team);
     }
   }
-  p.permute(order);  // the list's arrays are refilled below in place (their capacity reused)
+  return carried;
+}
 
-  // Build rows: for each particle, partners in its own cell (later in order) and in the 13
-  // forward cells. Rows are counted then filled, each step in parallel over particles.
-  constexpr auto offsets = forward_offsets();
+// The sorted particles' candidate pairs: the test of a pair, and the candidates of a particle
+// in the 13 forward cells.
+struct Candidates {
+  const ParticleStore& p;
+  const Grid& grid;
+  const std::vector<std::uint32_t>& cell_start;
+  double skin;
+  const NeighbourSearch::Exclusion& exclude;
+
+  // Within reach, not two members of one rigid body (they never collide: a half glume of 60
+  // touching spheres would otherwise fill every row with partners never tested), not excluded.
+  bool within(std::size_t i, std::size_t j) const {
+    const std::int32_t* body = p.body.data();
+    if (body[i] >= 0 && body[i] == body[j]) return false;
+    const double reach = p.radius[i] + p.radius[j] + skin;
+    if (!((p.position[i] - p.position[j]).squaredNorm() < reach * reach)) return false;
+    return !exclude || !exclude(p.id[i], p.id[j]);
+  }
+
   // The candidates of i as index ranges [a, b), ascending: the rest of its own cell, then the
   // 13 forward cells (forward_offsets()). Cells x - 1, x, x + 1 of one row are consecutive in
   // the particle order, so the stencil is at most five ranges: i's own cell and the next one,
   // the row above (dy = 1), and the three rows of the next layer (dz = 1).
-  const long row_cells = grid.dims[0], layer_cells = grid.dims[0] * grid.dims[1];
-  auto for_each_candidate_range = [&](std::size_t i, auto&& range) {
+  template <class Range>
+  void for_each_range(std::size_t i, Range&& range) const {
+    const long row_cells = grid.dims[0], layer_cells = grid.dims[0] * grid.dims[1];
     const auto c = grid.coords(p.position[i]);
     const long own = grid.linear(c);
     const long before = c[0] > 0 ? 1 : 0, after = c[0] + 1 < grid.dims[0] ? 1 : 0;  // cells x - 1, x + 1 exist
@@ -237,233 +263,241 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
       for (long dy = -1; dy <= 1; ++dy)
         if (c[1] + dy >= 0 && c[1] + dy < grid.dims[1]) row(own + layer_cells + dy * row_cells);
     }
-  };
-  // Two members of one rigid body never collide: they stay out of the list (a half glume
-  // of 60 touching spheres would otherwise fill every row with partners never tested).
-  const std::int32_t* body = p.body.data();
-  auto within = [&](std::size_t i, std::size_t j) {
-    if (body[i] >= 0 && body[i] == body[j]) return false;
-    const double reach = p.radius[i] + p.radius[j] + skin;
-    if (!((p.position[i] - p.position[j]).squaredNorm() < reach * reach)) return false;
-    return !exclude || !exclude(p.id[i], p.id[j]);
-  };
-
-  // Rows hold every partner j > i within reach, ascending: the particles are sorted by cell
-  // and a pair within reach lies in one cell or two neighbouring ones, so "j in a forward
-  // cell, or in i's own cell after i" is exactly "j > i". Two ways to find them, the same rows:
-  const std::size_t threads = n < parallel_threshold ? 1 : static_cast<std::size_t>(omp_get_max_threads());
-  list_.row_offset.assign(n + 1, 0);
-  double median_radius = 0.0;
-  if (n > 0) {
-    std::vector<double> radii(p.radius.begin(), p.radius.end());
-    std::nth_element(radii.begin(), radii.begin() + static_cast<long>(n / 2), radii.end());
-    median_radius = radii[n / 2];
   }
-  const double fine_cell = 2.0 * median_radius + skin;
-  if (n < 64 || !(fine_cell < 0.7 * grid.cell_size)) {
-    // (a) Similar sizes: the 13 forward cells of the grid, whose cells fit the largest pair.
-    // Each thread takes a contiguous block of particles and keeps its rows' partners; the
-    // blocks are then laid end to end (the same list for any thread count).
-    std::vector<PerThread<std::vector<Index>>> block_partners(threads);
-    std::vector<std::size_t> block_start(threads + 1, n);
-    // Spheres only (no rigid members, no exclusions): the distance test alone, on pointers held
-    // in registers (a push_back may alias any vector's data, so the stores' base addresses
-    // would be loaded again per candidate) and without a branch on its outcome (about one
-    // candidate in six is kept, in no learnable order). The same partners in the same order.
-    bool plain = !exclude;
-    for (std::size_t i = 0; i < n && plain; ++i) plain = body[i] < 0;
-    std::uint32_t most_in_cell = 0;
-    for (std::size_t c = 0; c + 1 < cell_start.size(); ++c) most_in_cell = std::max(most_in_cell, cell_start[c + 1] - cell_start[c]);
-    auto build_block = [&](std::size_t block, std::size_t begin, std::size_t end) {
-      std::vector<Index>& out = block_partners[block].value;
-      out.clear();
-      out.reserve(8 * (end - begin));
-      if (!plain) {
-        for (std::size_t i = begin; i < end; ++i) {
-          const std::size_t before = out.size();
-          for_each_candidate_range(i, [&](std::uint32_t a, std::uint32_t b) {
-            for (std::uint32_t j = a; j < b; ++j)
-              if (within(i, j)) out.push_back(j);
-          });
-          list_.row_offset[i + 1] = static_cast<std::uint32_t>(out.size() - before);  // count, summed below
-        }
-        return;
-      }
-      std::vector<Index> kept(static_cast<std::size_t>(most_in_cell) * (offsets.size() + 1));
-      const Vec3* __restrict x = p.position.data();
-      const double* __restrict radius = p.radius.data();
-      Index* __restrict buffer = kept.data();
+};
+
+// (a) Similar sizes: the 13 forward cells of the grid, whose cells fit the largest pair. Each
+// thread takes a contiguous block of particles and keeps its rows' partners; the blocks are
+// then laid end to end (the same list for any thread count).
+void rows_by_forward_cells(NeighbourList& list, const Candidates& cand, std::size_t threads) {
+  const ParticleStore& p = cand.p;
+  const std::size_t n = p.size();
+  const double skin = cand.skin;
+  constexpr auto offsets = forward_offsets();
+  std::vector<PerThread<std::vector<Index>>> block_partners(threads);
+  std::vector<std::size_t> block_start(threads + 1, n);
+  // Spheres only (no rigid members, no exclusions): the distance test alone, on pointers held
+  // in registers (a push_back may alias any vector's data, so the stores' base addresses
+  // would be loaded again per candidate) and without a branch on its outcome (about one
+  // candidate in six is kept, in no learnable order). The same partners in the same order.
+  bool plain = !cand.exclude;
+  for (std::size_t i = 0; i < n && plain; ++i) plain = p.body[i] < 0;
+  std::uint32_t most_in_cell = 0;
+  for (std::size_t c = 0; c + 1 < cand.cell_start.size(); ++c) most_in_cell = std::max(most_in_cell, cand.cell_start[c + 1] - cand.cell_start[c]);
+  auto build_block = [&](std::size_t block, std::size_t begin, std::size_t end) {
+    std::vector<Index>& out = block_partners[block].value;
+    out.clear();
+    out.reserve(8 * (end - begin));
+    if (!plain) {
       for (std::size_t i = begin; i < end; ++i) {
-        const Vec3 xi = x[i];
-        const double ri = radius[i];
-        std::size_t m = 0;
-        for_each_candidate_range(i, [&](std::uint32_t a, std::uint32_t b) {
-          for (std::uint32_t j = a; j < b; ++j) {
-            const double reach = ri + radius[j] + skin;
-            buffer[m] = j;
-            m += (xi - x[j]).squaredNorm() < reach * reach ? 1 : 0;
-          }
+        const std::size_t before = out.size();
+        cand.for_each_range(i, [&](std::uint32_t a, std::uint32_t b) {
+          for (std::uint32_t j = a; j < b; ++j)
+            if (cand.within(i, j)) out.push_back(j);
         });
-        out.insert(out.end(), buffer, buffer + m);
-        list_.row_offset[i + 1] = static_cast<std::uint32_t>(m);  // count, summed below
+        list.row_offset[i + 1] = static_cast<std::uint32_t>(out.size() - before);  // count, summed below
       }
-    };
-    if (threads == 1) {
-      block_start[0] = 0;
-      build_block(0, 0, n);
-    } else {
-#pragma omp parallel num_threads(static_cast <int>(threads))
-      {
-        const auto team = static_cast<std::size_t>(omp_get_num_threads());
-        const auto me = static_cast<std::size_t>(omp_get_thread_num());
-        block_start[me] = n * me / team;
-        build_block(me, n * me / team, n * (me + 1) / team);
-      }
+      return;
     }
-    for (std::size_t i = 0; i < n; ++i) list_.row_offset[i + 1] += list_.row_offset[i];
-    const std::size_t pairs = list_.row_offset[n];
-    if (threads == 1) {
-      list_.partner.swap(block_partners[0].value);
-    } else {
-      list_.partner.resize(pairs);
-      for (std::size_t b = 0; b < threads; ++b) {
-        const std::vector<Index>& part = block_partners[b].value;
-        if (part.empty()) continue;
-        std::copy(part.begin(), part.end(), list_.partner.begin() + list_.row_offset[block_start[b]]);
-      }
-    }
-  } else {
-    // (b) Mixed sizes (a plant: 0.5 mm glume spheres beside 2.5 mm stem spheres): cells sized
-    // for the largest pair hold dozens of small spheres each. Spheres up to the median
-    // radius ("small") meet each other through a finer, sparse grid of cells 2 r_median + skin
-    // wide (13 forward cells again, each small pair found once); a larger sphere tests every
-    // sphere in the 27 grid cells around it (a pair of two large ones is kept by the one with
-    // the lower index). The pairs are then sorted into rows.
-    const double inv_fine = 1.0 / fine_cell;
-    std::array<std::uint64_t, 3> fine_dims{};
-    for (int a = 0; a < 3; ++a)
-      fine_dims[static_cast<std::size_t>(a)] = static_cast<std::uint64_t>(std::floor((grid.upper[a] - grid.origin[a]) * inv_fine)) + 1;
-    auto fine_coords = [&](std::size_t i) {
-      std::array<std::uint64_t, 3> c{};
-      for (int a = 0; a < 3; ++a) {
-        const double t = std::floor((p.position[i][a] - grid.origin[a]) * inv_fine);
-        c[static_cast<std::size_t>(a)] = std::min(static_cast<std::uint64_t>(std::max(t, 0.0)), fine_dims[static_cast<std::size_t>(a)] - 1);
-      }
-      return c;
-    };
-    auto fine_key = [&](const std::array<std::uint64_t, 3>& c) { return (c[2] * fine_dims[1] + c[1]) * fine_dims[0] + c[0]; };
-    std::vector<std::pair<std::uint64_t, Index>> small;  // (fine cell, particle), sorted
-    std::vector<Index> large;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (p.radius[i] <= median_radius)
-        small.emplace_back(fine_key(fine_coords(i)), static_cast<Index>(i));
-      else
-        large.push_back(static_cast<Index>(i));
-    }
-    std::sort(small.begin(), small.end());
-    std::vector<std::uint64_t> cell_key;
-    std::vector<std::uint32_t> cell_first;
-    for (std::size_t k = 0; k < small.size(); ++k) {
-      if (k == 0 || small[k].first != small[k - 1].first) {
-        cell_key.push_back(small[k].first);
-        cell_first.push_back(static_cast<std::uint32_t>(k));
-      }
-    }
-    cell_first.push_back(static_cast<std::uint32_t>(small.size()));
-    const std::size_t cells = cell_key.size();
-    std::vector<PerThread<std::vector<std::pair<Index, Index>>>> found(threads);
-    auto small_pairs = [&](std::size_t c_begin, std::size_t c_end, std::vector<std::pair<Index, Index>>& out) {
-      for (std::size_t c = c_begin; c < c_end; ++c) {
-        const std::uint64_t key = cell_key[c];
-        const std::array<std::uint64_t, 3> cc{key % fine_dims[0], (key / fine_dims[0]) % fine_dims[1], key / (fine_dims[0] * fine_dims[1])};
-        for (std::uint32_t a = cell_first[c]; a < cell_first[c + 1]; ++a)
-          for (std::uint32_t b = a + 1; b < cell_first[c + 1]; ++b) {
-            const Index i = small[a].second, j = small[b].second;
-            if (within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
-          }
-        for (const auto& o : offsets) {
-          std::array<std::uint64_t, 3> nc{};
-          bool inside = true;
-          for (std::size_t k = 0; k < 3; ++k) {
-            const long v = static_cast<long>(cc[k]) + o[k];
-            inside = inside && v >= 0 && static_cast<std::uint64_t>(v) < fine_dims[k];
-            nc[k] = static_cast<std::uint64_t>(std::max(v, 0L));
-          }
-          if (!inside) continue;
-          const auto it = std::lower_bound(cell_key.begin(), cell_key.end(), fine_key(nc));
-          if (it == cell_key.end() || *it != fine_key(nc)) continue;
-          const auto d = static_cast<std::size_t>(it - cell_key.begin());
-          for (std::uint32_t a = cell_first[c]; a < cell_first[c + 1]; ++a)
-            for (std::uint32_t b = cell_first[d]; b < cell_first[d + 1]; ++b) {
-              const Index i = small[a].second, j = small[b].second;
-              if (within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
-            }
+    std::vector<Index> kept(static_cast<std::size_t>(most_in_cell) * (offsets.size() + 1));
+    const Vec3* __restrict x = p.position.data();
+    const double* __restrict radius = p.radius.data();
+    Index* __restrict buffer = kept.data();
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3 xi = x[i];
+      const double ri = radius[i];
+      std::size_t m = 0;
+      cand.for_each_range(i, [&](std::uint32_t a, std::uint32_t b) {
+        for (std::uint32_t j = a; j < b; ++j) {
+          const double reach = ri + radius[j] + skin;
+          buffer[m] = j;
+          m += (xi - x[j]).squaredNorm() < reach * reach ? 1 : 0;
         }
-      }
-    };
-    auto large_pairs = [&](std::size_t l_begin, std::size_t l_end, std::vector<std::pair<Index, Index>>& out) {
-      for (std::size_t l = l_begin; l < l_end; ++l) {
-        const Index i = large[l];
-        const auto c = grid.coords(p.position[i]);
-        for (long dz = -1; dz <= 1; ++dz)
-          for (long dy = -1; dy <= 1; ++dy)
-            for (long dx = -1; dx <= 1; ++dx) {
-              const std::array<long, 3> nc{c[0] + dx, c[1] + dy, c[2] + dz};
-              if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= grid.dims[0] || nc[1] >= grid.dims[1] || nc[2] >= grid.dims[2]) continue;
-              const auto cell = static_cast<std::size_t>(grid.linear(nc));
-              for (std::uint32_t j = cell_start[cell]; j < cell_start[cell + 1]; ++j) {
-                if (j == i || (p.radius[j] > median_radius && j < i)) continue;  // two large: once
-                if (within(i, j)) out.emplace_back(std::min(i, static_cast<Index>(j)), std::max(i, static_cast<Index>(j)));
-              }
-            }
-      }
-    };
-    if (threads == 1) {
-      small_pairs(0, cells, found[0].value);
-      large_pairs(0, large.size(), found[0].value);
-    } else {
+      });
+      out.insert(out.end(), buffer, buffer + m);
+      list.row_offset[i + 1] = static_cast<std::uint32_t>(m);  // count, summed below
+    }
+  };
+  if (threads == 1) {
+    block_start[0] = 0;
+    build_block(0, 0, n);
+  } else {
 #pragma omp parallel num_threads(static_cast <int>(threads))
-      {
-        const auto team = static_cast<std::size_t>(omp_get_num_threads());
-        const auto me = static_cast<std::size_t>(omp_get_thread_num());
-        small_pairs(cells * me / team, cells * (me + 1) / team, found[me].value);
-        large_pairs(large.size() * me / team, large.size() * (me + 1) / team, found[me].value);
-      }
-    }
-    // Rows: counted, filled, each sorted (ascending partners, whatever found them first).
-    for (const auto& f : found)
-      for (const auto& [i, j] : f.value) ++list_.row_offset[i + 1];
-    for (std::size_t i = 0; i < n; ++i) list_.row_offset[i + 1] += list_.row_offset[i];
-    list_.partner.resize(list_.row_offset[n]);
     {
-      std::vector<std::uint32_t> fill(list_.row_offset.begin(), list_.row_offset.end() - 1);
-      for (const auto& f : found)
-        for (const auto& [i, j] : f.value) list_.partner[fill[i]++] = j;
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      block_start[me] = n * me / team;
+      build_block(me, n * me / team, n * (me + 1) / team);
     }
-    found.clear();
-    parallel_for(n, [&](std::size_t i) { std::sort(list_.partner.begin() + list_.row_offset[i], list_.partner.begin() + list_.row_offset[i + 1]); });
   }
-  // Histories zeroed in parallel (their capacity is reused; resize fills only growth).
-  const std::size_t pairs = list_.row_offset[n];
-  list_.tangential_history.resize(pairs);
-  if (settings_.rolling_history) list_.rolling_history.resize(pairs);
-  list_.history_set.resize(pairs);
-  parallel_for(pairs, [&](std::size_t k) {
-    list_.tangential_history[k].setZero();
-    if (settings_.rolling_history) list_.rolling_history[k].setZero();
-    list_.history_set[k] = 0;
-  });
+  for (std::size_t i = 0; i < n; ++i) list.row_offset[i + 1] += list.row_offset[i];
+  const std::size_t pairs = list.row_offset[n];
+  if (threads == 1) {
+    list.partner.swap(block_partners[0].value);
+  } else {
+    list.partner.resize(pairs);
+    for (std::size_t b = 0; b < threads; ++b) {
+      const std::vector<Index>& part = block_partners[b].value;
+      if (part.empty()) continue;
+      std::copy(part.begin(), part.end(), list.partner.begin() + list.row_offset[block_start[b]]);
+    }
+  }
+}
 
-  // History back into the rows; a pair stored as (j, i) now has the opposite sign.
+// The finer, sparse grid of the small spheres (radius up to the median) of (b): cells
+// 2 r_median + skin wide, only the occupied ones, by key.
+struct FineCells {
+  std::array<std::uint64_t, 3> dims{};
+  std::vector<std::pair<std::uint64_t, Index>> small;  // (cell key, particle), sorted
+  std::vector<std::uint64_t> key;  // occupied cells, ascending
+  std::vector<std::uint32_t> first;  // cell c holds small[first[c]] .. small[first[c + 1] - 1]
+  std::uint64_t key_of(const std::array<std::uint64_t, 3>& c) const { return (c[2] * dims[1] + c[1]) * dims[0] + c[0]; }
+};
+
+FineCells fine_cells(const ParticleStore& p, const Grid& grid, double median_radius, double fine_cell, std::vector<Index>& large) {
+  FineCells f;
+  const std::size_t n = p.size();
+  const double inv_fine = 1.0 / fine_cell;
+  for (int a = 0; a < 3; ++a)
+    f.dims[static_cast<std::size_t>(a)] = static_cast<std::uint64_t>(std::floor((grid.upper[a] - grid.origin[a]) * inv_fine)) + 1;
+  auto coords = [&](std::size_t i) {
+    std::array<std::uint64_t, 3> c{};
+    for (int a = 0; a < 3; ++a) {
+      const double t = std::floor((p.position[i][a] - grid.origin[a]) * inv_fine);
+      c[static_cast<std::size_t>(a)] = std::min(static_cast<std::uint64_t>(std::max(t, 0.0)), f.dims[static_cast<std::size_t>(a)] - 1);
+    }
+    return c;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.radius[i] <= median_radius)
+      f.small.emplace_back(f.key_of(coords(i)), static_cast<Index>(i));
+    else
+      large.push_back(static_cast<Index>(i));
+  }
+  std::sort(f.small.begin(), f.small.end());
+  for (std::size_t k = 0; k < f.small.size(); ++k) {
+    if (k == 0 || f.small[k].first != f.small[k - 1].first) {
+      f.key.push_back(f.small[k].first);
+      f.first.push_back(static_cast<std::uint32_t>(k));
+    }
+  }
+  f.first.push_back(static_cast<std::uint32_t>(f.small.size()));
+  return f;
+}
+
+// The pairs of two small spheres of the fine cells [c_begin, c_end): each cell with itself
+// and its 13 forward cells, so each pair is found once.
+void small_pairs(const Candidates& cand, const FineCells& f, std::size_t c_begin, std::size_t c_end, std::vector<std::pair<Index, Index>>& out) {
+  constexpr auto offsets = forward_offsets();
+  for (std::size_t c = c_begin; c < c_end; ++c) {
+    const std::uint64_t key = f.key[c];
+    const std::array<std::uint64_t, 3> cc{key % f.dims[0], (key / f.dims[0]) % f.dims[1], key / (f.dims[0] * f.dims[1])};
+    for (std::uint32_t a = f.first[c]; a < f.first[c + 1]; ++a)
+      for (std::uint32_t b = a + 1; b < f.first[c + 1]; ++b) {
+        const Index i = f.small[a].second, j = f.small[b].second;
+        if (cand.within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
+      }
+    for (const auto& o : offsets) {
+      std::array<std::uint64_t, 3> nc{};
+      bool inside = true;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const long v = static_cast<long>(cc[k]) + o[k];
+        inside = inside && v >= 0 && static_cast<std::uint64_t>(v) < f.dims[k];
+        nc[k] = static_cast<std::uint64_t>(std::max(v, 0L));
+      }
+      if (!inside) continue;
+      const auto it = std::lower_bound(f.key.begin(), f.key.end(), f.key_of(nc));
+      if (it == f.key.end() || *it != f.key_of(nc)) continue;
+      const auto d = static_cast<std::size_t>(it - f.key.begin());
+      for (std::uint32_t a = f.first[c]; a < f.first[c + 1]; ++a)
+        for (std::uint32_t b = f.first[d]; b < f.first[d + 1]; ++b) {
+          const Index i = f.small[a].second, j = f.small[b].second;
+          if (cand.within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
+        }
+    }
+  }
+}
+
+// The pairs of the large spheres large[l_begin, l_end): every sphere in the 27 grid cells
+// around each (a pair of two large ones is kept by the one with the lower index).
+void large_pairs(const Candidates& cand, const std::vector<Index>& large, double median_radius, std::size_t l_begin, std::size_t l_end,
+                 std::vector<std::pair<Index, Index>>& out) {
+  const Grid& grid = cand.grid;
+  const ParticleStore& p = cand.p;
+  for (std::size_t l = l_begin; l < l_end; ++l) {
+    const Index i = large[l];
+    const auto c = grid.coords(p.position[i]);
+    for (long dz = -1; dz <= 1; ++dz)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dx = -1; dx <= 1; ++dx) {
+          const std::array<long, 3> nc{c[0] + dx, c[1] + dy, c[2] + dz};
+          if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= grid.dims[0] || nc[1] >= grid.dims[1] || nc[2] >= grid.dims[2]) continue;
+          const auto cell = static_cast<std::size_t>(grid.linear(nc));
+          for (std::uint32_t j = cand.cell_start[cell]; j < cand.cell_start[cell + 1]; ++j) {
+            if (j == i || (p.radius[j] > median_radius && j < i)) continue;  // two large: once
+            if (cand.within(i, j)) out.emplace_back(std::min(i, static_cast<Index>(j)), std::max(i, static_cast<Index>(j)));
+          }
+        }
+  }
+}
+
+// (b) Mixed sizes (a plant: 0.5 mm glume spheres beside 2.5 mm stem spheres): cells sized for
+// the largest pair hold dozens of small spheres each. Spheres up to the median radius
+// ("small") meet each other through a finer, sparse grid (FineCells); a larger sphere tests
+// every sphere in the 27 grid cells around it. The pairs are then sorted into rows.
+void rows_by_size_classes(NeighbourList& list, const Candidates& cand, double median_radius, double fine_cell, std::size_t threads) {
+  const std::size_t n = cand.p.size();
+  std::vector<Index> large;
+  const FineCells f = fine_cells(cand.p, cand.grid, median_radius, fine_cell, large);
+  const std::size_t cells = f.key.size();
+  std::vector<PerThread<std::vector<std::pair<Index, Index>>>> found(threads);
+  if (threads == 1) {
+    small_pairs(cand, f, 0, cells, found[0].value);
+    large_pairs(cand, large, median_radius, 0, large.size(), found[0].value);
+  } else {
+#pragma omp parallel num_threads(static_cast <int>(threads))
+    {
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      small_pairs(cand, f, cells * me / team, cells * (me + 1) / team, found[me].value);
+      large_pairs(cand, large, median_radius, large.size() * me / team, large.size() * (me + 1) / team, found[me].value);
+    }
+  }
+  // Rows: counted, filled, each sorted (ascending partners, whatever found them first).
+  for (const auto& part : found)
+    for (const auto& [i, j] : part.value) ++list.row_offset[i + 1];
+  for (std::size_t i = 0; i < n; ++i) list.row_offset[i + 1] += list.row_offset[i];
+  list.partner.resize(list.row_offset[n]);
+  {
+    std::vector<std::uint32_t> fill(list.row_offset.begin(), list.row_offset.end() - 1);
+    for (const auto& part : found)
+      for (const auto& [i, j] : part.value) list.partner[fill[i]++] = j;
+  }
+  found.clear();
+  parallel_for(n, [&](std::size_t i) { std::sort(list.partner.begin() + list.row_offset[i], list.partner.begin() + list.row_offset[i + 1]); });
+}
+
+// The histories zeroed in parallel (their capacity is reused; resize fills only growth), then
+// the carried ones back into the rows; a pair stored as (j, i) now has the opposite sign.
+void restore_histories(NeighbourList& list, const CarriedHistories& carried, bool rolling_history) {
+  const std::size_t pairs = list.row_offset.back();
+  list.tangential_history.resize(pairs);
+  if (rolling_history) list.rolling_history.resize(pairs);
+  list.history_set.resize(pairs);
+  parallel_for(pairs, [&](std::size_t k) {
+    list.tangential_history[k].setZero();
+    if (rolling_history) list.rolling_history[k].setZero();
+    list.history_set[k] = 0;
+  });
   auto find = [&](Index i, Index j) -> std::ptrdiff_t {
-    for (std::uint32_t k = list_.row_offset[i]; k < list_.row_offset[i + 1]; ++k) {
-      if (list_.partner[k] == j) return static_cast<std::ptrdiff_t>(k);
+    for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k) {
+      if (list.partner[k] == j) return static_cast<std::ptrdiff_t>(k);
     }
     return -1;
   };
-  for (std::size_t block = 0; block < blocks; ++block) {
-    const std::vector<Carried>& part = carried[block].value;
-    const std::vector<Vec3>& part_rolling = carried_rolling[block].value;
+  for (std::size_t block = 0; block < carried.pairs.size(); ++block) {
+    const std::vector<Carried>& part = carried.pairs[block].value;
+    const std::vector<Vec3>& part_rolling = carried.rolling[block].value;
     parallel_for(part.size(), [&](std::size_t q) {  // each carried pair has its own slot
       const Carried& c = part[q];
       double sign = 1.0;
@@ -473,23 +507,54 @@ std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& e
         sign = -1.0;
       }
       if (k < 0) return;  // moved apart beyond the list range: contact over
-      list_.tangential_history[static_cast<std::size_t>(k)] = sign * c.tangential;
-      list_.history_set[static_cast<std::size_t>(k)] = 1;
-      if (settings_.rolling_history)
-        list_.rolling_history[static_cast<std::size_t>(k)] = q < part_rolling.size() ? Vec3(sign * part_rolling[q]) : Vec3::Zero();
+      list.tangential_history[static_cast<std::size_t>(k)] = sign * c.tangential;
+      list.history_set[static_cast<std::size_t>(k)] = 1;
+      if (rolling_history) list.rolling_history[static_cast<std::size_t>(k)] = q < part_rolling.size() ? Vec3(sign * part_rolling[q]) : Vec3::Zero();
     });
   }
+}
+
+double median_of(std::span<const double> values) {
+  if (values.empty()) return 0.0;
+  std::vector<double> v(values.begin(), values.end());
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+// Sort by cell, carry the contact histories over, fill the rows (every partner j > i within
+// reach, ascending: the particles are sorted by cell and a pair within reach lies in one cell
+// or two neighbouring ones, so "j in a forward cell, or in i's own cell after i" is exactly
+// "j > i"; two ways to find them, the same rows), put the histories back, mark the slabs.
+std::vector<Index> NeighbourSearch::rebuild(ParticleStore& p, const Exclusion& exclude) {
+  const std::size_t n = p.size();
+  const double skin = settings_.skin;
+  const Grid grid = make_grid(p, skin);
+  CellOrder sorted = sort_by_cell(p, grid);
+  const std::size_t threads = n < parallel_threshold ? 1 : static_cast<std::size_t>(omp_get_max_threads());
+  const CarriedHistories carried = carry_histories(list_, sorted.order, settings_.rolling_history, threads);
+  p.permute(sorted.order);  // the list's arrays are refilled below in place (their capacity reused)
+
+  const Candidates candidates{p, grid, sorted.cell_start, skin, exclude};
+  list_.row_offset.assign(n + 1, 0);
+  const double median_radius = median_of(p.radius);
+  const double fine_cell = 2.0 * median_radius + skin;
+  if (n < 64 || !(fine_cell < 0.7 * grid.cell_size))
+    rows_by_forward_cells(list_, candidates, threads);
+  else
+    rows_by_size_classes(list_, candidates, median_radius, fine_cell, threads);
+  restore_histories(list_, carried, settings_.rolling_history);
 
   // Slabs: cells are numbered slab-major, so each slab is a contiguous range of particles.
   const std::size_t cells_per_slab = static_cast<std::size_t>(grid.dims[0] * grid.dims[1]);
   list_.slab_start.resize(static_cast<std::size_t>(grid.dims[2]) + 1);
-  for (std::size_t slab = 0; slab <= static_cast<std::size_t>(grid.dims[2]); ++slab) {
-    list_.slab_start[slab] = cell_start[slab * cells_per_slab];
-  }
+  for (std::size_t slab = 0; slab <= static_cast<std::size_t>(grid.dims[2]); ++slab)
+    list_.slab_start[slab] = sorted.cell_start[slab * cells_per_slab];
 
   parallel_for(n, [&](std::size_t i) { p.position_at_build[i] = p.position[i]; });
   ++rebuilds_;
-  return order;
+  return std::move(sorted.order);
 }
 
 bool NeighbourSearch::insert_pairs(std::vector<std::pair<Index, Index>> pairs) {

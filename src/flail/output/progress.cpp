@@ -32,7 +32,7 @@ void Progress::update(double t, std::size_t contacts) {
   const double fraction = end_time_ > 0 ? std::min(1.0, t / end_time_) : 1.0;
   // Time left from the rate of this session (a resumed run started at start_time_).
   const double done = end_time_ > start_time_ ? (t - start_time_) / (end_time_ - start_time_) : 1.0;
-  const double left = done > 0 ? elapsed * (1.0 - done) / done : -1.0;
+  const double left = time_left(elapsed, done);
   if (terminal_) {
     const int width = 30;
     const int filled = static_cast<int>(fraction * width);

@@ -25,6 +25,11 @@ class Progress {
 
 std::string format_duration(double seconds);
 
+// Time left at the pace so far: `elapsed` seconds of wall time did the fraction `done` of the
+// work; -1 (format_duration: "?") before anything is done. The one estimate of every progress
+// line (Progress, the runs under way of `flail calibrate`).
+inline double time_left(double elapsed, double done) { return done > 0.0 ? elapsed * (done < 1.0 ? 1.0 - done : 0.0) / done : -1.0; }
+
 // Where one run stands, written by the thread that runs it and read by another (the progress
 // lines of `flail calibrate`, which runs several at once and prints for each). `end` is the
 // run's simulated length, an upper bound where the run ends when the specimen is at rest;
@@ -53,9 +58,13 @@ struct RunProgress {
     stage.store(what, std::memory_order_relaxed);
   }
 };
-// Reports a progress pointer that may be null.
+// Reports to a progress pointer that may be null (the simulated time, and the stage where the
+// rig has stages).
 inline void report(RunProgress* p, double t) {
   if (p) p->at(t);
+}
+inline void report(RunProgress* p, double t, const char* stage) {
+  if (p) p->at(t, stage);
 }
 
 }  // namespace flail::io

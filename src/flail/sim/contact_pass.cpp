@@ -60,32 +60,250 @@ template <class Law>
   }
 }
 
+struct Simulation::PairPass {
+  const Vec3* x;
+  const Vec3* v;
+  const Vec3* w;
+  Vec3* f;
+  Vec3* t;
+  double* rr;
+  const double* radius;
+  const double* inv_m;
+  const MaterialIndex* material;
+  const std::int32_t* body;
+  const std::uint32_t* row;
+  const Index* partner;
+  Vec3* history;
+  Vec3* rolling_history;  // type C only
+  std::uint8_t* history_set;
+  const PairParameters* pair_table;  // material_count x material_count
+  std::size_t material_count;
+  bool have_bodies, type_c, skip_bonded;
+  double dt, eta_r;
+  contact::LaneParameters<double> only_pair1;  // the one pair of one material, packed once
+  contact::LaneParameters<simd::Lanes> only_pair2;
+};
+
+// One contact's results, for its loads on both particles.
+struct Simulation::PairLoads {
+  Vec3 history, force, n_cross_ft, normal;
+  double lever_i, lever_j, normal_elastic, normal_stiffness, r_eff, overlap;
+  const PairParameters* pair;
+};
+
+Simulation::PairPass Simulation::pair_pass() {
+  ParticleStore& p = particles_;
+  NeighbourList& list = search_.list();
+  const PairParameters* pair_table = &materials_.pair(0, 0);  // particles exist, so materials do
+  return {p.position.data(),
+          p.velocity.data(),
+          p.angular_velocity.data(),
+          p.force.data(),
+          p.torque.data(),
+          p.rolling_resistance.data(),
+          p.radius.data(),
+          p.inv_mass.data(),
+          p.material.data(),
+          p.body.data(),
+          list.row_offset.data(),
+          list.partner.data(),
+          list.tangential_history.data(),
+          type_c_ ? list.rolling_history.data() : nullptr,
+          list.history_set.data(),
+          pair_table,
+          materials_.size(),
+          !bodies_.empty(),
+          type_c_,
+          !bonds_.empty() && !scenario_.bonds.contact_while_bonded,
+          dt_,
+          scenario_.contact.rolling_damping_ratio,
+          contact::lane_parameters(*pair_table),
+          contact::lane_parameters(*pair_table, *pair_table)};
+}
+
+// A contact's loads: its history kept, force and tangential torque on both particles, rolling
+// resistance (standard) or torque (type C), the tally and the worst overlap.
+[[gnu::always_inline]] inline void Simulation::add_pair_loads(const PairPass& pass, const FoundPair& c, const PairLoads& loads, ForceTally& tally) {
+  const ParticleStore& p = particles_;
+  const double* __restrict radius = pass.radius;
+  Vec3* __restrict f = pass.f;
+  Vec3* __restrict t = pass.t;
+  const Index i = c.i, j = c.j;
+  const std::uint32_t k = c.k;
+  pass.history[k] = loads.history;
+  pass.history_set[k] = 1;
+  f[i] += loads.force;
+  f[j] -= loads.force;
+  const double li = loads.lever_i, lj = loads.lever_j;
+  t[i] -= li * loads.n_cross_ft;
+  t[j] -= lj * loads.n_cross_ft;
+  const PairParameters& q = *loads.pair;
+  if (q.rolling_friction > 0.0) {
+    if (!pass.type_c) {
+      pass.rr[i] += contact::standard_rolling_magnitude(q.rolling_friction, loads.normal_elastic, li);
+      pass.rr[j] += contact::standard_rolling_magnitude(q.rolling_friction, loads.normal_elastic, lj);
+    } else {
+      const double ii = p.inertia(i) + p.mass(i) * radius[i] * radius[i];
+      const double ij = p.inertia(j) + p.mass(j) * radius[j] * radius[j];
+      const double rolling_inertia = 1.0 / (1.0 / ii + 1.0 / ij);
+      const Vec3 m = contact::type_c_rolling_torque(q.rolling_friction, loads.normal_stiffness, loads.normal_elastic, loads.r_eff, rolling_inertia,
+                                                    pass.eta_r, loads.normal, pass.w[i] - pass.w[j], pass.dt, pass.rolling_history[k]);
+      t[i] += m;
+      t[j] -= m;
+    }
+  }
+  ++tally.contacts;
+  const double smaller = std::min(radius[i], radius[j]);
+  const double dn = loads.overlap;
+  if (dn > tally.worst_fraction * smaller) {  // divides only for a new worst
+    tally.worst_fraction = std::max(tally.worst_fraction, dn / smaller);
+    tally.worst_a = p.id[i];
+    tally.worst_b = p.id[j];
+    tally.worst_is_wall = false;
+  }
+}
+
+template <class T, class Law>
+[[gnu::always_inline]] inline void Simulation::lane_contacts(const Law& law, const PairPass& pass, const FoundPair* c, ForceTally& tally) {
+  using namespace simd;
+  using contact::LaneContact, contact::LaneParameters, contact::lane_parameters;
+  constexpr int lanes = std::is_same_v<T, double> ? 1 : 2;
+  const Vec3* __restrict x = pass.x;
+  const Vec3* __restrict v = pass.v;
+  const Vec3* __restrict w = pass.w;
+  Vec3* __restrict history = pass.history;
+  auto gather = [&](const double* field) {
+    if constexpr (lanes == 1)
+      return T{field[c[0].i]};
+    else
+      return T{field[c[0].i], field[c[1].i]};
+  };
+  auto gather_j = [&](const double* field) {
+    if constexpr (lanes == 1)
+      return T{field[c[0].j]};
+    else
+      return T{field[c[0].j], field[c[1].j]};
+  };
+  auto gather3 = [&](const Vec3* field, bool partner_side) {
+    if constexpr (lanes == 1)
+      return v3(field[partner_side ? c[0].j : c[0].i]);
+    else
+      return v3(field[partner_side ? c[0].j : c[0].i], field[partner_side ? c[1].j : c[1].i]);
+  };
+  // One material: one pair of parameters, packed once for the pass.
+  const PairParameters* pp[lanes];
+  LaneParameters<T> params;
+  if (pass.material_count == 1) {
+    for (int l = 0; l < lanes; ++l) pp[l] = pass.pair_table;
+    if constexpr (lanes == 1)
+      params = pass.only_pair1;
+    else
+      params = pass.only_pair2;
+  } else {
+    for (int l = 0; l < lanes; ++l)
+      pp[l] = &pass.pair_table[static_cast<std::size_t>(pass.material[c[l].i]) * pass.material_count + pass.material[c[l].j]];
+    if constexpr (lanes == 1)
+      params = lane_parameters(*pp[0]);
+    else
+      params = lane_parameters(*pp[0], *pp[1]);
+  }
+  const T ri = gather(pass.radius), rj = gather_j(pass.radius);
+  const V3<T> d = gather3(x, false) - gather3(x, true);
+  const T reach = ri + rj;
+  const T dist = lane_sqrt(dot(d, d));
+  const V3<T> n = (1.0 / dist) * d;
+  const T overlap = reach - dist;
+  const T lever_i = ri - 0.5 * overlap;
+  const T lever_j = rj - 0.5 * overlap;
+  const V3<T> v_rel = (gather3(v, false) - gather3(v, true)) - cross(lever_i * gather3(w, false) + lever_j * gather3(w, true), n);
+  // R* = ri rj / (ri + rj) and m* = 1 / (1/mi + 1/mj) from one division; a member of a
+  // rigid body opposes the mass its body has at the contact point, along n.
+  T inv_m_sum = gather(pass.inv_m) + gather_j(pass.inv_m);
+  auto at = [](const T& value, int l) {
+    if constexpr (lanes == 1)
+      return value;
+    else
+      return value[l];
+  };
+  auto at3 = [](const V3<T>& value, int l) {
+    if constexpr (lanes == 1)
+      return vec3(value);
+    else
+      return lane(value, l);
+  };
+  if (pass.have_bodies) {
+    for (int l = 0; l < lanes; ++l) {
+      const Vec3 nl = at3(n, l);
+      const double rl = at(ri, l) * at(rj, l) / at(reach, l), ol = at(overlap, l);
+      const double e_star = pp[l]->effective_youngs;
+      const double sum = damping_inverse_mass(c[l].i, nl, e_star, rl, ol) + damping_inverse_mass(c[l].j, nl, e_star, rl, ol);
+      if constexpr (lanes == 1)
+        inv_m_sum = sum;
+      else
+        inv_m_sum[l] = sum;
+    }
+  }
+  const T inv_rm = 1.0 / (reach * inv_m_sum);
+  const T r_eff = ri * rj * inv_m_sum * inv_rm;
+  const T m_eff = reach * inv_rm;
+  V3<T> h;
+  if constexpr (lanes == 1)
+    h = v3(history[c[0].k]);
+  else
+    h = v3(history[c[0].k], history[c[1].k]);
+  const LaneContact<T> res = law(params, r_eff, m_eff, n, overlap, v_rel, pass.dt, h);
+  const V3<T> n_cross_ft = cross(n, res.tangential);
+  for (int l = 0; l < lanes; ++l)
+    add_pair_loads(pass, c[l],
+                   {at3(h, l), at3(res.force, l), at3(n_cross_ft, l), at3(n, l), at(lever_i, l), at(lever_j, l), at(res.normal_elastic, l),
+                    at(res.normal_stiffness, l), at(r_eff, l), at(overlap, l), pp[l]},
+                   tally);
+}
+
+// The pruned pass: the pairs the last full pass kept; every other candidate is apart. The
+// partners are scattered over two slabs: their positions and radii are prefetched eight pairs
+// ahead.
+template <class Tested>
+[[gnu::always_inline]] inline void Simulation::scan_near(const PairPass& pass, const std::vector<NearPair>& near, Tested& tested) {
+  const Vec3* __restrict x = pass.x;
+  const double* __restrict radius = pass.radius;
+  const NearPair* const first = near.data();
+  const std::size_t count = near.size();
+  for (std::size_t q = 0; q < count; ++q) {
+    if (q + 8 < count) {
+      __builtin_prefetch(&x[first[q + 8].j]);
+      __builtin_prefetch(&radius[first[q + 8].j]);
+    }
+    const NearPair* e = first + q;
+    const Index i = e->i;
+    const std::uint32_t k = e->k;
+    const Index j = e->j;
+    const Vec3 d = x[i] - x[j];
+    const double reach = radius[i] + radius[j];
+    tested(i, j, k, d.squaredNorm() < reach * reach ? 1u : 0u);
+  }
+}
+
 // Contacts of the rows of particles [begin, end): walls, then pairs (the contact law and
 // rolling friction). Writes to the row's particles and their partners.
 template <class Law>
 void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan) {
-  ParticleStore& p = particles_;
-  NeighbourList& list = search_.list();
-  const double dt = dt_;
-  const bool type_c = type_c_;
-  const double eta_r = scenario_.contact.rolling_damping_ratio;
+  if (begin >= end) return;
+  const PairPass pass = pair_pass();
   // Raw pointers (see step()): stops the compiler reloading base addresses per pair.
-  const Vec3* __restrict x = p.position.data();
-  const Vec3* __restrict v = p.velocity.data();
-  const Vec3* __restrict w = p.angular_velocity.data();
-  Vec3* __restrict f = p.force.data();
-  Vec3* __restrict t = p.torque.data();
-  double* __restrict rr = p.rolling_resistance.data();
-  const double* __restrict radius = p.radius.data();
-  const double* __restrict inv_m = p.inv_mass.data();
-  const MaterialIndex* __restrict material = p.material.data();
-  const std::int32_t* __restrict body = p.body.data();
-  const bool skip_bonded = !bonds_.empty() && !scenario_.bonds.contact_while_bonded;
-  const std::uint32_t* __restrict row = list.row_offset.data();
-  const Index* __restrict partner = list.partner.data();
-  Vec3* __restrict history = list.tangential_history.data();
-  Vec3* __restrict rolling_history = type_c ? list.rolling_history.data() : nullptr;
-  std::uint8_t* __restrict history_set = list.history_set.data();
+  const Vec3* __restrict x = pass.x;
+  const Vec3* __restrict v = pass.v;
+  const Vec3* __restrict w = pass.w;
+  Vec3* __restrict f = pass.f;
+  Vec3* __restrict t = pass.t;
+  const double* __restrict radius = pass.radius;
+  const std::int32_t* __restrict body = pass.body;
+  const std::uint32_t* __restrict row = pass.row;
+  const Index* __restrict partner = pass.partner;
+  Vec3* __restrict history = pass.history;
+  Vec3* __restrict rolling_history = pass.rolling_history;
+  std::uint8_t* __restrict history_set = pass.history_set;
+  const bool type_c = pass.type_c, skip_bonded = pass.skip_bonded;
   // Two passes. A tight pass over each row's candidate partners keeps the touching ones (most
   // candidates are apart; the pass holds few values, so nothing spills to the stack) in a
   // buffer that spans rows. The contact law then runs on the buffer two contacts at a time,
@@ -94,150 +312,9 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
   // empties at the same contacts for any thread count (pair_rows runs on whole slabs), and a
   // contact's loads are bitwise the same in either lane or alone: the sums do not depend on
   // the thread count.
-  struct Found {
-    Index i, j;
-    std::uint32_t k;
-  };
   constexpr std::size_t capacity = 64;
-  Found found[capacity];
+  FoundPair found[capacity];
   std::size_t pending = 0;
-  if (begin >= end) return;
-  const PairParameters* pair_table = &materials_.pair(0, 0);  // particles exist, so materials do
-  const bool have_bodies = !bodies_.empty();
-  const std::size_t material_count = materials_.size();
-  const contact::LaneParameters<double> only_pair1 = contact::lane_parameters(*pair_table);
-  const contact::LaneParameters<simd::Lanes> only_pair2 = contact::lane_parameters(*pair_table, *pair_table);
-  // The contacts found[q .. q + lanes): T = double for one, simd::Lanes for two.
-  auto contacts = [&]<class T>(const Found* c) {
-    using namespace simd;
-    using contact::LaneContact, contact::LaneParameters, contact::lane_parameters;
-    constexpr int lanes = std::is_same_v<T, double> ? 1 : 2;
-    auto gather = [&](const auto& field) {
-      if constexpr (lanes == 1)
-        return T{field[c[0].i]};
-      else
-        return T{field[c[0].i], field[c[1].i]};
-    };
-    auto gather_j = [&](const auto& field) {
-      if constexpr (lanes == 1)
-        return T{field[c[0].j]};
-      else
-        return T{field[c[0].j], field[c[1].j]};
-    };
-    auto gather3 = [&](const Vec3* field, bool partner_side) {
-      if constexpr (lanes == 1)
-        return v3(field[partner_side ? c[0].j : c[0].i]);
-      else
-        return v3(field[partner_side ? c[0].j : c[0].i], field[partner_side ? c[1].j : c[1].i]);
-    };
-    // One material: one pair of parameters, packed once for the pass.
-    const PairParameters* pp[lanes];
-    LaneParameters<T> params;
-    if (material_count == 1) {
-      for (int l = 0; l < lanes; ++l) pp[l] = pair_table;
-      if constexpr (lanes == 1)
-        params = only_pair1;
-      else
-        params = only_pair2;
-    } else {
-      for (int l = 0; l < lanes; ++l) pp[l] = &pair_table[static_cast<std::size_t>(material[c[l].i]) * material_count + material[c[l].j]];
-      if constexpr (lanes == 1)
-        params = lane_parameters(*pp[0]);
-      else
-        params = lane_parameters(*pp[0], *pp[1]);
-    }
-    const T ri = gather(radius), rj = gather_j(radius);
-    const V3<T> d = gather3(x, false) - gather3(x, true);
-    const T reach = ri + rj;
-    const T dist = lane_sqrt(dot(d, d));
-    const V3<T> n = (1.0 / dist) * d;
-    const T overlap = reach - dist;
-    const T lever_i = ri - 0.5 * overlap;
-    const T lever_j = rj - 0.5 * overlap;
-    const V3<T> v_rel = (gather3(v, false) - gather3(v, true)) - cross(lever_i * gather3(w, false) + lever_j * gather3(w, true), n);
-    // R* = ri rj / (ri + rj) and m* = 1 / (1/mi + 1/mj) from one division; a member of a
-    // rigid body opposes the mass its body has at the contact point, along n.
-    T inv_m_sum = gather(inv_m) + gather_j(inv_m);
-    if (have_bodies) {
-      for (int l = 0; l < lanes; ++l) {
-        Vec3 nl;
-        if constexpr (lanes == 1)
-          nl = vec3(n);
-        else
-          nl = lane(n, l);
-        double rl, ol;
-        if constexpr (lanes == 1)
-          rl = ri * rj / reach, ol = overlap;
-        else
-          rl = ri[l] * rj[l] / reach[l], ol = overlap[l];
-        const double e_star = pp[l]->effective_youngs;
-        const double sum = damping_inverse_mass(c[l].i, nl, e_star, rl, ol) + damping_inverse_mass(c[l].j, nl, e_star, rl, ol);
-        if constexpr (lanes == 1)
-          inv_m_sum = sum;
-        else
-          inv_m_sum[l] = sum;
-      }
-    }
-    const T inv_rm = 1.0 / (reach * inv_m_sum);
-    const T r_eff = ri * rj * inv_m_sum * inv_rm;
-    const T m_eff = reach * inv_rm;
-    V3<T> h;
-    if constexpr (lanes == 1)
-      h = v3(history[c[0].k]);
-    else
-      h = v3(history[c[0].k], history[c[1].k]);
-    const LaneContact<T> res = law(params, r_eff, m_eff, n, overlap, v_rel, dt, h);
-    const V3<T> n_cross_ft = cross(n, res.tangential);
-    for (int l = 0; l < lanes; ++l) {
-      auto at = [&](const T& value) {
-        if constexpr (lanes == 1)
-          return value;
-        else
-          return value[l];
-      };
-      auto at3 = [&](const V3<T>& value) {
-        if constexpr (lanes == 1)
-          return vec3(value);
-        else
-          return lane(value, l);
-      };
-      const Index i = c[l].i, j = c[l].j;
-      const std::uint32_t k = c[l].k;
-      history[k] = at3(h);
-      history_set[k] = 1;
-      const Vec3 force = at3(res.force);
-      f[i] += force;
-      f[j] -= force;
-      const Vec3 nf = at3(n_cross_ft);
-      const double li = at(lever_i), lj = at(lever_j);
-      t[i] -= li * nf;
-      t[j] -= lj * nf;
-      const PairParameters& q = *pp[l];
-      if (q.rolling_friction > 0.0) {
-        if (!type_c) {
-          rr[i] += contact::standard_rolling_magnitude(q.rolling_friction, at(res.normal_elastic), li);
-          rr[j] += contact::standard_rolling_magnitude(q.rolling_friction, at(res.normal_elastic), lj);
-        } else {
-          const double ii = p.inertia(i) + p.mass(i) * radius[i] * radius[i];
-          const double ij = p.inertia(j) + p.mass(j) * radius[j] * radius[j];
-          const double rolling_inertia = 1.0 / (1.0 / ii + 1.0 / ij);
-          const Vec3 m = contact::type_c_rolling_torque(q.rolling_friction, at(res.normal_stiffness), at(res.normal_elastic), at(r_eff),
-                                                        rolling_inertia, eta_r, at3(n), w[i] - w[j], dt, rolling_history[k]);
-          t[i] += m;
-          t[j] -= m;
-        }
-      }
-      ++tally.contacts;
-      const double smaller = std::min(radius[i], radius[j]);
-      const double dn = at(overlap);
-      if (dn > tally.worst_fraction * smaller) {  // divides only for a new worst
-        tally.worst_fraction = std::max(tally.worst_fraction, dn / smaller);
-        tally.worst_a = p.id[i];
-        tally.worst_b = p.id[j];
-        tally.worst_is_wall = false;
-      }
-    }
-  };
   auto flush = [&] {
     std::size_t q = 0;
     for (; q + 1 < pending; q += 2) {
@@ -251,9 +328,9 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
           __builtin_prefetch(&history[found[a].k], 1);
         }
       }
-      contacts.template operator()<simd::Lanes>(found + q);
+      lane_contacts<simd::Lanes>(law, pass, found + q, tally);
     }
-    if (q < pending) contacts.template operator()<double>(found + q);
+    if (q < pending) lane_contacts<double>(law, pass, found + q, tally);
     pending = 0;
   };
   // The touching test is a 0/1 count, not a branch (about a quarter of the candidates touch,
@@ -277,24 +354,7 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
   for (auto r = std::lower_bound(walls_.rows.begin(), walls_.rows.end(), begin); r != walls_.rows.end() && *r < end; ++r)
     wall_contacts(law, *r, tally);
   if (scan == PairScan::near) {
-    // Only the pairs the last full pass kept (in its order); every other candidate is apart.
-    // The partners are scattered over two slabs: their positions and radii are prefetched
-    // eight pairs ahead.
-    const NearPair* const first = near.data();
-    const std::size_t count = near.size();
-    for (std::size_t q = 0; q < count; ++q) {
-      if (q + 8 < count) {
-        __builtin_prefetch(&x[first[q + 8].j]);
-        __builtin_prefetch(&radius[first[q + 8].j]);
-      }
-      const NearPair* e = first + q;
-      const Index i = e->i;
-      const std::uint32_t k = e->k;
-      const Index j = e->j;
-      const Vec3 d = x[i] - x[j];
-      const double reach = radius[i] + radius[j];
-      tested(i, j, k, d.squaredNorm() < reach * reach ? 1u : 0u);
-    }
+    scan_near(pass, near, tested);
     flush();
     return;
   }
@@ -334,17 +394,10 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
       }
     };
     const bool exclusions = bi >= 0 || skip_bonded;
-    if (scan == PairScan::full_and_keep_near) {
-      if (exclusions)
-        rows.template operator()<true, true>();
-      else
-        rows.template operator()<false, true>();
-    } else {
-      if (exclusions)
-        rows.template operator()<true, false>();
-      else
-        rows.template operator()<false, false>();
-    }
+    if (scan == PairScan::full_and_keep_near)
+      exclusions ? rows.template operator()<true, true>() : rows.template operator()<false, true>();
+    else
+      exclusions ? rows.template operator()<true, false>() : rows.template operator()<false, false>();
   }
   if (scan == PairScan::full_and_keep_near) near.insert(near.end(), kept, kept + kept_count);
   flush();

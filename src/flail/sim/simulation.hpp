@@ -316,6 +316,24 @@ class Simulation {
   // pair_rows() with the scenario's contact law (contact/laws.hpp) compiled in.
   template <class Law>
   void pair_rows_with(const Law& law, Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan);
+  // The raw arrays and pair parameters of one contact pass (contact_pass.cpp: pair_pass()), a
+  // contact it found (row i, partner j, list entry k), and one contact's loads to add.
+  struct PairPass;
+  struct FoundPair {
+    Index i, j;
+    std::uint32_t k;
+  };
+  struct PairLoads;
+  PairPass pair_pass();
+  // The contact law on found[0 .. lanes) (T = double: one contact; simd::Lanes: two, one per
+  // SSE2 lane), their loads added.
+  template <class T, class Law>
+  void lane_contacts(const Law& law, const PairPass& pass, const FoundPair* c, ForceTally& tally);
+  void add_pair_loads(const PairPass& pass, const FoundPair& c, const PairLoads& loads, ForceTally& tally);
+  // The pruned pass: only the pairs the last full pass kept, in its order, each given to
+  // tested(i, j, k, touching).
+  template <class Tested>
+  static void scan_near(const PairPass& pass, const std::vector<NearPair>& near, Tested& tested);
   template <class Law>
   void wall_contacts(const Law& law, std::size_t i, ForceTally& tally);
   // 1/m that particle i opposes to a contact along the unit normal n (through its centre):
