@@ -223,6 +223,46 @@ TEST(Neighbour, MixedSizesGiveTheSameAscendingRows) {
   EXPECT_EQ(list_pairs(q1, l1), reference);
 }
 
+// A plant's sizes in clusters (the threshing bench: ten thousand 0.48 mm glume and grain
+// spheres, a few hundred of 0.9-1.5 mm and 2.5 mm): the two-level search finds a large
+// sphere's small partners through the fine cells within its reach and its large partners
+// through the grid's cells. Spheres are put on the faces of fine cells too, where a box of
+// cells that is one cell short would miss a pair. The same pairs as the O(N^2) search, on 1
+// and 2 threads, with a large skin as the bench's (1 mm).
+TEST(Neighbour, PlantSizesInClustersGiveTheBruteForcePairs) {
+  ParticleStore p;
+  Rng rng(7);
+  const double radii[] = {0.88e-3, 1.11e-3, 1.24e-3, 1.31e-3, 1.5e-3, 2.5e-3};
+  for (std::size_t i = 0; i < 5000; ++i) {
+    const std::size_t cluster = i % 5;
+    const Vec3 centre(0.01 * static_cast<double>(cluster), 0.004 * static_cast<double>(cluster % 2), 0.0);
+    Vec3 x = centre + Vec3(rng.uniform(0, 0.012), rng.uniform(0, 0.012), rng.uniform(0, 0.012));
+    if (i % 17 == 0) x[0] = centre[0] + 1.97e-3 * std::floor(x[0] / 1.97e-3 - centre[0] / 1.97e-3);  // on a face
+    const double r = i % 11 == 0 ? radii[(i / 11) % 6] : 0.48e-3;
+    p.add_sphere(i, 0, r, 1000.0, x, Vec3::Zero(), Vec3::Zero());
+  }
+  for (std::size_t i = 2000; i < 2600; ++i) p.body[i] = static_cast<std::int32_t>(i / 12);  // glumes as rigid bodies
+  const double skin = 1e-3;
+  for (int threads : {1, 2}) {
+    ParticleStore q = p;
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    NeighbourSearch search(NeighbourSettings{skin, false});
+    search.rebuild(q);
+    omp_set_num_threads(before);
+    const auto reference = brute_force_pairs(q, skin);
+    std::size_t large_small = 0, large_large = 0;
+    for (const auto& [a, b] : reference) {
+      const bool la = p.radius[a] > 0.5e-3, lb = p.radius[b] > 0.5e-3;  // ids are p's indices
+      large_small += la != lb ? 1 : 0;
+      large_large += la && lb ? 1 : 0;
+    }
+    EXPECT_GT(large_small, 1000u);
+    EXPECT_GT(large_large, 50u);
+    EXPECT_EQ(list_pairs(q, search.list()), reference) << threads << " thread(s)";
+  }
+}
+
 // Pairs left out by an exclusion come back through insert_pairs(), as a rebuild without the
 // exclusion would list them: the same rows, ascending, the histories of listed pairs kept.
 TEST(Neighbour, InsertedPairsGiveTheRowsOfAFullRebuild) {

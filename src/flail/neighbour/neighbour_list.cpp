@@ -345,32 +345,46 @@ void rows_by_forward_cells(NeighbourList& list, const Candidates& cand, std::siz
 }
 
 // The finer, sparse grid of the small spheres (radius up to the median) of (b): cells
-// 2 r_median + skin wide, only the occupied ones, by key.
+// 2 r_median + skin wide, only the occupied ones, by key, with an open-addressing table from
+// a cell's key to its place (a lookup instead of a binary search per neighbouring cell).
 struct FineCells {
+  Vec3 origin;
+  double inv_size = 1.0;
   std::array<std::uint64_t, 3> dims{};
   std::vector<std::pair<std::uint64_t, Index>> small;  // (cell key, particle), sorted
   std::vector<std::uint64_t> key;  // occupied cells, ascending
   std::vector<std::uint32_t> first;  // cell c holds small[first[c]] .. small[first[c + 1] - 1]
+  std::vector<std::uint32_t> table;  // slot -> cell + 1 (0: empty); a power of two long
+  static constexpr std::uint32_t none = ~0U;
+
   std::uint64_t key_of(const std::array<std::uint64_t, 3>& c) const { return (c[2] * dims[1] + c[1]) * dims[0] + c[0]; }
+  std::size_t slot_of(std::uint64_t k) const { return static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ULL) >> 32) & (table.size() - 1); }
+  // The occupied cell of key k, or `none`.
+  std::uint32_t find(std::uint64_t k) const {
+    for (std::size_t s = slot_of(k);; s = (s + 1) & (table.size() - 1)) {
+      const std::uint32_t c = table[s];
+      if (c == 0) return none;
+      if (key[c - 1] == k) return c - 1;
+    }
+  }
+  // The cell coordinate of x along axis a, clamped to the grid (as the small spheres' own).
+  std::uint64_t coord(double x, int a) const {
+    const double t = std::floor((x - origin[a]) * inv_size);
+    return std::min(static_cast<std::uint64_t>(std::max(t, 0.0)), dims[static_cast<std::size_t>(a)] - 1);
+  }
 };
 
 FineCells fine_cells(const ParticleStore& p, const Grid& grid, double median_radius, double fine_cell, std::vector<Index>& large) {
   FineCells f;
   const std::size_t n = p.size();
-  const double inv_fine = 1.0 / fine_cell;
+  f.origin = grid.origin;
+  f.inv_size = 1.0 / fine_cell;
   for (int a = 0; a < 3; ++a)
-    f.dims[static_cast<std::size_t>(a)] = static_cast<std::uint64_t>(std::floor((grid.upper[a] - grid.origin[a]) * inv_fine)) + 1;
-  auto coords = [&](std::size_t i) {
-    std::array<std::uint64_t, 3> c{};
-    for (int a = 0; a < 3; ++a) {
-      const double t = std::floor((p.position[i][a] - grid.origin[a]) * inv_fine);
-      c[static_cast<std::size_t>(a)] = std::min(static_cast<std::uint64_t>(std::max(t, 0.0)), f.dims[static_cast<std::size_t>(a)] - 1);
-    }
-    return c;
-  };
+    f.dims[static_cast<std::size_t>(a)] = static_cast<std::uint64_t>(std::floor((grid.upper[a] - grid.origin[a]) * f.inv_size)) + 1;
   for (std::size_t i = 0; i < n; ++i) {
     if (p.radius[i] <= median_radius)
-      f.small.emplace_back(f.key_of(coords(i)), static_cast<Index>(i));
+      f.small.emplace_back(f.key_of({f.coord(p.position[i][0], 0), f.coord(p.position[i][1], 1), f.coord(p.position[i][2], 2)}),
+                           static_cast<Index>(i));
     else
       large.push_back(static_cast<Index>(i));
   }
@@ -382,6 +396,14 @@ FineCells fine_cells(const ParticleStore& p, const Grid& grid, double median_rad
     }
   }
   f.first.push_back(static_cast<std::uint32_t>(f.small.size()));
+  std::size_t slots = 16;
+  while (slots < 2 * f.key.size()) slots *= 2;
+  f.table.assign(slots, 0);
+  for (std::size_t c = 0; c < f.key.size(); ++c) {
+    std::size_t s = f.slot_of(f.key[c]);
+    while (f.table[s] != 0) s = (s + 1) & (slots - 1);
+    f.table[s] = static_cast<std::uint32_t>(c + 1);
+  }
   return f;
 }
 
@@ -406,9 +428,8 @@ void small_pairs(const Candidates& cand, const FineCells& f, std::size_t c_begin
         nc[k] = static_cast<std::uint64_t>(std::max(v, 0L));
       }
       if (!inside) continue;
-      const auto it = std::lower_bound(f.key.begin(), f.key.end(), f.key_of(nc));
-      if (it == f.key.end() || *it != f.key_of(nc)) continue;
-      const auto d = static_cast<std::size_t>(it - f.key.begin());
+      const std::uint32_t d = f.find(f.key_of(nc));
+      if (d == FineCells::none) continue;
       for (std::uint32_t a = f.first[c]; a < f.first[c + 1]; ++a)
         for (std::uint32_t b = f.first[d]; b < f.first[d + 1]; ++b) {
           const Index i = f.small[a].second, j = f.small[b].second;
@@ -418,33 +439,57 @@ void small_pairs(const Candidates& cand, const FineCells& f, std::size_t c_begin
   }
 }
 
-// The pairs of the large spheres large[l_begin, l_end): every sphere in the 27 grid cells
-// around each (a pair of two large ones is kept by the one with the lower index).
-void large_pairs(const Candidates& cand, const std::vector<Index>& large, double median_radius, std::size_t l_begin, std::size_t l_end,
-                 std::vector<std::pair<Index, Index>>& out) {
+// The pairs of the large spheres large[l_begin, l_end) (ascending indices, so also in the
+// order of the grid's cells): with the small spheres through the fine cells within the reach
+// of a large sphere and a small one, r_i + r_median + skin (a box of fine cells, not the 27
+// grid cells, most of whose small spheres are out of reach); with the other large spheres
+// through the 27 grid cells, each pair kept by the lower index.
+void large_pairs(const Candidates& cand, const FineCells& f, const std::vector<Index>& large, double median_radius, std::size_t l_begin,
+                 std::size_t l_end, std::vector<std::pair<Index, Index>>& out) {
   const Grid& grid = cand.grid;
   const ParticleStore& p = cand.p;
   for (std::size_t l = l_begin; l < l_end; ++l) {
     const Index i = large[l];
-    const auto c = grid.coords(p.position[i]);
+    const Vec3& xi = p.position[i];
+    // Small partners: within r_i + r_j + skin <= r_i + r_median + skin of x_i along each axis
+    // (widened by a relative 1e-9 against rounding at a cell's face).
+    const double reach = (p.radius[i] + median_radius + cand.skin) * (1.0 + 1e-9);
+    std::array<std::uint64_t, 3> lo{}, hi{};
+    for (int a = 0; a < 3; ++a) {
+      lo[static_cast<std::size_t>(a)] = f.coord(xi[a] - reach, a);
+      hi[static_cast<std::size_t>(a)] = f.coord(xi[a] + reach, a);
+    }
+    for (std::uint64_t z = lo[2]; z <= hi[2]; ++z)
+      for (std::uint64_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::uint64_t x = lo[0]; x <= hi[0]; ++x) {
+          const std::uint32_t c = f.find(f.key_of({x, y, z}));
+          if (c == FineCells::none) continue;
+          for (std::uint32_t s = f.first[c]; s < f.first[c + 1]; ++s) {
+            const Index j = f.small[s].second;
+            if (cand.within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
+          }
+        }
+    // Large partners with a higher index in the 27 grid cells.
+    const auto c = grid.coords(xi);
     for (long dz = -1; dz <= 1; ++dz)
       for (long dy = -1; dy <= 1; ++dy)
         for (long dx = -1; dx <= 1; ++dx) {
           const std::array<long, 3> nc{c[0] + dx, c[1] + dy, c[2] + dz};
           if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= grid.dims[0] || nc[1] >= grid.dims[1] || nc[2] >= grid.dims[2]) continue;
           const auto cell = static_cast<std::size_t>(grid.linear(nc));
-          for (std::uint32_t j = cand.cell_start[cell]; j < cand.cell_start[cell + 1]; ++j) {
-            if (j == i || (p.radius[j] > median_radius && j < i)) continue;  // two large: once
-            if (cand.within(i, j)) out.emplace_back(std::min(i, static_cast<Index>(j)), std::max(i, static_cast<Index>(j)));
-          }
+          const Index first = std::max(cand.cell_start[cell], i + 1), last = cand.cell_start[cell + 1];
+          if (first >= last) continue;
+          for (auto it = std::lower_bound(large.begin(), large.end(), first); it != large.end() && *it < last; ++it)
+            if (cand.within(i, *it)) out.emplace_back(i, *it);
         }
   }
 }
 
 // (b) Mixed sizes (a plant: 0.5 mm glume spheres beside 2.5 mm stem spheres): cells sized for
 // the largest pair hold dozens of small spheres each. Spheres up to the median radius
-// ("small") meet each other through a finer, sparse grid (FineCells); a larger sphere tests
-// every sphere in the 27 grid cells around it. The pairs are then sorted into rows.
+// ("small") meet each other through a finer, sparse grid (FineCells); a larger sphere meets the
+// small ones through the fine cells within its reach and the other large ones through the 27
+// grid cells around it. The pairs are then sorted into rows.
 void rows_by_size_classes(NeighbourList& list, const Candidates& cand, double median_radius, double fine_cell, std::size_t threads) {
   const std::size_t n = cand.p.size();
   std::vector<Index> large;
@@ -453,14 +498,14 @@ void rows_by_size_classes(NeighbourList& list, const Candidates& cand, double me
   std::vector<PerThread<std::vector<std::pair<Index, Index>>>> found(threads);
   if (threads == 1) {
     small_pairs(cand, f, 0, cells, found[0].value);
-    large_pairs(cand, large, median_radius, 0, large.size(), found[0].value);
+    large_pairs(cand, f, large, median_radius, 0, large.size(), found[0].value);
   } else {
 #pragma omp parallel num_threads(static_cast <int>(threads))
     {
       const auto team = static_cast<std::size_t>(omp_get_num_threads());
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
       small_pairs(cand, f, cells * me / team, cells * (me + 1) / team, found[me].value);
-      large_pairs(cand, large, median_radius, large.size() * me / team, large.size() * (me + 1) / team, found[me].value);
+      large_pairs(cand, f, large, median_radius, large.size() * me / team, large.size() * (me + 1) / team, found[me].value);
     }
   }
   // Rows: counted, filled, each sorted (ascending partners, whatever found them first).
