@@ -22,6 +22,17 @@ ParticleStore random_set(std::size_t n, double box, double r_min, double r_max, 
   }
   return p;
 }
+
+// A copy of p sorted and listed by one rebuild on `threads` threads: the store and its list.
+std::pair<ParticleStore, NeighbourList> rebuilt_on(const ParticleStore& p, double skin, int threads) {
+  ParticleStore q = p;
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  NeighbourSearch search(NeighbourSettings{skin, false});
+  search.rebuild(q);
+  omp_set_num_threads(before);
+  return {q, search.list()};
+}
 }  // namespace
 
 class NeighbourAgainstBruteForce : public ::testing::TestWithParam<std::uint64_t> {};
@@ -195,17 +206,8 @@ TEST(Neighbour, MixedSizesGiveTheSameAscendingRows) {
   }
   for (std::size_t i = 1000; i < 1600; ++i) p.body[i] = static_cast<std::int32_t>(i / 6);  // some rigid bodies too
   const double skin = 0.3e-3;
-  auto build = [&](int threads) {
-    ParticleStore q = p;
-    const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    NeighbourSearch search(NeighbourSettings{skin, false});
-    search.rebuild(q);
-    omp_set_num_threads(before);
-    return std::make_pair(q, search.list());
-  };
-  const auto [q1, l1] = build(1);
-  const auto [q2, l2] = build(2);
+  const auto [q1, l1] = rebuilt_on(p, skin, 1);
+  const auto [q2, l2] = rebuilt_on(p, skin, 2);
   EXPECT_EQ(l1.row_offset, l2.row_offset);
   EXPECT_EQ(l1.partner, l2.partner);
   for (std::size_t i = 0; i + 1 < l1.row_offset.size(); ++i)
@@ -244,12 +246,7 @@ TEST(Neighbour, PlantSizesInClustersGiveTheBruteForcePairs) {
   for (std::size_t i = 2000; i < 2600; ++i) p.body[i] = static_cast<std::int32_t>(i / 12);  // glumes as rigid bodies
   const double skin = 1e-3;
   for (int threads : {1, 2}) {
-    ParticleStore q = p;
-    const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    NeighbourSearch search(NeighbourSettings{skin, false});
-    search.rebuild(q);
-    omp_set_num_threads(before);
+    const auto [q, list] = rebuilt_on(p, skin, threads);
     const auto reference = brute_force_pairs(q, skin);
     std::size_t large_small = 0, large_large = 0;
     for (const auto& [a, b] : reference) {
@@ -259,7 +256,7 @@ TEST(Neighbour, PlantSizesInClustersGiveTheBruteForcePairs) {
     }
     EXPECT_GT(large_small, 1000u);
     EXPECT_GT(large_large, 50u);
-    EXPECT_EQ(list_pairs(q, search.list()), reference) << threads << " thread(s)";
+    EXPECT_EQ(list_pairs(q, list), reference) << threads << " thread(s)";
   }
 }
 
