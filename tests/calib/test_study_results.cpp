@@ -150,8 +150,8 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
 }
 
 // The campaigns beside the chain (docs/study.md §2, §3.4, §3.5): the three pile sizes, the
-// 100-glume pile's time-step and stiffness variants, and the 20-plant threshing bench at 600
-// r/min and at 500 and 700 r/min. Each committed report's point means, sds and ns are those of
+// 100-glume pile's time-step and stiffness variants, the 20-plant threshing bench at 600
+// r/min and at 500 and 700 r/min, and the 3-plant bench at the study's step and a quarter of it. Each committed report's point means, sds and ns are those of
 // its results.csv, its campaign.yaml is the scenario file's text, and (threshing) the pooled
 // rate of each point's bootstrap row is the grain-weighted mean of its runs' rates.
 TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
@@ -163,7 +163,8 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
        {Side{"pile-size/pile-100", "pile-size/pile-100.yaml"}, Side{"pile-size/pile-200", "pile-size/pile-200.yaml"},
         Side{"pile-size/pile-1000", "pile-size/pile-1000.yaml"}, Side{"pile-size/pile-100-dt4", "pile-size/pile-100-dt4.yaml"},
         Side{"pile-size/pile-100-g1mpa", "pile-size/pile-100-g1mpa.yaml"}, Side{"pile-size/pile-100-g100mpa", "pile-size/pile-100-g100mpa.yaml"},
-        Side{"threshing-20-plants", "threshing-20-plants.yaml"}, Side{"threshing-20-plants-speeds", "threshing-20-plants-speeds.yaml"}}) {
+        Side{"threshing-20-plants", "threshing-20-plants.yaml"}, Side{"threshing-20-plants-speeds", "threshing-20-plants-speeds.yaml"},
+        Side{"threshing-dt/bench-dt", "threshing-dt/bench-dt.yaml"}, Side{"threshing-dt/bench-dt4", "threshing-dt/bench-dt4.yaml"}}) {
     const fs::path dir = results / side.folder;
     ASSERT_TRUE(fs::exists(dir / "report.json")) << dir;
     EXPECT_EQ(read_text(dir / "campaign.yaml"), read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "study" / side.campaign)) << side.folder;
@@ -204,4 +205,32 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
       }
     }
   }
+}
+
+// docs/study.md §2's claim on the threshing bench's time step: the two campaigns differ only in
+// the step (the same seeds, plants, strength and speed), and at a quarter of the step the
+// non-threshing rate, every grain fate and the seam breaks lie within the run-to-run scatter:
+// |t| < 2.10 (two-sided 5 % for 18 degrees of freedom), t = (mean2 - mean1) / sqrt(s1^2/n1 +
+// s2^2/n2) over the ten runs of each, recomputed from the committed results.csv.
+TEST(StudyResults, TheThreshingBenchAtAQuarterOfTheStepIsWithinTheScatter) {
+  const fs::path scenarios = fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "study" / "threshing-dt";
+  const flail::calib::Campaign coarse = flail::calib::read_campaign_file((scenarios / "bench-dt.yaml").string());
+  const flail::calib::Campaign fine = flail::calib::read_campaign_file((scenarios / "bench-dt4.yaml").string());
+  EXPECT_EQ(coarse.rig.threshing.time_step, 2.5e-6);
+  EXPECT_EQ(fine.rig.threshing.time_step, 6.25e-7);
+  EXPECT_EQ(coarse.seeds, fine.seeds);
+  EXPECT_EQ(coarse.rig.threshing.plants, fine.rig.threshing.plants);
+  EXPECT_EQ(coarse.rig.threshing.drum_speed_rpm, fine.rig.threshing.drum_speed_rpm);
+  EXPECT_EQ(coarse.design.points[0].actual, fine.design.points[0].actual);
+  const flail::doe::CsvTable a = flail::doe::read_csv(results / "threshing-dt" / "bench-dt" / "results.csv");
+  const flail::doe::CsvTable b = flail::doe::read_csv(results / "threshing-dt" / "bench-dt4" / "results.csv");
+  for (const char* column : {"non_threshing_rate_pct", "attached_to_rachis_pct", "free_grains_pct", "through_concave_pct", "straw_outlet_pct",
+                             "in_drum_pct", "seam_breaks"}) {
+    const Stats sa = stats(a.numeric_column(column)), sb = stats(b.numeric_column(column));
+    ASSERT_EQ(sa.n, 10u) << column;
+    ASSERT_EQ(sb.n, 10u) << column;
+    const double t = (sb.mean - sa.mean) / std::sqrt(sa.sd * sa.sd / 10.0 + sb.sd * sb.sd / 10.0);
+    EXPECT_LT(std::abs(t), 2.10) << column << ": " << sa.mean << " against " << sb.mean;
+  }
+  EXPECT_EQ(a.numeric_column("seed"), b.numeric_column("seed"));
 }
