@@ -1,4 +1,5 @@
 // flail command line: `flail run`, `flail scenario`, `flail doe`, `flail plant`, `flail calibrate`.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "flail/app/run_command.hpp"
 #include "flail/core/error.hpp"
 #include "flail/io/scenario_io.hpp"
+#include "flail/io/scenario_keys.hpp"
 
 #include "cmd_calibrate.hpp"
 #include "cmd_doe.hpp"
@@ -39,6 +41,8 @@ int main(int argc, char** argv) {
 
   auto* scenario_cmd = app.add_subcommand("scenario", "Print built-in scenarios");
   auto* show_default = scenario_cmd->add_subcommand("default", "Print the default scenario YAML");
+  auto* show_keys = scenario_cmd->add_subcommand(
+      "keys", "List the plain-value keys of the time, neighbour, output, divergence and threshing blocks: default and accepted values");
   scenario_cmd->require_subcommand(1);
 
   flail::cli::add_doe_command(app);
@@ -67,6 +71,14 @@ int main(int argc, char** argv) {
   try {
     if (show_default->parsed()) {
       std::cout << flail::io::default_scenario_text();
+      return 0;
+    }
+    if (show_keys->parsed()) {
+      const auto keys = flail::io::scenario_keys();
+      std::size_t w = 3, d = 7;
+      for (const auto& k : keys) w = std::max(w, k.path.size()), d = std::max(d, k.default_value.size());
+      fmt::print("{:<{}}  {:<{}}  {}\n", "key", w, "default", d, "accepts");
+      for (const auto& k : keys) fmt::print("{:<{}}  {:<{}}  {}\n", k.path, w, k.default_value, d, k.accepts);
       return 0;
     }
     if (run->parsed() && !resume_dir.empty()) {

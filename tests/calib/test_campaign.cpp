@@ -325,7 +325,7 @@ TEST(CalibrateCli, RunsUnderWayReportTheirSimulatedTimeStageAndTimeLeft) {
                 dir / "log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::regex line(
-      R"(flail calibrate: runs/p001_r1 under way \(0 of 6 done here\): t = ([0-9.e+-]+) of at most ([0-9.e+-]+) s, drop, [0-9]+s so far, at most about [0-9]+s left)");
+      R"(flail calibrate: runs/p001_r1 under way \(0 of 6 done here\): t = ([0-9.e+-]+) of at most ([0-9.e+-]+) s, drop, [0-9]+s so far, about [0-9]+s left at the rate so far)");
   std::size_t lines = 0;
   double last = 0.0;
   for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), line); it != std::sregex_iterator(); ++it) {

@@ -15,8 +15,6 @@ using namespace flail::calib;
 
 namespace {
 
-constexpr double deg = pi / 180.0;
-
 // Spheres of radius r with centres on (and jittered just below) the lateral surface of a
 // cone of base radius R and angle alpha standing on z = 0, spaced about r apart, plus a
 // jittered interior fill so the side view is solid.

@@ -13,8 +13,6 @@ using namespace flail::calib;
 
 namespace {
 
-constexpr double deg = pi / 180.0;
-
 // A soft, light specimen material on steel: a long Rayleigh time keeps the runs short.
 RigSpec soft_rig(const std::string& rig, const Interaction& contact) {
   RigSpec spec;

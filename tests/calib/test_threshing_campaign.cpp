@@ -262,6 +262,7 @@ TEST(ThreshingCampaignFile, ErrorsNameFileLineKeyAndExpectation) {
   m = error_of(campaign_text({{"seed: 1", "seed: 1\ntime: {rayleigh_fraction: 0.2}"}}));
   EXPECT_NE(m.find("bad.yaml:22:"), std::string::npos) << m;
   EXPECT_NE(m.find("time"), std::string::npos) << m;
+  EXPECT_NE(m.find("settings.time_step_s"), std::string::npos) << m;  // the step has a key of its own
   EXPECT_NE(m.find("set them in the scenario"), std::string::npos) << m;
 
   m = error_of(campaign_text({{"fit_scale: linear", "fit_scale: log"}}));

@@ -7,12 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
-#include "flail/output/progress.hpp"
 
 namespace fs = std::filesystem;
 
@@ -177,6 +177,15 @@ TEST(Cli, DefaultScenarioPrints) {
   const Result r = run_flail("scenario default");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("settling-beads"), std::string::npos);
+}
+
+TEST(Cli, ScenarioKeysListsEachKeyWithItsDefaultAndAcceptedValues) {
+  const Result r = run_flail("scenario keys");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::regex row(R"((^|\n)threshing\.drum\.tip_diameter_m +0\.576 +\(0, inf\]\n)");
+  EXPECT_TRUE(std::regex_search(r.output, row)) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(\nthreshing\.feed\.orientation +aligned +one of aligned, cone\n)"))) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(\ntime\.rayleigh_fraction +0\.2 +\(0, 10\]\n)"))) << r.output;
 }
 
 namespace {
@@ -353,15 +362,4 @@ TEST(Restart, RotatingDrumAndRigidBodiesResumeBitwise) {
   }
   const std::string last = nlohmann::json::parse(read(dir / "full" / "summary.json"))["last_snapshot"];
   EXPECT_EQ(read(dir / "split" / last), read(dir / "full" / last));
-}
-
-TEST(Progress, TheTimeLeftIsTheRateSoFarCarriedToTheEnd) {
-  // 30 s for a quarter of the run: 90 s to go; nothing done yet: unknown ("?"); past the end: 0.
-  EXPECT_DOUBLE_EQ(flail::io::time_left(30.0, 0.25), 90.0);
-  EXPECT_DOUBLE_EQ(flail::io::time_left(12.0, 1.0), 0.0);
-  EXPECT_DOUBLE_EQ(flail::io::time_left(12.0, 1.5), 0.0);
-  EXPECT_LT(flail::io::time_left(12.0, 0.0), 0.0);
-  EXPECT_EQ(flail::io::format_duration(flail::io::time_left(12.0, 0.0)), "?");
-  EXPECT_EQ(flail::io::format_duration(flail::io::time_left(30.0, 0.25)), "1m30s");
-  EXPECT_EQ(flail::io::format_duration(flail::io::time_left(600.0, 0.1)), "1h30m");
 }

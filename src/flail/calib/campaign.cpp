@@ -23,8 +23,6 @@ namespace {
 using io::Range;
 using io::YamlMap;
 
-constexpr double deg = pi / 180.0;
-
 const std::vector<std::string> interaction_parameters = {"restitution", "static_friction", "rolling_friction"};
 const std::vector<std::string> material_parameters = {"density_kg_m3", "shear_modulus_pa", "poisson_ratio"};
 const std::vector<std::string> threshing_parameters = {"bond_critical_stress_pa", "drum_speed_rpm"};
@@ -405,7 +403,7 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
       if (top.has(key))
         top.fail(key,
                  "the threshing rig runs its scenario's plants, time step, contact model, gravity and divergence limit; set them in the scenario "
-                 "file (settings.scenario)");
+                 "file (settings.scenario), or the step for every run with settings.time_step_s");
   }
   if (!threshing) r.specimen = read_specimen(top.map("specimen"));
   read_settings(top.map("settings"), r, base);

@@ -18,7 +18,6 @@ namespace flail::calib::detail {
 namespace {
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
-constexpr double deg = pi / 180.0;
 
 bool has_material(const Scenario& s, const std::string& name) {
   return std::any_of(s.materials.begin(), s.materials.end(), [&](const Material& m) { return m.name == name; });

@@ -23,7 +23,6 @@ using detail::incline_scenario;
 namespace {
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
-constexpr double deg = pi / 180.0;
 
 // Positions of one specimen's spheres and its centre of mass in a running simulation.
 struct Tracker {

@@ -302,8 +302,9 @@ class Executor {
   };
 
   // "flail calibrate: runs/p003_r2 under way (2 of 5 done here): t = 0.213 of at most 0.5 s, lift,
-  // 12m03s so far, at most about 16m left": the time left from the rate so far (set-up
-  // included), to the run's simulated length (a rig that ends at rest may end sooner).
+  // 12m03s so far, about 16m left at the rate so far": the rate so far (set-up included) carried
+  // to the run's simulated length. It is an estimate, not a bound: a rig that ends at rest ends
+  // sooner, and a threshing drum runs slower as the crop fills it.
   static std::string progress_line(const Slot& s, std::size_t done, std::size_t runs) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.start).count();
     const double t = s.progress.time.load(std::memory_order_relaxed), end = s.progress.end.load(std::memory_order_relaxed);
@@ -315,7 +316,7 @@ class Executor {
     if (!stage.empty()) where += ", " + stage;
     if (sims > 1) where += fmt::format(" (simulation {})", sims);
     where += fmt::format(", {} so far", io::format_duration(elapsed));
-    if (t > 0.0 && sims <= 1) where += fmt::format(", at most about {} left", io::format_duration(io::time_left(elapsed, t / end)));
+    if (t > 0.0 && sims <= 1) where += fmt::format(", about {} left at the rate so far", io::format_duration(io::time_left(elapsed, t / end)));
     return where;
   }
 

@@ -15,5 +15,6 @@ using ParticleId = std::uint64_t;  // stable global id (survives sorting, restar
 inline constexpr std::size_t parallel_threshold = 1024;
 
 inline constexpr double pi = 3.14159265358979323846;
+inline constexpr double deg = pi / 180.0;  // one degree in radians
 
 }  // namespace flail

@@ -9,6 +9,7 @@
 
 #include "flail/core/error.hpp"
 #include "flail/io/default_scenario.hpp"
+#include "flail/io/scenario_keys.hpp"
 #include "flail/io/yaml_reader.hpp"
 #include "flail/plant/plant.hpp"
 #include "flail/plant/scenario_plant.hpp"
@@ -356,60 +357,25 @@ ThreshingSpec read_threshing(const YamlMap& root) {
   if (!root.has("threshing")) return t;
   const YamlMap m = root.map("threshing");
   t.enabled = true;
-  t.material = m.text("material", "steel");
-  auto stl_path = [&](const YamlMap& part) { return relative_to_scenario(part.text("stl", ""), root.file()); };
-  const YamlMap drum = m.map("drum");
-  t.tip_diameter = drum.number("tip_diameter_m", t.tip_diameter, Range::positive());
-  t.length = drum.number("length_m", t.length, Range::positive());
-  t.speed_rpm = drum.number("speed_rpm", t.speed_rpm, Range::non_negative());
-  t.tooth_columns = static_cast<int>(drum.integer("tooth_columns", 6, 0, 1000));
-  t.teeth_per_column = static_cast<int>(drum.integer("teeth_per_column", 10, 0, 1000));
-  t.tooth_height = drum.number("tooth_height_m", t.tooth_height, Range::positive());
-  t.tooth_width = drum.number("tooth_width_m", t.tooth_width, Range::positive());
-  t.tooth_thickness = drum.number("tooth_thickness_m", t.tooth_thickness, Range::positive());
-  t.tooth_axial_spacing = drum.number("tooth_axial_spacing_m", t.tooth_axial_spacing, Range::positive());
-  t.tooth_column_stagger = drum.number("tooth_column_stagger_m", t.tooth_column_stagger, Range::non_negative());
-  t.drum_segments = static_cast<int>(drum.integer("segments", 96, 8, 100000));
-  t.drum_stl = stl_path(drum);
-  drum.reject_unknown_keys();
-  const YamlMap concave = m.map("concave");
-  t.concave_clearance = concave.number("clearance_m", t.concave_clearance, Range::positive());
-  t.concave_start_deg = concave.number("start_deg", t.concave_start_deg, Range::open(180.0, 270.0));
-  t.concave_wrap_deg = concave.number("wrap_deg", t.concave_wrap_deg, Range::open(0.0, 180.0));
-  t.bar_width = concave.number("bar_width_m", t.bar_width, Range::positive());
-  t.bar_depth = concave.number("bar_depth_m", t.bar_depth, Range::positive());
-  t.bar_gap = concave.number("bar_gap_m", t.bar_gap, Range::positive());
-  t.wire_thickness = concave.number("wire_thickness_m", t.wire_thickness, Range::positive());
-  t.wire_pitch = concave.number("wire_pitch_m", t.wire_pitch, Range::positive());
-  t.concave_stl = stl_path(concave);
-  concave.reject_unknown_keys();
-  const YamlMap cover = m.map("cover");
-  t.cover_clearance = cover.number("clearance_m", t.cover_clearance, Range::positive());
-  t.cover_start_deg = cover.number("start_deg", t.cover_start_deg, Range::closed(0.0, 180.0));
-  t.cover_end_deg = cover.number("end_deg", t.cover_end_deg, Range::closed(0.0, 270.0));
-  t.cover_stl = stl_path(cover);
-  cover.reject_unknown_keys();
-  const YamlMap chute = m.map("chute");
-  t.chute_length = chute.number("length_m", t.chute_length, Range::positive());
-  chute.reject_unknown_keys();
-  const YamlMap receiver = m.map("receiver");
-  t.bins = static_cast<int>(receiver.integer("bins", 8, 1, 1000));
-  t.receiver_depth = receiver.number("depth_m", t.receiver_depth, Range::positive());
-  receiver.reject_unknown_keys();
-  t.stl_scale = m.number("stl_scale", 1.0, Range::positive());
+  read_keys(m, threshing_keys(), t);
+  // The parts: their keys (scenario_keys.cpp), each with an optional CAD file instead.
+  auto part = [&](const char* name, const KeyTable<ThreshingSpec>& keys, std::string* stl) {
+    const YamlMap block = m.map(name);
+    read_keys(block, keys, t);
+    if (stl) *stl = relative_to_scenario(block.text("stl", ""), root.file());
+    block.reject_unknown_keys();
+  };
+  part("drum", drum_keys(), &t.drum_stl);
+  part("concave", concave_keys(), &t.concave_stl);
+  part("cover", cover_keys(), &t.cover_stl);
+  part("chute", chute_keys(), nullptr);
+  part("receiver", receiver_keys(), nullptr);
   const YamlMap feed = m.map("feed");
   const YamlMap plant_block = feed.map("plant");
   read_plant_source(plant_block, root.file(), t.plant);
   plant_block.reject_unknown_keys();
-  t.plants = feed.integer("plants", 100, 1, 100'000'000);
-  t.feed_rate = feed.number("feed_rate_kg_s", 12.0, Range::positive());
-  t.feed_speed = feed.number("speed_m_s", 8.0, Range::non_negative());
-  t.feed_start = feed.number("start_s", 0.0, Range::non_negative());
-  t.orientation = feed.choice("orientation", "aligned", {"aligned", "cone"});
-  t.cone_angle_deg = feed.number("cone_angle_deg", 10.0, Range::closed(0.0, 90.0));
+  read_keys(feed, feed_keys(), t);
   feed.reject_unknown_keys();
-  t.track_interval = m.number("track_interval_s", 0.0, Range::non_negative());
-  t.stop_when_clear = m.boolean("stop_when_clear", false);
   for (const auto& k : m.list_of_maps("track")) {
     ThreshingTrack tr;
     tr.plant = k.integer("plant", 0, 0, t.plants - 1);
@@ -454,10 +420,7 @@ void expand_plants(Scenario& s, const std::vector<plant::PlantTemplate>& templat
 
 void read_time(const YamlMap& root, Scenario& s) {
   const YamlMap time = root.map("time");
-  s.duration = time.number("duration_s", 0.1, Range::positive());
-  s.time_step = time.number("time_step_s", 0.0, Range::non_negative());
-  s.rayleigh_fraction = time.number("rayleigh_fraction", 0.2, Range::left_open(0.0, 10.0));
-  s.force_time_step = time.boolean("force_time_step", false);
+  read_keys(time, time_keys(), static_cast<SimulationSpec&>(s));
   time.reject_unknown_keys();
 }
 
@@ -657,14 +620,12 @@ void check_interaction_pairs(const YamlMap& root, const Scenario& s) {
 void read_output_and_divergence(const YamlMap& root, Scenario& s) {
   const YamlMap output = root.map("output");
   s.output_interval = output.number("interval_s", std::min(0.01, s.duration), Range::positive());
-  s.write_vtk = output.boolean("vtk", true);
   s.probes = output.list_of_integers("probes");
-  s.progress_interval = output.number("progress_interval_s", 5.0, Range::positive());
-  s.checkpoint_every = output.integer("checkpoint_every", 10, 0, 1'000'000'000);
+  read_keys(output, output_keys(), static_cast<SimulationSpec&>(s));
   output.reject_unknown_keys();
 
   const YamlMap divergence = root.map("divergence");
-  s.max_overlap_fraction = divergence.number("max_overlap_fraction", 0.3, Range::left_open(0.0, 2.0));
+  read_keys(divergence, divergence_keys(), static_cast<SimulationSpec&>(s));
   divergence.reject_unknown_keys();
 }
 
@@ -693,8 +654,7 @@ Scenario read(const YamlMap& root) {
   read_interactions(root, s);
   s.contact = read_contact_block(root.map("contact"), ContactSpec{});
   const YamlMap neighbour = root.map("neighbour");
-  s.skin = neighbour.number("skin_m", 0.0, Range::non_negative());
-  s.prune_fraction = neighbour.number("prune_fraction", 0.25, Range::closed(0.0, 1.0));
+  read_keys(neighbour, neighbour_keys(), static_cast<SimulationSpec&>(s));
   neighbour.reject_unknown_keys();
   read_walls(root, s);
   std::size_t group_index = 0;

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "flail/io/scenario_io.hpp"
+#include "flail/io/scenario_keys.hpp"
 #include "flail/thresh/device.hpp"
 
 namespace flail::io {
@@ -25,36 +26,28 @@ void emit_plant_source(YAML::Emitter& e, const PlantSpec& p) {
 }
 
 void emit_threshing(YAML::Emitter& e, const ThreshingSpec& t) {
-  auto stl = [&](const std::string& f) {
-    if (!f.empty()) e << YAML::Key << "stl" << YAML::Value << std::filesystem::absolute(f).string();
+  // Each part's keys, then its CAD file (if any).
+  auto part = [&](const char* name, const KeyTable<ThreshingSpec>& keys, const std::string* stl) {
+    e << YAML::Key << name << YAML::Value << YAML::BeginMap;
+    emit_keys(e, keys, t);
+    if (stl && !stl->empty()) e << YAML::Key << "stl" << YAML::Value << std::filesystem::absolute(*stl).string();
+    e << YAML::EndMap;
   };
-  e << YAML::Key << "threshing" << YAML::Value << YAML::BeginMap << YAML::Key << "material" << YAML::Value << t.material;
-  e << YAML::Key << "drum" << YAML::Value << YAML::BeginMap << YAML::Key << "tip_diameter_m" << YAML::Value << t.tip_diameter << YAML::Key
-    << "length_m" << YAML::Value << t.length << YAML::Key << "speed_rpm" << YAML::Value << t.speed_rpm << YAML::Key << "tooth_columns" << YAML::Value
-    << t.tooth_columns << YAML::Key << "teeth_per_column" << YAML::Value << t.teeth_per_column << YAML::Key << "tooth_height_m" << YAML::Value
-    << t.tooth_height << YAML::Key << "tooth_width_m" << YAML::Value << t.tooth_width << YAML::Key << "tooth_thickness_m" << YAML::Value
-    << t.tooth_thickness << YAML::Key << "tooth_axial_spacing_m" << YAML::Value << t.tooth_axial_spacing << YAML::Key << "tooth_column_stagger_m"
-    << YAML::Value << t.tooth_column_stagger << YAML::Key << "segments" << YAML::Value << t.drum_segments;
-  stl(t.drum_stl);
-  e << YAML::EndMap << YAML::Key << "concave" << YAML::Value << YAML::BeginMap << YAML::Key << "clearance_m" << YAML::Value << t.concave_clearance
-    << YAML::Key << "start_deg" << YAML::Value << t.concave_start_deg << YAML::Key << "wrap_deg" << YAML::Value << t.concave_wrap_deg << YAML::Key
-    << "bar_width_m" << YAML::Value << t.bar_width << YAML::Key << "bar_depth_m" << YAML::Value << t.bar_depth << YAML::Key << "bar_gap_m"
-    << YAML::Value << t.bar_gap << YAML::Key << "wire_thickness_m" << YAML::Value << t.wire_thickness << YAML::Key << "wire_pitch_m" << YAML::Value
-    << t.wire_pitch;
-  stl(t.concave_stl);
-  e << YAML::EndMap << YAML::Key << "cover" << YAML::Value << YAML::BeginMap << YAML::Key << "clearance_m" << YAML::Value << t.cover_clearance
-    << YAML::Key << "start_deg" << YAML::Value << t.cover_start_deg << YAML::Key << "end_deg" << YAML::Value << t.cover_end_deg;
-  stl(t.cover_stl);
-  e << YAML::EndMap << YAML::Key << "chute" << YAML::Value << YAML::BeginMap << YAML::Key << "length_m" << YAML::Value << t.chute_length
-    << YAML::EndMap << YAML::Key << "receiver" << YAML::Value << YAML::BeginMap << YAML::Key << "bins" << YAML::Value << t.bins << YAML::Key
-    << "depth_m" << YAML::Value << t.receiver_depth << YAML::EndMap << YAML::Key << "stl_scale" << YAML::Value << t.stl_scale;
+  e << YAML::Key << "threshing" << YAML::Value << YAML::BeginMap;
+  emit_key(e, threshing_keys(), "material", t);
+  part("drum", drum_keys(), &t.drum_stl);
+  part("concave", concave_keys(), &t.concave_stl);
+  part("cover", cover_keys(), &t.cover_stl);
+  part("chute", chute_keys(), nullptr);
+  part("receiver", receiver_keys(), nullptr);
+  emit_key(e, threshing_keys(), "stl_scale", t);
   e << YAML::Key << "feed" << YAML::Value << YAML::BeginMap << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
   emit_plant_source(e, t.plant);
-  e << YAML::EndMap << YAML::Key << "plants" << YAML::Value << t.plants << YAML::Key << "feed_rate_kg_s" << YAML::Value << t.feed_rate << YAML::Key
-    << "speed_m_s" << YAML::Value << t.feed_speed << YAML::Key << "start_s" << YAML::Value << t.feed_start << YAML::Key << "orientation"
-    << YAML::Value << t.orientation << YAML::Key << "cone_angle_deg" << YAML::Value << t.cone_angle_deg << YAML::EndMap;
-  e << YAML::Key << "track_interval_s" << YAML::Value << t.track_interval;
-  e << YAML::Key << "stop_when_clear" << YAML::Value << t.stop_when_clear;
+  e << YAML::EndMap;
+  emit_keys(e, feed_keys(), t);
+  e << YAML::EndMap;
+  emit_key(e, threshing_keys(), "track_interval_s", t);
+  emit_key(e, threshing_keys(), "stop_when_clear", t);
   e << YAML::Key << "track" << YAML::Value << YAML::BeginSeq;
   for (const auto& k : t.track) {
     e << YAML::BeginMap << YAML::Key << "plant" << YAML::Value << k.plant << YAML::Key << k.organ << YAML::Value << k.spikelet;
@@ -309,9 +302,10 @@ std::string write_scenario(const Scenario& s) {
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << s.name;
   e << YAML::Key << "seed" << YAML::Value << s.seed;
-  e << YAML::Key << "time" << YAML::Value << YAML::BeginMap << YAML::Key << "duration_s" << YAML::Value << s.duration << YAML::Key << "time_step_s"
-    << YAML::Value << s.time_step << YAML::Key << "rayleigh_fraction" << YAML::Value << s.rayleigh_fraction << YAML::Key << "force_time_step"
-    << YAML::Value << s.force_time_step << YAML::EndMap;
+  const SimulationSpec& sim = s;
+  e << YAML::Key << "time" << YAML::Value << YAML::BeginMap;
+  emit_keys(e, time_keys(), sim);
+  e << YAML::EndMap;
   e << YAML::Key << "gravity_m_s2" << YAML::Value;
   emit_vec(e, s.gravity);
   e << YAML::Key << "materials" << YAML::Value << YAML::BeginSeq;
@@ -333,21 +327,26 @@ std::string write_scenario(const Scenario& s) {
   e << YAML::Key << "rolling_model" << YAML::Value << std::string(contact::model_name(contact::rolling_models, s.contact.rolling_model));
   e << YAML::Key << "rolling_damping_ratio" << YAML::Value << s.contact.rolling_damping_ratio;
   e << YAML::Key << "member_damping" << YAML::Value << member_damping_name(s.contact.member_damping) << YAML::EndMap;
-  e << YAML::Key << "neighbour" << YAML::Value << YAML::BeginMap << YAML::Key << "skin_m" << YAML::Value << s.skin << YAML::Key << "prune_fraction"
-    << YAML::Value << s.prune_fraction << YAML::EndMap;
+  e << YAML::Key << "neighbour" << YAML::Value << YAML::BeginMap;
+  emit_keys(e, neighbour_keys(), sim);
+  e << YAML::EndMap;
   emit_walls(e, s);
   emit_groups(e, s);
   emit_bonds(e, s);
   emit_plants(e, s);
   emit_factories(e, s);
   if (s.threshing.enabled) emit_threshing(e, s.threshing);
-  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "interval_s" << YAML::Value << s.output_interval << YAML::Key << "vtk"
-    << YAML::Value << s.write_vtk << YAML::Key << "probes" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "interval_s" << YAML::Value << s.output_interval;
+  emit_key(e, output_keys(), "vtk", sim);
+  e << YAML::Key << "probes" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (auto p : s.probes) e << p;
-  e << YAML::EndSeq << YAML::Key << "progress_interval_s" << YAML::Value << s.progress_interval << YAML::Key << "checkpoint_every" << YAML::Value
-    << s.checkpoint_every << YAML::EndMap;
-  e << YAML::Key << "divergence" << YAML::Value << YAML::BeginMap << YAML::Key << "max_overlap_fraction" << YAML::Value << s.max_overlap_fraction
-    << YAML::EndMap;
+  e << YAML::EndSeq;
+  emit_key(e, output_keys(), "progress_interval_s", sim);
+  emit_key(e, output_keys(), "checkpoint_every", sim);
+  e << YAML::EndMap;
+  e << YAML::Key << "divergence" << YAML::Value << YAML::BeginMap;
+  emit_keys(e, divergence_keys(), sim);
+  e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

@@ -72,8 +72,8 @@ struct PlantParameters {
   // alternate +y / -y; every second spikelet on a side is turned by +/- side_spread about the
   // rachis so that neighbours on one side do not overlap; the glume axis leans away from
   // the rachis axis by spikelet_angle.
-  double spikelet_angle = 40.0 * 3.14159265358979323846 / 180.0;  // rad, from the rachis axis
-  double side_spread = 35.0 * 3.14159265358979323846 / 180.0;  // rad, about the rachis
+  double spikelet_angle = 40.0 * pi / 180.0;  // rad, from the rachis axis
+  double side_spread = 35.0 * pi / 180.0;  // rad, about the rachis
   double clearance = 0.02e-3;  // m, smallest gap between unbonded spheres of different organs
   // Bond topology (docs/plant.md §3).
   double chain_bond_factor = 1.05;  // stem, rachis, grain: d < f (ri + rj)

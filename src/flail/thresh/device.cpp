@@ -12,8 +12,6 @@ namespace flail::thresh {
 
 namespace {
 
-constexpr double deg = pi / 180.0;
-
 void need(bool ok, const std::string& source, const std::string& key, const std::string& what) {
   if (!ok) throw InputError(fmt::format("{}: threshing.{}: {}", source, key, what));
 }

@@ -1,0 +1,107 @@
+#pragma once
+// A block's scalar keys declared once (issue #19): each row names the YAML key, the member it
+// fills and the values it accepts. The same rows read the block (the default of a key is the
+// member's value in the struct as it comes to the reader: a default-constructed one, so the
+// struct's initialisers are the only statement of the defaults), write it back in
+// scenario.resolved.yaml, and list it for `flail scenario keys` and the docs' key-table test.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "flail/io/yaml_reader.hpp"
+
+namespace flail::io {
+
+struct IntegerRange {
+  std::uint64_t lo = 0, hi = std::numeric_limits<std::uint64_t>::max() >> 1;
+};
+
+template <class S>
+struct Key {
+  using Member = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*>;
+  const char* name;
+  Member member;
+  Range range;  // a number's accepted values
+  IntegerRange integers;  // an integer's
+  std::vector<std::string> choices;  // a text's (empty: any text)
+};
+
+template <class S>
+using KeyTable = std::vector<Key<S>>;
+
+// One row as `flail scenario keys` prints it: the dotted path, the default and the accepted
+// values.
+struct KeyInfo {
+  std::string path, default_value, accepts;
+};
+
+namespace detail {
+
+inline void read_value(const YamlMap& m, const char* name, double& v, const Range& r, const IntegerRange&, const std::vector<std::string>&) {
+  v = m.number(name, v, r);
+}
+inline void read_value(const YamlMap& m, const char* name, int& v, const Range&, const IntegerRange& r, const std::vector<std::string>&) {
+  v = static_cast<int>(m.integer(name, static_cast<std::uint64_t>(v), r.lo, r.hi));
+}
+inline void read_value(const YamlMap& m, const char* name, std::uint64_t& v, const Range&, const IntegerRange& r, const std::vector<std::string>&) {
+  v = m.integer(name, v, r.lo, r.hi);
+}
+inline void read_value(const YamlMap& m, const char* name, bool& v, const Range&, const IntegerRange&, const std::vector<std::string>&) {
+  v = m.boolean(name, v);
+}
+inline void read_value(const YamlMap& m, const char* name, std::string& v, const Range&, const IntegerRange&, const std::vector<std::string>& c) {
+  v = c.empty() ? m.text(name, v) : m.choice(name, v, c);
+}
+
+inline std::string accepts(double, const Range& r, const IntegerRange&, const std::vector<std::string>&) { return r.describe(); }
+inline std::string accepts(int, const Range&, const IntegerRange& r, const std::vector<std::string>&) {
+  return fmt::format("an integer in [{}, {}]", r.lo, r.hi);
+}
+inline std::string accepts(std::uint64_t, const Range&, const IntegerRange& r, const std::vector<std::string>&) {
+  return fmt::format("an integer in [{}, {}]", r.lo, r.hi);
+}
+inline std::string accepts(bool, const Range&, const IntegerRange&, const std::vector<std::string>&) { return "true or false"; }
+inline std::string accepts(const std::string&, const Range&, const IntegerRange&, const std::vector<std::string>& c) {
+  return c.empty() ? std::string("text") : fmt::format("one of {}", fmt::join(c, ", "));
+}
+
+}  // namespace detail
+
+// Reads every row's key of `m` into `s`; a missing key keeps the member's value.
+template <class S>
+void read_keys(const YamlMap& m, const KeyTable<S>& keys, S& s) {
+  for (const Key<S>& k : keys) std::visit([&](auto member) { detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices); }, k.member);
+}
+
+// Writes every row's key and value of `s`, in the table's order.
+template <class S>
+void emit_keys(YAML::Emitter& e, const KeyTable<S>& keys, const S& s) {
+  for (const Key<S>& k : keys) std::visit([&](auto member) { e << YAML::Key << k.name << YAML::Value << s.*member; }, k.member);
+}
+
+// The rows under `prefix` (e.g. "threshing.drum"), with the defaults of `defaults`.
+template <class S>
+void describe_keys(std::vector<KeyInfo>& out, const std::string& prefix, const KeyTable<S>& keys, const S& defaults) {
+  for (const Key<S>& k : keys) {
+    std::visit(
+        [&](auto member) {
+          const auto& v = defaults.*member;
+          std::string text;
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) {
+            text = v ? "true" : "false";
+          } else {
+            text = fmt::format("{}", v);  // the shortest text that reads back the same
+          }
+          out.push_back({prefix.empty() ? std::string(k.name) : prefix + "." + k.name, text, detail::accepts(v, k.range, k.integers, k.choices)});
+        },
+        k.member);
+  }
+}
+
+}  // namespace flail::io

@@ -1,0 +1,217 @@
+// Scenario keys declared once (io/key_table.hpp, io/scenario_keys.cpp): a table reads a block
+// with the struct's own defaults and its ranges, writes it back in its order, and the key
+// tables of README.md and docs/threshing.md give each key's default as the struct has it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <algorithm>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "flail/core/error.hpp"
+#include "flail/io/scenario_io.hpp"
+#include "flail/io/scenario_keys.hpp"
+
+namespace {
+
+using flail::io::Key;
+using flail::io::KeyTable;
+using flail::io::Range;
+
+struct Toy {
+  double length = 0.25;
+  int teeth = 6;
+  std::uint64_t plants = 100;
+  bool stop = false;
+  std::string orientation = "aligned";
+};
+
+const KeyTable<Toy>& toy_keys() {
+  static const KeyTable<Toy> keys = {
+      {.name = "length_m", .member = &Toy::length, .range = Range::positive()},
+      {.name = "teeth", .member = &Toy::teeth, .integers = {0, 10}},
+      {.name = "plants", .member = &Toy::plants, .integers = {1, 1000}},
+      {.name = "stop", .member = &Toy::stop},
+      {.name = "orientation", .member = &Toy::orientation, .choices = {"aligned", "cone"}},
+  };
+  return keys;
+}
+
+Toy read_toy(const std::string& text) {
+  const auto root = flail::io::load_yaml_string(text, "toy.yaml");
+  const auto block = root.map("block");
+  Toy t;
+  flail::io::read_keys(block, toy_keys(), t);
+  block.reject_unknown_keys();
+  return t;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    read_toy(text);
+  } catch (const flail::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string trim(std::string s) {
+  const auto a = s.find_first_not_of(" ");
+  const auto b = s.find_last_not_of(" ");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> split(const std::string& s, const std::string& by) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  for (std::size_t k; (k = s.find(by, at)) != std::string::npos; at = k + by.size()) out.push_back(s.substr(at, k - at));
+  out.push_back(s.substr(at));
+  return out;
+}
+
+// The key tables of a markdown file: key path (`prefix` + the first cell's names, a bare name
+// after the first one taking the first one's block) -> the default cell's entry for it.
+std::map<std::string, std::string> documented_defaults(const std::string& markdown, const std::string& prefix) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(markdown);
+  const std::regex name("`([a-z_.]+)`");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| `", 0) != 0) continue;
+    const auto cells = split(line, " | ");
+    if (cells.size() < 3) continue;
+    std::vector<std::string> names;
+    for (auto it = std::sregex_iterator(cells[0].begin(), cells[0].end(), name); it != std::sregex_iterator(); ++it) names.push_back((*it)[1]);
+    if (names.empty()) continue;
+    const std::string first = names.front();
+    const std::string block = first.find('.') == std::string::npos ? "" : first.substr(0, first.rfind('.') + 1);
+    std::vector<std::string> defaults = names.size() > 1 ? split(cells[1], ", ") : std::vector<std::string>{cells[1]};
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const std::string path = prefix + (k == 0 || names[k].find('.') != std::string::npos ? names[k] : block + names[k]);
+      out[path] = k < defaults.size() ? trim(defaults[k]) : "";
+    }
+  }
+  return out;
+}
+
+// "0 (the output interval)" -> "0"; "`steel`" -> "steel".
+std::string bare(std::string d) {
+  if (const auto p = d.find(" ("); p != std::string::npos) d = d.substr(0, p);
+  d.erase(std::remove(d.begin(), d.end(), '`'), d.end());
+  return trim(d);
+}
+
+bool same_default(const std::string& documented, const std::string& code) {
+  const std::string d = bare(documented);
+  char* end = nullptr;
+  const double dv = std::strtod(d.c_str(), &end);
+  if (end != d.c_str() && *end == '\0') return std::abs(dv - std::stod(code)) <= 1e-12 * std::max(1.0, std::abs(dv));
+  return d == code;
+}
+
+}  // namespace
+
+TEST(KeyTable, AMissingKeyKeepsTheStructsDefaultAndAGivenOneIsRead) {
+  const Toy d = read_toy("block: {}\n");
+  EXPECT_EQ(d.length, 0.25);
+  EXPECT_EQ(d.teeth, 6);
+  EXPECT_EQ(d.plants, 100u);
+  EXPECT_FALSE(d.stop);
+  EXPECT_EQ(d.orientation, "aligned");
+  const Toy t = read_toy("block: {length_m: 0.5, teeth: 3, plants: 7, stop: true, orientation: cone}\n");
+  EXPECT_EQ(t.length, 0.5);
+  EXPECT_EQ(t.teeth, 3);
+  EXPECT_EQ(t.plants, 7u);
+  EXPECT_TRUE(t.stop);
+  EXPECT_EQ(t.orientation, "cone");
+}
+
+TEST(KeyTable, EachRowKeepsItsRangeAndTheErrorNamesFileLineAndKey) {
+  std::string m = error_of("block:\n  length_m: -1\n");
+  EXPECT_NE(m.find("toy.yaml:2:"), std::string::npos) << m;
+  EXPECT_NE(m.find("block.length_m"), std::string::npos) << m;
+  m = error_of("block: {teeth: 11}\n");
+  EXPECT_NE(m.find("block.teeth"), std::string::npos) << m;
+  m = error_of("block: {plants: 0}\n");
+  EXPECT_NE(m.find("block.plants"), std::string::npos) << m;
+  m = error_of("block: {stop: maybe}\n");
+  EXPECT_NE(m.find("block.stop"), std::string::npos) << m;
+  m = error_of("block: {orientation: sideways}\n");
+  EXPECT_NE(m.find("block.orientation"), std::string::npos) << m;
+  EXPECT_NE(m.find("cone"), std::string::npos) << m;  // the accepted values
+  m = error_of("block: {lenght_m: 1}\n");  // a key no row reads
+  EXPECT_NE(m.find("lenght_m"), std::string::npos) << m;
+}
+
+TEST(KeyTable, TheWriterEmitsEveryRowInTheTablesOrder) {
+  Toy t;
+  t.length = 0.5;
+  t.orientation = "cone";
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  flail::io::emit_keys(e, toy_keys(), t);
+  e << YAML::EndMap;
+  EXPECT_EQ(std::string(e.c_str()), "length_m: 0.5\nteeth: 6\nplants: 100\nstop: false\norientation: cone");
+  // What it writes reads back the same.
+  const Toy back = read_toy("block:\n  " + std::regex_replace(std::string(e.c_str()), std::regex("\n"), "\n  ") + "\n");
+  EXPECT_EQ(back.length, 0.5);
+  EXPECT_EQ(back.orientation, "cone");
+  EXPECT_EQ(back.plants, 100u);
+}
+
+TEST(ScenarioKeys, EveryKeyIsListedOnceWithTheStructsDefault) {
+  const auto keys = flail::io::scenario_keys();
+  std::map<std::string, std::string> seen;
+  for (const auto& k : keys) EXPECT_TRUE(seen.emplace(k.path, k.default_value).second) << k.path << " listed twice";
+  EXPECT_EQ(seen.at("time.duration_s"), "0.1");
+  EXPECT_EQ(seen.at("threshing.drum.tip_diameter_m"), "0.576");
+  EXPECT_EQ(seen.at("threshing.feed.plants"), "100");
+  EXPECT_EQ(seen.at("threshing.stop_when_clear"), "false");
+  EXPECT_EQ(seen.at("threshing.feed.orientation"), "aligned");
+  EXPECT_GE(keys.size(), 45u);
+}
+
+// A scenario without the blocks takes every table default (the reader has no default of its own).
+TEST(ScenarioKeys, AScenarioWithoutTheBlocksTakesTheStructsDefaults) {
+  const std::string text = "threshing: {feed: {plant: {fidelity: coarse}}}\n";  // the plant brings its materials
+  const flail::Scenario s = flail::io::read_scenario_string(text, "defaults.yaml");
+  const flail::SimulationSpec sim;
+  const flail::ThreshingSpec dev;
+  EXPECT_EQ(s.duration, sim.duration);
+  EXPECT_EQ(s.rayleigh_fraction, sim.rayleigh_fraction);
+  EXPECT_EQ(s.prune_fraction, sim.prune_fraction);
+  EXPECT_EQ(s.checkpoint_every, sim.checkpoint_every);
+  EXPECT_EQ(s.max_overlap_fraction, sim.max_overlap_fraction);
+  EXPECT_EQ(s.threshing.tooth_columns, dev.tooth_columns);
+  EXPECT_EQ(s.threshing.drum_segments, dev.drum_segments);
+  EXPECT_EQ(s.threshing.bins, dev.bins);
+  EXPECT_EQ(s.threshing.plants, dev.plants);
+  EXPECT_EQ(s.threshing.feed_rate, dev.feed_rate);
+  EXPECT_EQ(s.threshing.cone_angle_deg, dev.cone_angle_deg);
+  EXPECT_EQ(s.threshing.material, dev.material);
+}
+
+TEST(ScenarioKeys, TheDocsKeyTablesGiveEveryDefaultAsTheCodeHasIt) {
+  auto documented = documented_defaults(read_file(std::string(FLAIL_SOURCE_DIR) + "/README.md"), "");
+  for (const auto& [k, v] : documented_defaults(read_file(std::string(FLAIL_SOURCE_DIR) + "/docs/threshing.md"), "threshing.")) documented[k] = v;
+  ASSERT_GT(documented.size(), 40u);
+  for (const auto& k : flail::io::scenario_keys()) {
+    const auto it = documented.find(k.path);
+    ASSERT_NE(it, documented.end()) << k.path << " is in no key table of README.md or docs/threshing.md";
+    if (k.path == "neighbour.skin_m") {  // 0 stands for the computed default
+      EXPECT_EQ(k.default_value, "0");
+      EXPECT_NE(it->second.find("largest radius"), std::string::npos) << it->second;
+      continue;
+    }
+    EXPECT_TRUE(same_default(it->second, k.default_value)) << k.path << ": documented '" << it->second << "', the code's " << k.default_value;
+  }
+}
