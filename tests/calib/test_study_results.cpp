@@ -207,6 +207,24 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
   }
 }
 
+// docs/study.md §3.5's and the README's claim on the drum speed over twenty plants: the pooled
+// rate falls from 500 to 600 to 700 r/min, the 500 r/min interval lies wholly above the 600 r/min
+// one, and the 500 and 700 r/min points have three seeds each (the 600 r/min campaign two).
+TEST(StudyResults, OnTwentyPlantsTheRateFallsWithTheDrumSpeed) {
+  auto bootstrap = [&](const char* folder) { return nlohmann::json::parse(read_text(results / folder / "report.json"))["non_threshing_bootstrap"]; };
+  const auto at600 = bootstrap("threshing-20-plants");
+  const auto speeds = bootstrap("threshing-20-plants-speeds");
+  ASSERT_EQ(at600.size(), 1u);
+  ASSERT_EQ(speeds.size(), 2u);  // 500, then 700 r/min (the campaign's design order)
+  const auto &b500 = speeds[0], &b600 = at600[0], &b700 = speeds[1];
+  EXPECT_GT(b500["rate_pct"].get<double>(), b600["rate_pct"].get<double>());
+  EXPECT_GT(b600["rate_pct"].get<double>(), b700["rate_pct"].get<double>());
+  EXPECT_GT(b500["ci95_low_pct"].get<double>(), b600["ci95_high_pct"].get<double>());
+  EXPECT_EQ(b500["runs"].get<std::size_t>(), 3u);
+  EXPECT_EQ(b700["runs"].get<std::size_t>(), 3u);
+  EXPECT_EQ(b600["runs"].get<std::size_t>(), 2u);
+}
+
 // docs/study.md §2's claim on the threshing bench's time step: the two campaigns differ only in
 // the step (the same seeds, plants, strength and speed), and at a quarter of the step the
 // non-threshing rate, every grain fate and the seam breaks lie within the run-to-run scatter:
