@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "flail/app/run_command.hpp"
+#include "flail/calib/settings_keys.hpp"
 #include "flail/core/error.hpp"
 #include "flail/io/scenario_io.hpp"
 #include "flail/io/scenario_keys.hpp"
@@ -42,7 +43,9 @@ int main(int argc, char** argv) {
   auto* scenario_cmd = app.add_subcommand("scenario", "Print built-in scenarios");
   auto* show_default = scenario_cmd->add_subcommand("default", "Print the default scenario YAML");
   auto* show_keys = scenario_cmd->add_subcommand(
-      "keys", "List the plain-value keys of the time, neighbour, output, divergence and threshing blocks: default and accepted values");
+      "keys",
+      "List the plain-value keys of a scenario (time, neighbour, output, divergence, threshing) and of a campaign (each rig's settings, time, "
+      "divergence): default and accepted values");
   scenario_cmd->require_subcommand(1);
 
   flail::cli::add_doe_command(app);
@@ -74,7 +77,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (show_keys->parsed()) {
-      const auto keys = flail::io::scenario_keys();
+      auto keys = flail::io::scenario_keys();
+      for (auto& k : flail::calib::campaign_keys()) keys.push_back(std::move(k));
       std::size_t w = 3, d = 7;
       for (const auto& k : keys) w = std::max(w, k.path.size()), d = std::max(d, k.default_value.size());
       fmt::print("{:<{}}  {:<{}}  {}\n", "key", w, "default", d, "accepts");

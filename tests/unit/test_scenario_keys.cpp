@@ -14,6 +14,7 @@
 #include "flail/core/error.hpp"
 #include "flail/io/scenario_io.hpp"
 #include "flail/io/scenario_keys.hpp"
+#include "doc_tables.hpp"
 
 namespace {
 
@@ -57,68 +58,9 @@ std::string error_of(const std::string& text) {
   }
   return "";
 }
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string trim(std::string s) {
-  const auto a = s.find_first_not_of(" ");
-  const auto b = s.find_last_not_of(" ");
-  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
-std::vector<std::string> split(const std::string& s, const std::string& by) {
-  std::vector<std::string> out;
-  std::size_t at = 0;
-  for (std::size_t k; (k = s.find(by, at)) != std::string::npos; at = k + by.size()) out.push_back(s.substr(at, k - at));
-  out.push_back(s.substr(at));
-  return out;
-}
-
-// The key tables of a markdown file: key path (`prefix` + the first cell's names, a bare name
-// after the first one taking the first one's block) -> the default cell's entry for it.
-std::map<std::string, std::string> documented_defaults(const std::string& markdown, const std::string& prefix) {
-  std::map<std::string, std::string> out;
-  std::istringstream in(markdown);
-  const std::regex name("`([a-z_.]+)`");
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("| `", 0) != 0) continue;
-    const auto cells = split(line, " | ");
-    if (cells.size() < 3) continue;
-    std::vector<std::string> names;
-    for (auto it = std::sregex_iterator(cells[0].begin(), cells[0].end(), name); it != std::sregex_iterator(); ++it) names.push_back((*it)[1]);
-    if (names.empty()) continue;
-    const std::string first = names.front();
-    const std::string block = first.find('.') == std::string::npos ? "" : first.substr(0, first.rfind('.') + 1);
-    std::vector<std::string> defaults = names.size() > 1 ? split(cells[1], ", ") : std::vector<std::string>{cells[1]};
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      const std::string path = prefix + (k == 0 || names[k].find('.') != std::string::npos ? names[k] : block + names[k]);
-      out[path] = k < defaults.size() ? trim(defaults[k]) : "";
-    }
-  }
-  return out;
-}
-
-// "0 (the output interval)" -> "0"; "`steel`" -> "steel".
-std::string bare(std::string d) {
-  if (const auto p = d.find(" ("); p != std::string::npos) d = d.substr(0, p);
-  d.erase(std::remove(d.begin(), d.end(), '`'), d.end());
-  return trim(d);
-}
-
-bool same_default(const std::string& documented, const std::string& code) {
-  const std::string d = bare(documented);
-  char* end = nullptr;
-  const double dv = std::strtod(d.c_str(), &end);
-  if (end != d.c_str() && *end == '\0') return std::abs(dv - std::stod(code)) <= 1e-12 * std::max(1.0, std::abs(dv));
-  return d == code;
-}
-
 }  // namespace
+
+using namespace doc_tables;
 
 TEST(KeyTable, AMissingKeyKeepsTheStructsDefaultAndAGivenOneIsRead) {
   const Toy d = read_toy("block: {}\n");

@@ -1,4 +1,5 @@
 #include "flail/calib/campaign.hpp"
+#include "flail/calib/settings_keys.hpp"
 #include "flail/calib/text_util.hpp"
 
 #include <algorithm>
@@ -54,6 +55,7 @@ SpecimenSpec read_specimen(const YamlMap& m) {
 }
 
 // `base`: the threshing rig's scenario as read (materials, bond types, drum speed).
+// The rig's settings: the keys of its table (settings_keys.cpp), then what depends on others.
 void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) {
   if (r.rig == "threshing") {
     ThreshingSettings& t = r.threshing;
@@ -61,13 +63,8 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     if (path.is_relative()) path = std::filesystem::path(m.file()).parent_path() / path;  // relative to the campaign file
     t.scenario = std::filesystem::absolute(path).lexically_normal().string();
     if (!std::filesystem::is_regular_file(t.scenario)) m.fail("scenario", fmt::format("cannot read the threshing scenario {}", t.scenario));
-    t.duration = m.number("duration_s", t.duration, Range::non_negative());
-    t.plants = m.integer("plants", t.plants, 0, 1000000);
+    io::read_keys(m, threshing_settings_keys(), t);
     if (m.has("drum_speed_rpm")) t.drum_speed_rpm = m.number("drum_speed_rpm", Range::non_negative());
-    t.time_step = m.number("time_step_s", t.time_step, Range::non_negative());
-    t.output_interval = m.number("output_interval_s", t.output_interval, Range::non_negative());
-    t.vtk = m.boolean("vtk", t.vtk);
-    t.threads = static_cast<int>(m.integer("threads", static_cast<std::uint64_t>(t.threads), 0, 1024));
     try {
       t.scenario_text = read_text(t.scenario);
       base = io::read_scenario_string(t.scenario_text, t.scenario);
@@ -77,75 +74,25 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     if (!base->threshing.enabled) m.fail("scenario", fmt::format("{} has no `threshing` block (docs/threshing.md)", t.scenario));
   } else if (r.rig == "bounce") {
     BounceSettings& b = r.bounce;
-    b.drop_height = m.number("drop_height_mm", b.drop_height * 1e3, Range::positive()) * 1e-3;
-    b.plate_material = m.text("plate_material", b.plate_material);
     if (m.has("random_orientation") && m.has("orientation")) m.fail("random_orientation", "give orientation or random_orientation, not both");
     if (m.has("random_orientation")) b.orientation = m.boolean("random_orientation", true) ? "random" : "aligned";  // the older key
-    b.orientation = m.choice("orientation", b.orientation, {"random", "aligned", "flat", "upright"});
-    b.drop_reference = m.choice("drop_reference", b.drop_reference, {"lowest_point", "centre_of_mass"});
-    b.release_tilt = m.number("release_tilt_deg", b.release_tilt / deg, Range::closed(0, 90)) * deg;
-    b.max_time = m.number("max_time_s", b.max_time, Range::non_negative());
+    io::read_keys(m, bounce_keys(), b);
   } else if (r.rig == "incline") {
     InclineSettings& in = r.incline;
-    in.mode = m.choice("mode", in.mode, {"tilting", "bisection"});
-    in.placement = m.choice("placement", in.placement, {"longitudinal", "transverse"});
-    in.yaw = m.number("yaw_deg", in.yaw / deg, Range::closed(0, 180)) * deg;
-    in.specimens = static_cast<int>(m.integer("specimens", static_cast<std::uint64_t>(in.specimens), 1, 1000));
-    in.spacing = m.number("spacing_mm", in.spacing * 1e3, Range::non_negative()) * 1e-3;
-    in.plate_length = m.number("plate_length_mm", in.plate_length * 1e3, Range::positive()) * 1e-3;
-    in.plate_width = m.number("plate_width_mm", in.plate_width * 1e3, Range::positive()) * 1e-3;
-    in.plate_material = m.text("plate_material", in.plate_material);
-    in.start_angle = m.number("start_angle_deg", in.start_angle / deg, Range::closed(0, 89)) * deg;
-    in.tilt_rate = m.number("tilt_rate_deg_s", in.tilt_rate / deg, Range::positive()) * deg;
-    in.max_angle = m.number("max_angle_deg", in.max_angle / deg, Range::left_open(0, 89)) * deg;
-    in.settle_time = m.number("settle_time_s", in.settle_time, Range::non_negative());
-    in.hold_time = m.number("hold_time_s", in.hold_time, Range::positive());
-    in.threshold = m.number("threshold_mm", in.threshold * 1e3, Range::positive()) * 1e-3;
-    in.onset_fraction = m.number("onset_fraction", in.onset_fraction, Range::left_open(0, 1));
-    in.criterion = m.choice("criterion", in.criterion, {"displacement", "slip"});
-    in.slip_speed = m.number("slip_speed_mm_s", in.slip_speed * 1e3, Range::positive()) * 1e-3;
-    in.drop_gap = m.number("drop_gap_mm", in.drop_gap * 1e3, Range::non_negative()) * 1e-3;
+    io::read_keys(m, incline_keys(), in);
     const YamlMap b = m.map("bisection");
-    in.bisection_low = b.number("low_deg", in.bisection_low / deg, Range::closed(0, 89)) * deg;
-    in.bisection_high = b.number("high_deg", in.bisection_high / deg, Range::left_open(0, 89)) * deg;
-    in.bisection_tolerance = b.number("tolerance_deg", in.bisection_tolerance / deg, Range::positive()) * deg;
+    io::read_keys(b, incline_bisection_keys(), in);
     if (in.bisection_low >= in.bisection_high) b.fail("high_deg", "must be above low_deg");
     b.reject_unknown_keys();
     if (in.start_angle >= in.max_angle) m.fail("max_angle_deg", "must be above start_angle_deg");
   } else {  // accumulation
     AccumulationSettings& a = r.accumulation;
-    a.method = m.choice("method", a.method, {"cylinder", "funnel"});
-    a.specimens = static_cast<int>(m.integer("specimens", static_cast<std::uint64_t>(a.specimens), 1, 10000000));
-    a.cylinder_radius = m.number("cylinder_radius_mm", a.cylinder_radius * 1e3, Range::positive()) * 1e-3;
-    a.cylinder_height = m.number("cylinder_height_mm", a.cylinder_height * 1e3, Range::positive()) * 1e-3;
-    a.cylinder_segments = static_cast<int>(m.integer("cylinder_segments", static_cast<std::uint64_t>(a.cylinder_segments), 8, 1024));
-    a.floor_material = m.text("floor_material", a.floor_material);
-    a.cylinder_material = m.text("cylinder_material", a.cylinder_material);
-    a.fill_spacing = m.number("fill_spacing_mm", a.fill_spacing * 1e3, Range::non_negative()) * 1e-3;
-    a.fill = m.choice("fill", a.fill, {"bounding", "members"});
-    a.fill_gap = m.number("fill_gap_mm", a.fill_gap * 1e3, Range::non_negative()) * 1e-3;
-    a.settle_time = m.number("settle_time_s", a.settle_time, Range::non_negative());
-    a.lift_speed = m.number("lift_speed_mm_s", a.lift_speed * 1e3, Range::positive()) * 1e-3;
-    a.rest_time = m.number("rest_time_s", a.rest_time, Range::non_negative());
-    a.phases = m.choice("phases", a.phases, {"adaptive", "fixed"});
-    a.rest_speed = m.number("rest_speed_mm_s", a.rest_speed * 1e3, Range::positive()) * 1e-3;
-    a.rest_hold = m.number("rest_hold_s", a.rest_hold, Range::non_negative());
-    a.lift_clearance = m.number("lift_clearance_mm", a.lift_clearance * 1e3, Range::non_negative()) * 1e-3;
-    a.max_carried_fraction = m.number("max_carried_fraction", a.max_carried_fraction, Range::closed(0.0, 1.0));
-    a.funnel_outlet_radius = m.number("funnel_outlet_radius_mm", a.funnel_outlet_radius * 1e3, Range::positive()) * 1e-3;
-    a.funnel_top_radius = m.number("funnel_top_radius_mm", a.funnel_top_radius * 1e3, Range::positive()) * 1e-3;
-    a.funnel_height = m.number("funnel_height_mm", a.funnel_height * 1e3, Range::positive()) * 1e-3;
-    a.outlet_height = m.number("outlet_height_mm", a.outlet_height * 1e3, Range::positive()) * 1e-3;
-    a.discharge_time = m.number("discharge_time_s", a.discharge_time, Range::non_negative());
+    io::read_keys(m, accumulation_keys(), a);
     if (a.method == "funnel" && a.funnel_top_radius <= a.funnel_outlet_radius)
       m.fail("funnel_top_radius_mm", "must be above funnel_outlet_radius_mm");
     const YamlMap im = m.map("image");
-    a.image.pixel_size = im.number("pixel_mm", a.image.pixel_size * 1e3, Range::positive()) * 1e-3;
-    a.image.lower_fraction = im.number("lower_fraction", a.image.lower_fraction, Range::closed(0, 1));
-    a.image.upper_fraction = im.number("upper_fraction", a.image.upper_fraction, Range::closed(0, 1));
+    io::read_keys(im, accumulation_image_keys(), a.image);
     if (a.image.lower_fraction >= a.image.upper_fraction) im.fail("upper_fraction", "must be above lower_fraction");
-    a.image.sectors = static_cast<int>(im.integer("sectors", static_cast<std::uint64_t>(a.image.sectors), 1, 3600));
-    a.image.radial_bin = im.number("radial_bin_mm", a.image.radial_bin * 1e3, Range::non_negative()) * 1e-3;
     im.reject_unknown_keys();
   }
   m.reject_unknown_keys();
@@ -408,13 +355,12 @@ Campaign read_campaign(const YamlMap& top, const std::string& file, const std::s
   if (!threshing) r.specimen = read_specimen(top.map("specimen"));
   read_settings(top.map("settings"), r, base);
   const YamlMap time = top.map("time");
-  r.physics.rayleigh_fraction = time.number("rayleigh_fraction", r.physics.rayleigh_fraction, Range::left_open(0, 1));
-  r.physics.time_step = time.number("time_step_s", 0.0, Range::non_negative());
+  io::read_keys(time, campaign_time_keys(), r.physics);
   time.reject_unknown_keys();
   r.physics.contact = io::read_contact_block(top.map("contact"), r.physics.contact);
   r.physics.gravity = top.vector3("gravity_m_s2", r.physics.gravity);
   const YamlMap divergence = top.map("divergence");
-  r.physics.max_overlap_fraction = divergence.number("max_overlap_fraction", r.physics.max_overlap_fraction, Range::left_open(0, 2));
+  io::read_keys(divergence, campaign_divergence_keys(), r.physics);
   divergence.reject_unknown_keys();
   read_campaign_materials(top, r);
   // The specimen's own materials and interactions (plant parts) count as defined; for the

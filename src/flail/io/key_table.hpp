@@ -14,9 +14,15 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "flail/core/types.hpp"
 #include "flail/io/yaml_reader.hpp"
 
 namespace flail::io {
+
+// The key's unit against the member's SI one: a key in mm fills a member in m, one in degrees a
+// member in radians (the conversions as the campaign reader always wrote them: x 1e3 and x 1e-3,
+// / deg and x deg).
+enum class Scale { none, milli, degree };
 
 struct IntegerRange {
   std::uint64_t lo = 0, hi = std::numeric_limits<std::uint64_t>::max() >> 1;
@@ -30,6 +36,7 @@ struct Key {
   Range range;  // a number's accepted values
   IntegerRange integers;  // an integer's
   std::vector<std::string> choices;  // a text's (empty: any text)
+  Scale scale = Scale::none;  // a number's key unit
 };
 
 template <class S>
@@ -43,9 +50,9 @@ struct KeyInfo {
 
 namespace detail {
 
-inline void read_value(const YamlMap& m, const char* name, double& v, const Range& r, const IntegerRange&, const std::vector<std::string>&) {
-  v = m.number(name, v, r);
-}
+inline double to_key(double v, Scale s) { return s == Scale::milli ? v * 1e3 : s == Scale::degree ? v / deg : v; }
+inline double to_member(double v, Scale s) { return s == Scale::milli ? v * 1e-3 : s == Scale::degree ? v * deg : v; }
+
 inline void read_value(const YamlMap& m, const char* name, int& v, const Range&, const IntegerRange& r, const std::vector<std::string>&) {
   v = static_cast<int>(m.integer(name, static_cast<std::uint64_t>(v), r.lo, r.hi));
 }
@@ -57,6 +64,14 @@ inline void read_value(const YamlMap& m, const char* name, bool& v, const Range&
 }
 inline void read_value(const YamlMap& m, const char* name, std::string& v, const Range&, const IntegerRange&, const std::vector<std::string>& c) {
   v = c.empty() ? m.text(name, v) : m.choice(name, v, c);
+}
+// A number in the key's unit; the other kinds as they are.
+inline void read_value(const YamlMap& m, const char* name, double& v, const Range& r, const IntegerRange&, const std::vector<std::string>&, Scale s) {
+  v = to_member(m.number(name, to_key(v, s), r), s);
+}
+template <class T>
+void read_value(const YamlMap& m, const char* name, T& v, const Range& r, const IntegerRange& i, const std::vector<std::string>& c, Scale) {
+  read_value(m, name, v, r, i, c);
 }
 
 inline std::string accepts(double, const Range& r, const IntegerRange&, const std::vector<std::string>&) { return r.describe(); }
@@ -76,13 +91,24 @@ inline std::string accepts(const std::string&, const Range&, const IntegerRange&
 // Reads every row's key of `m` into `s`; a missing key keeps the member's value.
 template <class S>
 void read_keys(const YamlMap& m, const KeyTable<S>& keys, S& s) {
-  for (const Key<S>& k : keys) std::visit([&](auto member) { detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices); }, k.member);
+  for (const Key<S>& k : keys)
+    std::visit([&](auto member) { detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices, k.scale); }, k.member);
 }
 
 // Writes every row's key and value of `s`, in the table's order.
 template <class S>
 void emit_keys(YAML::Emitter& e, const KeyTable<S>& keys, const S& s) {
-  for (const Key<S>& k : keys) std::visit([&](auto member) { e << YAML::Key << k.name << YAML::Value << s.*member; }, k.member);
+  for (const Key<S>& k : keys)
+    std::visit(
+        [&](auto member) {
+          e << YAML::Key << k.name << YAML::Value;
+          if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, double>) {
+            e << detail::to_key(s.*member, k.scale);
+          } else {
+            e << s.*member;
+          }
+        },
+        k.member);
 }
 
 // The rows under `prefix` (e.g. "threshing.drum"), with the defaults of `defaults`.
@@ -95,8 +121,10 @@ void describe_keys(std::vector<KeyInfo>& out, const std::string& prefix, const K
           std::string text;
           if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) {
             text = v ? "true" : "false";
+          } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
+            text = fmt::format("{:.12g}", detail::to_key(v, k.scale));  // 12 digits: 60 deg, not 59.99999999999999
           } else {
-            text = fmt::format("{}", v);  // the shortest text that reads back the same
+            text = fmt::format("{}", v);
           }
           out.push_back({prefix.empty() ? std::string(k.name) : prefix + "." + k.name, text, detail::accepts(v, k.range, k.integers, k.choices)});
         },

@@ -1,0 +1,74 @@
+// A campaign's settings, time and divergence keys declared once (calib/settings_keys.cpp): the
+// struct's defaults, the ranges, and docs/calibration.md naming every key with its default.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <regex>
+#include <string>
+
+#include "flail/calib/campaign.hpp"
+#include "flail/calib/settings_keys.hpp"
+#include "flail/core/error.hpp"
+#include "doc_tables.hpp"
+
+using namespace doc_tables;
+
+namespace {
+
+std::string key_name(const std::string& path) { return path.substr(path.rfind('.') + 1); }
+
+}  // namespace
+
+TEST(CampaignKeys, TheDocsNameEveryKeyAndTheirTablesGiveTheCodesDefault) {
+  const std::string doc = read_file(std::string(FLAIL_SOURCE_DIR) + "/docs/calibration.md");
+  ASSERT_FALSE(doc.empty());
+  const auto rows = documented_rows(doc, "");
+  std::size_t tabled = 0;
+  for (const auto& k : flail::calib::campaign_keys()) {
+    const std::string name = key_name(k.path);
+    // Named as `key`, `key: value`, {key, ...} or within a longer `block.key`.
+    const std::regex named("(`|\\{|, |\\.)" + name + "(`|:|,|\\})");
+    EXPECT_TRUE(std::regex_search(doc, named)) << k.path << " is not named in docs/calibration.md";
+    std::vector<std::string> documented;
+    for (const auto& [n, d] : rows)
+      if (n == name) documented.push_back(d);
+    if (documented.empty()) continue;
+    ++tabled;
+    // A threshing override that is off by default is documented as "the scenario's".
+    const bool matches = std::any_of(documented.begin(), documented.end(), [&](const std::string& d) {
+      return same_default(d, k.default_value) || (d == "the scenario's" && k.default_value == "0");
+    });
+    EXPECT_TRUE(matches) << k.path << ": the code's default " << k.default_value << ", documented " << documented.front();
+  }
+  EXPECT_GE(tabled, 15u);
+}
+
+TEST(CampaignKeys, ARowKeepsItsUnitAndRange) {
+  const std::string base = R"(name: keys
+rig: bounce
+specimen: {kind: sphere, radius_mm: 2, material: glass}
+materials:
+  - {name: glass, density_kg_m3: 2500, poisson_ratio: 0.25, shear_modulus_pa: 1.0e8}
+interactions:
+  - {materials: [glass, steel], restitution: 0.5, static_friction: 0.5, rolling_friction: 0.01}
+factors:
+  - {name: e, parameter: restitution, pairs: [[glass, steel]]}
+design: {type: levels, levels: [0.4, 0.6]}
+target: {value: 3}
+settings: {drop_height_mm: 50, release_tilt_deg: 30}
+)";
+  const flail::calib::Campaign c = flail::calib::read_campaign_string(base, "keys.yaml");
+  EXPECT_DOUBLE_EQ(c.rig.bounce.drop_height, 0.05);  // mm in the file, m in the struct
+  EXPECT_NEAR(c.rig.bounce.release_tilt, 30.0 * flail::pi / 180.0, 1e-15);  // degrees in the file, radians in the struct
+  std::string bad = base;
+  bad.replace(bad.find("release_tilt_deg: 30"), 20, "release_tilt_deg: 95");
+  try {
+    flail::calib::read_campaign_string(bad, "keys.yaml");
+    FAIL() << "a tilt above 90 degrees was accepted";
+  } catch (const flail::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("keys.yaml:12:"), std::string::npos) << m;
+    EXPECT_NE(m.find("settings.release_tilt_deg"), std::string::npos) << m;
+    EXPECT_NE(m.find("[0, 90]"), std::string::npos) << m;
+  }
+}
