@@ -119,7 +119,10 @@ TEST(ScenarioKeys, EveryKeyIsListedOnceWithTheStructsDefault) {
   EXPECT_EQ(seen.at("threshing.feed.plants"), "100");
   EXPECT_EQ(seen.at("threshing.stop_when_clear"), "false");
   EXPECT_EQ(seen.at("threshing.feed.orientation"), "aligned");
-  EXPECT_GE(keys.size(), 45u);
+  EXPECT_EQ(seen.at("bonds.time_step_fraction"), "0.2");
+  EXPECT_EQ(seen.at("materials[].name"), "required");
+  EXPECT_EQ(seen.at("interactions[].rolling_friction"), "0");
+  EXPECT_GE(keys.size(), 64u);
 }
 
 // A scenario without the blocks takes every table default (the reader has no default of its own).
@@ -146,7 +149,12 @@ TEST(ScenarioKeys, TheDocsKeyTablesGiveEveryDefaultAsTheCodeHasIt) {
   auto documented = documented_defaults(read_file(std::string(FLAIL_SOURCE_DIR) + "/README.md"), "");
   for (const auto& [k, v] : documented_defaults(read_file(std::string(FLAIL_SOURCE_DIR) + "/docs/threshing.md"), "threshing.")) documented[k] = v;
   ASSERT_GT(documented.size(), 40u);
+  const std::string readme = read_file(std::string(FLAIL_SOURCE_DIR) + "/README.md");
   for (const auto& k : flail::io::scenario_keys()) {
+    if (const auto list = k.path.find("[]."); list != std::string::npos) {  // a list entry's key: named in its README row
+      EXPECT_NE(readme.find("`" + k.path.substr(list + 3) + "`"), std::string::npos) << k.path << " is not named in README.md";
+      continue;
+    }
     const auto it = documented.find(k.path);
     ASSERT_NE(it, documented.end()) << k.path << " is in no key table of README.md or docs/threshing.md";
     if (k.path == "neighbour.skin_m") {  // 0 stands for the computed default

@@ -30,13 +30,14 @@ struct IntegerRange {
 
 template <class S>
 struct Key {
-  using Member = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*>;
+  using Member = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*, Vec3 S::*>;
   const char* name;
   Member member;
   Range range;  // a number's accepted values
   IntegerRange integers;  // an integer's
   std::vector<std::string> choices;  // a text's (empty: any text)
   Scale scale = Scale::none;  // a number's key unit
+  bool required = false;  // a number or text without a default: the key must be given
 };
 
 template <class S>
@@ -65,12 +66,24 @@ inline void read_value(const YamlMap& m, const char* name, bool& v, const Range&
 inline void read_value(const YamlMap& m, const char* name, std::string& v, const Range&, const IntegerRange&, const std::vector<std::string>& c) {
   v = c.empty() ? m.text(name, v) : m.choice(name, v, c);
 }
-// A number in the key's unit; the other kinds as they are.
-inline void read_value(const YamlMap& m, const char* name, double& v, const Range& r, const IntegerRange&, const std::vector<std::string>&, Scale s) {
-  v = to_member(m.number(name, to_key(v, s), r), s);
+inline void read_value(const YamlMap& m, const char* name, Vec3& v, const Range&, const IntegerRange&, const std::vector<std::string>&) {
+  v = m.vector3(name, v);
+}
+// A number in the key's unit; the other kinds as they are. A required key has no default.
+inline void read_value(const YamlMap& m, const char* name, double& v, const Range& r, const IntegerRange&, const std::vector<std::string>&, Scale s,
+                       bool required) {
+  v = to_member(required ? m.number(name, r) : m.number(name, to_key(v, s), r), s);
+}
+inline void read_value(const YamlMap& m, const char* name, std::string& v, const Range& r, const IntegerRange& i, const std::vector<std::string>& c,
+                       Scale, bool required) {
+  if (required && c.empty()) {
+    v = m.text(name);
+  } else {
+    read_value(m, name, v, r, i, c);
+  }
 }
 template <class T>
-void read_value(const YamlMap& m, const char* name, T& v, const Range& r, const IntegerRange& i, const std::vector<std::string>& c, Scale) {
+void read_value(const YamlMap& m, const char* name, T& v, const Range& r, const IntegerRange& i, const std::vector<std::string>& c, Scale, bool) {
   read_value(m, name, v, r, i, c);
 }
 
@@ -82,6 +95,7 @@ inline std::string accepts(std::uint64_t, const Range&, const IntegerRange& r, c
   return fmt::format("an integer in [{}, {}]", r.lo, r.hi);
 }
 inline std::string accepts(bool, const Range&, const IntegerRange&, const std::vector<std::string>&) { return "true or false"; }
+inline std::string accepts(const Vec3&, const Range&, const IntegerRange&, const std::vector<std::string>&) { return "[x, y, z]"; }
 inline std::string accepts(const std::string&, const Range&, const IntegerRange&, const std::vector<std::string>& c) {
   return c.empty() ? std::string("text") : fmt::format("one of {}", fmt::join(c, ", "));
 }
@@ -92,7 +106,7 @@ inline std::string accepts(const std::string&, const Range&, const IntegerRange&
 template <class S>
 void read_keys(const YamlMap& m, const KeyTable<S>& keys, S& s) {
   for (const Key<S>& k : keys)
-    std::visit([&](auto member) { detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices, k.scale); }, k.member);
+    std::visit([&](auto member) { detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices, k.scale, k.required); }, k.member);
 }
 
 // Writes every row's key and value of `s`, in the table's order.
@@ -104,6 +118,9 @@ void emit_keys(YAML::Emitter& e, const KeyTable<S>& keys, const S& s) {
           e << YAML::Key << k.name << YAML::Value;
           if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, double>) {
             e << detail::to_key(s.*member, k.scale);
+          } else if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, Vec3>) {
+            const Vec3& v = s.*member;
+            e << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq;
           } else {
             e << s.*member;
           }
@@ -119,10 +136,14 @@ void describe_keys(std::vector<KeyInfo>& out, const std::string& prefix, const K
         [&](auto member) {
           const auto& v = defaults.*member;
           std::string text;
-          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) {
+          if (k.required) {
+            text = "required";
+          } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) {
             text = v ? "true" : "false";
           } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
             text = fmt::format("{:.12g}", detail::to_key(v, k.scale));  // 12 digits: 60 deg, not 59.99999999999999
+          } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Vec3>) {
+            text = fmt::format("[{:.12g}, {:.12g}, {:.12g}]", v[0], v[1], v[2]);
           } else {
             text = fmt::format("{}", v);
           }

@@ -120,18 +120,11 @@ std::vector<bond::BondType> read_bond_types(const YamlMap& root) {
   std::vector<bond::BondType> out;
   for (const auto& m : root.list_of_maps("bond_types")) {
     bond::BondType t;
-    t.name = m.text("name");
-    t.normal_stiffness_per_area = m.number("normal_stiffness_per_area_n_m3", Range::positive());
-    t.shear_stiffness_per_area = m.number("shear_stiffness_per_area_n_m3", Range::positive());
-    t.critical_normal_stress = m.number("critical_normal_stress_pa", Range::non_negative());  // 0: breaks at once
-    t.critical_shear_stress = m.number("critical_shear_stress_pa", Range::non_negative());
+    read_keys(m, bond_type_keys(), t);
     if (m.has("bonded_disk_radius_m") == m.has("bonded_disk_scale")) {
       m.fail("bonded_disk_scale",
              "give exactly one of bonded_disk_radius_m (m, absolute) and bonded_disk_scale (-, times the smaller radius, in (0, 1])");
     }
-    t.bonded_disk_radius = m.number("bonded_disk_radius_m", 0.0, Range::positive());
-    t.bonded_disk_scale = m.number("bonded_disk_scale", 0.0, Range::left_open(0.0, 1.0));
-    t.damping_ratio = m.number("damping_ratio", 0.0, Range::closed(0.0, 1.0));
     const std::string criterion = m.choice("break_criterion", "potyondy_cundall", {"potyondy_cundall", "edem_compatible"});
     t.break_criterion = criterion == "potyondy_cundall" ? bond::BreakCriterion::potyondy_cundall : bond::BreakCriterion::edem_compatible;
     m.reject_unknown_keys();
@@ -162,12 +155,9 @@ BondsSpec read_bonds(const YamlMap& root, const std::vector<bond::BondType>& typ
                fmt::format("unknown bond type '{}'; defined bond types: {}", name,
                            names.empty() ? std::string("none (add bond_types)") : fmt::format("{}", fmt::join(names, ", "))));
   };
-  b.formation_time = m.number("formation_time_s", 0.0, Range::non_negative());
+  read_keys(m, bonds_keys(), b);
   b.type = m.text("type", "");
   if (!b.type.empty()) check_type(m, "type", b.type);
-  b.time_step_fraction = m.number("time_step_fraction", 0.2, Range::left_open(0.0, 1.0));
-  b.contact_while_bonded = m.boolean("contact_while_bonded", false);
-  b.breakable = m.boolean("breakable", true);
   for (const auto& e : m.list_of_maps("list")) {
     BondListEntry entry;
     const auto ids = e.list_of_integers("ids");
@@ -426,13 +416,8 @@ void read_time(const YamlMap& root, Scenario& s) {
 
 void read_materials(const YamlMap& root, Scenario& s) {
   for (const auto& m : root.list_of_maps("materials")) {
-    Material mat;
-    mat.name = m.text("name");
-    // Plant organ materials may leave the density out: the plant builder's sphere density
-    // (which keeps each organ's mass) is used; their stiffness can be overridden here.
-    mat.density = m.number("density_kg_m3", 0.0, Range::positive());
-    mat.poisson_ratio = m.number("poisson_ratio", Range::open(-1.0, 0.5));
-    mat.shear_modulus = m.number("shear_modulus_pa", Range::positive());
+    Material mat;  // a plant organ's may leave the density out (scenario_keys.cpp)
+    read_keys(m, material_keys(), mat);
     m.reject_unknown_keys();
     for (const auto& other : s.materials) {
       if (other.name == mat.name) m.fail("name", fmt::format("material '{}' is defined twice", mat.name));
@@ -445,10 +430,7 @@ void read_plant_entries(const YamlMap& root, Scenario& s) {
   for (const auto& m : root.list_of_maps("plants")) {
     PlantSpec p;
     read_plant_source(m, root.file(), p);
-    p.count = m.integer("count", 1, 1, 1'000'000);
-    p.origin = m.vector3("origin_m", Vec3::Zero());
-    p.spacing = m.vector3("spacing_m", Vec3(0.02, 0, 0));
-    p.velocity = m.vector3("velocity_m_s", Vec3::Zero());
+    read_keys(m, plant_entry_keys(), p);
     m.reject_unknown_keys();
     s.plants.push_back(p);
   }
@@ -530,9 +512,7 @@ void read_interactions(const YamlMap& root, Scenario& s) {
     it.material_b = pair[1];
     check_material(s, m, "materials", it.material_a);
     check_material(s, m, "materials", it.material_b);
-    it.values.restitution = m.number("restitution", Range::left_open(0.0, 1.0));
-    it.values.static_friction = m.number("static_friction", Range::non_negative());
-    it.values.rolling_friction = m.number("rolling_friction", 0.0, Range::non_negative());
+    read_keys(m, interaction_keys(), it.values);
     m.reject_unknown_keys();
     s.interactions.push_back(it);
   }

@@ -39,6 +39,67 @@ const KeyTable<Sim>& divergence_keys() {
   return keys;
 }
 
+const KeyTable<BondsSpec>& bonds_keys() {
+  using B = BondsSpec;
+  static const KeyTable<B> keys = {
+      {.name = "formation_time_s", .member = &B::formation_time, .range = Range::non_negative()},
+      {.name = "time_step_fraction", .member = &B::time_step_fraction, .range = Range::left_open(0.0, 1.0)},
+      {.name = "contact_while_bonded", .member = &B::contact_while_bonded},
+      {.name = "breakable", .member = &B::breakable},
+  };
+  return keys;
+}
+
+// Plant organ materials may leave the density out (0): the plant builder's sphere density,
+// which keeps each organ's mass, is used; their stiffness can be overridden.
+const KeyTable<Material>& material_keys() {
+  static const KeyTable<Material> keys = {
+      {.name = "name", .member = &Material::name, .required = true},
+      {.name = "density_kg_m3", .member = &Material::density, .range = Range::positive()},
+      {.name = "poisson_ratio", .member = &Material::poisson_ratio, .range = Range::open(-1.0, 0.5), .required = true},
+      {.name = "shear_modulus_pa", .member = &Material::shear_modulus, .range = Range::positive(), .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<Interaction>& interaction_keys() {
+  static const KeyTable<Interaction> keys = {
+      {.name = "restitution", .member = &Interaction::restitution, .range = Range::left_open(0.0, 1.0), .required = true},
+      {.name = "static_friction", .member = &Interaction::static_friction, .range = Range::non_negative(), .required = true},
+      {.name = "rolling_friction", .member = &Interaction::rolling_friction, .range = Range::non_negative()},
+  };
+  return keys;
+}
+
+// Exactly one of bonded_disk_radius_m and bonded_disk_scale (scenario_io.cpp checks it).
+const KeyTable<bond::BondType>& bond_type_keys() {
+  using T = bond::BondType;
+  static const KeyTable<T> keys = {
+      {.name = "name", .member = &T::name, .required = true},
+      {.name = "normal_stiffness_per_area_n_m3", .member = &T::normal_stiffness_per_area, .range = Range::positive(), .required = true},
+      {.name = "shear_stiffness_per_area_n_m3", .member = &T::shear_stiffness_per_area, .range = Range::positive(), .required = true},
+      {.name = "critical_normal_stress_pa",
+       .member = &T::critical_normal_stress,
+       .range = Range::non_negative(),
+       .required = true},  // 0: breaks at once
+      {.name = "critical_shear_stress_pa", .member = &T::critical_shear_stress, .range = Range::non_negative(), .required = true},
+      {.name = "bonded_disk_radius_m", .member = &T::bonded_disk_radius, .range = Range::positive()},
+      {.name = "bonded_disk_scale", .member = &T::bonded_disk_scale, .range = Range::left_open(0.0, 1.0)},
+      {.name = "damping_ratio", .member = &T::damping_ratio, .range = Range::closed(0.0, 1.0)},
+  };
+  return keys;
+}
+
+const KeyTable<PlantSpec>& plant_entry_keys() {
+  static const KeyTable<PlantSpec> keys = {
+      {.name = "count", .member = &PlantSpec::count, .integers = {1, 1'000'000}},
+      {.name = "origin_m", .member = &PlantSpec::origin},
+      {.name = "spacing_m", .member = &PlantSpec::spacing},
+      {.name = "velocity_m_s", .member = &PlantSpec::velocity},
+  };
+  return keys;
+}
+
 const KeyTable<Dev>& threshing_keys() {
   static const KeyTable<Dev> keys = {
       {.name = "material", .member = &Dev::material},
@@ -123,6 +184,11 @@ std::vector<KeyInfo> scenario_keys() {
   describe_keys(out, "neighbour", neighbour_keys(), sim);
   describe_keys(out, "output", output_keys(), sim);
   describe_keys(out, "divergence", divergence_keys(), sim);
+  describe_keys(out, "bonds", bonds_keys(), BondsSpec{});
+  describe_keys(out, "materials[]", material_keys(), Material{});
+  describe_keys(out, "interactions[]", interaction_keys(), Interaction{});
+  describe_keys(out, "bond_types[]", bond_type_keys(), bond::BondType{});
+  describe_keys(out, "plants[]", plant_entry_keys(), PlantSpec{});
   const Dev dev;
   describe_keys(out, "threshing", threshing_keys(), dev);
   describe_keys(out, "threshing.drum", drum_keys(), dev);

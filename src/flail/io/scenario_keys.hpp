@@ -1,6 +1,7 @@
 #pragma once
 // The scenario blocks whose keys are plain values, declared once (key_table.hpp): `time`,
-// `neighbour`, `output` (less interval_s and probes), `divergence`, and the `threshing`
+// `neighbour`, `output` (less interval_s and probes), `divergence`, `bonds`, the entries of
+// `materials`, `interactions` and `bond_types`, and the `threshing`
 // device (its top level, drum, concave, cover, chute, receiver and feed; the STL files, the
 // feed's plant and the tracked particles are read beside them). scenario_io.cpp reads them,
 // scenario_write.cpp writes them, `flail scenario keys` lists them, and a test checks that
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "flail/io/key_table.hpp"
+#include "flail/plant/plant_spec.hpp"
 #include "flail/sim/scenario.hpp"
 #include "flail/thresh/threshing_spec.hpp"
 
@@ -19,6 +21,13 @@ const KeyTable<SimulationSpec>& time_keys();
 const KeyTable<SimulationSpec>& neighbour_keys();
 const KeyTable<SimulationSpec>& output_keys();  // vtk, progress_interval_s, checkpoint_every
 const KeyTable<SimulationSpec>& divergence_keys();
+const KeyTable<BondsSpec>& bonds_keys();  // less type and list
+
+// The scalar keys of a list's entries.
+const KeyTable<Material>& material_keys();
+const KeyTable<Interaction>& interaction_keys();  // less materials
+const KeyTable<bond::BondType>& bond_type_keys();  // less break_criterion
+const KeyTable<PlantSpec>& plant_entry_keys();  // a `plants` entry, less its plant source
 
 const KeyTable<ThreshingSpec>& threshing_keys();  // material, stl_scale, track_interval_s, stop_when_clear
 const KeyTable<ThreshingSpec>& drum_keys();

@@ -217,26 +217,23 @@ void emit_bonds(YAML::Emitter& e, const Scenario& s) {
   if (!s.bond_types.empty()) {
     e << YAML::Key << "bond_types" << YAML::Value << YAML::BeginSeq;
     for (const auto& t : s.bond_types) {
-      e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << t.name << YAML::Key << "normal_stiffness_per_area_n_m3" << YAML::Value
-        << t.normal_stiffness_per_area << YAML::Key << "shear_stiffness_per_area_n_m3" << YAML::Value << t.shear_stiffness_per_area << YAML::Key
-        << "critical_normal_stress_pa" << YAML::Value << t.critical_normal_stress << YAML::Key << "critical_shear_stress_pa" << YAML::Value
-        << t.critical_shear_stress;
-      if (t.bonded_disk_radius > 0.0) {
-        e << YAML::Key << "bonded_disk_radius_m" << YAML::Value << t.bonded_disk_radius;
-      } else {
-        e << YAML::Key << "bonded_disk_scale" << YAML::Value << t.bonded_disk_scale;
-      }
-      e << YAML::Key << "damping_ratio" << YAML::Value << t.damping_ratio << YAML::Key << "break_criterion" << YAML::Value
+      const auto& keys = bond_type_keys();
+      e << YAML::BeginMap;
+      for (const char* k :
+           {"name", "normal_stiffness_per_area_n_m3", "shear_stiffness_per_area_n_m3", "critical_normal_stress_pa", "critical_shear_stress_pa"})
+        emit_key(e, keys, k, t);
+      emit_key(e, keys, t.bonded_disk_radius > 0.0 ? "bonded_disk_radius_m" : "bonded_disk_scale", t);  // the one given
+      emit_key(e, keys, "damping_ratio", t);
+      e << YAML::Key << "break_criterion" << YAML::Value
         << (t.break_criterion == bond::BreakCriterion::potyondy_cundall ? "potyondy_cundall" : "edem_compatible") << YAML::EndMap;
     }
     e << YAML::EndSeq;
   }
   if (s.bonds.any() || s.bonds.formation_time != 0.0 || !s.bonds.breakable) {
-    e << YAML::Key << "bonds" << YAML::Value << YAML::BeginMap << YAML::Key << "formation_time_s" << YAML::Value << s.bonds.formation_time;
+    e << YAML::Key << "bonds" << YAML::Value << YAML::BeginMap;
+    emit_key(e, bonds_keys(), "formation_time_s", s.bonds);
     if (!s.bonds.type.empty()) e << YAML::Key << "type" << YAML::Value << s.bonds.type;
-    e << YAML::Key << "time_step_fraction" << YAML::Value << s.bonds.time_step_fraction;
-    e << YAML::Key << "contact_while_bonded" << YAML::Value << s.bonds.contact_while_bonded;
-    e << YAML::Key << "breakable" << YAML::Value << s.bonds.breakable;
+    for (const char* k : {"time_step_fraction", "contact_while_bonded", "breakable"}) emit_key(e, bonds_keys(), k, s.bonds);
     e << YAML::Key << "list" << YAML::Value << YAML::BeginSeq;
     for (const auto& b : s.bonds.list) {
       if (b.generated) continue;
@@ -253,12 +250,7 @@ void emit_plants(YAML::Emitter& e, const Scenario& s) {
   for (const auto& p : s.plants) {
     e << YAML::BeginMap;
     emit_plant_source(e, p);
-    e << YAML::Key << "count" << YAML::Value << p.count << YAML::Key << "origin_m" << YAML::Value;
-    emit_vec(e, p.origin);
-    e << YAML::Key << "spacing_m" << YAML::Value;
-    emit_vec(e, p.spacing);
-    e << YAML::Key << "velocity_m_s" << YAML::Value;
-    emit_vec(e, p.velocity);
+    emit_keys(e, plant_entry_keys(), p);
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
@@ -310,15 +302,16 @@ std::string write_scenario(const Scenario& s) {
   emit_vec(e, s.gravity);
   e << YAML::Key << "materials" << YAML::Value << YAML::BeginSeq;
   for (const auto& m : s.materials) {
-    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << m.name << YAML::Key << "density_kg_m3" << YAML::Value << m.density << YAML::Key
-      << "poisson_ratio" << YAML::Value << m.poisson_ratio << YAML::Key << "shear_modulus_pa" << YAML::Value << m.shear_modulus << YAML::EndMap;
+    e << YAML::BeginMap;
+    emit_keys(e, material_keys(), m);
+    e << YAML::EndMap;
   }
   e << YAML::EndSeq;
   e << YAML::Key << "interactions" << YAML::Value << YAML::BeginSeq;
   for (const auto& it : s.interactions) {
-    e << YAML::BeginMap << YAML::Key << "materials" << YAML::Value << YAML::Flow << YAML::BeginSeq << it.material_a << it.material_b << YAML::EndSeq
-      << YAML::Key << "restitution" << YAML::Value << it.values.restitution << YAML::Key << "static_friction" << YAML::Value
-      << it.values.static_friction << YAML::Key << "rolling_friction" << YAML::Value << it.values.rolling_friction << YAML::EndMap;
+    e << YAML::BeginMap << YAML::Key << "materials" << YAML::Value << YAML::Flow << YAML::BeginSeq << it.material_a << it.material_b << YAML::EndSeq;
+    emit_keys(e, interaction_keys(), it.values);
+    e << YAML::EndMap;
   }
   e << YAML::EndSeq;
   e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
