@@ -45,8 +45,12 @@ std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
 
 std::uint64_t content_hash(std::string_view bytes) { return XXH3_64bits(bytes.data(), bytes.size()); }
 
-std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_hash, std::uint64_t step, double time) {
-  std::string out(checkpoint_header_bytes, '\0');
+std::string seal_framed_checkpoint(std::string framed, std::uint64_t scenario_hash, std::uint64_t step, double time) {
+  if (framed.size() < checkpoint_header_bytes) throw std::logic_error("seal_framed_checkpoint: no room for the header");
+  std::string& out = framed;
+  const std::string_view payload = std::string_view(framed).substr(checkpoint_header_bytes);
+  const std::uint64_t payload_size = payload.size(), payload_hash = content_hash(payload);
+  std::fill_n(out.begin(), checkpoint_header_bytes, '\0');
   out.replace(0, magic.size(), magic);
   put(out, 8, checkpoint_format_version);
   put(out, 12, static_cast<std::uint32_t>(checkpoint_header_bytes));
@@ -55,11 +59,16 @@ std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_has
   put(out, 32, scenario_hash);
   put(out, 40, step);
   put(out, 48, time);
-  put(out, 56, static_cast<std::uint64_t>(payload.size()));
-  put(out, 64, content_hash(payload));
+  put(out, 56, payload_size);
+  put(out, 64, payload_hash);
   put(out, header_hash_offset, content_hash(std::string_view(out).substr(0, header_hash_offset)));
-  out.append(payload);
-  return out;
+  return framed;
+}
+
+std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_hash, std::uint64_t step, double time) {
+  std::string framed(checkpoint_header_bytes, '\0');
+  framed.append(payload);
+  return seal_framed_checkpoint(std::move(framed), scenario_hash, step, time);
 }
 
 CheckpointHeader open_checkpoint(std::string_view bytes, std::uint64_t scenario_hash) {

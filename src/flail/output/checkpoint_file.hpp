@@ -52,6 +52,10 @@ class CheckpointError : public std::runtime_error {
 
 // Header (this flail's version, the payload's size and checksum) followed by the payload.
 std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_hash, std::uint64_t step, double time);
+// The same from `framed`: checkpoint_header_bytes of room, then the payload; the header is
+// written into the room, so a checkpoint of hundreds of megabytes is not copied again (the
+// paper-scale run's peak memory held three copies of it).
+std::string seal_framed_checkpoint(std::string framed, std::uint64_t scenario_hash, std::uint64_t step, double time);
 
 // Checks the header, the size and both checksums, and that the checkpoint belongs to the
 // scenario with this hash; returns the header, the payload is `bytes` after it. Throws
