@@ -5,7 +5,9 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -124,6 +126,37 @@ TEST(Checkpoint, SealedInPlaceIsTheSameFileAsSealedFromThePayload) {
   const auto header = flail::io::open_checkpoint(in_place, 0x1234abcdULL);
   EXPECT_EQ(header.step, 4242u);
   EXPECT_THROW(flail::io::seal_framed_checkpoint(std::string(10, '\0'), 1, 0, 0.0), std::logic_error);
+}
+
+// A checkpoint streamed to its file (CheckpointWriter: a paper-scale state is never held in
+// memory) is byte for byte the sealed payload, the one it replaces is kept as the previous one,
+// and an unfinished writer leaves no temporary file.
+TEST(Checkpoint, StreamedToTheFileIsTheSealedPayload) {
+  const fs::path dir = fs::temp_directory_path() / "flail_checkpoint_writer";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string payload;
+  for (int k = 0; k < 3'000'000; ++k) payload.push_back(static_cast<char>((k * 2654435761u) >> 24));  // past the 1 MiB buffer
+  for (int pass = 0; pass < 2; ++pass) {
+    flail::io::CheckpointWriter w(dir);
+    w.stream().write(payload.data(), 1000);  // in pieces of several sizes, as a state is written
+    w.stream().put(payload[1000]);
+    w.stream().write(payload.data() + 1001, static_cast<std::streamsize>(payload.size() - 1001));
+    w.finish(0xfeedULL, 7 + pass, 0.5, pass > 0);
+  }
+  auto read = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(read(dir / "checkpoint.bin"), flail::io::seal_checkpoint(payload, 0xfeedULL, 8, 0.5));
+  EXPECT_EQ(read(dir / "checkpoint.previous.bin"), flail::io::seal_checkpoint(payload, 0xfeedULL, 7, 0.5));
+  {
+    flail::io::CheckpointWriter w(dir);
+    w.stream() << "half a state";
+  }  // never finished
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.bin.tmp"));
+  EXPECT_EQ(read(dir / "checkpoint.bin"), flail::io::seal_checkpoint(payload, 0xfeedULL, 8, 0.5));  // untouched
+  fs::remove_all(dir);
 }
 
 TEST(Checkpoint, EveryClassOfDamageIsRefusedAndTheFolderIsUntouched) {

@@ -188,8 +188,8 @@ class RunWriter {
   // header and checksums (output/checkpoint_file.hpp); the one it replaces is kept beside it.
   void checkpoint(const Simulation& sim) {
     write_breaks(sim);
-    std::ostringstream out(std::ios::binary);
-    out << std::string(io::checkpoint_header_bytes, '\0');  // room for the header: sealed in place
+    io::CheckpointWriter writer(dir_);  // streamed to the file: no copy of the state in memory
+    std::ostream& out = writer.stream();
     const auto files = series_files(scenario_);
     io::write_pod(out, static_cast<std::uint64_t>(files.size()));
     for (const auto& f : files) io::write_pod(out, static_cast<std::uint64_t>(fs::file_size(path(f))));
@@ -200,7 +200,7 @@ class RunWriter {
     }
     sim.write_state(out);
     if (!scenario_hash_) scenario_hash_ = scenario_hash(scenario_);
-    io::write_checkpoint_file(dir_, io::seal_framed_checkpoint(std::move(out).str(), *scenario_hash_, sim.step_count(), sim.time()), latest_usable_);
+    writer.finish(*scenario_hash_, sim.step_count(), sim.time(), latest_usable_);
     latest_usable_ = true;
   }
 

@@ -6,6 +6,13 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <memory>
+#include <stdexcept>
+#include <streambuf>
+#include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <xxhash.h>
@@ -45,24 +52,107 @@ std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
 
 std::uint64_t content_hash(std::string_view bytes) { return XXH3_64bits(bytes.data(), bytes.size()); }
 
+namespace {
+
+// The header of a payload of `size` bytes with hash `hash`, into out[0, checkpoint_header_bytes).
+void write_header(char* out, std::uint64_t size, std::uint64_t hash, std::uint64_t scenario_hash, std::uint64_t step, double time) {
+  std::string h(checkpoint_header_bytes, '\0');
+  h.replace(0, magic.size(), magic);
+  put(h, 8, checkpoint_format_version);
+  put(h, 12, static_cast<std::uint32_t>(checkpoint_header_bytes));
+  const std::string_view version = flail_version;
+  h.replace(16, std::min(version.size(), version_bytes - 1), version.substr(0, version_bytes - 1));
+  put(h, 32, scenario_hash);
+  put(h, 40, step);
+  put(h, 48, time);
+  put(h, 56, size);
+  put(h, 64, hash);
+  put(h, header_hash_offset, content_hash(std::string_view(h).substr(0, header_hash_offset)));
+  std::memcpy(out, h.data(), checkpoint_header_bytes);
+}
+
+}  // namespace
+
 std::string seal_framed_checkpoint(std::string framed, std::uint64_t scenario_hash, std::uint64_t step, double time) {
   if (framed.size() < checkpoint_header_bytes) throw std::logic_error("seal_framed_checkpoint: no room for the header");
-  std::string& out = framed;
   const std::string_view payload = std::string_view(framed).substr(checkpoint_header_bytes);
-  const std::uint64_t payload_size = payload.size(), payload_hash = content_hash(payload);
-  std::fill_n(out.begin(), checkpoint_header_bytes, '\0');
-  out.replace(0, magic.size(), magic);
-  put(out, 8, checkpoint_format_version);
-  put(out, 12, static_cast<std::uint32_t>(checkpoint_header_bytes));
-  const std::string_view version = flail_version;
-  out.replace(16, std::min(version.size(), version_bytes - 1), version.substr(0, version_bytes - 1));
-  put(out, 32, scenario_hash);
-  put(out, 40, step);
-  put(out, 48, time);
-  put(out, 56, payload_size);
-  put(out, 64, payload_hash);
-  put(out, header_hash_offset, content_hash(std::string_view(out).substr(0, header_hash_offset)));
+  write_header(framed.data(), payload.size(), content_hash(payload), scenario_hash, step, time);
   return framed;
+}
+
+// The payload goes to the temporary file through a 1 MiB buffer and into the hash on its way.
+struct CheckpointWriter::Impl : std::streambuf {
+  fs::path dir, tmp;
+  int fd = -1;
+  XXH3_state_t* hash = XXH3_createState();
+  std::uint64_t size = 0;
+  std::vector<char> buffer = std::vector<char>(1 << 20);
+  std::ostream out{this};
+
+  void write_all(const char* data, std::size_t n) {
+    while (n > 0) {
+      const ssize_t w = ::write(fd, data, n);
+      if (w < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp.string(), std::strerror(errno)));
+      data += w;
+      n -= static_cast<std::size_t>(w);
+    }
+  }
+  bool drain() {
+    const std::size_t n = static_cast<std::size_t>(pptr() - pbase());
+    XXH3_64bits_update(hash, pbase(), n);
+    size += n;
+    write_all(pbase(), n);
+    setp(buffer.data(), buffer.data() + buffer.size());
+    return true;
+  }
+  int_type overflow(int_type c) override {
+    drain();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+  void start() { setp(buffer.data(), buffer.data() + buffer.size()); }
+};
+
+CheckpointWriter::CheckpointWriter(const fs::path& dir) : impl_(std::make_unique<Impl>()) {
+  impl_->dir = dir;
+  impl_->tmp = dir / (std::string(latest_checkpoint_name) + ".tmp");
+  impl_->fd = ::open(impl_->tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (impl_->fd < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", impl_->tmp.string(), std::strerror(errno)));
+  XXH3_64bits_reset(impl_->hash);
+  const std::string room(checkpoint_header_bytes, '\0');  // the header, once the payload is known
+  impl_->write_all(room.data(), room.size());
+  impl_->start();
+}
+
+CheckpointWriter::~CheckpointWriter() {
+  if (impl_->fd >= 0) {  // not finished: leave no half-written file behind
+    ::close(impl_->fd);
+    std::error_code ec;
+    fs::remove(impl_->tmp, ec);
+  }
+  XXH3_freeState(impl_->hash);
+}
+
+std::ostream& CheckpointWriter::stream() { return impl_->out; }
+
+void CheckpointWriter::finish(std::uint64_t scenario_hash, std::uint64_t step, double time, bool keep_latest) {
+  Impl& w = *impl_;
+  w.out.flush();
+  if (!w.out) throw std::runtime_error(fmt::format("cannot write {}", w.tmp.string()));
+  std::string header(checkpoint_header_bytes, '\0');
+  write_header(header.data(), w.size, XXH3_64bits_digest(w.hash), scenario_hash, step, time);
+  if (::pwrite(w.fd, header.data(), header.size(), 0) != static_cast<ssize_t>(header.size()))
+    throw std::runtime_error(fmt::format("cannot write {}: {}", w.tmp.string(), std::strerror(errno)));
+  ::fsync(w.fd);
+  ::close(w.fd);
+  w.fd = -1;
+  const fs::path latest = w.dir / latest_checkpoint_name;
+  if (keep_latest && fs::exists(latest)) fs::rename(latest, w.dir / previous_checkpoint_name);
+  fs::rename(w.tmp, latest);
 }
 
 std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_hash, std::uint64_t step, double time) {

@@ -22,6 +22,8 @@
 // versions (no header, no checksum) are refused with a message that says so.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -56,6 +58,26 @@ std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_has
 // written into the room, so a checkpoint of hundreds of megabytes is not copied again (the
 // paper-scale run's peak memory held three copies of it).
 std::string seal_framed_checkpoint(std::string framed, std::uint64_t scenario_hash, std::uint64_t step, double time);
+
+// A checkpoint written as the state streams out: into DIR/checkpoint.bin.tmp through a small
+// buffer, the payload hashed on its way (no copy of it in memory: a paper-scale state is
+// gigabytes); finish() writes the header, syncs and moves it into place as
+// write_checkpoint_file does (the latest kept as the previous one when keep_latest). The file
+// is byte for byte what write_checkpoint_file(dir, seal_checkpoint(payload, ...)) writes. An
+// unfinished writer removes its temporary file.
+class CheckpointWriter {
+ public:
+  explicit CheckpointWriter(const std::filesystem::path& dir);
+  ~CheckpointWriter();
+  CheckpointWriter(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(const CheckpointWriter&) = delete;
+  std::ostream& stream();
+  void finish(std::uint64_t scenario_hash, std::uint64_t step, double time, bool keep_latest);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Checks the header, the size and both checksums, and that the checkpoint belongs to the
 // scenario with this hash; returns the header, the payload is `bytes` after it. Throws
