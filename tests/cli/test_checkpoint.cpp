@@ -113,21 +113,6 @@ constexpr std::size_t first_field_at = state_at + 8 * 5 + 2 + 8 * 2 + 24 + 8 * 2
 // Each case damages a copy of the same stopped run; the resume must refuse it with exit 2,
 // say what is wrong with which file, and leave every byte of the folder as it was. (Before
 // checksums, the state, count and foreign cases were read as good and the run went on.)
-// A run seals its checkpoint in the room it left before the state (no second copy of hundreds
-// of megabytes): the same file, byte for byte, as one sealed from the payload, whatever the
-// room held.
-TEST(Checkpoint, SealedInPlaceIsTheSameFileAsSealedFromThePayload) {
-  std::string payload;
-  for (int k = 0; k < 100000; ++k) payload.push_back(static_cast<char>((k * 2654435761u) >> 24));
-  const std::string sealed = flail::io::seal_checkpoint(payload, 0x1234abcdULL, 4242, 0.125);
-  const std::string framed = std::string(flail::io::checkpoint_header_bytes, 'x') + payload;
-  const std::string in_place = flail::io::seal_framed_checkpoint(framed, 0x1234abcdULL, 4242, 0.125);
-  EXPECT_EQ(in_place, sealed);
-  const auto header = flail::io::open_checkpoint(in_place, 0x1234abcdULL);
-  EXPECT_EQ(header.step, 4242u);
-  EXPECT_THROW(flail::io::seal_framed_checkpoint(std::string(10, '\0'), 1, 0, 0.0), std::logic_error);
-}
-
 // A checkpoint streamed to its file (CheckpointWriter: a paper-scale state is never held in
 // memory) is byte for byte the sealed payload, the one it replaces is kept as the previous one,
 // and an unfinished writer leaves no temporary file.

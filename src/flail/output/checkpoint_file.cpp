@@ -18,7 +18,6 @@
 #include <xxhash.h>
 
 #include "flail/core/version.hpp"
-#include "flail/output/vtk.hpp"
 
 namespace fs = std::filesystem;
 
@@ -72,13 +71,6 @@ void write_header(char* out, std::uint64_t size, std::uint64_t hash, std::uint64
 }
 
 }  // namespace
-
-std::string seal_framed_checkpoint(std::string framed, std::uint64_t scenario_hash, std::uint64_t step, double time) {
-  if (framed.size() < checkpoint_header_bytes) throw std::logic_error("seal_framed_checkpoint: no room for the header");
-  const std::string_view payload = std::string_view(framed).substr(checkpoint_header_bytes);
-  write_header(framed.data(), payload.size(), content_hash(payload), scenario_hash, step, time);
-  return framed;
-}
 
 // The payload goes to the temporary file through a 1 MiB buffer and into the hash on its way.
 struct CheckpointWriter::Impl : std::streambuf {
@@ -156,9 +148,10 @@ void CheckpointWriter::finish(std::uint64_t scenario_hash, std::uint64_t step, d
 }
 
 std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_hash, std::uint64_t step, double time) {
-  std::string framed(checkpoint_header_bytes, '\0');
-  framed.append(payload);
-  return seal_framed_checkpoint(std::move(framed), scenario_hash, step, time);
+  std::string out(checkpoint_header_bytes, '\0');
+  write_header(out.data(), payload.size(), content_hash(payload), scenario_hash, step, time);
+  out.append(payload);
+  return out;
 }
 
 CheckpointHeader open_checkpoint(std::string_view bytes, std::uint64_t scenario_hash) {
@@ -210,15 +203,6 @@ CheckpointHeader open_checkpoint(std::string_view bytes, std::uint64_t scenario_
     throw CheckpointError("it was written for another scenario than the folder's scenario.resolved.yaml (from another run?)");
   }
   return h;
-}
-
-void write_checkpoint_file(const fs::path& dir, const std::string& bytes, bool keep_latest) {
-  const fs::path latest = dir / latest_checkpoint_name;
-  const fs::path tmp = dir / (std::string(latest_checkpoint_name) + ".tmp");
-  // The new file complete and on disk before either rename.
-  write_file_atomic(tmp.string(), bytes);
-  if (keep_latest && fs::exists(latest)) fs::rename(latest, dir / previous_checkpoint_name);
-  fs::rename(tmp, latest);
 }
 
 std::string read_checkpoint_file(const fs::path& file) {

@@ -54,17 +54,14 @@ class CheckpointError : public std::runtime_error {
 
 // Header (this flail's version, the payload's size and checksum) followed by the payload.
 std::string seal_checkpoint(std::string_view payload, std::uint64_t scenario_hash, std::uint64_t step, double time);
-// The same from `framed`: checkpoint_header_bytes of room, then the payload; the header is
-// written into the room, so a checkpoint of hundreds of megabytes is not copied again (the
-// paper-scale run's peak memory held three copies of it).
-std::string seal_framed_checkpoint(std::string framed, std::uint64_t scenario_hash, std::uint64_t step, double time);
 
-// A checkpoint written as the state streams out: into DIR/checkpoint.bin.tmp through a small
-// buffer, the payload hashed on its way (no copy of it in memory: a paper-scale state is
-// gigabytes); finish() writes the header, syncs and moves it into place as
-// write_checkpoint_file does (the latest kept as the previous one when keep_latest). The file
-// is byte for byte what write_checkpoint_file(dir, seal_checkpoint(payload, ...)) writes. An
-// unfinished writer removes its temporary file.
+// DIR/checkpoint.bin written as the state streams out: into DIR/checkpoint.bin.tmp through a
+// small buffer, the payload hashed on its way (no copy of it in memory: a paper-scale state is
+// gigabytes); finish() writes the header, fsyncs and renames. With `keep_latest` the checkpoint
+// it replaces becomes DIR/checkpoint.previous.bin (renamed first; a crash between the two
+// renames leaves the previous one only, which --resume falls back to); without it (the latest
+// on disk is not usable) the previous one stays. The file is byte for byte
+// seal_checkpoint(payload, ...). An unfinished writer removes its temporary file.
 class CheckpointWriter {
  public:
   explicit CheckpointWriter(const std::filesystem::path& dir);
@@ -88,12 +85,6 @@ CheckpointHeader open_checkpoint(std::string_view bytes, std::uint64_t scenario_
 // The run folder's checkpoints: the latest, and the one before it kept for a fallback.
 inline constexpr const char* latest_checkpoint_name = "checkpoint.bin";
 inline constexpr const char* previous_checkpoint_name = "checkpoint.previous.bin";
-
-// Writes DIR/checkpoint.bin atomically (temporary file, fsync, rename). With
-// `keep_latest` the checkpoint it replaces becomes DIR/checkpoint.previous.bin (renamed
-// first; a crash between the two renames leaves the previous one only, which --resume
-// falls back to); without it (the latest on disk is not usable) the previous one stays.
-void write_checkpoint_file(const std::filesystem::path& dir, const std::string& bytes, bool keep_latest);
 
 // The whole file; throws CheckpointError when it cannot be read.
 std::string read_checkpoint_file(const std::filesystem::path& file);
