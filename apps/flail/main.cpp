@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
   auto* show_default = scenario_cmd->add_subcommand("default", "Print the default scenario YAML");
   auto* show_keys = scenario_cmd->add_subcommand(
       "keys",
-      "List the plain-value keys of a scenario (time, neighbour, output, divergence, threshing) and of a campaign (each rig's settings, time, "
-      "divergence): default and accepted values");
+      "List the plain-value keys of a scenario (time, neighbour, output, divergence, bonds, threshing; the entries of materials, "
+      "interactions, bond_types, plants) and of a campaign (each rig's settings, time, divergence): default and accepted values");
   scenario_cmd->require_subcommand(1);
 
   flail::cli::add_doe_command(app);
