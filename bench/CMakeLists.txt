@@ -21,8 +21,10 @@ target_link_libraries(bench_kernels PRIVATE flail_core benchmark::benchmark_main
 set_target_properties(bench_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Smoke tests of flail_workload_bench (what the scripts rely on; no timing is checked): a window
-# of the drum problem, a state saved and read back (and refused for another scenario), and the
-# peer problems written (the LIGGGHTS drum, the LAMMPS pile of the accumulation rig).
+# of the drum problem, a state saved and read back (and refused for another scenario), a window
+# from a `flail run` folder's checkpoint at another skin (its lists rebuilt: 2 rebuilds where the
+# run had made 1), and the peer problems written (the LIGGGHTS drum, the LAMMPS pile of the
+# accumulation rig).
 if(FLAIL_BUILD_TESTS)
   set(bench_tmp ${CMAKE_CURRENT_BINARY_DIR}/workload_test)
   add_test(NAME Bench.WorkloadWindowOfTheDrum COMMAND flail_workload_bench --drum-particles 400 --steps 20)
@@ -31,6 +33,14 @@ if(FLAIL_BUILD_TESTS)
                           $b --drum-particles 400 --warmup-steps 10 --save-state $s
                           $b --drum-particles 400 --load-state $s --steps 5 | grep -q '^state start step 11 '
                           ! $b --drum-particles 401 --load-state $s --steps 5")
+  add_test(NAME Bench.WorkloadWindowFromARunCheckpointAtAnotherSkin
+           COMMAND sh -c "set -e; d='${bench_tmp}/from-run'; rm -rf $d; b='$<TARGET_FILE:flail_workload_bench>'
+                          '$<TARGET_FILE:flail>' run -q --out $d --stop-after-steps 20
+                          grep -q 'neighbour_rebuilds' $d/timeseries.csv
+                          $b --checkpoint $d --steps 5 | grep -q ' rebuilds 1 window_rebuilds 0 skin_m 0.00[0-9]* '
+                          $b --checkpoint $d --steps 5 --skin-m 0.003 > $d/out.txt
+                          grep -q '^state start step 21 ' $d/out.txt && grep -q ' rebuilds 2 window_rebuilds 0 skin_m 0.003 ' $d/out.txt
+                          ! $b '${PROJECT_SOURCE_DIR}/scenarios/threshing/ci.yaml' --checkpoint $d --steps 5 2>/dev/null")
   add_test(NAME Bench.WorkloadWritesThePeerProblems
            COMMAND sh -c "set -e; d='${bench_tmp}/peers'; rm -rf $d; mkdir -p $d; b='$<TARGET_FILE:flail_workload_bench>'
                           $b --drum-particles 400 --write-liggghts-drum $d
@@ -40,5 +50,6 @@ if(FLAIL_BUILD_TESTS)
                           $b $d/pile.yaml --warmup-steps 10 --write-lammps-pile $d
                           test $(grep -c . $d/bodies.rigid) -eq 6 && grep -q '^240 atoms$' $d/data.pile")
   set_tests_properties(Bench.WorkloadWindowOfTheDrum Bench.WorkloadStateIsSavedReadBackAndRefusedForAnotherScenario
+                       Bench.WorkloadWindowFromARunCheckpointAtAnotherSkin
                        Bench.WorkloadWritesThePeerProblems PROPERTIES LABELS bench TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive)
 endif()

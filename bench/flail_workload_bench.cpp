@@ -22,6 +22,8 @@
 #include <omp.h>
 
 #include "drum_problem.hpp"
+#include "flail/app/run_command.hpp"
+#include "flail/output/checkpoint_file.hpp"
 #include "flail/geometry/stl.hpp"
 #include "flail/io/scenario_io.hpp"
 #include "flail/sim/simulation.hpp"
@@ -94,10 +96,10 @@ bool write_text(const std::filesystem::path& file, const std::string& text) {
 int main(int argc, char** argv) {
   flail::keep_freed_memory_for_reuse();
   CLI::App app{"flail study-workload benchmark: a fixed window of steps of a scenario, set-up and warm-up excluded"};
-  std::string scenario_file, save_state, load_state, lammps_dir, liggghts_dir;
+  std::string scenario_file, save_state, load_state, lammps_dir, liggghts_dir, checkpoint_dir;
   long drum_particles = 0;
   std::uint64_t steps = 200, warmup_steps = 0;
-  double start_s = 0.0;
+  double start_s = 0.0, skin = 0.0;
   int threads = 1;
   bool until_fed = false, print_scenario = false;
   app.add_option("scenario", scenario_file, "Scenario YAML file (as `flail run` takes)")->check(CLI::ExistingFile);
@@ -110,12 +112,26 @@ int main(int argc, char** argv) {
   app.add_option("--save-state", save_state, "Write the state after the warm-up to this file and stop (no window)");
   app.add_option("--load-state", load_state, "Start from a state written by --save-state for the same scenario (no warm-up)")
       ->check(CLI::ExistingFile);
+  app.add_option("--checkpoint", checkpoint_dir,
+                 "Instead of a scenario: a `flail run` folder, timed from its checkpoint.bin with its scenario.resolved.yaml (no warm-up)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--skin-m", skin, "Time the window at this neighbour skin (m): the lists are rebuilt with it at the window's first step")
+      ->check(CLI::PositiveNumber);
   app.add_option("--write-lammps-pile", lammps_dir, "Write the pile at the window start as a LAMMPS problem into this folder and stop");
   app.add_option("--write-liggghts-drum", liggghts_dir, "Write the drum problem at the window start as a LIGGGHTS problem into this folder and stop");
   app.add_flag("--print-scenario", print_scenario, "Print the scenario as flail resolves it and stop");
   CLI11_PARSE(app, argc, argv);
+  if (!checkpoint_dir.empty()) {
+    if (!scenario_file.empty() || drum_particles > 0 || !load_state.empty()) {
+      std::fprintf(
+          stderr,
+          "flail_workload_bench: --checkpoint DIR takes the scenario and the state from DIR (no scenario, --drum-particles or --load-state)\n");
+      return flail::exit_bad_input;
+    }
+    scenario_file = (std::filesystem::path(checkpoint_dir) / "scenario.resolved.yaml").string();
+  }
   if (scenario_file.empty() == (drum_particles <= 0)) {
-    std::fprintf(stderr, "flail_workload_bench: give a scenario file or --drum-particles N (one of the two)\n");
+    std::fprintf(stderr, "flail_workload_bench: give a scenario file, --checkpoint DIR or --drum-particles N (one of them)\n");
     return flail::exit_bad_input;
   }
   omp_set_num_threads(threads);
@@ -130,13 +146,21 @@ int main(int argc, char** argv) {
       return 0;
     }
     flail::Simulation sim(scenario);
-    if (load_state.empty()) {
-      sim.initialise();
-    } else {
+    const bool loaded = !load_state.empty() || !checkpoint_dir.empty();
+    if (!checkpoint_dir.empty()) {
+      const std::filesystem::path file = std::filesystem::path(checkpoint_dir) / flail::io::latest_checkpoint_name;
+      try {
+        flail::app::restore_checkpoint(flail::io::read_checkpoint_file(file), scenario, sim);
+      } catch (const std::runtime_error& e) {
+        throw flail::InputError(fmt::format("{}: {}", file.string(), e.what()));
+      }
+    } else if (!load_state.empty()) {
       flail::bench::load_state(sim, scenario_text, load_state);
+    } else {
+      sim.initialise();
     }
     const double setup_s = seconds_since(setup_start);
-    if (load_state.empty()) warm_up(sim, until_fed, start_s, warmup_steps);
+    if (!loaded) warm_up(sim, until_fed, start_s, warmup_steps);
     const double warmup_wall_s = seconds_since(setup_start) - setup_s;
     if (!save_state.empty()) {
       flail::bench::save_state(sim, scenario_text, save_state);
@@ -174,7 +198,9 @@ int main(int argc, char** argv) {
       return 0;
     }
 
+    if (skin > 0.0) sim.change_skin(skin);
     sim.step();  // builds the lists (LIGGGHTS' and LAMMPS' `run 1` does the same outside their loop time)
+    const std::size_t rebuilds_before = sim.neighbours().rebuild_count();
     const std::string start_state = state_line(sim);
     const flail::bench::ResidentMemory before = flail::bench::resident_memory();
     const bool window_peak = flail::bench::reset_peak_resident_memory();
@@ -190,11 +216,11 @@ int main(int argc, char** argv) {
     fmt::print(
         "particles {} steps {} threads {} wall_s {:.4f} particle_steps_per_s {:.4g} setup_s {:.3f} warmup_s {:.3f} "
         "peak_rss_bytes {} window_peak_rss_bytes {} peak_rss_bytes_per_particle {:.0f} solver_bytes_per_particle {:.0f} "
-        "bodies {} bonds {} rebuilds {} time_step_s {:.6g}\n",
+        "bodies {} bonds {} rebuilds {} window_rebuilds {} skin_m {:.6g} time_step_s {:.6g}\n",
         sim.particles().size(), steps, threads, wall, particle_steps / wall, setup_s, warmup_wall_s, std::max(before.peak, after.peak),
         window_peak ? std::to_string(after.peak) : std::string("n/a"), static_cast<double>(std::max(before.peak, after.peak)) / n,
         static_cast<double>(sim.memory_bytes()) / n, sim.rigid_bodies().size(), sim.bonds().size(), sim.neighbours().rebuild_count(),
-        sim.time_step());
+        sim.neighbours().rebuild_count() - rebuilds_before, sim.neighbours().settings().skin, sim.time_step());
     fmt::print("state start {}\nstate end {}\n", start_state, state_line(sim));
   } catch (const std::exception& e) {
     const bool diverged = dynamic_cast<const flail::DivergenceError*>(&e) != nullptr;

@@ -2,11 +2,13 @@
 # The threshing workloads as benchmarks: a window of STEPS steps of the workstation threshing
 # bench (scenarios/threshing/workstation.yaml: coarse plants with rigid grains and half glumes,
 # toothed drum, concave) or of the paper-scale run (scenarios/threshing/paper.yaml: full
-# plants, bonded) with PLANTS plants. MODEL=study (the workstation's default) sets the study
-# model (time step 2.5 us, member_damping shared, glume and grain G = 10 MPa); MODEL=scenario
-# (the paper's default) keeps the scenario file's own numerics: the full-fidelity bonded
-# glumes diverge at the study's step (measured: 1 paper plant, t = 13.8 ms, overlap 2.76 R;
-# paper.yaml's header gives the reason). The run is warmed up once until every plant has
+# plants, the study model: rigid grains and half glumes) with PLANTS plants, or of the earlier
+# paper-scale run with bonded glumes (WORKLOAD=paper-bonded, paper-bonded.yaml). MODEL=study
+# (the workstation's default) sets the study model (time step 2.5 us, member_damping shared,
+# glume and grain G = 10 MPa); MODEL=scenario (the paper runs' default) keeps the scenario
+# file's own numerics (paper.yaml has the study model already; the full-fidelity bonded
+# glumes of paper-bonded.yaml diverge at the study's step, measured: 1 plant, t = 13.8 ms,
+# overlap 2.76 R, its header gives the reason). The run is warmed up once until every plant has
 # been fed and t = START_S (every plant has reached the drum: fed at 12 kg/s, they reach it
 # about 10 ms after they are placed), its state kept (bench/common.sh
 # prepare_state), and each timed window starts from that state: set-up and feeding excluded.
@@ -19,6 +21,7 @@
 #
 #   bash bench/run_threshing_bench.sh                              # workstation, 20 plants (73 140 spheres), 400 steps from 15 ms
 #   WORKLOAD=paper bash bench/run_threshing_bench.sh               # paper scale, 100 plants (1.6 M spheres), 300 steps from 25 ms
+#   WORKLOAD=paper-bonded bash bench/run_threshing_bench.sh        # the same with bonded glumes and grains
 #   PLANTS=2 STEPS=100 REPEATS=2 bash bench/run_threshing_bench.sh # small, to check the script
 set -Eeuo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +29,8 @@ WORKLOAD=${WORKLOAD:-workstation}
 case $WORKLOAD in
   workstation) SOURCE=scenarios/threshing/workstation.yaml; PLANTS=${PLANTS:-20}; STEPS=${STEPS:-400}; START_S=${START_S:-0.015}; MODEL=${MODEL:-study} ;;
   paper) SOURCE=scenarios/threshing/paper.yaml; PLANTS=${PLANTS:-100}; STEPS=${STEPS:-300}; START_S=${START_S:-0.025}; MODEL=${MODEL:-scenario} ;;
-  *) echo "$0: WORKLOAD must be workstation or paper, not '$WORKLOAD'"; exit 1 ;;
+  paper-bonded) SOURCE=scenarios/threshing/paper-bonded.yaml; PLANTS=${PLANTS:-100}; STEPS=${STEPS:-300}; START_S=${START_S:-0.025}; MODEL=${MODEL:-scenario} ;;
+  *) echo "$0: WORKLOAD must be workstation, paper or paper-bonded, not '$WORKLOAD'"; exit 1 ;;
 esac
 REPEATS=${REPEATS:-3}
 THREADS=${THREADS:-"1 2"}

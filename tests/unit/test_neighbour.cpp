@@ -263,57 +263,71 @@ TEST(Neighbour, PlantSizesInClustersGiveTheBruteForcePairs) {
 // Pairs left out by an exclusion come back through insert_pairs(), as a rebuild without the
 // exclusion would list them: the same rows, ascending, the histories of listed pairs kept.
 TEST(Neighbour, InsertedPairsGiveTheRowsOfAFullRebuild) {
-  ParticleStore p = random_set(1200, 0.02, 0.5e-3, 1.0e-3, 33);
-  const double skin = 0.3e-3;
-  NeighbourSearch search(NeighbourSettings{skin, false});
-  // Leave out every pair whose ids differ by a multiple of 7 (stand-ins for bonded pairs).
-  auto excluded = [](ParticleId a, ParticleId b) { return (a > b ? a - b : b - a) % 7 == 0; };
-  search.rebuild(p, excluded);
-  const auto all = brute_force_pairs(p, skin);
-  std::vector<std::pair<Index, Index>> left_out;
-  std::vector<Index> index_of(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) index_of[p.id[i]] = static_cast<Index>(i);
-  for (const auto& [a, b] : all)
-    if (excluded(a, b)) left_out.emplace_back(index_of[b], index_of[a]);  // either order is taken
-  ASSERT_GT(left_out.size(), 50u);
-  ASSERT_EQ(list_pairs(p, search.list()).size(), all.size() - left_out.size());
-  // Mark the listed pairs' histories; they must survive the insertion.
-  auto& list = search.list();
-  for (std::size_t k = 0; k < list.partner.size(); ++k) list.tangential_history[k] = Vec3(1.0 + static_cast<double>(k), 0, 0);
-  list.mark_histories();
-  std::map<std::pair<ParticleId, ParticleId>, double> before;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k)
-      before[{p.id[i], p.id[list.partner[k]]}] = list.tangential_history[k].x();
-  left_out.push_back(left_out.front());  // a duplicate, and a pair listed already
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (list.row_offset[i + 1] > list.row_offset[i]) {
-      left_out.emplace_back(list.partner[list.row_offset[i]], static_cast<Index>(i));
-      break;
+  for (const bool rolling : {false, true}) {
+    SCOPED_TRACE(rolling ? "with rolling histories" : "tangential histories only");
+    ParticleStore p = random_set(1200, 0.02, 0.5e-3, 1.0e-3, 33);
+    const double skin = 0.3e-3;
+    NeighbourSearch search(NeighbourSettings{skin, rolling});
+    // Leave out every pair whose ids differ by a multiple of 7 (stand-ins for bonded pairs).
+    auto excluded = [](ParticleId a, ParticleId b) { return (a > b ? a - b : b - a) % 7 == 0; };
+    search.rebuild(p, excluded);
+    const auto all = brute_force_pairs(p, skin);
+    std::vector<std::pair<Index, Index>> left_out;
+    std::vector<Index> index_of(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) index_of[p.id[i]] = static_cast<Index>(i);
+    for (const auto& [a, b] : all)
+      if (excluded(a, b)) left_out.emplace_back(index_of[b], index_of[a]);  // either order is taken
+    ASSERT_GT(left_out.size(), 50u);
+    ASSERT_EQ(list_pairs(p, search.list()).size(), all.size() - left_out.size());
+    // Mark the listed pairs' histories; they must survive the insertion.
+    auto& list = search.list();
+    ASSERT_EQ(list.rolling_history.size(), rolling ? list.partner.size() : 0u);
+    for (std::size_t k = 0; k < list.partner.size(); ++k) {
+      list.tangential_history[k] = Vec3(1.0 + static_cast<double>(k), 0, 0);
+      if (rolling) list.rolling_history[k] = Vec3(0, 2.0 + static_cast<double>(k), 0);
     }
-  ASSERT_TRUE(search.insert_pairs(left_out));
-  EXPECT_EQ(list_pairs(p, search.list()), all);
-  const auto& after = search.list();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    EXPECT_TRUE(std::is_sorted(after.partner.begin() + after.row_offset[i], after.partner.begin() + after.row_offset[i + 1]));
-    for (std::uint32_t k = after.row_offset[i]; k < after.row_offset[i + 1]; ++k) {
-      EXPECT_GT(after.partner[k], i);
-      const auto it = before.find({p.id[i], p.id[after.partner[k]]});
-      if (it != before.end()) {
-        EXPECT_EQ(after.tangential_history[k].x(), it->second);
-        EXPECT_EQ(after.history_set[k], 1);
-      } else {
-        EXPECT_EQ(after.tangential_history[k], Vec3::Zero());
-        EXPECT_EQ(after.history_set[k], 0);
+    list.mark_histories();
+    std::map<std::pair<ParticleId, ParticleId>, double> before;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k)
+        before[{p.id[i], p.id[list.partner[k]]}] = list.tangential_history[k].x();
+    left_out.push_back(left_out.front());  // a duplicate, and a pair listed already
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (list.row_offset[i + 1] > list.row_offset[i]) {
+        left_out.emplace_back(list.partner[list.row_offset[i]], static_cast<Index>(i));
+        break;
+      }
+    ASSERT_TRUE(search.insert_pairs(left_out));
+    EXPECT_EQ(list_pairs(p, search.list()), all);
+    const auto& after = search.list();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      EXPECT_TRUE(std::is_sorted(after.partner.begin() + after.row_offset[i], after.partner.begin() + after.row_offset[i + 1]));
+      for (std::uint32_t k = after.row_offset[i]; k < after.row_offset[i + 1]; ++k) {
+        EXPECT_GT(after.partner[k], i);
+        const auto it = before.find({p.id[i], p.id[after.partner[k]]});
+        if (it != before.end()) {
+          EXPECT_EQ(after.tangential_history[k].x(), it->second);
+          if (rolling) {
+            EXPECT_EQ(after.rolling_history[k].y(), it->second + 1.0);
+          }
+          EXPECT_EQ(after.history_set[k], 1);
+        } else {
+          EXPECT_EQ(after.tangential_history[k], Vec3::Zero());
+          if (rolling) {
+            EXPECT_EQ(after.rolling_history[k], Vec3::Zero());
+          }
+          EXPECT_EQ(after.history_set[k], 0);
+        }
       }
     }
+    // A pair across more than two slabs is refused and changes nothing.
+    const std::size_t slabs = after.slab_count();
+    ASSERT_GE(slabs, 4u);
+    const auto pairs_now = after.pair_count();
+    EXPECT_FALSE(search.insert_pairs({{after.slab_start[0], after.slab_start[3]}}));
+    EXPECT_EQ(search.list().pair_count(), pairs_now);
+    EXPECT_EQ(search.list().row_offset.back(), pairs_now);
   }
-  // A pair across more than two slabs is refused and changes nothing.
-  const std::size_t slabs = after.slab_count();
-  ASSERT_GE(slabs, 4u);
-  const auto pairs_now = after.pair_count();
-  EXPECT_FALSE(search.insert_pairs({{after.slab_start[0], after.slab_start[3]}}));
-  EXPECT_EQ(search.list().pair_count(), pairs_now);
 }
 
 // The threads' shares (slab_phases.hpp) lie on slab starts, cover every particle once and

@@ -10,16 +10,19 @@
 
 #include <omp.h>
 
+#include "flail/core/error.hpp"
 #include "flail/neighbour/neighbour_list.hpp"
 #include "scenario_builder.hpp"
 
 using namespace flail;
 
-TEST(RebuildCriterion, ADriftingGasMissesNoContactWithFewerRebuilds) {
+namespace {
+// 1 000 spheres of 0.8-1 mm without gravity in a closed box `length` x `width` x `width`, at random
+// in the part of it from x = `fill_from` to `fill_to`.
+std::string gas_scenario(double skin, double length, double width, double fill_from, double fill_to) {
   test::Materials m;
   m.restitution = 0.9;
-  const double length = 0.05, width = 0.025, skin = 0.2e-3;
-  const std::string yaml = test::materials_yaml(m) +
+  return test::materials_yaml(m) +
       fmt::format(R"(
 seed: 11
 time: {{duration_s: 1, rayleigh_fraction: 0.2}}
@@ -32,9 +35,15 @@ particles:
     fill: random
     count: 1000
     radius: {{distribution: uniform, min_m: 0.0008, max_m: 0.001}}
-    region: {{type: box, min_m: [0.02, 0, 0], max_m: [0.045, {}, {}]}}
+    region: {{type: box, min_m: [{}, 0, 0], max_m: [{}, {}, {}]}}
 )",
-                  skin, length, width, width, width, width);
+                  skin, length, width, width, fill_from, fill_to, width, width);
+}
+}  // namespace
+
+TEST(RebuildCriterion, ADriftingGasMissesNoContactWithFewerRebuilds) {
+  const double length = 0.05, width = 0.025, skin = 0.2e-3;
+  const std::string yaml = gas_scenario(skin, length, width, 0.02, 0.045);
   const int saved = omp_get_max_threads();
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -78,4 +87,38 @@ particles:
     EXPECT_LT(static_cast<double>(sim.neighbours().rebuild_count()), 0.75 * old_rebuilds);
   }
   omp_set_num_threads(saved);
+}
+
+// Simulation::change_skin (the benchmarks time one state at several skins): the next step
+// rebuilds every list with the new skin, so the contact pass still finds exactly the touching
+// pairs. A larger skin with the old list kept would let the criterion wait for displacements
+// the list does not cover, and contacts would be missed. The same gas, the skin tripled
+// half way; afterwards the larger skin rebuilds less often.
+TEST(RebuildCriterion, AChangedSkinRebuildsAtOnceAndMissesNoContact) {
+  const double skin = 0.2e-3;
+  const std::string yaml = gas_scenario(skin, 0.025, 0.025, 0.0, 0.025);
+  Simulation sim(test::scenario_from(yaml));
+  Rng rng(5);
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) sim.particles().velocity[i] = 0.5 * rng.unit_vector();
+  std::size_t touching_seen = 0, rebuilds_before = 0;
+  for (int s = 0; s < 600; ++s) {
+    if (s == 300) {
+      rebuilds_before = sim.neighbours().rebuild_count();
+      EXPECT_THROW(sim.change_skin(0.0), InputError);
+      sim.change_skin(3.0 * skin);
+    }
+    sim.step();
+    if (s == 300) {
+      EXPECT_EQ(sim.neighbours().rebuild_count(), rebuilds_before + 1) << "the step after the change rebuilds";
+      EXPECT_EQ(sim.scenario().skin, 3.0 * skin);
+      EXPECT_EQ(sim.neighbours().settings().skin, 3.0 * skin);
+    }
+    const std::size_t touching = brute_force_pairs(sim.particles(), 0.0).size();
+    ASSERT_EQ(sim.statistics().contacts, touching) << "step " << s;
+    touching_seen += touching;
+  }
+  EXPECT_GT(touching_seen, 1000u);
+  const std::size_t after = sim.neighbours().rebuild_count() - rebuilds_before;
+  std::printf("rebuilds: %zu in the 300 steps at the skin, %zu in the 300 at three times it\n", rebuilds_before, after);
+  EXPECT_LT(after, rebuilds_before);
 }

@@ -616,37 +616,51 @@ bool NeighbourSearch::insert_pairs(std::vector<std::pair<Index, Index>> pairs) {
   if (pairs.empty()) return true;
   const bool rolling = !list_.rolling_history.empty();
   if (list_.history_set.size() != list_.partner.size()) list_.mark_histories();
-  NeighbourList merged;
-  merged.slab_start = list_.slab_start;
-  merged.row_offset.assign(n + 1, 0);
-  const std::size_t capacity = list_.partner.size() + pairs.size();
-  merged.partner.reserve(capacity);
-  merged.tangential_history.reserve(capacity);
-  merged.history_set.reserve(capacity);
-  if (rolling) merged.rolling_history.reserve(capacity);
-  std::size_t q = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t k = list_.row_offset[i];
-    const std::uint32_t end = list_.row_offset[i + 1];
-    auto keep = [&](std::uint32_t from) {
-      merged.partner.push_back(list_.partner[from]);
-      merged.tangential_history.push_back(list_.tangential_history[from]);
-      merged.history_set.push_back(list_.history_set[from]);
-      if (rolling) merged.rolling_history.push_back(list_.rolling_history[from]);
-    };
-    for (; q < pairs.size() && pairs[q].first == i; ++q) {
-      const Index j = pairs[q].second;
-      while (k < end && list_.partner[k] < j) keep(k++);
-      if (k < end && list_.partner[k] == j) continue;  // listed already
-      merged.partner.push_back(j);
-      merged.tangential_history.push_back(Vec3::Zero());
-      merged.history_set.push_back(0);
-      if (rolling) merged.rolling_history.push_back(Vec3::Zero());
-    }
-    while (k < end) keep(k++);
-    merged.row_offset[i + 1] = static_cast<std::uint32_t>(merged.partner.size());
+  // Where each new pair goes in the old arrays (its row is sorted by partner); pairs listed
+  // already are dropped. `at` ascends with the pairs.
+  std::vector<std::pair<std::uint32_t, Index>> at;  // (old position, partner)
+  std::vector<std::uint32_t> added(n + 1, 0);  // added[i + 1]: pairs added to row i
+  at.reserve(pairs.size());
+  for (const auto& [a, b] : pairs) {
+    const auto first = list_.partner.begin() + list_.row_offset[a], last = list_.partner.begin() + list_.row_offset[a + 1];
+    const auto place = std::lower_bound(first, last, b);
+    if (place != last && *place == b) continue;  // listed already
+    at.emplace_back(static_cast<std::uint32_t>(place - list_.partner.begin()), b);
+    ++added[a + 1];
   }
-  list_ = std::move(merged);
+  if (at.empty()) return true;
+  // In place, from the back: the old elements from the q-th new pair's position on move up by
+  // q + 1 (chunk copies: the list can hold tens of millions of pairs, and a few bonds break
+  // per step). Capacity grows by a slack so that the next few insertions before a rebuild
+  // need no new allocation.
+  const std::size_t old_size = list_.partner.size(), count = at.size(), size = old_size + count;
+  auto grow = [&](auto& v) {
+    if (v.capacity() < size) v.reserve(size + std::max<std::size_t>(count, old_size / 64));
+    v.resize(size);
+  };
+  grow(list_.partner);
+  grow(list_.tangential_history);
+  grow(list_.history_set);
+  if (rolling) grow(list_.rolling_history);
+  std::size_t end = old_size;
+  for (std::size_t q = count; q-- > 0;) {
+    const std::size_t from = at[q].first;
+    auto shift = [&](auto& v) { std::move_backward(v.begin() + from, v.begin() + end, v.begin() + end + q + 1); };
+    shift(list_.partner);
+    shift(list_.tangential_history);
+    shift(list_.history_set);
+    if (rolling) shift(list_.rolling_history);
+    list_.partner[from + q] = at[q].second;
+    list_.tangential_history[from + q] = Vec3::Zero();
+    list_.history_set[from + q] = 0;
+    if (rolling) list_.rolling_history[from + q] = Vec3::Zero();
+    end = from;
+  }
+  std::uint32_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    total += added[i + 1];
+    list_.row_offset[i + 1] += total;
+  }
   return true;
 }
 

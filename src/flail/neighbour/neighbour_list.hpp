@@ -94,6 +94,8 @@ class NeighbourSearch {
   const NeighbourList& list() const { return list_; }
   NeighbourList& list() { return list_; }
   const NeighbourSettings& settings() const { return settings_; }
+  // A new skin for the next rebuild; the list as it is stays valid only for the old one.
+  void set_skin(double skin) { settings_.skin = skin; }
   std::size_t rebuild_count() const { return rebuilds_; }
 
   // Checkpoints: the list, its history and the rebuild count, bit for bit.

@@ -358,6 +358,14 @@ void Simulation::choose_time_step(const std::string& smallest_what) {
 
 // Contact model, neighbour search (skin: the scenario's or 0.2 x the largest radius) and
 // the meshes' triangle grids; the resolved skin and step go back into the scenario.
+void Simulation::change_skin(double skin) {
+  if (!(skin > 0.0) || !std::isfinite(skin)) throw InputError(fmt::format("neighbour skin {:g} m: expected a number > 0", skin));
+  search_.set_skin(skin);
+  scenario_.skin = skin;
+  near_margin_ = scenario_.prune_fraction * skin;
+  rebuild_requested_ = true;
+}
+
 void Simulation::set_up_search(double largest) {
   const SimulationSpec& s = scenario_;
   type_c_ = s.contact.rolling_model == contact::RollingModel::type_c;
@@ -616,7 +624,8 @@ void Simulation::step() {
   if (non_finite_ >= 0) check_health();
   // 2. Factories (insertion.cpp), 3. neighbour rebuild when due.
   if (!factory_times_.empty() && insert_due()) moved = true;
-  if (moved) rebuild_lists();
+  if (moved || rebuild_requested_) rebuild_lists();
+  rebuild_requested_ = false;
   // 4. Mesh contacts (mesh_pass.cpp) at the new poses, 5. walls and pairs (contact_pass.cpp).
   place_meshes(time_);
   update_body_frames();

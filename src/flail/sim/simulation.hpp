@@ -163,6 +163,10 @@ class Simulation {
   // scenario() writes what ran.
   void reschedule_motion(const std::string& name, std::size_t k, double start, double stop);
   const NeighbourSearch& neighbours() const { return search_; }
+  // The neighbour skin from the next step on (m, > 0): that step rebuilds the pair, wall and
+  // mesh lists with it, and scenario() writes it. For benchmarks that time one state at
+  // several skins; a run's results then differ in their bits from one at the scenario's skin.
+  void change_skin(double skin);
   const StepStatistics& statistics() const { return stats_; }
   // Contact passes so far that tested every candidate pair, that tested only the near ones
   // (pruned), and the near pairs those tested in all (see near_margin_ below).
@@ -461,6 +465,7 @@ class Simulation {
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   bool forces_ready_ = false;
+  bool rebuild_requested_ = false;  // change_skin(): rebuild at the next step
   bool type_c_ = false;
   // Worst overlap of the last force pass, for the divergence message.
   ParticleId worst_a_ = 0, worst_b_ = 0;
