@@ -1,11 +1,12 @@
-# Threshing at the scale of the study (§4): 100 full-fidelity plants (15 977 spheres each,
-# 1.6 million in all) fed at 12 kg/s and 8 m/s, drum at 600 r/min, 0.5 s. It will not run
+# paper.yaml's run with flail's earlier plant model (kept for comparison; docs/results/paper-scale
+# measured it): 100 full-fidelity plants (15 977 spheres each, 1.6 million in all) with bonded
+# glumes and grains (44 200 bonds per plant) fed at 12 kg/s and 8 m/s, drum at 600 r/min, 0.5 s. It will not run
 # in CI or on a 2-core machine in reasonable time: `flail run` prints its size and, after
 # the first steps, the estimated wall time. Time step: the study's 2.5e-6 s exceeds the
 # Rayleigh step of the full-fidelity glume spheres at the glume stiffness needed to keep
 # tooth impacts from crushing them (1.3e-6 s at 100 MPa), so the step is 20 % of Rayleigh
 # (docs/threshing.md, "Time step").
-name: threshing-paper
+name: threshing-paper-bonded
 seed: 1
 time: {duration_s: 0.5, rayleigh_fraction: 0.2}
 neighbour: {skin_m: 0.001}

@@ -222,7 +222,7 @@ TEST(StudyResults, OnTwentyPlantsTheRateFallsWithTheDrumSpeed) {
   EXPECT_GT(b500["ci95_low_pct"].get<double>(), b600["ci95_high_pct"].get<double>());
   EXPECT_EQ(b500["runs"].get<std::size_t>(), 3u);
   EXPECT_EQ(b700["runs"].get<std::size_t>(), 3u);
-  EXPECT_EQ(b600["runs"].get<std::size_t>(), 2u);
+  EXPECT_EQ(b600["runs"].get<std::size_t>(), 3u);
 }
 
 // docs/study.md §2's claim on the threshing bench's time step: the two campaigns differ only in
