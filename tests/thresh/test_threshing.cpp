@@ -368,3 +368,39 @@ TEST(ThreshingRun, PaperScaleScenarioStartsAndPrintsItsSize) {
   EXPECT_NE(out.find("estimated wall time"), std::string::npos) << out;
   fs::remove_all(dir);
 }
+
+// The two paper-scale scenarios read, and they are what docs/threshing.md says: paper.yaml the
+// study's model (full plants with rigid grains and half glumes, the study's 2.5e-6 s, member
+// damping shared, the chain's seam strength, the glume's bonds on the coarse glume's disk),
+// paper-bonded.yaml the bonded plants at their own 20 % Rayleigh step.
+TEST(ThreshingScenarios, ThePaperScaleFilesHaveTheStudysModelAndTheBondedOne) {
+  const fs::path dir = fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "threshing";
+  const Scenario study = io::read_scenario_file((dir / "paper.yaml").string());
+  const Scenario bonded = io::read_scenario_file((dir / "paper-bonded.yaml").string());
+  for (const Scenario* s : {&study, &bonded}) {
+    EXPECT_TRUE(s->threshing.enabled);
+    EXPECT_EQ(s->threshing.plants, 100u);
+    EXPECT_EQ(s->threshing.plant.fidelity, "full");
+    EXPECT_EQ(s->threshing.feed_rate, 12.0);
+    EXPECT_EQ(s->threshing.speed_rpm, 600.0);
+    EXPECT_EQ(s->duration, 0.5);
+  }
+  EXPECT_EQ(study.threshing.plant.grain_model, "rigid");
+  EXPECT_EQ(study.threshing.plant.glume_model, "rigid");
+  EXPECT_EQ(study.time_step, 2.5e-6);
+  EXPECT_EQ(study.contact.member_damping, MemberDamping::shared);
+  EXPECT_TRUE(study.threshing.stop_when_clear);
+  EXPECT_EQ(bonded.threshing.plant.grain_model, "bonded");
+  EXPECT_EQ(bonded.threshing.plant.glume_model, "bonded");
+  EXPECT_EQ(bonded.time_step, 0.0);  // its Rayleigh fraction sets it
+  const double coarse_glume_sphere = 0.0004833011465755714;  // `flail plant build --fidelity coarse`: the half glume's spheres
+  std::set<std::string> on_coarse_disk;
+  for (const auto& b : study.bond_types) {
+    if (b.name == "half_glume_half_glume") {
+      EXPECT_EQ(b.critical_normal_stress, 86989.1180750098);  // docs/results/study/threshing-glume-bond
+      EXPECT_EQ(b.critical_shear_stress, 86989.1180750098);
+    }
+    if (b.bonded_disk_radius == coarse_glume_sphere) on_coarse_disk.insert(b.name);
+  }
+  EXPECT_EQ(on_coarse_disk, (std::set<std::string>{"glume_rachis", "half_glume_half_glume", "glume_grain"}));
+}
