@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
 
   std::string scenario_file;
   flail::app::RunOptions options;
+  options.stop_on_signal = true;  // Ctrl-C or kill: checkpoint, summary, exit 130 or 143
   auto* run = app.add_subcommand("run", "Run a scenario into a run folder (without a file: the built-in default scenario)");
   run->add_option("scenario", scenario_file, "Scenario YAML file; omit to run the built-in default (see `flail scenario default`)")
       ->check(CLI::ExistingFile);

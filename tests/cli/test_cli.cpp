@@ -224,6 +224,42 @@ TEST(Restart, StopAndResumeMatchesUninterruptedBitwise) {
   EXPECT_EQ(b["resumed_at_step"], 1500);
 }
 
+// Ctrl-C (SIGINT) during `flail run`: the run finishes its step, writes a checkpoint and its
+// summary (status stopped, a message naming the signal and the step), exits 130, and the
+// resumed run ends as the uninterrupted one did, bit for bit.
+TEST(Restart, SigintStopsWithACheckpointAndTheResumedRunMatchesUninterrupted) {
+  const fs::path dir = temp_dir("sigint");
+  write(dir / "s.yaml", restart_scenario(0.06));
+  const std::string run = "run " + (dir / "s.yaml").string() + " -q --threads 1 --out ";
+  ASSERT_EQ(run_flail(run + (dir / "full").string()).code, 0);
+  // In the background, its exit code kept: ( flail ... & echo pid; wait; echo code ) &
+  const std::string cmd = "( " + std::string(FLAIL_BINARY) + " " + run + (dir / "stopped").string() + " > /dev/null 2>&1 & echo $! > " +
+      (dir / "pid").string() + "; wait $!; echo $? > " + (dir / "code.tmp").string() + "; mv " + (dir / "code.tmp").string() + " " +
+      (dir / "code").string() + " ) &";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  bool checkpointed = false;
+  for (int i = 0; i < 6000 && !checkpointed; ++i) {
+    checkpointed = fs::exists(dir / "stopped" / "checkpoint.bin") && fs::exists(dir / "pid");
+    if (!checkpointed) usleep(5000);
+  }
+  ASSERT_TRUE(checkpointed);
+  usleep(100000);  // mid-way between two checkpoints
+  if (fs::exists(dir / "stopped" / "summary.json")) GTEST_SKIP() << "the run finished before the signal could be sent";
+  std::system(("kill -INT " + read(dir / "pid") + " 2>/dev/null").c_str());
+  for (int i = 0; i < 6000 && !fs::exists(dir / "code"); ++i) usleep(5000);
+  ASSERT_TRUE(fs::exists(dir / "code"));
+  const auto summary = nlohmann::json::parse(read(dir / "stopped" / "summary.json"));
+  EXPECT_EQ(std::stoi(read(dir / "code")), 130);
+  EXPECT_EQ(summary["status"], "stopped");
+  const std::string message = summary["message"];
+  EXPECT_NE(message.find("stopped by SIGINT at step " + std::to_string(summary["steps"].get<long>())), std::string::npos) << message;
+  const Result resumed = run_flail("run -q --resume " + (dir / "stopped").string());
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(nlohmann::json::parse(read(dir / "stopped" / "summary.json"))["resumed_at_step"], summary["steps"]);
+  EXPECT_EQ(read(dir / "stopped" / "probes.csv"), read(dir / "full" / "probes.csv"));
+  EXPECT_EQ(read(dir / "stopped" / "timeseries.csv"), read(dir / "full" / "timeseries.csv"));
+}
+
 TEST(Restart, SurvivesSigkillDuringTheRun) {
   const fs::path dir = temp_dir("sigkill");
   write(dir / "s.yaml", restart_scenario(0.06));

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -518,6 +520,37 @@ nlohmann::ordered_json run_summary(const Scenario& scenario, const Simulation& s
   return summary;
 }
 
+// The signal that asked a run to stop (0: none); set by the handler (on whichever thread the
+// signal lands: a lock-free atomic is safe there), read by the step loop.
+std::atomic<int> stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+extern "C" void note_stop_signal(int sig) { stop_signal.store(sig, std::memory_order_relaxed); }
+
+// While alive: SIGINT and SIGTERM set stop_signal instead of ending the process; the handlers
+// before it come back when it goes.
+class StopSignals {
+ public:
+  explicit StopSignals(bool on) : on_(on) {
+    if (!on_) return;
+    stop_signal.store(0);
+    int_ = std::signal(SIGINT, note_stop_signal);
+    term_ = std::signal(SIGTERM, note_stop_signal);
+  }
+  ~StopSignals() {
+    if (!on_) return;
+    std::signal(SIGINT, int_);
+    std::signal(SIGTERM, term_);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  int received() const { return on_ ? stop_signal.load(std::memory_order_relaxed) : 0; }
+
+ private:
+  bool on_;
+  void (*int_)(int) = SIG_DFL;
+  void (*term_)(int) = SIG_DFL;
+};
+
 RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup setup) {
   Simulation& sim = *setup.sim;
   RunWriter& writer = *setup.writer;
@@ -526,8 +559,9 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
   const double dt = plan.dt;
   const std::uint64_t total_steps = plan.total_steps, steps_per_output = plan.steps_per_output;
   const std::uint64_t first_step = sim.step_count();
-  const std::uint64_t stop_at = options.stop_after_steps > 0 ? std::min(total_steps, options.stop_after_steps) : total_steps;
+  std::uint64_t stop_at = options.stop_after_steps > 0 ? std::min(total_steps, options.stop_after_steps) : total_steps;
   if (!options.quiet) print_run_header(scenario, options, setup, plan, threads);
+  const StopSignals signals(options.stop_on_signal);
 
   io::Progress progress(static_cast<double>(total_steps) * dt, scenario.progress_interval, static_cast<double>(first_step) * dt);
   if (options.progress) options.progress->started(static_cast<double>(total_steps) * dt);
@@ -547,6 +581,10 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
       const std::uint64_t chunk = std::min(plan.next_sample(sim.step_count()), stop_at) - sim.step_count();
       for (std::uint64_t s = 0; s < chunk; ++s) {
         sim.step();
+        if (signals.received() != 0) {
+          stop_at = sim.step_count();  // checkpointed below, as --stop-after-steps
+          break;
+        }
         if ((s & 63) == 0) {
           if (!options.quiet) progress.update(sim.time(), sim.statistics().contacts);
           io::report(options.progress, sim.time());
@@ -572,6 +610,11 @@ RunResult run_loop(const Scenario& scenario, const RunOptions& options, RunSetup
     }
     if (cleared) result.message = fmt::format("the crop has passed the drum at t = {:.4g} s (threshing.stop_when_clear)", sim.time());
     if (stop_at < total_steps && !cleared) status = "stopped";
+    if (const int sig = signals.received(); sig != 0 && status == "stopped") {
+      result.exit_code = 128 + sig;
+      result.message = fmt::format("stopped by {} at step {} (t = {:.6g} s), checkpoint written; continue with flail run --resume {}",
+                                   sig == SIGINT ? "SIGINT" : "SIGTERM", sim.step_count(), sim.time(), options.out_dir);
+    }
     if (!options.quiet) progress.finish(sim.time());
   } catch (const DivergenceError& e) {
     status = "diverged";

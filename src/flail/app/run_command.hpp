@@ -24,6 +24,10 @@ struct RunOptions {
   bool quiet = false;  // no progress output
   bool resume = false;  // continue the run in out_dir from its latest checkpoint
   std::uint64_t stop_after_steps = 0;  // 0 = run to the end; else checkpoint and stop there
+  // SIGINT or SIGTERM (Ctrl-C, `kill`) during the run: finish the step, write a checkpoint and
+  // the summary (status "stopped", resumable with --resume) and return 128 + the signal's
+  // number, instead of dying with everything since the last checkpoint lost. `flail run` sets it.
+  bool stop_on_signal = false;
   io::RunProgress* progress = nullptr;  // not null: the simulated time is kept there (a campaign's progress lines)
 };
 
