@@ -356,8 +356,6 @@ void Simulation::choose_time_step(const std::string& smallest_what) {
   }
 }
 
-// Contact model, neighbour search (skin: the scenario's or 0.2 x the largest radius) and
-// the meshes' triangle grids; the resolved skin and step go back into the scenario.
 void Simulation::change_skin(double skin) {
   if (!(skin > 0.0) || !std::isfinite(skin)) throw InputError(fmt::format("neighbour skin {:g} m: expected a number > 0", skin));
   search_.set_skin(skin);
@@ -366,6 +364,8 @@ void Simulation::change_skin(double skin) {
   rebuild_requested_ = true;
 }
 
+// Contact model, neighbour search (skin: the scenario's or 0.2 x the largest radius) and
+// the meshes' triangle grids; the resolved skin and step go back into the scenario.
 void Simulation::set_up_search(double largest) {
   const SimulationSpec& s = scenario_;
   type_c_ = s.contact.rolling_model == contact::RollingModel::type_c;
