@@ -260,6 +260,58 @@ TEST(Neighbour, PlantSizesInClustersGiveTheBruteForcePairs) {
   }
 }
 
+// Full-fidelity half glumes: compact rigid bodies of 0.22 mm members, dozens of them in each
+// fine cell they cross and interleaved with other bodies' members, free small spheres, and
+// large spheres (grains as rigid bodies, stems free) among them. The fine cells pass over a
+// body's own members a run at a time, and a large sphere visits only the fine cells within
+// its reach: the same pairs as the O(N^2) search, on 1 and 2 threads (fails when a run is
+// skipped for another body's or a cell within reach is left out).
+TEST(Neighbour, CompactRigidBodiesAmongMixedSizesGiveTheBruteForcePairs) {
+  ParticleStore p;
+  Rng rng(11);
+  std::size_t next = 0;
+  auto add = [&](double r, const Vec3& x, std::int32_t body) {
+    p.add_sphere(next, 0, r, 1000.0, x, Vec3::Zero(), Vec3::Zero());
+    p.body[next++] = body;
+  };
+  std::int32_t bodies = 0;
+  for (int b = 0; b < 120; ++b) {  // glume-like clumps, centres close enough to interleave
+    const Vec3 centre(rng.uniform(0, 0.012), rng.uniform(0, 0.012), rng.uniform(0, 0.006));
+    const std::int32_t body = bodies++;
+    for (int m = 0; m < 30; ++m) add(0.2237e-3, centre + Vec3(rng.uniform(0, 2e-3), rng.uniform(0, 1e-3), rng.uniform(0, 0.6e-3)), body);
+  }
+  for (int k = 0; k < 400; ++k) add(0.2237e-3, Vec3(rng.uniform(0, 0.014), rng.uniform(0, 0.014), rng.uniform(0, 0.007)), -1);
+  for (int g = 0; g < 12; ++g) {  // grains: rigid bodies of a few large spheres
+    const Vec3 centre(rng.uniform(0, 0.012), rng.uniform(0, 0.012), rng.uniform(0, 0.006));
+    const std::int32_t body = bodies++;
+    for (int m = 0; m < 4; ++m) add(rng.uniform(0.9e-3, 1.5e-3), centre + Vec3(0.8e-3 * m, 0, 0), body);
+  }
+  for (int k = 0; k < 20; ++k) add(2.5e-3, Vec3(rng.uniform(0, 0.014), rng.uniform(0, 0.014), rng.uniform(0, 0.007)), -1);
+  const double skin = 1e-3;
+  for (int threads : {1, 2}) {
+    const auto [q, list] = rebuilt_on(p, skin, threads);
+    const auto reference = brute_force_pairs(q, skin);
+    // The case is exercised: close pairs within one body (never listed), between bodies,
+    // and with large spheres.
+    std::size_t same_body = 0, between_bodies = 0, with_large = 0;
+    for (std::size_t i = 0; i < q.size(); ++i)
+      for (std::size_t j = i + 1; j < q.size(); ++j) {
+        const double reach = q.radius[i] + q.radius[j] + skin;
+        if ((q.position[i] - q.position[j]).squaredNorm() >= reach * reach) continue;
+        if (q.body[i] >= 0 && q.body[i] == q.body[j]) {
+          ++same_body;
+        } else {
+          between_bodies += q.body[i] >= 0 && q.body[j] >= 0 ? 1 : 0;
+          with_large += q.radius[i] > 0.5e-3 || q.radius[j] > 0.5e-3 ? 1 : 0;
+        }
+      }
+    EXPECT_GT(same_body, 20000u);
+    EXPECT_GT(between_bodies, 5000u);
+    EXPECT_GT(with_large, 1000u);
+    EXPECT_EQ(list_pairs(q, list), reference) << threads << " thread(s)";
+  }
+}
+
 // Pairs left out by an exclusion come back through insert_pairs(), as a rebuild without the
 // exclusion would list them: the same rows, ascending, the histories of listed pairs kept.
 TEST(Neighbour, InsertedPairsGiveTheRowsOfAFullRebuild) {

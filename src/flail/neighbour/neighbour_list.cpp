@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <compare>
 #include <limits>
 
 #include <omp.h>
@@ -347,11 +348,26 @@ void rows_by_forward_cells(NeighbourList& list, const Candidates& cand, std::siz
 // The finer, sparse grid of the small spheres (radius up to the median) of (b): cells
 // 2 r_median + skin wide, only the occupied ones, by key, with an open-addressing table from
 // a cell's key to its place (a lookup instead of a binary search per neighbouring cell).
+// Within a cell the spheres are grouped by rigid body, and each knows where its body's run
+// ends (`run_end`): a full-fidelity half glume puts dozens of its own 0.22 mm members in each
+// cell it crosses, and their pairs, never listed, are skipped a run at a time instead of
+// tested one by one. The order in which pairs are found changes, not the rows: they are
+// sorted.
 struct FineCells {
+  struct Small {
+    std::uint64_t key;  // cell
+    std::int32_t body;  // rigid body, or -1
+    Index particle;
+    auto operator<=>(const Small&) const = default;
+  };
   Vec3 origin;
+  double size = 1.0;  // m, a cell's edge
   double inv_size = 1.0;
   std::array<std::uint64_t, 3> dims{};
-  std::vector<std::pair<std::uint64_t, Index>> small;  // (cell key, particle), sorted
+  std::vector<Small> small;  // sorted: by cell, then body, then particle
+  // small[s]'s run: small[s .. run_end[s]) are members of its body in its cell (s + 1 for a
+  // sphere of no body).
+  std::vector<std::uint32_t> run_end;
   std::vector<std::uint64_t> key;  // occupied cells, ascending
   std::vector<std::uint32_t> first;  // cell c holds small[first[c]] .. small[first[c + 1] - 1]
   std::vector<std::uint32_t> table;  // slot -> cell + 1 (0: empty); a power of two long
@@ -372,26 +388,39 @@ struct FineCells {
     const double t = std::floor((x - origin[a]) * inv_size);
     return std::min(static_cast<std::uint64_t>(std::max(t, 0.0)), dims[static_cast<std::size_t>(a)] - 1);
   }
+  // The squared distance from x (along axis a) to cell c's slab [origin + c size, origin + (c + 1) size].
+  double gap_sq(double x, std::uint64_t c, int a) const {
+    const double lo = origin[a] + static_cast<double>(c) * size;
+    const double d = std::max({0.0, lo - x, x - (lo + size)});
+    return d * d;
+  }
 };
 
 FineCells fine_cells(const ParticleStore& p, const Grid& grid, double median_radius, double fine_cell, std::vector<Index>& large) {
   FineCells f;
   const std::size_t n = p.size();
   f.origin = grid.origin;
+  f.size = fine_cell;
   f.inv_size = 1.0 / fine_cell;
   for (int a = 0; a < 3; ++a)
     f.dims[static_cast<std::size_t>(a)] = static_cast<std::uint64_t>(std::floor((grid.upper[a] - grid.origin[a]) * f.inv_size)) + 1;
   for (std::size_t i = 0; i < n; ++i) {
     if (p.radius[i] <= median_radius)
-      f.small.emplace_back(f.key_of({f.coord(p.position[i][0], 0), f.coord(p.position[i][1], 1), f.coord(p.position[i][2], 2)}),
-                           static_cast<Index>(i));
+      f.small.push_back(
+          {f.key_of({f.coord(p.position[i][0], 0), f.coord(p.position[i][1], 1), f.coord(p.position[i][2], 2)}), p.body[i], static_cast<Index>(i)});
     else
       large.push_back(static_cast<Index>(i));
   }
   std::sort(f.small.begin(), f.small.end());
+  f.run_end.resize(f.small.size());
+  for (std::size_t k = f.small.size(); k-- > 0;) {
+    const FineCells::Small& s = f.small[k];
+    const bool run_goes_on = s.body >= 0 && k + 1 < f.small.size() && f.small[k + 1].key == s.key && f.small[k + 1].body == s.body;
+    f.run_end[k] = run_goes_on ? f.run_end[k + 1] : static_cast<std::uint32_t>(k + 1);
+  }
   for (std::size_t k = 0; k < f.small.size(); ++k) {
-    if (k == 0 || f.small[k].first != f.small[k - 1].first) {
-      f.key.push_back(f.small[k].first);
+    if (k == 0 || f.small[k].key != f.small[k - 1].key) {
+      f.key.push_back(f.small[k].key);
       f.first.push_back(static_cast<std::uint32_t>(k));
     }
   }
@@ -408,15 +437,16 @@ FineCells fine_cells(const ParticleStore& p, const Grid& grid, double median_rad
 }
 
 // The pairs of two small spheres of the fine cells [c_begin, c_end): each cell with itself
-// and its 13 forward cells, so each pair is found once.
+// and its 13 forward cells, so each pair is found once. Members of one body are passed over a
+// run at a time: in its own cell a sphere meets only the runs after its own.
 void small_pairs(const Candidates& cand, const FineCells& f, std::size_t c_begin, std::size_t c_end, std::vector<std::pair<Index, Index>>& out) {
   constexpr auto offsets = forward_offsets();
   for (std::size_t c = c_begin; c < c_end; ++c) {
     const std::uint64_t key = f.key[c];
     const std::array<std::uint64_t, 3> cc{key % f.dims[0], (key / f.dims[0]) % f.dims[1], key / (f.dims[0] * f.dims[1])};
     for (std::uint32_t a = f.first[c]; a < f.first[c + 1]; ++a)
-      for (std::uint32_t b = a + 1; b < f.first[c + 1]; ++b) {
-        const Index i = f.small[a].second, j = f.small[b].second;
+      for (std::uint32_t b = f.run_end[a]; b < f.first[c + 1]; ++b) {
+        const Index i = f.small[a].particle, j = f.small[b].particle;
         if (cand.within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
       }
     for (const auto& o : offsets) {
@@ -430,11 +460,18 @@ void small_pairs(const Candidates& cand, const FineCells& f, std::size_t c_begin
       if (!inside) continue;
       const std::uint32_t d = f.find(f.key_of(nc));
       if (d == FineCells::none) continue;
-      for (std::uint32_t a = f.first[c]; a < f.first[c + 1]; ++a)
-        for (std::uint32_t b = f.first[d]; b < f.first[d + 1]; ++b) {
-          const Index i = f.small[a].second, j = f.small[b].second;
+      for (std::uint32_t a = f.first[c]; a < f.first[c + 1]; ++a) {
+        const std::int32_t body = f.small[a].body;
+        for (std::uint32_t b = f.first[d]; b < f.first[d + 1];) {
+          if (body >= 0 && f.small[b].body == body) {  // a's own body: its whole run
+            b = f.run_end[b];
+            continue;
+          }
+          const Index i = f.small[a].particle, j = f.small[b].particle;
           if (cand.within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
+          ++b;
         }
+      }
     }
   }
 }
@@ -459,16 +496,25 @@ void large_pairs(const Candidates& cand, const FineCells& f, const std::vector<I
       lo[static_cast<std::size_t>(a)] = f.coord(xi[a] - reach, a);
       hi[static_cast<std::size_t>(a)] = f.coord(xi[a] + reach, a);
     }
-    for (std::uint64_t z = lo[2]; z <= hi[2]; ++z)
-      for (std::uint64_t y = lo[1]; y <= hi[1]; ++y)
+    // Only the cells of the box that come within that reach of x_i (about half of them):
+    // the cell holding a partner is no farther from x_i than the partner is.
+    const double reach_sq = reach * reach;
+    for (std::uint64_t z = lo[2]; z <= hi[2]; ++z) {
+      const double gz = f.gap_sq(xi[2], z, 2);
+      for (std::uint64_t y = lo[1]; y <= hi[1]; ++y) {
+        const double gyz = gz + f.gap_sq(xi[1], y, 1);
+        if (gyz > reach_sq) continue;
         for (std::uint64_t x = lo[0]; x <= hi[0]; ++x) {
+          if (gyz + f.gap_sq(xi[0], x, 0) > reach_sq) continue;
           const std::uint32_t c = f.find(f.key_of({x, y, z}));
           if (c == FineCells::none) continue;
           for (std::uint32_t s = f.first[c]; s < f.first[c + 1]; ++s) {
-            const Index j = f.small[s].second;
+            const Index j = f.small[s].particle;
             if (cand.within(i, j)) out.emplace_back(std::min(i, j), std::max(i, j));
           }
         }
+      }
+    }
     // Large partners with a higher index in the 27 grid cells.
     const auto c = grid.coords(xi);
     for (long dz = -1; dz <= 1; ++dz)

@@ -140,18 +140,40 @@ double member_least_mass(const RigidBody& b, std::size_t k) {
 double advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Index>& index_by_id, double span, double dt, const Vec3& gravity,
                           const Vec3& u, MemberStiffness* member_stiffness, StiffnessTensor* stiffness) {
   rigid::RigidBodyState& st = b.state;
+  // The members lie scattered through the store (it is sorted by cell, and a body spans
+  // several cells among other bodies' members), so these loops wait on memory: the arrays
+  // are read through local pointers (a store through one of the vectors could alias the
+  // others' base addresses, which would then be loaded again per member) and each member's
+  // data is prefetched a few members ahead. The same operations in the same order.
+  Vec3* __restrict xs = p.position.data();
+  Vec3* __restrict vs = p.velocity.data();
+  Vec3* __restrict ws = p.angular_velocity.data();
+  Vec3* __restrict fs = p.force.data();
+  Vec3* __restrict ts = p.torque.data();
+  double* __restrict rs = p.rolling_resistance.data();
+  const Index* __restrict where = index_by_id.data();
+  const ParticleId* __restrict ids = b.members.data();
+  const std::size_t m = b.members.size();
+  constexpr std::size_t ahead = 6;
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   double rolling = 0.0;
   const bool gather = member_stiffness != nullptr;
   if (gather) *stiffness = StiffnessTensor{};
-  for (ParticleId id : b.members) {
-    const std::size_t i = index_by_id[id];
-    force += p.force[i];
-    torque += p.torque[i] + (p.position[i] - st.position).cross(p.force[i]);
-    rolling += p.rolling_resistance[i];
-    p.force[i].setZero();
-    p.torque[i].setZero();
-    p.rolling_resistance[i] = 0.0;
+  for (std::size_t k = 0; k < m; ++k) {
+    if (k + ahead < m) {
+      const std::size_t f = where[ids[k + ahead]];
+      __builtin_prefetch(fs + f, 1);
+      __builtin_prefetch(ts + f, 1);
+      __builtin_prefetch(xs + f);
+      __builtin_prefetch(rs + f, 1);
+    }
+    const std::size_t i = where[ids[k]];
+    force += fs[i];
+    torque += ts[i] + (xs[i] - st.position).cross(fs[i]);
+    rolling += rs[i];
+    fs[i].setZero();
+    ts[i].setZero();
+    rs[i] = 0.0;
     if (gather) member_stiffness->take(i, *stiffness);
   }
   // Standard rolling friction on the body: opposes its spin, never reverses it in one kick
@@ -168,12 +190,18 @@ double advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Inde
   // One rotation matrix per body: cheaper per member than a quaternion product (and it
   // avoids the store-forwarding stall of Eigen's quaternion-vector code in this loop).
   const Eigen::Matrix3d rotation = st.orientation.toRotationMatrix();
-  for (std::size_t k = 0; k < b.members.size(); ++k) {
-    const std::size_t i = index_by_id[b.members[k]];
-    const Vec3 arm = rotation * b.member_offsets[k];
-    p.position[i] = st.position + arm;
-    p.velocity[i] = st.velocity + w.cross(arm);
-    p.angular_velocity[i] = w;
+  const Vec3* __restrict offsets = b.member_offsets.data();
+  for (std::size_t k = 0; k < m; ++k) {
+    if (k + ahead < m) {
+      const std::size_t f = where[ids[k + ahead]];
+      __builtin_prefetch(vs + f, 1);
+      __builtin_prefetch(ws + f, 1);
+    }
+    const std::size_t i = where[ids[k]];
+    const Vec3 arm = rotation * offsets[k];
+    xs[i] = st.position + arm;
+    vs[i] = st.velocity + w.cross(arm);
+    ws[i] = w;
   }
   const double bound = (st.velocity - u).norm() + w.norm() * b.reach;
   return std::isfinite(bound) && st.position.allFinite() ? bound : std::numeric_limits<double>::quiet_NaN();
