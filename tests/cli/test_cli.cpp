@@ -224,6 +224,36 @@ TEST(Restart, StopAndResumeMatchesUninterruptedBitwise) {
   EXPECT_EQ(b["resumed_at_step"], 1500);
 }
 
+namespace {
+
+// `flail RUN OUT` started in the background, its pid in dir/pid and, once it has exited, its
+// exit code in dir/code ( flail ... & echo pid; wait; echo code ) &. Returns once OUT holds a
+// checkpoint and the run has gone on a tenth of a second past it (mid-way between two), or
+// false when no checkpoint came within 30 s.
+bool start_until_checkpointed(const fs::path& dir, const std::string& run, const fs::path& out) {
+  const std::string cmd = "( " + std::string(FLAIL_BINARY) + " " + run + out.string() + " > /dev/null 2>&1 & echo $! > " + (dir / "pid").string() +
+      "; wait $!; echo $? > " + (dir / "code.tmp").string() + "; mv " + (dir / "code.tmp").string() + " " + (dir / "code").string() +
+      " ) 2>/dev/null &";
+  if (std::system(cmd.c_str()) != 0) return false;
+  bool checkpointed = false;
+  for (int i = 0; i < 6000 && !checkpointed; ++i) {
+    checkpointed = fs::exists(out / "checkpoint.bin") && fs::exists(dir / "pid");
+    if (!checkpointed) usleep(5000);
+  }
+  if (checkpointed) usleep(100000);
+  return checkpointed;
+}
+
+// Sends the signal to the run start_until_checkpointed() began and waits up to 30 s for it to
+// exit; returns its exit code (-1: it did not exit).
+int signal_and_wait(const fs::path& dir, const char* signal) {
+  std::system(("kill -" + std::string(signal) + " " + read(dir / "pid") + " 2>/dev/null").c_str());
+  for (int i = 0; i < 6000 && !fs::exists(dir / "code"); ++i) usleep(5000);
+  return fs::exists(dir / "code") ? std::stoi(read(dir / "code")) : -1;
+}
+
+}  // namespace
+
 // Ctrl-C (SIGINT) during `flail run`: the run finishes its step, writes a checkpoint and its
 // summary (status stopped, a message naming the signal and the step), exits 130, and the
 // resumed run ends as the uninterrupted one did, bit for bit.
@@ -232,24 +262,10 @@ TEST(Restart, SigintStopsWithACheckpointAndTheResumedRunMatchesUninterrupted) {
   write(dir / "s.yaml", restart_scenario(0.06));
   const std::string run = "run " + (dir / "s.yaml").string() + " -q --threads 1 --out ";
   ASSERT_EQ(run_flail(run + (dir / "full").string()).code, 0);
-  // In the background, its exit code kept: ( flail ... & echo pid; wait; echo code ) &
-  const std::string cmd = "( " + std::string(FLAIL_BINARY) + " " + run + (dir / "stopped").string() + " > /dev/null 2>&1 & echo $! > " +
-      (dir / "pid").string() + "; wait $!; echo $? > " + (dir / "code.tmp").string() + "; mv " + (dir / "code.tmp").string() + " " +
-      (dir / "code").string() + " ) &";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  bool checkpointed = false;
-  for (int i = 0; i < 6000 && !checkpointed; ++i) {
-    checkpointed = fs::exists(dir / "stopped" / "checkpoint.bin") && fs::exists(dir / "pid");
-    if (!checkpointed) usleep(5000);
-  }
-  ASSERT_TRUE(checkpointed);
-  usleep(100000);  // mid-way between two checkpoints
+  ASSERT_TRUE(start_until_checkpointed(dir, run, dir / "stopped"));
   if (fs::exists(dir / "stopped" / "summary.json")) GTEST_SKIP() << "the run finished before the signal could be sent";
-  std::system(("kill -INT " + read(dir / "pid") + " 2>/dev/null").c_str());
-  for (int i = 0; i < 6000 && !fs::exists(dir / "code"); ++i) usleep(5000);
-  ASSERT_TRUE(fs::exists(dir / "code"));
+  EXPECT_EQ(signal_and_wait(dir, "INT"), 130);
   const auto summary = nlohmann::json::parse(read(dir / "stopped" / "summary.json"));
-  EXPECT_EQ(std::stoi(read(dir / "code")), 130);
   EXPECT_EQ(summary["status"], "stopped");
   const std::string message = summary["message"];
   EXPECT_NE(message.find("stopped by SIGINT at step " + std::to_string(summary["steps"].get<long>())), std::string::npos) << message;
@@ -260,26 +276,16 @@ TEST(Restart, SigintStopsWithACheckpointAndTheResumedRunMatchesUninterrupted) {
   EXPECT_EQ(read(dir / "stopped" / "timeseries.csv"), read(dir / "full" / "timeseries.csv"));
 }
 
+// Killed hard (SIGKILL) past a checkpoint: the resumed run ends as the uninterrupted one did.
 TEST(Restart, SurvivesSigkillDuringTheRun) {
   const fs::path dir = temp_dir("sigkill");
   write(dir / "s.yaml", restart_scenario(0.06));
   const std::string run = "run " + (dir / "s.yaml").string() + " -q --threads 1 --out ";
   ASSERT_EQ(run_flail(run + (dir / "full").string()).code, 0);
-  // Start the same run in the background, kill it hard once it has written a checkpoint.
-  const std::string cmd =
-      std::string(FLAIL_BINARY) + " " + run + (dir / "killed").string() + " > /dev/null 2>&1 & echo $! > " + (dir / "pid").string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  bool checkpointed = false;
-  for (int i = 0; i < 6000 && !checkpointed; ++i) {
-    checkpointed = fs::exists(dir / "killed" / "checkpoint.bin");
-    if (!checkpointed) usleep(5000);
-  }
-  ASSERT_TRUE(checkpointed);
-  usleep(100000);  // let it run on past the checkpoint, mid-way between two
-  const std::string pid = read(dir / "pid");
-  std::system(("kill -9 " + pid + " 2>/dev/null").c_str());
-  usleep(100000);
+  ASSERT_TRUE(start_until_checkpointed(dir, run, dir / "killed"));
+  const int code = signal_and_wait(dir, "9");
   if (fs::exists(dir / "killed" / "summary.json")) GTEST_SKIP() << "the run finished before it could be killed";
+  EXPECT_EQ(code, 137);
   const Result resumed = run_flail("run -q --resume " + (dir / "killed").string());
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_EQ(read(dir / "killed" / "probes.csv"), read(dir / "full" / "probes.csv"));

@@ -664,15 +664,17 @@ bool NeighbourSearch::insert_pairs(std::vector<std::pair<Index, Index>> pairs) {
   if (list_.history_set.size() != list_.partner.size()) list_.mark_histories();
   // Where each new pair goes in the old arrays (its row is sorted by partner); pairs listed
   // already are dropped. `at` ascends with the pairs.
-  std::vector<std::pair<std::uint32_t, Index>> at;  // (old position, partner)
-  std::vector<std::uint32_t> added(n + 1, 0);  // added[i + 1]: pairs added to row i
+  struct At {
+    std::uint32_t position;  // in the old arrays
+    Index row, partner;
+  };
+  std::vector<At> at;
   at.reserve(pairs.size());
   for (const auto& [a, b] : pairs) {
     const auto first = list_.partner.begin() + list_.row_offset[a], last = list_.partner.begin() + list_.row_offset[a + 1];
     const auto place = std::lower_bound(first, last, b);
     if (place != last && *place == b) continue;  // listed already
-    at.emplace_back(static_cast<std::uint32_t>(place - list_.partner.begin()), b);
-    ++added[a + 1];
+    at.push_back({static_cast<std::uint32_t>(place - list_.partner.begin()), a, b});
   }
   if (at.empty()) return true;
   // In place, from the back: the old elements from the q-th new pair's position on move up by
@@ -690,22 +692,23 @@ bool NeighbourSearch::insert_pairs(std::vector<std::pair<Index, Index>> pairs) {
   if (rolling) grow(list_.rolling_history);
   std::size_t end = old_size;
   for (std::size_t q = count; q-- > 0;) {
-    const std::size_t from = at[q].first;
+    const std::size_t from = at[q].position;
     auto shift = [&](auto& v) { std::move_backward(v.begin() + from, v.begin() + end, v.begin() + end + q + 1); };
     shift(list_.partner);
     shift(list_.tangential_history);
     shift(list_.history_set);
     if (rolling) shift(list_.rolling_history);
-    list_.partner[from + q] = at[q].second;
+    list_.partner[from + q] = at[q].partner;
     list_.tangential_history[from + q] = Vec3::Zero();
     list_.history_set[from + q] = 0;
     if (rolling) list_.rolling_history[from + q] = Vec3::Zero();
     end = from;
   }
-  std::uint32_t total = 0;
+  // Row i's end moves up by the new pairs in rows up to i (`at` ascends by row).
+  std::size_t q = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    total += added[i + 1];
-    list_.row_offset[i + 1] += total;
+    while (q < count && at[q].row == i) ++q;
+    list_.row_offset[i + 1] += static_cast<std::uint32_t>(q);
   }
   return true;
 }
