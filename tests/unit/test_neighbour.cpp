@@ -168,6 +168,33 @@ TEST(Neighbour, ACommonDisplacementNeedsNoRebuild) {
   EXPECT_GT(search.displacements(p).spread, 0.5 * skin);
 }
 
+// Two particles' displacements differ by at most the sum of the two largest distances from a
+// common vector (neighbour_list.hpp): six particles carried 0.4 skin along +-x, +-y and +-z
+// differ by at most 0.8 skin, so no pair can have closed by a skin and no rebuild is due,
+// though the displacements' box has a half diagonal of 0.69 skin (the bound before). One of
+// them carried to 0.65 skin: two may now have closed by 1.05 skins, so one is due.
+TEST(Neighbour, TheTwoLargestDisplacementsBoundTheRebuild) {
+  ParticleStore p = random_set(500, 0.02, 0.5e-3, 1.0e-3, 29);
+  const double skin = 0.4e-3;
+  NeighbourSearch search(NeighbourSettings{skin, false});
+  search.rebuild(p);
+  for (int k = 0; k < 6; ++k) {
+    Vec3 d = Vec3::Zero();
+    d[k % 3] = (k < 3 ? 0.4 : -0.4) * skin;
+    p.position[static_cast<std::size_t>(10 * k)] += d;
+  }
+  const Displacements d = search.displacements(p);
+  EXPECT_NEAR(d.largest, 0.4 * skin, 1e-15);
+  EXPECT_NEAR(d.spread, 0.4 * skin, 1e-15);
+  EXPECT_FALSE(search.needs_rebuild(p));
+  const auto listed = list_pairs(p, search.list());
+  for (const auto& pair : brute_force_pairs(p, 0.0))
+    EXPECT_TRUE(std::binary_search(listed.begin(), listed.end(), pair)) << pair.first << "," << pair.second;
+  p.position[0] += Vec3(0.25 * skin, 0, 0);
+  EXPECT_NEAR(search.displacements(p).spread, 0.525 * skin, 1e-15);
+  EXPECT_TRUE(search.needs_rebuild(p));
+}
+
 TEST(Neighbour, MembersOfOneRigidBodyAreNeverListed) {
   // Bodies of 5 consecutive particles (the last 500 particles free): the list holds every
   // close pair except those inside one body, and the reference search agrees.

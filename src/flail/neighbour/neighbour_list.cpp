@@ -98,18 +98,36 @@ Grid make_grid(const ParticleStore& p, double skin) {
 }  // namespace
 
 namespace {
-// The bounding box and largest squared norm of value(i), i < n, threaded for large sets.
+// The two largest of some values (first >= second).
+struct TopTwo {
+  double first = 0.0, second = 0.0;
+  void take(double v) {
+    if (v > first) {
+      second = first;
+      first = v;
+    } else if (v > second) {
+      second = v;
+    }
+  }
+  void take(const TopTwo& o) {
+    take(o.first);
+    take(o.second);
+  }
+};
+
+// The bounding box of value(i), i < n, and the two largest squared norms of value(i) - centre,
+// threaded for large sets.
 struct Extent {
-  double largest_sq = 0.0;
+  TopTwo largest_sq;
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
   Vec3 hi = -Vec3::Constant(std::numeric_limits<double>::infinity());
 };
 template <class Value>
-Extent extent_of(std::size_t n, Value&& value) {
+Extent extent_of(std::size_t n, Value&& value, const Vec3& centre = Vec3::Zero()) {
   auto scan = [&](std::size_t begin, std::size_t end, Extent& e) {
     for (std::size_t i = begin; i < end; ++i) {
       const Vec3 d = value(i);
-      e.largest_sq = std::max(e.largest_sq, d.squaredNorm());
+      e.largest_sq.take((d - centre).squaredNorm());
       e.lo = e.lo.cwiseMin(d);
       e.hi = e.hi.cwiseMax(d);
     }
@@ -128,7 +146,7 @@ Extent extent_of(std::size_t n, Value&& value) {
   }
   Extent all;
   for (const auto& e : part) {
-    all.largest_sq = std::max(all.largest_sq, e.value.largest_sq);
+    all.largest_sq.take(e.value.largest_sq);
     all.lo = all.lo.cwiseMin(e.value.lo);
     all.hi = all.hi.cwiseMax(e.value.hi);
   }
@@ -138,8 +156,15 @@ Extent extent_of(std::size_t n, Value&& value) {
 
 Displacements displacement_extent(std::span<const Vec3> now, std::span<const Vec3> then) {
   if (now.empty()) return {};
-  const Extent e = extent_of(now.size(), [&](std::size_t i) { return Vec3(now[i] - then[i]); });
-  return {std::sqrt(e.largest_sq), 0.5 * (e.hi - e.lo).norm()};
+  auto d = [&](std::size_t i) { return Vec3(now[i] - then[i]); };
+  const Extent about_zero = extent_of(now.size(), d);
+  const Vec3 u = 0.5 * (about_zero.lo + about_zero.hi);
+  const Extent about_u = extent_of(now.size(), d, u);
+  // Two particles' displacements differ by at most the sum of their distances from any
+  // common vector, so by at most the sum of the two largest: from the box's centre, or from
+  // zero, whichever is less.
+  auto half_sum = [](const TopTwo& t) { return 0.5 * (std::sqrt(t.first) + std::sqrt(t.second)); };
+  return {std::sqrt(about_zero.largest_sq.first), std::min(half_sum(about_u.largest_sq), half_sum(about_zero.largest_sq))};
 }
 
 Vec3 box_centre(std::span<const Vec3> values) {

@@ -1,11 +1,12 @@
 #pragma once
 // Neighbour search: linked cells build a Verlet list (half list, CSR) with a skin; the list
 // is rebuilt once the particles' displacements since the last build may have brought an
-// unlisted pair within contact range: when they no longer fit in a ball of radius skin/2
-// (Displacements::spread). A pair's distance changes by |d_i - d_j| <= |d_i - U| + |d_j - U|
-// for any common vector U, so what counts is how far the particles moved apart from each
-// other, not how far they all moved: a bed falling as one keeps its list (the usual criterion,
-// LAMMPS' and LIGGGHTS' "any particle moved skin/2", is the case U = 0).
+// unlisted pair within contact range (Displacements::spread > skin/2). A pair's distance
+// changes by |d_i - d_j| <= |d_i - U| + |d_j - U| for any common vector U, so by at most the
+// sum of the two largest |d_k - U|: what counts is how far the particles moved apart from each
+// other, not how far they all moved (a bed falling as one keeps its list), and the two
+// fastest, not the fastest twice (the usual criterion, LAMMPS' and LIGGGHTS' "any particle
+// moved skin/2", is U = 0 and the largest twice).
 //
 // Each build sorts the particles by cell (cache locality), numbering cells slab by slab
 // along the axis with most cells, so a slab (one layer of cells) is a contiguous range of
@@ -133,9 +134,9 @@ inline std::size_t slab_of(std::span<const std::uint32_t> slab_start, Index i) {
 
 // The displacements d_i = now[i] - then[i] (m), threaded for large sets (the exact tests of
 // the neighbour list and of the mesh near-list): `largest` = max |d_i| (what counts against a
-// fixed wall), `spread` = half the diagonal of their bounding box, the radius of a ball about
-// the box's centre U holding every d_i, so max |d_i - U| <= spread (what counts between two
-// particles: a pair's distance changed by at most 2 spread). spread <= largest.
+// fixed wall), `spread` = half the sum of the two largest |d_i - U|, U the centre of their
+// bounding box or zero, whichever gives less (what counts between two particles: a pair's
+// distance changed by at most 2 spread). spread <= largest.
 Displacements displacement_extent(std::span<const Vec3> now, std::span<const Vec3> then);
 // The centre of the values' bounding box (zero for none): the reference velocity a build
 // measures the next displacements from (sim/simulation.hpp).
