@@ -209,7 +209,7 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
 
 // docs/study.md §3.5's and the README's claim on the drum speed over twenty plants: the pooled
 // rate falls from 500 to 600 to 700 r/min, the 500 r/min interval lies wholly above the 600 r/min
-// one, and the 500 and 700 r/min points have three seeds each (the 600 r/min campaign two).
+// one, and the 500 and 700 r/min points have three seeds each (the 600 r/min campaign five).
 TEST(StudyResults, OnTwentyPlantsTheRateFallsWithTheDrumSpeed) {
   auto bootstrap = [&](const char* folder) { return nlohmann::json::parse(read_text(results / folder / "report.json"))["non_threshing_bootstrap"]; };
   const auto at600 = bootstrap("threshing-20-plants");
@@ -222,7 +222,7 @@ TEST(StudyResults, OnTwentyPlantsTheRateFallsWithTheDrumSpeed) {
   EXPECT_GT(b500["ci95_low_pct"].get<double>(), b600["ci95_high_pct"].get<double>());
   EXPECT_EQ(b500["runs"].get<std::size_t>(), 3u);
   EXPECT_EQ(b700["runs"].get<std::size_t>(), 3u);
-  EXPECT_EQ(b600["runs"].get<std::size_t>(), 3u);
+  EXPECT_EQ(b600["runs"].get<std::size_t>(), 5u);
 }
 
 // docs/study.md §2's claim on the threshing bench's time step: the two campaigns differ only in
