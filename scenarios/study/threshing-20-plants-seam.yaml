@@ -14,6 +14,11 @@
 # The issue's five seeds per level, more levels and the logistic fit are for a bigger machine
 # (more `levels` and `repeats: 5` resume from these runs).
 #
+# Not run to the end yet (started on 2026-12-24, stopped at t = 0.14 s of its two new runs when
+# the session's time ran out). To reuse the first level's runs, put this file as campaign.yaml,
+# docs/results/study/threshing-20-plants/scenario.yaml and its runs/p001_r1 and runs/p001_r2
+# into the output folder first; then
+#
 #   flail calibrate scenarios/study/threshing-20-plants-seam.yaml --out runs/threshing-20-plants-seam --jobs 2
 name: study-threshing-20-plants-seam
 rig: threshing
