@@ -188,6 +188,20 @@ TEST(Cli, ScenarioKeysListsEachKeyWithItsDefaultAndAcceptedValues) {
   EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(\ntime\.rayleigh_fraction +0\.2 +\(0, 10\]\n)"))) << r.output;
 }
 
+// docs/scenario-keys.md is the key tables' own listing: regenerate it with the command in its
+// first lines when a key changes.
+TEST(Cli, TheScenarioKeysDocIsTheKeyTablesListing) {
+  const Result r = run_flail("scenario keys --markdown");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(std::string(FLAIL_SOURCE_DIR) + "/docs/scenario-keys.md");
+  ASSERT_TRUE(in) << "docs/scenario-keys.md is missing";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(doc, r.output) << "docs/scenario-keys.md differs from `flail scenario keys --markdown`; regenerate it";
+  EXPECT_NE(doc.find("| `walls[].primitive[shape=drum].segments` | 96 |"), std::string::npos);
+  EXPECT_NE(doc.find("| `factories[].attempts` | 200 |"), std::string::npos);
+  EXPECT_NE(doc.find("| `contact.member_damping` | contact_point | one of contact_point, body, shared |"), std::string::npos);
+}
+
 namespace {
 
 // A settling run of a few seconds with checkpoints at every second output.

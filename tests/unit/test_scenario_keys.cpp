@@ -151,8 +151,10 @@ TEST(ScenarioKeys, TheDocsKeyTablesGiveEveryDefaultAsTheCodeHasIt) {
   ASSERT_GT(documented.size(), 40u);
   const std::string readme = read_file(std::string(FLAIL_SOURCE_DIR) + "/README.md");
   for (const auto& k : flail::io::scenario_keys()) {
-    if (const auto list = k.path.find("[]."); list != std::string::npos) {  // a list entry's key: named in its README row
-      EXPECT_NE(readme.find("`" + k.path.substr(list + 3) + "`"), std::string::npos) << k.path << " is not named in README.md";
+    // A list entry's key (walls[type=box].mode): named in README.md's row of its list; its
+    // default is in docs/scenario-keys.md, which a cli test checks is the tables' own listing.
+    if (k.path.find('[') != std::string::npos) {
+      EXPECT_NE(readme.find("`" + k.path.substr(k.path.rfind('.') + 1) + "`"), std::string::npos) << k.path << " is not named in README.md";
       continue;
     }
     const auto it = documented.find(k.path);
@@ -164,4 +166,99 @@ TEST(ScenarioKeys, TheDocsKeyTablesGiveEveryDefaultAsTheCodeHasIt) {
     }
     EXPECT_TRUE(same_default(it->second, k.default_value)) << k.path << ": documented '" << it->second << "', the code's " << k.default_value;
   }
+}
+
+// Walls of every type and mesh shape, fills of every kind, size distributions and regions: read
+// through their tables (the drum's own defaults, the normal distribution's computed bounds, a
+// listed sphere taking its group's velocity), written back by the same tables, read again.
+TEST(ScenarioKeys, EveryWallShapeAndFillRoundTripsThroughItsTable) {
+  const std::string text = R"(name: shapes
+materials:
+  - {name: ball, density_kg_m3: 2500, poisson_ratio: 0.25, shear_modulus_pa: 1.0e8}
+interactions:
+  - {materials: [ball, ball], restitution: 0.5, static_friction: 0.5}
+contact: {rolling_model: type_c, rolling_damping_ratio: 0.4, member_damping: body}
+walls:
+  - {type: plane, material: ball, point_m: [0, 0, -1], normal: [0, 0, 2]}
+  - {name: bin, type: box, material: ball, min_m: [-1, -1, -1], max_m: [1, 1, 1], mode: solid}
+  - {type: mesh, material: ball, primitive: {shape: plate, length_m: 0.3, width_m: 0.2}, surface_velocity_m_s: [0.5, 0, 0]}
+  - {type: mesh, material: ball, primitive: {shape: box, size_m: [0.1, 0.2, 0.3], inward: true}}
+  - {type: mesh, material: ball, primitive: {shape: cylinder, radius_m: 0.1, length_m: 0.2, closed: true}}
+  - {type: mesh, material: ball, primitive: {shape: cone, base_radius_m: 0.1, top_radius_m: 0.0, height_m: 0.2}}
+  - {type: mesh, material: ball, primitive: {shape: drum, radius_m: 0.1, length_m: 0.4, tooth_columns: 2, teeth_per_column: 1}}
+particles:
+  - {material: ball, fill: lattice, radius: {distribution: normal, mean_m: 0.002, std_m: 0.0001},
+     region: {type: cylinder, base_m: [0, 0, 0], radius_m: 0.02, height_m: 0.01}, jitter: 0.5, count: 10}
+  - {name: poured, material: ball, fill: random, count: 5, radius: {distribution: uniform, min_m: 0.001, max_m: 0.0015},
+     region: {type: box, min_m: [0.1, 0.1, 0.1], max_m: [0.12, 0.12, 0.12]}, contact_radius_scale: 1.2}
+  - {material: ball, fill: list, velocity_m_s: [0, 0, -1],
+     spheres: [{position_m: [0.5, 0.5, 0.5], radius_m: 0.001, body: 3}, {position_m: [0.5, 0.5, 0.503], radius_m: 0.001, velocity_m_s: [1, 0, 0]}]}
+)";
+  const flail::Scenario s = flail::io::read_scenario_string(text, "shapes.yaml");
+  ASSERT_EQ(s.walls.size(), 7u);
+  EXPECT_EQ(s.walls[0].name, "wall0");
+  EXPECT_NEAR(s.walls[0].normal[2], 1.0, 1e-15);  // normalised
+  EXPECT_EQ(s.walls[1].box_mode, "solid");
+  EXPECT_EQ(s.walls[2].mesh.length_direction, flail::Vec3::UnitX());
+  EXPECT_EQ(s.walls[2].mesh.surface_velocity[0], 0.5);
+  EXPECT_TRUE(s.walls[3].mesh.inward);
+  EXPECT_EQ(s.walls[4].mesh.segments, 32);
+  EXPECT_EQ(s.walls[4].mesh.axis, flail::Vec3::UnitZ());
+  EXPECT_EQ(s.walls[5].mesh.top_radius, 0.0);
+  EXPECT_EQ(s.walls[6].mesh.segments, 96);  // a drum's own defaults
+  EXPECT_EQ(s.walls[6].mesh.axis, flail::Vec3::UnitX());
+  EXPECT_EQ(s.walls[6].mesh.tooth_columns, 2);
+  EXPECT_EQ(s.walls[6].mesh.tooth_height, 0.05);
+  ASSERT_EQ(s.groups.size(), 3u);
+  EXPECT_EQ(s.groups[0].name, "group0");
+  EXPECT_NEAR(s.groups[0].radius.min, 0.0017, 1e-15);  // mean - 3 std
+  EXPECT_NEAR(s.groups[0].radius.max, 0.0023, 1e-15);
+  EXPECT_EQ(s.groups[0].region.axis, "z");
+  EXPECT_EQ(s.groups[0].jitter, 0.5);
+  EXPECT_EQ(s.groups[1].count, 5u);
+  EXPECT_EQ(s.groups[1].contact_radius_scale, 1.2);
+  EXPECT_EQ(s.groups[2].spheres[0].velocity, flail::Vec3(0, 0, -1));  // the group's
+  EXPECT_EQ(s.groups[2].spheres[1].velocity, flail::Vec3(1, 0, 0));
+  EXPECT_EQ(s.groups[2].spheres[0].body, 3);
+  EXPECT_EQ(s.contact.rolling_model, flail::contact::RollingModel::type_c);
+  EXPECT_EQ(s.contact.member_damping, flail::MemberDamping::body);
+  const std::string written = flail::io::write_scenario(s);
+  for (const char* expected : {"member_damping: body", "mode: solid", "segments: 96", "teeth_per_column: 1", "std_m", "contact_radius_scale: 1.2",
+                               "inward: true", "surface_velocity_m_s: [0.5, 0, 0]"})
+    EXPECT_NE(written.find(expected), std::string::npos) << expected << " not in\n" << written;
+  const flail::Scenario back = flail::io::read_scenario_string(written, "<resolved>");
+  EXPECT_EQ(flail::io::write_scenario(back), written);
+  EXPECT_EQ(back.walls[6].mesh.segments, 96);
+  EXPECT_EQ(back.groups[0].radius.max, s.groups[0].radius.max);
+}
+
+// A required key of a new table is refused with its file, line and path; a choice lists its values.
+TEST(ScenarioKeys, TheNewTablesRefuseMissingAndWrongKeysByName) {
+  const std::string head = R"(materials:
+  - {name: ball, density_kg_m3: 2500, poisson_ratio: 0.25, shear_modulus_pa: 1.0e8}
+interactions:
+  - {materials: [ball, ball], restitution: 0.5, static_friction: 0.5}
+particles:
+  - {material: ball, fill: list, spheres: [{position_m: [0, 0, 0], radius_m: 0.001}]}
+)";
+  auto error = [&](const std::string& tail) {
+    try {
+      flail::io::read_scenario_string(head + tail, "bad.yaml");
+    } catch (const flail::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_NE(error("walls:\n  - {type: box, material: ball, min_m: [0, 0, 0]}\n").find("bad.yaml:8:5: walls[0].max_m: required key is missing"),
+            std::string::npos)
+      << error("walls:\n  - {type: box, material: ball, min_m: [0, 0, 0]}\n");
+  EXPECT_NE(error("walls:\n  - {type: box, material: ball, min_m: [0, 0, 0], max_m: [1, 1, 1], mode: open}\n")
+                .find("walls[0].mode: 'open' is not one of: container, solid"),
+            std::string::npos);
+  EXPECT_NE(error("walls:\n  - {type: mesh, material: ball, primitive: {shape: drum, radius_m: 0.1, length_m: 0.2, segments: 2}}\n")
+                .find("walls[0].primitive.segments: 2 is out of range"),
+            std::string::npos)
+      << error("walls:\n  - {type: mesh, material: ball, primitive: {shape: drum, radius_m: 0.1, length_m: 0.2, segments: 2}}\n");
+  EXPECT_NE(error("contact: {member_damping: mass}\n").find("contact.member_damping: 'mass' is not one of: contact_point, body, shared"),
+            std::string::npos);
 }

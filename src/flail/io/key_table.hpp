@@ -28,9 +28,17 @@ struct IntegerRange {
   std::uint64_t lo = 0, hi = std::numeric_limits<std::uint64_t>::max() >> 1;
 };
 
+// A text key whose member is not a string (an enum, a model chosen from a table): read through
+// `set`, written and listed through `get`.
+template <class S>
+struct TextAccess {
+  std::string (*get)(const S&);
+  void (*set)(S&, const std::string&);
+};
+
 template <class S>
 struct Key {
-  using Member = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*, Vec3 S::*>;
+  using Member = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*, Vec3 S::*, TextAccess<S>>;
   const char* name;
   Member member;
   Range range;  // a number's accepted values
@@ -82,6 +90,10 @@ inline void read_value(const YamlMap& m, const char* name, std::string& v, const
     read_value(m, name, v, r, i, c);
   }
 }
+inline void read_value(const YamlMap& m, const char* name, Vec3& v, const Range&, const IntegerRange&, const std::vector<std::string>&, Scale,
+                       bool required) {
+  v = required ? m.vector3(name) : m.vector3(name, v);
+}
 template <class T>
 void read_value(const YamlMap& m, const char* name, T& v, const Range& r, const IntegerRange& i, const std::vector<std::string>& c, Scale, bool) {
   read_value(m, name, v, r, i, c);
@@ -106,7 +118,16 @@ inline std::string accepts(const std::string&, const Range&, const IntegerRange&
 template <class S>
 void read_keys(const YamlMap& m, const KeyTable<S>& keys, S& s) {
   for (const Key<S>& k : keys)
-    std::visit([&](auto member) { detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices, k.scale, k.required); }, k.member);
+    std::visit(
+        [&](auto member) {
+          if constexpr (std::is_same_v<decltype(member), TextAccess<S>>) {
+            const std::string now = member.get(s);
+            member.set(s, k.required ? m.text(k.name) : k.choices.empty() ? m.text(k.name, now) : m.choice(k.name, now, k.choices));
+          } else {
+            detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices, k.scale, k.required);
+          }
+        },
+        k.member);
 }
 
 // Writes every row's key and value of `s`, in the table's order.
@@ -116,7 +137,9 @@ void emit_keys(YAML::Emitter& e, const KeyTable<S>& keys, const S& s) {
     std::visit(
         [&](auto member) {
           e << YAML::Key << k.name << YAML::Value;
-          if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, double>) {
+          if constexpr (std::is_same_v<decltype(member), TextAccess<S>>) {
+            e << member.get(s);
+          } else if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, double>) {
             e << detail::to_key(s.*member, k.scale);
           } else if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, Vec3>) {
             const Vec3& v = s.*member;
@@ -134,20 +157,26 @@ void describe_keys(std::vector<KeyInfo>& out, const std::string& prefix, const K
   for (const Key<S>& k : keys) {
     std::visit(
         [&](auto member) {
-          const auto& v = defaults.*member;
-          std::string text;
-          if (k.required) {
-            text = "required";
-          } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) {
-            text = v ? "true" : "false";
-          } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
-            text = fmt::format("{:.12g}", detail::to_key(v, k.scale));  // 12 digits: 60 deg, not 59.99999999999999
-          } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Vec3>) {
-            text = fmt::format("[{:.12g}, {:.12g}, {:.12g}]", v[0], v[1], v[2]);
+          if constexpr (std::is_same_v<decltype(member), TextAccess<S>>) {
+            out.push_back({prefix.empty() ? std::string(k.name) : prefix + "." + k.name, k.required ? std::string("required") : member.get(defaults),
+                           detail::accepts(std::string(), k.range, k.integers, k.choices)});
+            return;
           } else {
-            text = fmt::format("{}", v);
+            const auto& v = defaults.*member;
+            std::string text;
+            if (k.required) {
+              text = "required";
+            } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) {
+              text = v ? "true" : "false";
+            } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
+              text = fmt::format("{:.12g}", detail::to_key(v, k.scale));  // 12 digits: 60 deg, not 59.99999999999999
+            } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Vec3>) {
+              text = fmt::format("[{:.12g}, {:.12g}, {:.12g}]", v[0], v[1], v[2]);
+            } else {
+              text = fmt::format("{}", v);
+            }
+            out.push_back({prefix.empty() ? std::string(k.name) : prefix + "." + k.name, text, detail::accepts(v, k.range, k.integers, k.choices)});
           }
-          out.push_back({prefix.empty() ? std::string(k.name) : prefix + "." + k.name, text, detail::accepts(v, k.range, k.integers, k.choices)});
         },
         k.member);
   }

@@ -24,14 +24,12 @@ SizeDistribution read_size(const YamlMap& m) {
   SizeDistribution d;
   d.kind = m.choice("distribution", "fixed", {"fixed", "uniform", "normal"});
   if (d.kind == "fixed") {
-    d.value = m.number("value_m", Range::positive());
+    read_keys(m, fixed_size_keys(), d);
   } else if (d.kind == "uniform") {
-    d.min = m.number("min_m", Range::positive());
-    d.max = m.number("max_m", Range::positive());
+    read_keys(m, uniform_size_keys(), d);
     if (d.max < d.min) m.fail("max_m", fmt::format("must be >= min_m ({:g})", d.min));
   } else {
-    d.mean = m.number("mean_m", Range::positive());
-    d.std_dev = m.number("std_m", Range::non_negative());
+    read_keys(m, normal_size_keys(), d);
     d.min = m.number("min_m", std::max(1e-12, d.mean - 3.0 * d.std_dev), Range::positive());
     d.max = m.number("max_m", d.mean + 3.0 * d.std_dev, Range::positive());
     if (d.max < d.min) m.fail("max_m", fmt::format("must be >= min_m ({:g})", d.min));
@@ -45,16 +43,12 @@ RegionSpec read_region(const YamlMap& m) {
   RegionSpec r;
   r.type = m.choice("type", "box", {"box", "cylinder"});
   if (r.type == "box") {
-    r.lower = m.vector3("min_m");
-    r.upper = m.vector3("max_m");
+    read_keys(m, box_region_keys(), r);
     for (int a = 0; a < 3; ++a) {
       if (!(r.upper[a] > r.lower[a])) m.fail("max_m", "every component must be larger than min_m's");
     }
   } else {
-    r.base = m.vector3("base_m");
-    r.axis = m.choice("axis", "z", {"x", "y", "z"});
-    r.radius = m.number("radius_m", Range::positive());
-    r.height = m.number("height_m", Range::positive());
+    read_keys(m, cylinder_region_keys(), r);
   }
   m.reject_unknown_keys();
   return r;
@@ -62,18 +56,14 @@ RegionSpec read_region(const YamlMap& m) {
 
 ParticleGroupSpec read_group(const YamlMap& m, std::size_t index) {
   ParticleGroupSpec g;
-  g.name = m.text("name", fmt::format("group{}", index));
-  g.material = m.text("material");
-  g.fill = m.choice("fill", "lattice", {"lattice", "random", "list"});
-  g.velocity = m.vector3("velocity_m_s", Vec3::Zero());
-  g.angular_velocity = m.vector3("angular_velocity_rad_s", Vec3::Zero());
+  g.name = fmt::format("group{}", index);
+  read_keys(m, group_keys(), g);
   if (g.fill == "list") {
     for (const auto& s : m.list_of_maps("spheres")) {
       SphereSpec sp;
-      sp.position = s.vector3("position_m");
-      sp.radius = s.number("radius_m", Range::positive());
-      sp.velocity = s.vector3("velocity_m_s", g.velocity);
-      sp.angular_velocity = s.vector3("angular_velocity_rad_s", g.angular_velocity);
+      sp.velocity = g.velocity;
+      sp.angular_velocity = g.angular_velocity;
+      read_keys(s, sphere_keys(), sp);
       sp.body = s.has("body") ? static_cast<long>(s.integer("body", 0, 0, 1'000'000'000)) : -1;
       s.reject_unknown_keys();
       g.spheres.push_back(sp);
@@ -85,17 +75,15 @@ ParticleGroupSpec read_group(const YamlMap& m, std::size_t index) {
     if (!m.has("region")) m.fail("region", "required key is missing; expected a box or cylinder region");
     g.region = read_region(m.map("region"));
     if (g.fill == "random") {
-      g.count = m.integer("count", 0, 1, 100'000'000);
+      read_keys(m, random_fill_keys(), g);
       if (g.count == 0) m.fail("count", "required for fill: random; expected a whole number >= 1");
     } else {
-      g.count = m.integer("count", 0, 0, 100'000'000);
-      g.spacing = m.number("spacing_m", 0.0, Range::non_negative());
+      read_keys(m, lattice_keys(), g);
       if (g.spacing > 0.0 && g.spacing < 2.0 * g.radius.largest()) {
         m.fail(
             "spacing_m",
             fmt::format("{:g} m is smaller than the largest diameter ({:g} m); lattice spheres would overlap", g.spacing, 2.0 * g.radius.largest()));
       }
-      g.jitter = m.number("jitter", 0.0, Range::closed(0.0, 1.0));
     }
   }
   // Contact radius for bond formation: absolute or a scale of each sphere's radius.
@@ -104,13 +92,12 @@ ParticleGroupSpec read_group(const YamlMap& m, std::size_t index) {
   if (m.has("contact_radius_m") && m.has("contact_radius_scale")) {
     m.fail("contact_radius_scale", "give at most one of contact_radius_m (m) and contact_radius_scale (-, times the radius)");
   }
-  g.contact_radius = m.number("contact_radius_m", 0.0, Range::positive());
+  read_keys(m, bond_radius_keys(), g);
   if (m.has("contact_radius_m") && g.contact_radius < largest) {
     m.fail("contact_radius_m",
            fmt::format("{:g} m is smaller than the group's largest radius ({:g} m); the contact radius must be >= the physical radius",
                        g.contact_radius, largest));
   }
-  g.contact_radius_scale = m.number("contact_radius_scale", 0.0, Range::closed(1.0, 100.0));
   m.reject_unknown_keys();
   return g;
 }
@@ -219,51 +206,24 @@ std::vector<MotionSpec> read_motion(const YamlMap& wall) {
 MeshSpec read_mesh(const YamlMap& m) {
   MeshSpec g;
   if (m.has("stl")) {
-    g.stl = m.text("stl");
-    g.stl_scale = m.number("stl_scale", 1.0, Range::positive());
+    read_keys(m, stl_keys(), g);
   } else {
     const YamlMap p = m.map("primitive");
     if (!m.has("primitive")) m.fail("primitive", "a mesh wall needs `stl: FILE` or `primitive: {shape: plate|box|cylinder|cone|drum, ...}`");
-    g.primitive = p.choice("shape", "plate", {"plate", "box", "cylinder", "cone", "drum"});
+    g = mesh_defaults(p.choice("shape", "plate", {"plate", "box", "cylinder", "cone", "drum"}));
     if (g.primitive == "plate") {
-      g.centre = p.vector3("centre_m", Vec3::Zero());
-      g.normal = p.vector3("normal", Vec3::UnitZ());
-      g.length_direction = p.vector3("length_direction", Vec3::UnitX());
-      g.length = p.number("length_m", Range::positive());
-      g.width = p.number("width_m", Range::positive());
+      read_keys(p, plate_keys(), g);
     } else if (g.primitive == "box") {
-      g.centre = p.vector3("centre_m", Vec3::Zero());
-      g.size = p.vector3("size_m");
-      g.inward = p.boolean("inward", false);
+      read_keys(p, mesh_box_keys(), g);
     } else {
-      g.base = p.vector3("base_m", Vec3::Zero());
-      g.axis = p.vector3("axis", g.primitive == "drum" ? Vec3::UnitX() : Vec3::UnitZ());
-      g.segments = static_cast<int>(p.integer("segments", g.primitive == "drum" ? 96 : 32, 3, 100000));
-      if (g.primitive == "cone") {
-        g.radius = p.number("base_radius_m", Range::non_negative());
-        g.top_radius = p.number("top_radius_m", Range::non_negative());
-        g.height = p.number("height_m", Range::positive());
-      } else {
-        g.radius = p.number("radius_m", Range::positive());
-        g.length = p.number("length_m", Range::positive());
-      }
-      if (g.primitive != "drum") {
-        g.closed = p.boolean("closed", false);
-        g.inward = p.boolean("inward", false);
-      } else {
-        g.tooth_columns = static_cast<int>(p.integer("tooth_columns", 6, 0, 1000));
-        g.teeth_per_column = static_cast<int>(p.integer("teeth_per_column", 8, 0, 100000));
-        g.tooth_axial_spacing = p.number("tooth_axial_spacing_m", 0.09, Range::positive());
-        g.tooth_height = p.number("tooth_height_m", 0.05, Range::positive());
-        g.tooth_width = p.number("tooth_width_m", 0.015, Range::positive());
-        g.tooth_thickness = p.number("tooth_thickness_m", 0.01, Range::positive());
-        g.tooth_column_stagger = p.number("tooth_column_stagger_m", 0.045, Range::non_negative());
-      }
+      read_keys(p, round_keys(), g);
+      read_keys(p, g.primitive == "cone" ? cone_size_keys() : cylinder_size_keys(), g);
+      read_keys(p, g.primitive == "drum" ? teeth_keys() : capped_keys(), g);
     }
     p.reject_unknown_keys();
   }
   g.motion = read_motion(m);
-  g.surface_velocity = m.vector3("surface_velocity_m_s", Vec3::Zero());
+  read_keys(m, mesh_surface_keys(), g);
   return g;
 }
 
@@ -310,33 +270,21 @@ void read_plant_source(const YamlMap& m, const std::string& file, PlantSpec& p) 
 // factories: templates inserted during the run (docs/factory.md).
 FactorySpec read_factory(const YamlMap& m, std::size_t index, const std::string& file, PlantSpec& plant) {
   FactorySpec f;
-  f.name = m.text("name", fmt::format("factory{}", index));
+  f.name = fmt::format("factory{}", index);
   const YamlMap plant_block = m.map("plant");
   read_plant_source(plant_block, file, plant);
   plant_block.reject_unknown_keys();
-  f.part = m.choice("part", "plant", plant::template_parts());
   if (m.has("count") == m.has("mass_rate_kg_s")) m.fail("count", "give exactly one of count (copies) and mass_rate_kg_s (kg/s)");
-  f.count = m.integer("count", 0, 1, 100'000'000);
-  f.mass_rate = m.number("mass_rate_kg_s", 0.0, Range::positive());
-  f.start = m.number("start_s", 0.0, Range::non_negative());
-  f.end = m.number("end_s", Range::positive());
+  read_keys(m, factory_keys(), f);
   if (!(f.end > f.start)) m.fail("end_s", fmt::format("must be larger than start_s ({:g} s)", f.start));
+  if (f.direction.norm() < 1e-12) m.fail("direction", "must not be the zero vector");
   const YamlMap region = m.map("region");
   if (!m.has("region")) m.fail("region", "required key is missing; expected {min_m: [x, y, z], max_m: [x, y, z]}");
-  f.lower = region.vector3("min_m");
-  f.upper = region.vector3("max_m");
+  read_keys(region, factory_region_keys(), f);
   for (int a = 0; a < 3; ++a) {
     if (f.upper[a] < f.lower[a]) region.fail("max_m", "every component must be >= min_m's (equal: a plane patch or a line)");
   }
   region.reject_unknown_keys();
-  f.velocity = m.vector3("velocity_m_s", Vec3::Zero());
-  f.orientation = m.choice("orientation", "aligned", {"aligned", "random", "cone"});
-  f.direction = m.vector3("direction", Vec3::UnitX());
-  if (f.direction.norm() < 1e-12) m.fail("direction", "must not be the zero vector");
-  f.cone_angle_deg = m.number("cone_angle_deg", 0.0, Range::closed(0.0, 180.0));
-  f.spin = m.boolean("spin", true);
-  f.seed = m.integer("seed", 0, 0, UINT64_MAX >> 1);
-  f.attempts = static_cast<int>(m.integer("attempts", 200, 1, 1'000'000));
   m.reject_unknown_keys();
   return f;
 }
@@ -522,25 +470,21 @@ void read_walls(const YamlMap& root, Scenario& s) {
   std::size_t wall_index = 0;
   for (const auto& m : root.list_of_maps("walls")) {
     WallSpec w;
-    w.name = m.text("name", fmt::format("wall{}", wall_index++));
-    w.type = m.choice("type", "plane", {"plane", "box", "mesh"});
-    w.material = m.text("material");
+    w.name = fmt::format("wall{}", wall_index++);
+    read_keys(m, wall_keys(), w);
     check_material(s, m, "material", w.material);
     if (w.type == "mesh") {
       w.mesh = read_mesh(m);
       w.mesh.stl = relative_to_scenario(w.mesh.stl, root.file());
     } else if (w.type == "plane") {
-      w.point = m.vector3("point_m", Vec3::Zero());
-      w.normal = m.vector3("normal", Vec3::UnitZ());
+      read_keys(m, plane_wall_keys(), w);
       if (w.normal.norm() < 1e-12) m.fail("normal", "must not be the zero vector");
       w.normal.normalize();
     } else {
-      w.lower = m.vector3("min_m");
-      w.upper = m.vector3("max_m");
+      read_keys(m, box_wall_keys(), w);
       for (int a = 0; a < 3; ++a) {
         if (!(w.upper[a] > w.lower[a])) m.fail("max_m", "every component must be larger than min_m's");
       }
-      w.box_mode = m.choice("mode", "container", {"container", "solid"});
     }
     m.reject_unknown_keys();
     s.walls.push_back(w);
@@ -670,20 +614,7 @@ Scenario read(const YamlMap& root) {
 
 ContactSpec read_contact_block(const YamlMap& m, const ContactSpec& defaults) {
   ContactSpec c = defaults;
-  auto names = [](const auto& table) {
-    std::vector<std::string> out;
-    for (const auto& e : table) out.emplace_back(e.name);
-    return out;
-  };
-  const std::string normal =
-      m.choice("normal_model", std::string(contact::model_name(contact::normal_models, c.normal_model)), names(contact::normal_models));
-  c.normal_model = contact::find_model(contact::normal_models, normal)->model;
-  c.characteristic_velocity = m.number("characteristic_velocity_m_s", c.characteristic_velocity, Range::positive());
-  const std::string rolling =
-      m.choice("rolling_model", std::string(contact::model_name(contact::rolling_models, c.rolling_model)), names(contact::rolling_models));
-  c.rolling_model = contact::find_model(contact::rolling_models, rolling)->model;
-  c.rolling_damping_ratio = m.number("rolling_damping_ratio", c.rolling_damping_ratio, Range::non_negative());
-  c.member_damping = member_damping_from(m.choice("member_damping", member_damping_name(c.member_damping), {"contact_point", "body", "shared"}));
+  read_keys(m, contact_keys(), c);
   if (c.normal_model == contact::NormalModel::linear_spring && c.member_damping == MemberDamping::shared)
     m.fail("member_damping",
            "'shared' weighs a member's contacts by their Hertz stiffness; with normal_model linear_spring use contact_point or body");

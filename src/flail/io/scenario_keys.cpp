@@ -1,5 +1,7 @@
 #include "flail/io/scenario_keys.hpp"
 
+#include "flail/plant/scenario_plant.hpp"
+
 namespace flail::io {
 
 using Sim = SimulationSpec;
@@ -177,6 +179,279 @@ const KeyTable<Dev>& feed_keys() {
   return keys;
 }
 
+const KeyTable<ContactSpec>& contact_keys() {
+  using C = ContactSpec;
+  auto names = [](const auto& table) {
+    std::vector<std::string> out;
+    for (const auto& e : table) out.emplace_back(e.name);
+    return out;
+  };
+  static const KeyTable<C> keys = {
+      {.name = "normal_model",
+       .member = TextAccess<C>{[](const C& c) { return std::string(contact::model_name(contact::normal_models, c.normal_model)); },
+                               [](C& c, const std::string& v) { c.normal_model = contact::find_model(contact::normal_models, v)->model; }},
+       .choices = names(contact::normal_models)},
+      {.name = "characteristic_velocity_m_s", .member = &C::characteristic_velocity, .range = Range::positive()},
+      {.name = "rolling_model",
+       .member = TextAccess<C>{[](const C& c) { return std::string(contact::model_name(contact::rolling_models, c.rolling_model)); },
+                               [](C& c, const std::string& v) { c.rolling_model = contact::find_model(contact::rolling_models, v)->model; }},
+       .choices = names(contact::rolling_models)},
+      {.name = "rolling_damping_ratio", .member = &C::rolling_damping_ratio, .range = Range::non_negative()},
+      {.name = "member_damping",
+       .member = TextAccess<C>{[](const C& c) { return std::string(member_damping_name(c.member_damping)); },
+                               [](C& c, const std::string& v) { c.member_damping = member_damping_from(v); }},
+       .choices = {"contact_point", "body", "shared"}},
+  };
+  return keys;
+}
+
+const KeyTable<WallSpec>& wall_keys() {
+  using W = WallSpec;
+  static const KeyTable<W> keys = {
+      {.name = "name", .member = &W::name},  // default: wall<k>, k its place in the list
+      {.name = "type", .member = &W::type, .choices = {"plane", "box", "mesh"}},
+      {.name = "material", .member = &W::material, .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<WallSpec>& plane_wall_keys() {
+  static const KeyTable<WallSpec> keys = {
+      {.name = "point_m", .member = &WallSpec::point}, {.name = "normal", .member = &WallSpec::normal},  // towards the particles, not zero
+  };
+  return keys;
+}
+
+const KeyTable<WallSpec>& box_wall_keys() {
+  static const KeyTable<WallSpec> keys = {
+      {.name = "min_m", .member = &WallSpec::lower, .required = true},
+      {.name = "max_m", .member = &WallSpec::upper, .required = true},  // every component > min_m's
+      {.name = "mode", .member = &WallSpec::box_mode, .choices = {"container", "solid"}},
+  };
+  return keys;
+}
+
+const KeyTable<MeshSpec>& stl_keys() {
+  static const KeyTable<MeshSpec> keys = {
+      {.name = "stl", .member = &MeshSpec::stl, .required = true},
+      {.name = "stl_scale", .member = &MeshSpec::stl_scale, .range = Range::positive()},
+  };
+  return keys;
+}
+
+const KeyTable<MeshSpec>& mesh_surface_keys() {
+  static const KeyTable<MeshSpec> keys = {
+      {.name = "surface_velocity_m_s", .member = &MeshSpec::surface_velocity},
+  };
+  return keys;
+}
+
+const KeyTable<MeshSpec>& plate_keys() {
+  using M = MeshSpec;
+  static const KeyTable<M> keys = {
+      {.name = "centre_m", .member = &M::centre},
+      {.name = "normal", .member = &M::normal},
+      {.name = "length_direction", .member = &M::length_direction},
+      {.name = "length_m", .member = &M::length, .range = Range::positive(), .required = true},
+      {.name = "width_m", .member = &M::width, .range = Range::positive(), .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<MeshSpec>& mesh_box_keys() {
+  using M = MeshSpec;
+  static const KeyTable<M> keys = {
+      {.name = "centre_m", .member = &M::centre},
+      {.name = "size_m", .member = &M::size, .required = true},
+      {.name = "inward", .member = &M::inward},
+  };
+  return keys;
+}
+
+const KeyTable<MeshSpec>& round_keys() {
+  using M = MeshSpec;
+  static const KeyTable<M> keys = {
+      {.name = "base_m", .member = &M::base},
+      {.name = "axis", .member = &M::axis},
+      {.name = "segments", .member = &M::segments, .integers = {3, 100000}},
+  };
+  return keys;
+}
+
+const KeyTable<MeshSpec>& cylinder_size_keys() {
+  using M = MeshSpec;
+  static const KeyTable<M> keys = {
+      {.name = "radius_m", .member = &M::radius, .range = Range::positive(), .required = true},
+      {.name = "length_m", .member = &M::length, .range = Range::positive(), .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<MeshSpec>& cone_size_keys() {
+  using M = MeshSpec;
+  static const KeyTable<M> keys = {
+      {.name = "base_radius_m", .member = &M::radius, .range = Range::non_negative(), .required = true},
+      {.name = "top_radius_m", .member = &M::top_radius, .range = Range::non_negative(), .required = true},
+      {.name = "height_m", .member = &M::height, .range = Range::positive(), .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<MeshSpec>& capped_keys() {
+  static const KeyTable<MeshSpec> keys = {
+      {.name = "closed", .member = &MeshSpec::closed},
+      {.name = "inward", .member = &MeshSpec::inward},
+  };
+  return keys;
+}
+
+const KeyTable<MeshSpec>& teeth_keys() {
+  using M = MeshSpec;
+  static const KeyTable<M> keys = {
+      {.name = "tooth_columns", .member = &M::tooth_columns, .integers = {0, 1000}},
+      {.name = "teeth_per_column", .member = &M::teeth_per_column, .integers = {0, 100000}},
+      {.name = "tooth_axial_spacing_m", .member = &M::tooth_axial_spacing, .range = Range::positive()},
+      {.name = "tooth_height_m", .member = &M::tooth_height, .range = Range::positive()},
+      {.name = "tooth_width_m", .member = &M::tooth_width, .range = Range::positive()},
+      {.name = "tooth_thickness_m", .member = &M::tooth_thickness, .range = Range::positive()},
+      {.name = "tooth_column_stagger_m", .member = &M::tooth_column_stagger, .range = Range::non_negative()},
+  };
+  return keys;
+}
+
+MeshSpec mesh_defaults(const std::string& shape) {
+  MeshSpec g;
+  g.primitive = shape;
+  if (shape == "drum") {
+    g.axis = Vec3::UnitX();
+    g.segments = 96;
+  }
+  return g;
+}
+
+const KeyTable<ParticleGroupSpec>& group_keys() {
+  using G = ParticleGroupSpec;
+  static const KeyTable<G> keys = {
+      {.name = "name", .member = &G::name},  // default: group<k>, k its place in the list
+      {.name = "material", .member = &G::material, .required = true},
+      {.name = "fill", .member = &G::fill, .choices = {"lattice", "random", "list"}},
+      {.name = "velocity_m_s", .member = &G::velocity},
+      {.name = "angular_velocity_rad_s", .member = &G::angular_velocity},
+  };
+  return keys;
+}
+
+const KeyTable<ParticleGroupSpec>& lattice_keys() {
+  using G = ParticleGroupSpec;
+  static const KeyTable<G> keys = {
+      {.name = "count", .member = &G::count, .integers = {0, 100'000'000}},
+      {.name = "spacing_m", .member = &G::spacing, .range = Range::non_negative()},  // 0: 2.05 x the largest radius
+      {.name = "jitter", .member = &G::jitter, .range = Range::closed(0.0, 1.0)},
+  };
+  return keys;
+}
+
+const KeyTable<ParticleGroupSpec>& random_fill_keys() {
+  static const KeyTable<ParticleGroupSpec> keys = {
+      {.name = "count", .member = &ParticleGroupSpec::count, .integers = {1, 100'000'000}, .required = true},  // scenario_io.cpp checks it is given
+  };
+  return keys;
+}
+
+const KeyTable<ParticleGroupSpec>& bond_radius_keys() {
+  using G = ParticleGroupSpec;
+  static const KeyTable<G> keys = {
+      {.name = "contact_radius_m", .member = &G::contact_radius, .range = Range::positive()},
+      {.name = "contact_radius_scale", .member = &G::contact_radius_scale, .range = Range::closed(1.0, 100.0)},
+  };
+  return keys;
+}
+
+const KeyTable<SphereSpec>& sphere_keys() {
+  using P = SphereSpec;
+  static const KeyTable<P> keys = {
+      {.name = "position_m", .member = &P::position, .required = true},
+      {.name = "radius_m", .member = &P::radius, .range = Range::positive(), .required = true},
+      {.name = "velocity_m_s", .member = &P::velocity},  // default: the group's
+      {.name = "angular_velocity_rad_s", .member = &P::angular_velocity},  // default: the group's
+  };
+  return keys;
+}
+
+const KeyTable<SizeDistribution>& fixed_size_keys() {
+  static const KeyTable<SizeDistribution> keys = {
+      {.name = "value_m", .member = &SizeDistribution::value, .range = Range::positive(), .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<SizeDistribution>& uniform_size_keys() {
+  using D = SizeDistribution;
+  static const KeyTable<D> keys = {
+      {.name = "min_m", .member = &D::min, .range = Range::positive(), .required = true},
+      {.name = "max_m", .member = &D::max, .range = Range::positive(), .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<SizeDistribution>& normal_size_keys() {
+  using D = SizeDistribution;
+  static const KeyTable<D> keys = {
+      {.name = "mean_m", .member = &D::mean, .range = Range::positive(), .required = true},
+      {.name = "std_m", .member = &D::std_dev, .range = Range::non_negative(), .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<RegionSpec>& box_region_keys() {
+  static const KeyTable<RegionSpec> keys = {
+      {.name = "min_m", .member = &RegionSpec::lower, .required = true},
+      {.name = "max_m", .member = &RegionSpec::upper, .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<RegionSpec>& cylinder_region_keys() {
+  using R = RegionSpec;
+  static const KeyTable<R> keys = {
+      {.name = "base_m", .member = &R::base, .required = true},
+      {.name = "axis", .member = &R::axis, .choices = {"x", "y", "z"}},
+      {.name = "radius_m", .member = &R::radius, .range = Range::positive(), .required = true},
+      {.name = "height_m", .member = &R::height, .range = Range::positive(), .required = true},
+  };
+  return keys;
+}
+
+// Exactly one of count and mass_rate_kg_s; end_s after start_s; direction not zero
+// (scenario_io.cpp checks them).
+const KeyTable<FactorySpec>& factory_keys() {
+  using F = FactorySpec;
+  static const KeyTable<F> keys = {
+      {.name = "name", .member = &F::name},  // default: factory<k>, k its place in the list
+      {.name = "part", .member = &F::part, .choices = plant::template_parts()},
+      {.name = "count", .member = &F::count, .integers = {1, 100'000'000}},
+      {.name = "mass_rate_kg_s", .member = &F::mass_rate, .range = Range::positive()},
+      {.name = "start_s", .member = &F::start, .range = Range::non_negative()},
+      {.name = "end_s", .member = &F::end, .range = Range::positive(), .required = true},
+      {.name = "velocity_m_s", .member = &F::velocity},
+      {.name = "orientation", .member = &F::orientation, .choices = {"aligned", "random", "cone"}},
+      {.name = "direction", .member = &F::direction},
+      {.name = "cone_angle_deg", .member = &F::cone_angle_deg, .range = Range::closed(0.0, 180.0)},
+      {.name = "spin", .member = &F::spin},
+      {.name = "seed", .member = &F::seed, .integers = {0, UINT64_MAX >> 1}},  // 0: from the scenario seed and the factory's place
+      {.name = "attempts", .member = &F::attempts, .integers = {1, 1'000'000}},
+  };
+  return keys;
+}
+
+const KeyTable<FactorySpec>& factory_region_keys() {
+  static const KeyTable<FactorySpec> keys = {
+      {.name = "min_m", .member = &FactorySpec::lower, .required = true},
+      {.name = "max_m", .member = &FactorySpec::upper, .required = true},  // every component >= min_m's
+  };
+  return keys;
+}
+
 std::vector<KeyInfo> scenario_keys() {
   std::vector<KeyInfo> out;
   const Sim sim;
@@ -197,6 +472,38 @@ std::vector<KeyInfo> scenario_keys() {
   describe_keys(out, "threshing.chute", chute_keys(), dev);
   describe_keys(out, "threshing.receiver", receiver_keys(), dev);
   describe_keys(out, "threshing.feed", feed_keys(), dev);
+  describe_keys(out, "contact", contact_keys(), ContactSpec{});
+  WallSpec wall;
+  wall.name = "wall<k>";  // k: the entry's place in its list, from 0
+  describe_keys(out, "walls[]", wall_keys(), wall);
+  describe_keys(out, "walls[type=plane]", plane_wall_keys(), WallSpec{});
+  describe_keys(out, "walls[type=box]", box_wall_keys(), WallSpec{});
+  describe_keys(out, "walls[type=mesh]", stl_keys(), MeshSpec{});
+  describe_keys(out, "walls[type=mesh]", mesh_surface_keys(), MeshSpec{});
+  describe_keys(out, "walls[].primitive[shape=plate]", plate_keys(), mesh_defaults("plate"));
+  describe_keys(out, "walls[].primitive[shape=box]", mesh_box_keys(), mesh_defaults("box"));
+  for (const char* shape : {"cylinder", "cone", "drum"}) {
+    const std::string prefix = std::string("walls[].primitive[shape=") + shape + "]";
+    describe_keys(out, prefix, round_keys(), mesh_defaults(shape));
+    describe_keys(out, prefix, std::string(shape) == "cone" ? cone_size_keys() : cylinder_size_keys(), mesh_defaults(shape));
+    describe_keys(out, prefix, std::string(shape) == "drum" ? teeth_keys() : capped_keys(), mesh_defaults(shape));
+  }
+  ParticleGroupSpec group;
+  group.name = "group<k>";
+  describe_keys(out, "particles[]", group_keys(), group);
+  describe_keys(out, "particles[fill=lattice]", lattice_keys(), ParticleGroupSpec{});
+  describe_keys(out, "particles[fill=random]", random_fill_keys(), ParticleGroupSpec{});
+  describe_keys(out, "particles[]", bond_radius_keys(), ParticleGroupSpec{});
+  describe_keys(out, "particles[fill=list].spheres[]", sphere_keys(), SphereSpec{});
+  describe_keys(out, "particles[].radius[distribution=fixed]", fixed_size_keys(), SizeDistribution{});
+  describe_keys(out, "particles[].radius[distribution=uniform]", uniform_size_keys(), SizeDistribution{});
+  describe_keys(out, "particles[].radius[distribution=normal]", normal_size_keys(), SizeDistribution{});
+  describe_keys(out, "particles[].region[type=box]", box_region_keys(), RegionSpec{});
+  describe_keys(out, "particles[].region[type=cylinder]", cylinder_region_keys(), RegionSpec{});
+  FactorySpec factory;
+  factory.name = "factory<k>";
+  describe_keys(out, "factories[]", factory_keys(), factory);
+  describe_keys(out, "factories[].region", factory_region_keys(), FactorySpec{});
   return out;
 }
 

@@ -1,9 +1,12 @@
 #pragma once
 // The scenario blocks whose keys are plain values, declared once (key_table.hpp): `time`,
-// `neighbour`, `output` (less interval_s and probes), `divergence`, `bonds`, the entries of
-// `materials`, `interactions` and `bond_types`, and the `threshing`
-// device (its top level, drum, concave, cover, chute, receiver and feed; the STL files, the
-// feed's plant and the tracked particles are read beside them). scenario_io.cpp reads them,
+// `neighbour`, `output` (less interval_s and probes), `divergence`, `bonds`, `contact`, the
+// entries of `materials`, `interactions`, `bond_types`, `walls` (their meshes' primitives
+// too), `particles` (fills, size distributions, regions, listed spheres) and `factories`, and
+// the `threshing` device (its top level, drum, concave, cover, chute, receiver and feed; the
+// STL files, the feed's plant and the tracked particles are read beside them). Read by hand,
+// because their keys change name or unit with the entry's type: a wall's `motion` entries
+// (rotation, tilt, translation, lift) and the threshing block's `track` entries. scenario_io.cpp reads them,
 // scenario_write.cpp writes them, `flail scenario keys` lists them, and a test checks that
 // README.md and docs/threshing.md give every default as the struct's.
 #include <stdexcept>
@@ -36,6 +39,40 @@ const KeyTable<ThreshingSpec>& cover_keys();
 const KeyTable<ThreshingSpec>& chute_keys();
 const KeyTable<ThreshingSpec>& receiver_keys();
 const KeyTable<ThreshingSpec>& feed_keys();  // less the plant
+
+const KeyTable<ContactSpec>& contact_keys();
+
+// walls: every entry's keys, then its type's (a mesh: stl_keys or the primitive's tables).
+const KeyTable<WallSpec>& wall_keys();
+const KeyTable<WallSpec>& plane_wall_keys();
+const KeyTable<WallSpec>& box_wall_keys();
+const KeyTable<MeshSpec>& stl_keys();
+const KeyTable<MeshSpec>& mesh_surface_keys();  // surface_velocity_m_s (motion is read beside)
+const KeyTable<MeshSpec>& plate_keys();
+const KeyTable<MeshSpec>& mesh_box_keys();
+const KeyTable<MeshSpec>& round_keys();  // cylinder, cone, drum: base_m, axis, segments
+const KeyTable<MeshSpec>& cylinder_size_keys();  // cylinder, drum
+const KeyTable<MeshSpec>& cone_size_keys();
+const KeyTable<MeshSpec>& capped_keys();  // cylinder, cone: closed, inward
+const KeyTable<MeshSpec>& teeth_keys();  // drum
+// A drum primitive's axis and facet count default to x and 96 (a cylinder's: z and 32).
+MeshSpec mesh_defaults(const std::string& shape);
+
+// particles: every group's keys, then its fill's (the size distribution's and region's by type).
+const KeyTable<ParticleGroupSpec>& group_keys();
+const KeyTable<ParticleGroupSpec>& lattice_keys();  // count (0: fill the region), spacing_m, jitter
+const KeyTable<ParticleGroupSpec>& random_fill_keys();  // count (required)
+const KeyTable<ParticleGroupSpec>& bond_radius_keys();  // contact_radius_m, contact_radius_scale (at most one)
+const KeyTable<SphereSpec>& sphere_keys();  // a `fill: list` sphere, less body
+const KeyTable<SizeDistribution>& fixed_size_keys();
+const KeyTable<SizeDistribution>& uniform_size_keys();
+const KeyTable<SizeDistribution>& normal_size_keys();  // mean_m, std_m (min_m, max_m default to mean -+ 3 std)
+const KeyTable<RegionSpec>& box_region_keys();
+const KeyTable<RegionSpec>& cylinder_region_keys();
+
+// factories: an entry's keys (less its plant source) and its region's.
+const KeyTable<FactorySpec>& factory_keys();
+const KeyTable<FactorySpec>& factory_region_keys();
 
 // Writes the one row of `keys` named `name` (the writer keeps the resolved file's key order).
 template <class S>

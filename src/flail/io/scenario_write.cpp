@@ -61,43 +61,18 @@ void emit_vec(YAML::Emitter& e, const Vec3& v) { e << YAML::Flow << YAML::BeginS
 
 void emit_mesh(YAML::Emitter& e, const MeshSpec& g) {
   if (!g.stl.empty()) {
-    e << YAML::Key << "stl" << YAML::Value << std::filesystem::absolute(g.stl).string() << YAML::Key << "stl_scale" << YAML::Value << g.stl_scale;
+    e << YAML::Key << "stl" << YAML::Value << std::filesystem::absolute(g.stl).string();
+    emit_key(e, stl_keys(), "stl_scale", g);
   } else {
     e << YAML::Key << "primitive" << YAML::Value << YAML::BeginMap << YAML::Key << "shape" << YAML::Value << g.primitive;
     if (g.primitive == "plate") {
-      e << YAML::Key << "centre_m" << YAML::Value;
-      emit_vec(e, g.centre);
-      e << YAML::Key << "normal" << YAML::Value;
-      emit_vec(e, g.normal);
-      e << YAML::Key << "length_direction" << YAML::Value;
-      emit_vec(e, g.length_direction);
-      e << YAML::Key << "length_m" << YAML::Value << g.length << YAML::Key << "width_m" << YAML::Value << g.width;
+      emit_keys(e, plate_keys(), g);
     } else if (g.primitive == "box") {
-      e << YAML::Key << "centre_m" << YAML::Value;
-      emit_vec(e, g.centre);
-      e << YAML::Key << "size_m" << YAML::Value;
-      emit_vec(e, g.size);
-      e << YAML::Key << "inward" << YAML::Value << g.inward;
+      emit_keys(e, mesh_box_keys(), g);
     } else {
-      e << YAML::Key << "base_m" << YAML::Value;
-      emit_vec(e, g.base);
-      e << YAML::Key << "axis" << YAML::Value;
-      emit_vec(e, g.axis);
-      e << YAML::Key << "segments" << YAML::Value << g.segments;
-      if (g.primitive == "cone") {
-        e << YAML::Key << "base_radius_m" << YAML::Value << g.radius << YAML::Key << "top_radius_m" << YAML::Value << g.top_radius << YAML::Key
-          << "height_m" << YAML::Value << g.height;
-      } else {
-        e << YAML::Key << "radius_m" << YAML::Value << g.radius << YAML::Key << "length_m" << YAML::Value << g.length;
-      }
-      if (g.primitive != "drum") {
-        e << YAML::Key << "closed" << YAML::Value << g.closed << YAML::Key << "inward" << YAML::Value << g.inward;
-      } else {
-        e << YAML::Key << "tooth_columns" << YAML::Value << g.tooth_columns << YAML::Key << "teeth_per_column" << YAML::Value << g.teeth_per_column
-          << YAML::Key << "tooth_axial_spacing_m" << YAML::Value << g.tooth_axial_spacing << YAML::Key << "tooth_height_m" << YAML::Value
-          << g.tooth_height << YAML::Key << "tooth_width_m" << YAML::Value << g.tooth_width << YAML::Key << "tooth_thickness_m" << YAML::Value
-          << g.tooth_thickness << YAML::Key << "tooth_column_stagger_m" << YAML::Value << g.tooth_column_stagger;
-      }
+      emit_keys(e, round_keys(), g);
+      emit_keys(e, g.primitive == "cone" ? cone_size_keys() : cylinder_size_keys(), g);
+      emit_keys(e, g.primitive == "drum" ? teeth_keys() : capped_keys(), g);
     }
     e << YAML::EndMap;
   }
@@ -119,8 +94,7 @@ void emit_mesh(YAML::Emitter& e, const MeshSpec& g) {
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
-  e << YAML::Key << "surface_velocity_m_s" << YAML::Value;
-  emit_vec(e, g.surface_velocity);
+  emit_keys(e, mesh_surface_keys(), g);
 }
 
 }  // namespace
@@ -130,21 +104,12 @@ void emit_walls(YAML::Emitter& e, const Scenario& s) {
   e << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
   for (const auto& w : s.walls) {
     if (w.generated) continue;  // written as its `threshing` block
-    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << w.name << YAML::Key << "type" << YAML::Value << w.type << YAML::Key << "material"
-      << YAML::Value << w.material;
+    e << YAML::BeginMap;
+    emit_keys(e, wall_keys(), w);
     if (w.type == "mesh") {
       emit_mesh(e, w.mesh);
-    } else if (w.type == "plane") {
-      e << YAML::Key << "point_m" << YAML::Value;
-      emit_vec(e, w.point);
-      e << YAML::Key << "normal" << YAML::Value;
-      emit_vec(e, w.normal);
     } else {
-      e << YAML::Key << "min_m" << YAML::Value;
-      emit_vec(e, w.lower);
-      e << YAML::Key << "max_m" << YAML::Value;
-      emit_vec(e, w.upper);
-      e << YAML::Key << "mode" << YAML::Value << w.box_mode;
+      emit_keys(e, w.type == "plane" ? plane_wall_keys() : box_wall_keys(), w);
     }
     e << YAML::EndMap;
   }
@@ -156,22 +121,13 @@ void emit_groups(YAML::Emitter& e, const Scenario& s) {
   e << YAML::Key << "particles" << YAML::Value << YAML::BeginSeq;
   for (const auto& g : s.groups) {
     if (g.generated) continue;  // written as its `plants` entry
-    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << g.name << YAML::Key << "material" << YAML::Value << g.material << YAML::Key << "fill"
-      << YAML::Value << g.fill;
-    e << YAML::Key << "velocity_m_s" << YAML::Value;
-    emit_vec(e, g.velocity);
-    e << YAML::Key << "angular_velocity_rad_s" << YAML::Value;
-    emit_vec(e, g.angular_velocity);
+    e << YAML::BeginMap;
+    emit_keys(e, group_keys(), g);
     if (g.fill == "list") {
       e << YAML::Key << "spheres" << YAML::Value << YAML::BeginSeq;
       for (const auto& sp : g.spheres) {
-        e << YAML::BeginMap << YAML::Key << "position_m" << YAML::Value;
-        emit_vec(e, sp.position);
-        e << YAML::Key << "radius_m" << YAML::Value << sp.radius;
-        e << YAML::Key << "velocity_m_s" << YAML::Value;
-        emit_vec(e, sp.velocity);
-        e << YAML::Key << "angular_velocity_rad_s" << YAML::Value;
-        emit_vec(e, sp.angular_velocity);
+        e << YAML::BeginMap;
+        emit_keys(e, sphere_keys(), sp);
         if (sp.body >= 0) e << YAML::Key << "body" << YAML::Value << sp.body;
         e << YAML::EndMap;
       }
@@ -179,34 +135,21 @@ void emit_groups(YAML::Emitter& e, const Scenario& s) {
     } else {
       e << YAML::Key << "radius" << YAML::Value << YAML::BeginMap << YAML::Key << "distribution" << YAML::Value << g.radius.kind;
       if (g.radius.kind == "fixed") {
-        e << YAML::Key << "value_m" << YAML::Value << g.radius.value;
+        emit_keys(e, fixed_size_keys(), g.radius);
       } else if (g.radius.kind == "uniform") {
-        e << YAML::Key << "min_m" << YAML::Value << g.radius.min << YAML::Key << "max_m" << YAML::Value << g.radius.max;
+        emit_keys(e, uniform_size_keys(), g.radius);
       } else {
-        e << YAML::Key << "mean_m" << YAML::Value << g.radius.mean << YAML::Key << "std_m" << YAML::Value << g.radius.std_dev << YAML::Key << "min_m"
-          << YAML::Value << g.radius.min << YAML::Key << "max_m" << YAML::Value << g.radius.max;
+        emit_keys(e, normal_size_keys(), g.radius);
+        emit_keys(e, uniform_size_keys(), g.radius);  // the truncation bounds
       }
       e << YAML::EndMap;
       e << YAML::Key << "region" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value << g.region.type;
-      if (g.region.type == "box") {
-        e << YAML::Key << "min_m" << YAML::Value;
-        emit_vec(e, g.region.lower);
-        e << YAML::Key << "max_m" << YAML::Value;
-        emit_vec(e, g.region.upper);
-      } else {
-        e << YAML::Key << "base_m" << YAML::Value;
-        emit_vec(e, g.region.base);
-        e << YAML::Key << "axis" << YAML::Value << g.region.axis << YAML::Key << "radius_m" << YAML::Value << g.region.radius << YAML::Key
-          << "height_m" << YAML::Value << g.region.height;
-      }
+      emit_keys(e, g.region.type == "box" ? box_region_keys() : cylinder_region_keys(), g.region);
       e << YAML::EndMap;
-      e << YAML::Key << "count" << YAML::Value << g.count;
-      if (g.fill == "lattice") {
-        e << YAML::Key << "spacing_m" << YAML::Value << g.spacing << YAML::Key << "jitter" << YAML::Value << g.jitter;
-      }
+      emit_keys(e, g.fill == "lattice" ? lattice_keys() : random_fill_keys(), g);
     }
-    if (g.contact_radius > 0.0) e << YAML::Key << "contact_radius_m" << YAML::Value << g.contact_radius;
-    if (g.contact_radius_scale > 0.0) e << YAML::Key << "contact_radius_scale" << YAML::Value << g.contact_radius_scale;
+    if (g.contact_radius > 0.0) emit_key(e, bond_radius_keys(), "contact_radius_m", g);  // the one given, if any
+    if (g.contact_radius_scale > 0.0) emit_key(e, bond_radius_keys(), "contact_radius_scale", g);
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
@@ -265,25 +208,18 @@ void emit_factories(YAML::Emitter& e, const Scenario& s) {
     if (k >= s.factory_plants.size())
       throw std::logic_error(
           fmt::format("write_scenario: factory '{}' has no plant source (Scenario::factory_plants holds {})", f.name, s.factory_plants.size()));
-    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << f.name << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
+    const KeyTable<FactorySpec>& keys = factory_keys();
+    e << YAML::BeginMap;
+    emit_key(e, keys, "name", f);
+    e << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
     emit_plant_source(e, s.factory_plants[k]);
-    e << YAML::EndMap << YAML::Key << "part" << YAML::Value << f.part;
-    if (f.count > 0) {
-      e << YAML::Key << "count" << YAML::Value << f.count;
-    } else {
-      e << YAML::Key << "mass_rate_kg_s" << YAML::Value << f.mass_rate;
-    }
-    e << YAML::Key << "start_s" << YAML::Value << f.start << YAML::Key << "end_s" << YAML::Value << f.end;
-    e << YAML::Key << "region" << YAML::Value << YAML::BeginMap << YAML::Key << "min_m" << YAML::Value;
-    emit_vec(e, f.lower);
-    e << YAML::Key << "max_m" << YAML::Value;
-    emit_vec(e, f.upper);
-    e << YAML::EndMap << YAML::Key << "velocity_m_s" << YAML::Value;
-    emit_vec(e, f.velocity);
-    e << YAML::Key << "orientation" << YAML::Value << f.orientation << YAML::Key << "direction" << YAML::Value;
-    emit_vec(e, f.direction);
-    e << YAML::Key << "cone_angle_deg" << YAML::Value << f.cone_angle_deg << YAML::Key << "spin" << YAML::Value << f.spin << YAML::Key << "seed"
-      << YAML::Value << f.seed << YAML::Key << "attempts" << YAML::Value << f.attempts << YAML::EndMap;
+    e << YAML::EndMap;
+    for (const char* key : {"part", f.count > 0 ? "count" : "mass_rate_kg_s", "start_s", "end_s"}) emit_key(e, keys, key, f);
+    e << YAML::Key << "region" << YAML::Value << YAML::BeginMap;
+    emit_keys(e, factory_region_keys(), f);
+    e << YAML::EndMap;
+    for (const char* key : {"velocity_m_s", "orientation", "direction", "cone_angle_deg", "spin", "seed", "attempts"}) emit_key(e, keys, key, f);
+    e << YAML::EndMap;
   }
   e << YAML::EndSeq;
 }
@@ -315,11 +251,8 @@ std::string write_scenario(const Scenario& s) {
   }
   e << YAML::EndSeq;
   e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "normal_model" << YAML::Value << std::string(contact::model_name(contact::normal_models, s.contact.normal_model));
-  e << YAML::Key << "characteristic_velocity_m_s" << YAML::Value << s.contact.characteristic_velocity;
-  e << YAML::Key << "rolling_model" << YAML::Value << std::string(contact::model_name(contact::rolling_models, s.contact.rolling_model));
-  e << YAML::Key << "rolling_damping_ratio" << YAML::Value << s.contact.rolling_damping_ratio;
-  e << YAML::Key << "member_damping" << YAML::Value << member_damping_name(s.contact.member_damping) << YAML::EndMap;
+  emit_keys(e, contact_keys(), s.contact);
+  e << YAML::EndMap;
   e << YAML::Key << "neighbour" << YAML::Value << YAML::BeginMap;
   emit_keys(e, neighbour_keys(), sim);
   e << YAML::EndMap;
