@@ -262,3 +262,59 @@ particles:
   EXPECT_NE(error("contact: {member_damping: mass}\n").find("contact.member_damping: 'mass' is not one of: contact_point, body, shared"),
             std::string::npos);
 }
+
+// A wall's motions through their tables: r/min and deg/s converted to rad/s as the reader always
+// did (x 2 pi / 60, x pi / 180, in that order), a lift's direction and speed made its velocity,
+// the axis normalised; written as rotations and translations that read back the same; both
+// rates of one rotation refused.
+TEST(ScenarioKeys, MotionsReadTheirRatesInTheirUnitsAndWriteThemInRadiansPerSecond) {
+  const std::string head = R"(materials:
+  - {name: ball, density_kg_m3: 2500, poisson_ratio: 0.25, shear_modulus_pa: 1.0e8}
+interactions:
+  - {materials: [ball, ball], restitution: 0.5, static_friction: 0.5}
+particles:
+  - {material: ball, fill: list, spheres: [{position_m: [0, 0, 0], radius_m: 0.001}]}
+walls:
+  - type: mesh
+    material: ball
+    primitive: {shape: plate, length_m: 0.3, width_m: 0.2}
+)";
+  const std::string motions = R"(    motion:
+      - {type: rotation, axis_point_m: [0, 0, 1], axis: [0, 0, 2], speed_rpm: 600, stop_s: 0.5}
+      - {type: tilt, edge_point_m: [0.1, 0, 0], edge_direction: [0, 1, 0], rate_deg_s: 3, start_s: 0.5}
+      - {type: lift, speed_m_s: 0.01, direction: [0, 0, 2]}
+      - {type: translation, velocity_m_s: [1, 2, 3]}
+)";
+  const flail::Scenario s = flail::io::read_scenario_string(head + motions, "motion.yaml");
+  const auto& m = s.walls.at(0).mesh.motion;
+  ASSERT_EQ(m.size(), 4u);
+  EXPECT_EQ(m[0].angular_velocity, 600.0 * 2.0 * flail::pi / 60.0);
+  EXPECT_EQ(m[0].axis, flail::Vec3::UnitZ());
+  EXPECT_EQ(m[0].point, flail::Vec3(0, 0, 1));
+  EXPECT_EQ(m[0].stop, 0.5);
+  EXPECT_EQ(m[1].angular_velocity, 3.0 * flail::pi / 180.0);
+  EXPECT_EQ(m[1].point, flail::Vec3(0.1, 0, 0));
+  EXPECT_EQ(m[1].start, 0.5);
+  EXPECT_TRUE(std::isinf(m[1].stop));
+  EXPECT_EQ(m[2].kind, flail::MotionSpec::Kind::translation);
+  EXPECT_EQ(m[2].velocity, flail::Vec3(0, 0, 0.01));
+  EXPECT_EQ(m[3].velocity, flail::Vec3(1, 2, 3));
+  const std::string written = flail::io::write_scenario(s);
+  EXPECT_EQ(written.find("speed_rpm"), std::string::npos) << written;
+  EXPECT_EQ(written.find("tilt"), std::string::npos) << written;
+  const flail::Scenario back = flail::io::read_scenario_string(written, "<resolved>");
+  EXPECT_EQ(back.walls.at(0).mesh.motion.at(1).angular_velocity, m[1].angular_velocity);
+  EXPECT_EQ(flail::io::write_scenario(back), written);
+  try {
+    flail::io::read_scenario_string(head + "    motion: [{type: rotation, speed_rpm: 60, angular_velocity_rad_s: 6.28}]\n", "both.yaml");
+    ADD_FAILURE() << "both rates were accepted";
+  } catch (const flail::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("walls[0].motion[0].angular_velocity_rad_s: give one of speed_rpm"), std::string::npos) << e.what();
+  }
+  try {
+    flail::io::read_scenario_string(head + "    motion: [{type: rotation, axis: [0, 0, 1]}]\n", "none.yaml");
+    ADD_FAILURE() << "a rotation without a rate was accepted";
+  } catch (const flail::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("angular_velocity_rad_s: required key is missing"), std::string::npos) << e.what();
+  }
+}

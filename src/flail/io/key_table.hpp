@@ -21,8 +21,9 @@ namespace flail::io {
 
 // The key's unit against the member's SI one: a key in mm fills a member in m, one in degrees a
 // member in radians (the conversions as the campaign reader always wrote them: x 1e3 and x 1e-3,
-// / deg and x deg).
-enum class Scale { none, milli, degree };
+// / deg and x deg; rotation rates in r/min and deg/s fill members in rad/s, as x 2 pi / 60 and
+// x pi / 180 in that order of operations, as the motions were always read).
+enum class Scale { none, milli, degree, rpm, degree_per_s };
 
 struct IntegerRange {
   std::uint64_t lo = 0, hi = std::numeric_limits<std::uint64_t>::max() >> 1;
@@ -59,8 +60,36 @@ struct KeyInfo {
 
 namespace detail {
 
-inline double to_key(double v, Scale s) { return s == Scale::milli ? v * 1e3 : s == Scale::degree ? v / deg : v; }
-inline double to_member(double v, Scale s) { return s == Scale::milli ? v * 1e-3 : s == Scale::degree ? v * deg : v; }
+inline double to_key(double v, Scale s) {
+  switch (s) {
+    case Scale::milli:
+      return v * 1e3;
+    case Scale::degree:
+      return v / deg;
+    case Scale::rpm:
+      return v * 60.0 / (2.0 * pi);
+    case Scale::degree_per_s:
+      return v * 180.0 / pi;
+    case Scale::none:
+      break;
+  }
+  return v;
+}
+inline double to_member(double v, Scale s) {
+  switch (s) {
+    case Scale::milli:
+      return v * 1e-3;
+    case Scale::degree:
+      return v * deg;
+    case Scale::rpm:
+      return v * 2.0 * pi / 60.0;
+    case Scale::degree_per_s:
+      return v * pi / 180.0;
+    case Scale::none:
+      break;
+  }
+  return v;
+}
 
 inline void read_value(const YamlMap& m, const char* name, int& v, const Range&, const IntegerRange& r, const std::vector<std::string>&) {
   v = static_cast<int>(m.integer(name, static_cast<std::uint64_t>(v), r.lo, r.hi));

@@ -170,31 +170,29 @@ std::vector<MotionSpec> read_motion(const YamlMap& wall) {
   for (const auto& m : wall.list_of_maps("motion")) {
     MotionSpec spec;
     const std::string type = m.choice("type", "rotation", {"rotation", "translation", "tilt", "lift"});
-    spec.start = m.number("start_s", 0.0, Range::non_negative());
-    spec.stop = m.number("stop_s", std::numeric_limits<double>::infinity(), Range::non_negative());
+    read_keys(m, motion_time_keys(), spec);
     if (spec.stop <= spec.start) m.fail("stop_s", "must be later than start_s");
     if (type == "rotation" || type == "tilt") {
       spec.kind = MotionSpec::Kind::rotation;
-      spec.point = m.vector3(type == "tilt" ? "edge_point_m" : "axis_point_m", Vec3::Zero());
-      spec.axis = m.vector3(type == "tilt" ? "edge_direction" : "axis", Vec3::UnitZ());
+      if (type == "tilt") {
+        read_keys(m, tilt_keys(), spec);
+      } else {
+        read_keys(m, rotation_keys(), spec);
+        if (m.has("speed_rpm") && m.has("angular_velocity_rad_s"))
+          m.fail("angular_velocity_rad_s", "give one of speed_rpm (r/min) and angular_velocity_rad_s (rad/s), not both");
+        if (!m.has("speed_rpm")) m.number("angular_velocity_rad_s", rotation_rate_keys()[1].range);  // one of them is required
+        read_keys(m, rotation_rate_keys(), spec);
+      }
       if (spec.axis.norm() < 1e-12) m.fail(type == "tilt" ? "edge_direction" : "axis", "must not be the zero vector");
       spec.axis.normalize();
-      if (type == "tilt") {
-        spec.angular_velocity = m.number("rate_deg_s", Range::open(-1e6, 1e6)) * pi / 180.0;
-      } else if (m.has("speed_rpm")) {
-        spec.angular_velocity = m.number("speed_rpm", Range::open(-1e6, 1e6)) * 2.0 * pi / 60.0;
-        m.number("angular_velocity_rad_s", 0.0, Range{});
-      } else {
-        spec.angular_velocity = m.number("angular_velocity_rad_s", Range::open(-1e7, 1e7));
-      }
     } else {
       spec.kind = MotionSpec::Kind::translation;
-      if (type == "lift") {
+      if (type == "lift") {  // by hand: direction and speed make the velocity
         const Vec3 direction = m.vector3("direction", Vec3::UnitZ());
         if (direction.norm() < 1e-12) m.fail("direction", "must not be the zero vector");
         spec.velocity = direction.normalized() * m.number("speed_m_s", Range::open(-1e6, 1e6));
       } else {
-        spec.velocity = m.vector3("velocity_m_s");
+        read_keys(m, translation_keys(), spec);
       }
     }
     m.reject_unknown_keys();

@@ -319,6 +319,49 @@ const KeyTable<MeshSpec>& teeth_keys() {
   return keys;
 }
 
+const KeyTable<MotionSpec>& motion_time_keys() {
+  static const KeyTable<MotionSpec> keys = {
+      {.name = "start_s", .member = &MotionSpec::start, .range = Range::non_negative()},
+      {.name = "stop_s", .member = &MotionSpec::stop, .range = Range::non_negative()},  // after start_s; inf: never stops
+  };
+  return keys;
+}
+
+const KeyTable<MotionSpec>& rotation_keys() {
+  static const KeyTable<MotionSpec> keys = {
+      {.name = "axis_point_m", .member = &MotionSpec::point}, {.name = "axis", .member = &MotionSpec::axis},  // not zero; normalised
+  };
+  return keys;
+}
+
+// One of the two (scenario_io.cpp checks it); the writer gives rad/s.
+const KeyTable<MotionSpec>& rotation_rate_keys() {
+  using M = MotionSpec;
+  static const KeyTable<M> keys = {
+      {.name = "speed_rpm", .member = &M::angular_velocity, .range = Range::open(-1e6, 1e6), .scale = Scale::rpm},
+      {.name = "angular_velocity_rad_s", .member = &M::angular_velocity, .range = Range::open(-1e7, 1e7)},
+  };
+  return keys;
+}
+
+// The slope test's tilting plate: a rotation about the plate's edge.
+const KeyTable<MotionSpec>& tilt_keys() {
+  using M = MotionSpec;
+  static const KeyTable<M> keys = {
+      {.name = "edge_point_m", .member = &M::point},
+      {.name = "edge_direction", .member = &M::axis},  // not zero; normalised
+      {.name = "rate_deg_s", .member = &M::angular_velocity, .range = Range::open(-1e6, 1e6), .scale = Scale::degree_per_s, .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<MotionSpec>& translation_keys() {
+  static const KeyTable<MotionSpec> keys = {
+      {.name = "velocity_m_s", .member = &MotionSpec::velocity, .required = true},
+  };
+  return keys;
+}
+
 MeshSpec mesh_defaults(const std::string& shape) {
   MeshSpec g;
   g.primitive = shape;
@@ -480,6 +523,11 @@ std::vector<KeyInfo> scenario_keys() {
   describe_keys(out, "walls[type=box]", box_wall_keys(), WallSpec{});
   describe_keys(out, "walls[type=mesh]", stl_keys(), MeshSpec{});
   describe_keys(out, "walls[type=mesh]", mesh_surface_keys(), MeshSpec{});
+  describe_keys(out, "walls[].motion[]", motion_time_keys(), MotionSpec{});
+  describe_keys(out, "walls[].motion[type=rotation]", rotation_keys(), MotionSpec{});
+  describe_keys(out, "walls[].motion[type=rotation]", rotation_rate_keys(), MotionSpec{});
+  describe_keys(out, "walls[].motion[type=tilt]", tilt_keys(), MotionSpec{});
+  describe_keys(out, "walls[].motion[type=translation]", translation_keys(), MotionSpec{});
   describe_keys(out, "walls[].primitive[shape=plate]", plate_keys(), mesh_defaults("plate"));
   describe_keys(out, "walls[].primitive[shape=box]", mesh_box_keys(), mesh_defaults("box"));
   for (const char* shape : {"cylinder", "cone", "drum"}) {

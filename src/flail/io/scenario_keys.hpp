@@ -5,8 +5,8 @@
 // too), `particles` (fills, size distributions, regions, listed spheres) and `factories`, and
 // the `threshing` device (its top level, drum, concave, cover, chute, receiver and feed; the
 // STL files, the feed's plant and the tracked particles are read beside them). Read by hand,
-// because their keys change name or unit with the entry's type: a wall's `motion` entries
-// (rotation, tilt, translation, lift) and the threshing block's `track` entries. scenario_io.cpp reads them,
+// by hand: a lift motion's direction and speed (they make its velocity) and the threshing
+// block's `track` entries (grain: N or glume: N with its half). scenario_io.cpp reads them,
 // scenario_write.cpp writes them, `flail scenario keys` lists them, and a test checks that
 // README.md and docs/threshing.md give every default as the struct's.
 #include <stdexcept>
@@ -55,6 +55,13 @@ const KeyTable<MeshSpec>& cylinder_size_keys();  // cylinder, drum
 const KeyTable<MeshSpec>& cone_size_keys();
 const KeyTable<MeshSpec>& capped_keys();  // cylinder, cone: closed, inward
 const KeyTable<MeshSpec>& teeth_keys();  // drum
+// A mesh's `motion` entries: every entry's times, then its type's keys (a lift's direction and
+// speed, which make its velocity, are read beside them).
+const KeyTable<MotionSpec>& motion_time_keys();  // start_s, stop_s
+const KeyTable<MotionSpec>& rotation_keys();  // axis_point_m, axis
+const KeyTable<MotionSpec>& rotation_rate_keys();  // speed_rpm or angular_velocity_rad_s
+const KeyTable<MotionSpec>& tilt_keys();  // edge_point_m, edge_direction, rate_deg_s
+const KeyTable<MotionSpec>& translation_keys();  // velocity_m_s
 // A drum primitive's axis and facet count default to x and 96 (a cylinder's: z and 32).
 MeshSpec mesh_defaults(const std::string& shape);
 

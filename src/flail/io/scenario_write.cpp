@@ -79,18 +79,17 @@ void emit_mesh(YAML::Emitter& e, const MeshSpec& g) {
   e << YAML::Key << "motion" << YAML::Value << YAML::BeginSeq;
   for (const auto& m : g.motion) {
     e << YAML::BeginMap;
+    // A tilt is written as the rotation it is, a lift as its translation.
     if (m.kind == MotionSpec::Kind::rotation) {
-      e << YAML::Key << "type" << YAML::Value << "rotation" << YAML::Key << "axis_point_m" << YAML::Value;
-      emit_vec(e, m.point);
-      e << YAML::Key << "axis" << YAML::Value;
-      emit_vec(e, m.axis);
-      e << YAML::Key << "angular_velocity_rad_s" << YAML::Value << m.angular_velocity;
+      e << YAML::Key << "type" << YAML::Value << "rotation";
+      emit_keys(e, rotation_keys(), m);
+      emit_key(e, rotation_rate_keys(), "angular_velocity_rad_s", m);
     } else {
-      e << YAML::Key << "type" << YAML::Value << "translation" << YAML::Key << "velocity_m_s" << YAML::Value;
-      emit_vec(e, m.velocity);
+      e << YAML::Key << "type" << YAML::Value << "translation";
+      emit_keys(e, translation_keys(), m);
     }
-    e << YAML::Key << "start_s" << YAML::Value << m.start;
-    if (std::isfinite(m.stop)) e << YAML::Key << "stop_s" << YAML::Value << m.stop;
+    emit_key(e, motion_time_keys(), "start_s", m);
+    if (std::isfinite(m.stop)) emit_key(e, motion_time_keys(), "stop_s", m);
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
