@@ -232,15 +232,18 @@ particles:
   EXPECT_EQ(back.groups[0].radius.max, s.groups[0].radius.max);
 }
 
-// A required key of a new table is refused with its file, line and path; a choice lists its values.
-TEST(ScenarioKeys, TheNewTablesRefuseMissingAndWrongKeysByName) {
-  const std::string head = R"(materials:
+// One material, its interaction and one listed sphere: the rest of a scenario for the tests below.
+constexpr const char* one_sphere = R"(materials:
   - {name: ball, density_kg_m3: 2500, poisson_ratio: 0.25, shear_modulus_pa: 1.0e8}
 interactions:
   - {materials: [ball, ball], restitution: 0.5, static_friction: 0.5}
 particles:
   - {material: ball, fill: list, spheres: [{position_m: [0, 0, 0], radius_m: 0.001}]}
 )";
+
+// A required key of a new table is refused with its file, line and path; a choice lists its values.
+TEST(ScenarioKeys, TheNewTablesRefuseMissingAndWrongKeysByName) {
+  const std::string head = one_sphere;
   auto error = [&](const std::string& tail) {
     try {
       flail::io::read_scenario_string(head + tail, "bad.yaml");
@@ -268,13 +271,7 @@ particles:
 // the axis normalised; written as rotations and translations that read back the same; both
 // rates of one rotation refused.
 TEST(ScenarioKeys, MotionsReadTheirRatesInTheirUnitsAndWriteThemInRadiansPerSecond) {
-  const std::string head = R"(materials:
-  - {name: ball, density_kg_m3: 2500, poisson_ratio: 0.25, shear_modulus_pa: 1.0e8}
-interactions:
-  - {materials: [ball, ball], restitution: 0.5, static_friction: 0.5}
-particles:
-  - {material: ball, fill: list, spheres: [{position_m: [0, 0, 0], radius_m: 0.001}]}
-walls:
+  const std::string head = std::string(one_sphere) + R"(walls:
   - type: mesh
     material: ball
     primitive: {shape: plate, length_m: 0.3, width_m: 0.2}
