@@ -315,3 +315,41 @@ TEST(ScenarioKeys, MotionsReadTheirRatesInTheirUnitsAndWriteThemInRadiansPerSeco
     EXPECT_NE(std::string(e.what()).find("angular_velocity_rad_s: required key is missing"), std::string::npos) << e.what();
   }
 }
+
+// The threshing block's tracked particles through their tables: a grain or a glume's half, the
+// default label, the plant below the feed's plants; written and read back the same.
+TEST(ScenarioKeys, TrackedParticlesAreReadAndWrittenByTheirTables) {
+  const std::string head = "threshing:\n  feed: {plants: 4, plant: {fidelity: coarse}}\n";
+  const std::string text = head + "  track: [{plant: 0, grain: 3}, {plant: 3, glume: 2, half: 1, label: mine}, {plant: 1, glume: 5}]\n";
+  const flail::Scenario s = flail::io::read_scenario_string(text, "track.yaml");
+  const auto& t = s.threshing.track;
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].organ, "grain");
+  EXPECT_EQ(t[0].spikelet, 3);
+  EXPECT_EQ(t[0].half, -1);
+  EXPECT_EQ(t[0].label, "grain 3 of plant 0");
+  EXPECT_EQ(t[1].organ, "glume");
+  EXPECT_EQ(t[1].plant, 3u);
+  EXPECT_EQ(t[1].half, 1);
+  EXPECT_EQ(t[1].label, "mine");
+  EXPECT_EQ(t[2].half, 0);
+  EXPECT_EQ(t[2].label, "glume 5 half 0 of plant 1");
+  const std::string written = flail::io::write_scenario(s);
+  const flail::Scenario back = flail::io::read_scenario_string(written, "<resolved>");
+  EXPECT_EQ(flail::io::write_scenario(back), written);
+  ASSERT_EQ(back.threshing.track.size(), 3u);
+  EXPECT_EQ(back.threshing.track[2].label, t[2].label);
+  EXPECT_EQ(back.threshing.track[0].half, -1);
+  auto error = [&](const std::string& track) {
+    try {
+      flail::io::read_scenario_string(head + "  track: [" + track + "]\n", "track.yaml");
+    } catch (const flail::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_NE(error("{plant: 4, grain: 0}").find("threshing.track[0].plant: 4 is out of range; expected a whole number in [0, 3]"), std::string::npos)
+      << error("{plant: 4, grain: 0}");
+  EXPECT_NE(error("{plant: 0, grain: 0, glume: 1}").find("give exactly one of grain: N"), std::string::npos);
+  EXPECT_NE(error("{plant: 0, glume: 1, half: 2}").find("threshing.track[0].half: 2 is out of range"), std::string::npos);
+}

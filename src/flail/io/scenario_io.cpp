@@ -314,19 +314,16 @@ ThreshingSpec read_threshing(const YamlMap& root) {
   feed.reject_unknown_keys();
   for (const auto& k : m.list_of_maps("track")) {
     ThreshingTrack tr;
-    tr.plant = k.integer("plant", 0, 0, t.plants - 1);
     if (k.has("grain") == k.has("glume")) k.fail("grain", "give exactly one of grain: N (a grain) and glume: N (a half glume, with half: 0 or 1)");
-    if (k.has("grain")) {
-      tr.organ = "grain";
-      tr.spikelet = static_cast<int>(k.integer("grain", 0, 0, 10000));
-    } else {
-      tr.organ = "glume";
-      tr.spikelet = static_cast<int>(k.integer("glume", 0, 0, 10000));
-      tr.half = static_cast<int>(k.integer("half", 0, 0, 1));
-    }
-    tr.label = k.text("label",
-                      tr.organ == "grain" ? fmt::format("grain {} of plant {}", tr.spikelet, tr.plant)
-                                          : fmt::format("glume {} half {} of plant {}", tr.spikelet, tr.half, tr.plant));
+    tr.organ = k.has("grain") ? "grain" : "glume";
+    if (tr.organ == "glume") tr.half = 0;
+    read_keys(k, tr.organ == "grain" ? tracked_grain_keys() : tracked_glume_keys(), tr);
+    read_keys(k, track_keys(), tr);
+    if (tr.plant >= t.plants)
+      k.fail("plant", fmt::format("{} is out of range; expected a whole number in [0, {}] (the feed's plants)", tr.plant, t.plants - 1));
+    if (!k.has("label"))
+      tr.label = tr.organ == "grain" ? fmt::format("grain {} of plant {}", tr.spikelet, tr.plant)
+                                     : fmt::format("glume {} half {} of plant {}", tr.spikelet, tr.half, tr.plant);
     k.reject_unknown_keys();
     t.track.push_back(tr);
   }

@@ -179,6 +179,29 @@ const KeyTable<Dev>& feed_keys() {
   return keys;
 }
 
+const KeyTable<ThreshingTrack>& track_keys() {
+  static const KeyTable<ThreshingTrack> keys = {
+      {.name = "plant", .member = &ThreshingTrack::plant, .integers = {0, 100'000'000}},  // below threshing.feed.plants
+      {.name = "label", .member = &ThreshingTrack::label},  // default: "grain 5 of plant 0", "glume 5 half 1 of plant 0"
+  };
+  return keys;
+}
+
+const KeyTable<ThreshingTrack>& tracked_grain_keys() {
+  static const KeyTable<ThreshingTrack> keys = {
+      {.name = "grain", .member = &ThreshingTrack::spikelet, .integers = {0, 10000}, .required = true},
+  };
+  return keys;
+}
+
+const KeyTable<ThreshingTrack>& tracked_glume_keys() {
+  static const KeyTable<ThreshingTrack> keys = {
+      {.name = "glume", .member = &ThreshingTrack::spikelet, .integers = {0, 10000}, .required = true},
+      {.name = "half", .member = &ThreshingTrack::half, .integers = {0, 1}},
+  };
+  return keys;
+}
+
 const KeyTable<ContactSpec>& contact_keys() {
   using C = ContactSpec;
   auto names = [](const auto& table) {
@@ -515,6 +538,12 @@ std::vector<KeyInfo> scenario_keys() {
   describe_keys(out, "threshing.chute", chute_keys(), dev);
   describe_keys(out, "threshing.receiver", receiver_keys(), dev);
   describe_keys(out, "threshing.feed", feed_keys(), dev);
+  ThreshingTrack track;
+  track.label = "<organ> <n> of plant <plant>";
+  describe_keys(out, "threshing.track[]", track_keys(), track);
+  describe_keys(out, "threshing.track[]", tracked_grain_keys(), track);
+  track.half = 0;
+  describe_keys(out, "threshing.track[]", tracked_glume_keys(), track);
   describe_keys(out, "contact", contact_keys(), ContactSpec{});
   WallSpec wall;
   wall.name = "wall<k>";  // k: the entry's place in its list, from 0

@@ -5,8 +5,7 @@
 // too), `particles` (fills, size distributions, regions, listed spheres) and `factories`, and
 // the `threshing` device (its top level, drum, concave, cover, chute, receiver and feed; the
 // STL files, the feed's plant and the tracked particles are read beside them). Read by hand,
-// by hand: a lift motion's direction and speed (they make its velocity) and the threshing
-// block's `track` entries (grain: N or glume: N with its half). scenario_io.cpp reads them,
+// by hand: a lift motion's direction and speed (they make its velocity). scenario_io.cpp reads them,
 // scenario_write.cpp writes them, `flail scenario keys` lists them, and a test checks that
 // README.md and docs/threshing.md give every default as the struct's.
 #include <stdexcept>
@@ -39,6 +38,10 @@ const KeyTable<ThreshingSpec>& cover_keys();
 const KeyTable<ThreshingSpec>& chute_keys();
 const KeyTable<ThreshingSpec>& receiver_keys();
 const KeyTable<ThreshingSpec>& feed_keys();  // less the plant
+// A `track` entry: the plant and label, then grain: N, or glume: N with its half.
+const KeyTable<ThreshingTrack>& track_keys();  // plant (below the feed's plants), label
+const KeyTable<ThreshingTrack>& tracked_grain_keys();
+const KeyTable<ThreshingTrack>& tracked_glume_keys();
 
 const KeyTable<ContactSpec>& contact_keys();
 

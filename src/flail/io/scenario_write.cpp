@@ -50,9 +50,11 @@ void emit_threshing(YAML::Emitter& e, const ThreshingSpec& t) {
   emit_key(e, threshing_keys(), "stop_when_clear", t);
   e << YAML::Key << "track" << YAML::Value << YAML::BeginSeq;
   for (const auto& k : t.track) {
-    e << YAML::BeginMap << YAML::Key << "plant" << YAML::Value << k.plant << YAML::Key << k.organ << YAML::Value << k.spikelet;
-    if (k.organ == "glume") e << YAML::Key << "half" << YAML::Value << k.half;
-    e << YAML::Key << "label" << YAML::Value << k.label << YAML::EndMap;
+    e << YAML::BeginMap;
+    emit_key(e, track_keys(), "plant", k);
+    emit_keys(e, k.organ == "grain" ? tracked_grain_keys() : tracked_glume_keys(), k);
+    emit_key(e, track_keys(), "label", k);
+    e << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;
 }
