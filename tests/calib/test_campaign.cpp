@@ -191,6 +191,15 @@ TEST(CampaignFile, ErrorsNameFileLineKeyAndExpectation) {
   EXPECT_NE(m.find("bad.yaml:15:"), std::string::npos) << m;
   EXPECT_NE(m.find("target.value"), std::string::npos) << m;
   EXPECT_NE(m.find("expected a number"), std::string::npos) << m;
+
+  // The campaign's materials and interactions are read by the scenario's rows (their ranges,
+  // their required keys).
+  bad = block_campaign;
+  bad.replace(bad.find("poisson_ratio: 0.3, "), 20, "");
+  EXPECT_NE(message(bad).find("bad.yaml:7:5: materials[0].poisson_ratio: required key is missing"), std::string::npos) << message(bad);
+  bad = block_campaign;
+  bad.replace(bad.find("restitution: 0.5"), 16, "restitution: 1.5");
+  EXPECT_NE(message(bad).find("interactions[0].restitution: 1.5 is out of range; expected a value in (0, 1]"), std::string::npos) << message(bad);
 }
 
 TEST(CampaignRunner, InterruptedAndResumedGivesTheSameResults) {

@@ -15,6 +15,7 @@
 
 #include "flail/core/error.hpp"
 #include "flail/io/scenario_io.hpp"
+#include "flail/io/scenario_keys.hpp"
 #include "flail/io/yaml_reader.hpp"
 
 namespace flail::calib {
@@ -203,8 +204,9 @@ void read_campaign_materials(const YamlMap& top, RigSpec& r) {
   for (const YamlMap& m : top.list_of_maps("materials")) {
     // density_kg_m3 may be left out for a material of the specimen (a plant part): the stiffness
     // is then the campaign's and the density the specimen's, which keeps the part's mass.
-    Material mat{m.text("name"), m.has("density_kg_m3") ? m.number("density_kg_m3", Range::positive()) : 0.0,
-                 m.number("poisson_ratio", Range::open(-1, 0.5)), m.number("shear_modulus_pa", Range::positive())};
+    // The scenario's own rows (io/scenario_keys.cpp): the same keys, ranges and defaults.
+    Material mat;
+    io::read_keys(m, io::material_keys(), mat);
     for (const auto& o : r.physics.materials)
       if (o.name == mat.name) m.fail("name", fmt::format("material '{}' is defined twice", mat.name));
     m.reject_unknown_keys();
@@ -214,9 +216,7 @@ void read_campaign_materials(const YamlMap& top, RigSpec& r) {
     const auto names = m.list_of_text("materials");
     if (names.size() != 2) m.fail("materials", "expected a list of two material names");
     InteractionSpec i{names[0], names[1], {}};
-    i.values.restitution = m.number("restitution", Range::left_open(0, 1));
-    i.values.static_friction = m.number("static_friction", Range::non_negative());
-    i.values.rolling_friction = m.number("rolling_friction", 0.0, Range::non_negative());
+    io::read_keys(m, io::interaction_keys(), i.values);
     for (const auto& o : r.physics.interactions)
       if (same_pair(o, i.material_a, i.material_b))
         m.fail("materials", fmt::format("interaction {} is defined twice", pair_name(names[0], names[1])));
