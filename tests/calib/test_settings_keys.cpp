@@ -60,6 +60,18 @@ settings: {drop_height_mm: 50, release_tilt_deg: 30}
   const flail::calib::Campaign c = flail::calib::read_campaign_string(base, "keys.yaml");
   EXPECT_DOUBLE_EQ(c.rig.bounce.drop_height, 0.05);  // mm in the file, m in the struct
   EXPECT_NEAR(c.rig.bounce.release_tilt, 30.0 * flail::pi / 180.0, 1e-15);  // degrees in the file, radians in the struct
+  EXPECT_EQ(c.rig.specimen.radius, 2.0 * 1e-3);  // the specimen block's row: mm in the file, x 1e-3 as it always was
+  EXPECT_EQ(c.rig.specimen.material, "glass");
+  EXPECT_EQ(c.rig.specimen.count_x, 3);  // the struct's default
+  std::string wrong_kind = base;
+  wrong_kind.replace(wrong_kind.find("kind: sphere"), 12, "kind: cube");
+  try {
+    flail::calib::read_campaign_string(wrong_kind, "keys.yaml");
+    FAIL() << "an unknown specimen kind was accepted";
+  } catch (const flail::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("keys.yaml:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("specimen.kind: 'cube' is not one of: glume_with_grain"), std::string::npos) << e.what();
+  }
   std::string bad = base;
   bad.replace(bad.find("release_tilt_deg: 30"), 20, "release_tilt_deg: 95");
   try {

@@ -43,14 +43,7 @@ Range parameter_range(const std::string& p) {
 
 SpecimenSpec read_specimen(const YamlMap& m) {
   SpecimenSpec s;
-  s.kind = m.choice("kind", s.kind, {"glume_with_grain", "half_glume", "grain", "sphere", "block", "cylinder"});
-  s.fidelity = m.choice("fidelity", s.fidelity, {"full", "medium", "coarse"});
-  s.spikelet = static_cast<int>(m.integer("spikelet", 0, 0, 27));
-  s.material = m.text("material", s.material);
-  s.radius = m.number("radius_mm", s.radius * 1e3, Range::positive()) * 1e-3;
-  s.count_x = static_cast<int>(m.integer("count_x", 3, 1, 100));
-  s.count_y = static_cast<int>(m.integer("count_y", 3, 1, 100));
-  s.spheres = static_cast<int>(m.integer("spheres", 5, 1, 1000));
+  io::read_keys(m, specimen_keys(), s);
   m.reject_unknown_keys();
   return s;
 }

@@ -108,6 +108,23 @@ const io::KeyTable<ThreshingSettings>& threshing_settings_keys() {
   return keys;
 }
 
+// Plant parts (glume_with_grain, half_glume, grain) take fidelity and spikelet; the proxies
+// (sphere, block, cylinder) material and radius_mm, a block count_x and count_y, a cylinder spheres.
+const io::KeyTable<SpecimenSpec>& specimen_keys() {
+  using S = SpecimenSpec;
+  static const io::KeyTable<S> keys = {
+      {.name = "kind", .member = &S::kind, .choices = {"glume_with_grain", "half_glume", "grain", "sphere", "block", "cylinder"}},
+      {.name = "fidelity", .member = &S::fidelity, .choices = {"full", "medium", "coarse"}},
+      {.name = "spikelet", .member = &S::spikelet, .integers = {0, 27}},
+      {.name = "material", .member = &S::material},
+      {.name = "radius_mm", .member = &S::radius, .range = Range::positive(), .scale = io::Scale::milli},
+      {.name = "count_x", .member = &S::count_x, .integers = {1, 100}},
+      {.name = "count_y", .member = &S::count_y, .integers = {1, 100}},
+      {.name = "spheres", .member = &S::spheres, .integers = {1, 1000}},
+  };
+  return keys;
+}
+
 const io::KeyTable<RigPhysics>& campaign_time_keys() {
   using P = RigPhysics;
   static const io::KeyTable<P> keys = {
@@ -134,6 +151,7 @@ std::vector<io::KeyInfo> campaign_keys() {
   io::describe_keys(out, "campaign (accumulation): settings", accumulation_keys(), r.accumulation);
   io::describe_keys(out, "campaign (accumulation): settings.image", accumulation_image_keys(), r.accumulation.image);
   io::describe_keys(out, "campaign (threshing): settings", threshing_settings_keys(), r.threshing);
+  io::describe_keys(out, "campaign: specimen", specimen_keys(), SpecimenSpec{});
   io::describe_keys(out, "campaign: time", campaign_time_keys(), r.physics);
   io::describe_keys(out, "campaign: divergence", campaign_divergence_keys(), r.physics);
   return out;

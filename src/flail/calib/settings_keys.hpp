@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "flail/calib/rigs.hpp"
+#include "flail/calib/specimen.hpp"
 #include "flail/io/key_table.hpp"
 
 namespace flail::calib {
@@ -17,6 +18,7 @@ const io::KeyTable<InclineSettings>& incline_bisection_keys();  // settings.bise
 const io::KeyTable<AccumulationSettings>& accumulation_keys();
 const io::KeyTable<ReposeOptions>& accumulation_image_keys();  // settings.image
 const io::KeyTable<ThreshingSettings>& threshing_settings_keys();  // less scenario and drum_speed_rpm
+const io::KeyTable<SpecimenSpec>& specimen_keys();  // the `specimen` block
 const io::KeyTable<RigPhysics>& campaign_time_keys();
 const io::KeyTable<RigPhysics>& campaign_divergence_keys();
 
