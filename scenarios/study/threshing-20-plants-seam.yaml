@@ -14,8 +14,11 @@
 # The issue's five seeds per level, more levels and the logistic fit are for a bigger machine
 # (more `levels` and `repeats: 5` resume from these runs).
 #
-# Not run to the end yet (started on 2026-12-24, stopped at t = 0.14 s of its two new runs when
-# the session's time ran out). To reuse the first level's runs, put this file as campaign.yaml,
+# Run to the end on 2026-12-24 (docs/results/study/threshing-20-plants-seam, docs/study.md 3.5):
+# 3.84 % at 86 989 Pa and 10.71 % at 100 kPa (two seeds each, pooled over runs and plants); the
+# straight line in log10 of the strength through the two pooled rates gives the bench's 8.25 % at
+# 95.1 kPa (computed from results.csv: the campaign's own fit needs a third level, its report says
+# "too few points"). To reuse the first level's runs, put this file as campaign.yaml,
 # docs/results/study/threshing-20-plants/scenario.yaml and its runs/p001_r1 and runs/p001_r2
 # into the output folder first; then
 #

@@ -164,7 +164,8 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
         Side{"pile-size/pile-1000", "pile-size/pile-1000.yaml"}, Side{"pile-size/pile-100-dt4", "pile-size/pile-100-dt4.yaml"},
         Side{"pile-size/pile-100-g1mpa", "pile-size/pile-100-g1mpa.yaml"}, Side{"pile-size/pile-100-g100mpa", "pile-size/pile-100-g100mpa.yaml"},
         Side{"threshing-20-plants", "threshing-20-plants.yaml"}, Side{"threshing-20-plants-speeds", "threshing-20-plants-speeds.yaml"},
-        Side{"threshing-dt/bench-dt", "threshing-dt/bench-dt.yaml"}, Side{"threshing-dt/bench-dt4", "threshing-dt/bench-dt4.yaml"}}) {
+        Side{"threshing-dt/bench-dt", "threshing-dt/bench-dt.yaml"}, Side{"threshing-dt/bench-dt4", "threshing-dt/bench-dt4.yaml"},
+        Side{"threshing-20-plants-seam", "threshing-20-plants-seam.yaml"}}) {
     const fs::path dir = results / side.folder;
     ASSERT_TRUE(fs::exists(dir / "report.json")) << dir;
     EXPECT_EQ(read_text(dir / "campaign.yaml"), read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "study" / side.campaign)) << side.folder;
@@ -223,6 +224,38 @@ TEST(StudyResults, OnTwentyPlantsTheRateFallsWithTheDrumSpeed) {
   EXPECT_EQ(b500["runs"].get<std::size_t>(), 3u);
   EXPECT_EQ(b700["runs"].get<std::size_t>(), 3u);
   EXPECT_EQ(b600["runs"].get<std::size_t>(), 5u);
+}
+
+// docs/study.md §3.5's seam calibration on twenty plants: the two strengths' pooled rates
+// (grain-weighted over their runs, from results.csv) straddle the bench's 8.25 %, which lies
+// inside the 100 kPa interval and above the 86 989 Pa one; the straight line in log10 of the
+// strength through them gives 8.25 % at 95.1 kPa (the campaign's own fit needs a third level).
+TEST(StudyResults, OnTwentyPlantsTheSeamForTheBenchRateLiesBetweenItsTwoStrengths) {
+  const fs::path dir = results / "threshing-20-plants-seam";
+  const flail::doe::CsvTable t = flail::doe::read_csv(dir / "results.csv");
+  const std::vector<double> strength = t.numeric_column("seam_strength_pa"), rate = t.numeric_column("non_threshing_rate_pct"),
+                            grains = t.numeric_column("grains_fed");
+  std::map<double, std::pair<double, double>> pooled;  // strength: sum of rate x grains, sum of grains
+  for (std::size_t r = 0; r < rate.size(); ++r) pooled[strength[r]].first += rate[r] * grains[r], pooled[strength[r]].second += grains[r];
+  ASSERT_EQ(pooled.size(), 2u);
+  const double s1 = pooled.begin()->first, s2 = pooled.rbegin()->first;
+  const double y1 = pooled.begin()->second.first / pooled.begin()->second.second;
+  const double y2 = pooled.rbegin()->second.first / pooled.rbegin()->second.second;
+  EXPECT_EQ(s1, 86989.1180750098);
+  EXPECT_EQ(s2, 1.0e5);
+  EXPECT_LT(y1, 8.25);
+  EXPECT_GT(y2, 8.25);
+  const double at = std::pow(10.0, std::log10(s1) + (8.25 - y1) / (y2 - y1) * (std::log10(s2) - std::log10(s1)));
+  EXPECT_NEAR(at, 95.1e3, 0.05e3);
+  const auto b = nlohmann::json::parse(read_text(dir / "report.json"))["non_threshing_bootstrap"];
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_LT(b[0]["ci95_high_pct"].get<double>(), 8.25);
+  EXPECT_LT(b[1]["ci95_low_pct"].get<double>(), 8.25);
+  EXPECT_GT(b[1]["ci95_high_pct"].get<double>(), 8.25);
+  // The first level is the 600 r/min campaign's seeds 1 and 2, reused: the same rates.
+  const flail::doe::CsvTable at600 = flail::doe::read_csv(results / "threshing-20-plants" / "results.csv");
+  EXPECT_EQ(rate[0], at600.numeric_column("non_threshing_rate_pct")[0]);
+  EXPECT_EQ(rate[1], at600.numeric_column("non_threshing_rate_pct")[1]);
 }
 
 // docs/study.md §2's claim on the threshing bench's time step: the two campaigns differ only in

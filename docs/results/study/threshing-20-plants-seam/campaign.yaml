@@ -1,0 +1,45 @@
+# The seam strength calibrated on twenty plants (issue #21): the glume-glume seam bond strength
+# (half_glume_half_glume, the study's only threshing parameter it fits) swept on the 20-plant
+# bench of scenarios/study/threshing-20-plants.yaml (threshing-workstation.yaml at 600 r/min,
+# the chain's glume-steel values, 20 plants, 560 grains, each run to the study's 0.5 s) and
+# fitted to the bench's 8.25 %, as the 3-plant campaign (threshing-glume-bond.yaml) did with one
+# run per strength. The bench value is read as the calibration target: the study validated
+# against it, flail calibrates to it.
+#
+# Reduced: two strengths, two seeds each, and a straight line in log10 of the strength between
+# them (a run takes 40-70 min on a core, two at a time on the 2 cores). The first level,
+# 86 989 Pa (the 3-plant calibration), reuses seeds 1 and 2 of the 600 r/min campaign (its
+# runs/p001_r1 and _r2: the same run, point, seed and values); the second, 100 kPa, is where
+# the 3-plant campaign's logistic, shifted to the 20-plant rate at 87 kPa (4.35 %), puts 8.25 %.
+# The issue's five seeds per level, more levels and the logistic fit are for a bigger machine
+# (more `levels` and `repeats: 5` resume from these runs).
+#
+# Run to the end on 2026-12-24 (docs/results/study/threshing-20-plants-seam, docs/study.md 3.5):
+# 3.84 % at 86 989 Pa and 10.71 % at 100 kPa (two seeds each, pooled over runs and plants); the
+# straight line in log10 of the strength through the two pooled rates gives the bench's 8.25 % at
+# 95.1 kPa (computed from results.csv: the campaign's own fit needs a third level, its report says
+# "too few points"). To reuse the first level's runs, put this file as campaign.yaml,
+# docs/results/study/threshing-20-plants/scenario.yaml and its runs/p001_r1 and runs/p001_r2
+# into the output folder first; then
+#
+#   flail calibrate scenarios/study/threshing-20-plants-seam.yaml --out runs/threshing-20-plants-seam --jobs 2
+name: study-threshing-20-plants-seam
+rig: threshing
+settings:
+  scenario: threshing-workstation.yaml
+  duration_s: 0.5
+  plants: 20
+  drum_speed_rpm: 600
+  threads: 1
+interactions:
+  - {materials: [glume, steel], restitution: 0.48682350717160472, static_friction: 0.63060465376039798, rolling_friction: 0.048}
+factors:
+  - {name: seam_strength_pa, parameter: bond_critical_stress_pa, bond_types: [half_glume_half_glume]}
+design: {type: levels, levels: [86989.1180750098, 1.0e5]}
+repeats: 2
+seed: 1
+response: non_threshing_rate_pct
+target: {value: 8.25, quantity: bench non-threshing rate at 12 kg/s and 600 r/min (%)}
+analysis: {fit_model: polynomial, fit_degree: 1, fit_scale: log}
+verification: {enabled: false}
+study: {source: seed paper §4, verification: 7.89, verification_error_pct: 4.36}
