@@ -23,6 +23,8 @@ flail_test(cli_tests cli/test_cli.cpp cli/test_checkpoint.cpp)
 add_dependencies(cli_tests flail)
 flail_test(thresh_tests thresh/test_threshing.cpp)
 add_dependencies(thresh_tests flail)
+# The size limits on src/ (files of at most 800 lines, functions of at most 120).
+flail_test(layers_tests layers/test_source_size.cpp)
 
 add_subdirectory(doe)
 foreach(dir geometry bond plant calib regression)
