@@ -6,19 +6,22 @@
 # run per strength. The bench value is read as the calibration target: the study validated
 # against it, flail calibrates to it.
 #
-# Reduced: two strengths, two seeds each, and a straight line in log10 of the strength between
-# them (a run takes 40-70 min on a core, two at a time on the 2 cores). The first level,
-# 86 989 Pa (the 3-plant calibration), reuses seeds 1 and 2 of the 600 r/min campaign (its
-# runs/p001_r1 and _r2: the same run, point, seed and values); the second, 100 kPa, is where
-# the 3-plant campaign's logistic, shifted to the 20-plant rate at 87 kPa (4.35 %), puts 8.25 %.
-# The issue's five seeds per level, more levels and the logistic fit are for a bigger machine
-# (more `levels` and `repeats: 5` resume from these runs).
+# Reduced: three strengths, two seeds each, and a straight line in log10 of the strength
+# through their pooled rates (a run takes 50-115 min on a core, two at a time on the 2 cores).
+# The first level, 86 989 Pa (the 3-plant calibration), reuses seeds 1 and 2 of the 600 r/min
+# campaign (its runs/p001_r1 and _r2: the same run, point, seed and values); the second,
+# 100 kPa, is where the 3-plant campaign's logistic, shifted to the 20-plant rate at 87 kPa
+# (4.35 %), puts 8.25 %; the third, 95 126.5 Pa, is where the straight line through the first
+# two puts 8.25 %: it verifies that value with the same seeds. The issue's five seeds per level,
+# more levels and the logistic fit are for a bigger machine (more `levels` and `repeats: 5`
+# resume from these runs).
 #
-# Run to the end on 2026-12-24 (docs/results/study/threshing-20-plants-seam, docs/study.md 3.5):
-# 3.84 % at 86 989 Pa and 10.71 % at 100 kPa (two seeds each, pooled over runs and plants); the
-# straight line in log10 of the strength through the two pooled rates gives the bench's 8.25 % at
-# 95.1 kPa (computed from results.csv: the campaign's own fit needs a third level, its report says
-# "too few points"). To reuse the first level's runs, put this file as campaign.yaml,
+# Run to the end on 2026-12-24 (docs/results/study/threshing-20-plants-seam, docs/study.md 3.5),
+# pooled over runs and plants: 3.84 % at 86 989 Pa, 10.71 % at 100 kPa and 7.32 % (3.75-11.88 %)
+# at 95 126.5 Pa, the bench's 8.25 % inside its 95 % interval (11.3 % below it; the study's EDEM
+# read 7.89 %); the line through the three point means (R^2 0.976) gives 8.25 % at 95.8 kPa. The
+# third level was appended (the points keep their numbers, so the first two levels' runs
+# resume). To reuse the first level's runs, put this file as campaign.yaml,
 # docs/results/study/threshing-20-plants/scenario.yaml and its runs/p001_r1 and runs/p001_r2
 # into the output folder first; then
 #
@@ -35,7 +38,7 @@ interactions:
   - {materials: [glume, steel], restitution: 0.48682350717160472, static_friction: 0.63060465376039798, rolling_friction: 0.048}
 factors:
   - {name: seam_strength_pa, parameter: bond_critical_stress_pa, bond_types: [half_glume_half_glume]}
-design: {type: levels, levels: [86989.1180750098, 1.0e5]}
+design: {type: levels, levels: [86989.1180750098, 1.0e5, 95126.5]}
 repeats: 2
 seed: 1
 response: non_threshing_rate_pct
