@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct LongFunction {
-  int line = 0;   // of the opening brace, 1-based
+  int line = 0;  // of the opening brace, 1-based
   int lines = 0;  // opening to closing brace, both counted
   std::string head;
 };
@@ -61,8 +61,10 @@ std::string code_only(const std::string& text) {
 std::string collapsed(const std::string& s) {
   std::string out;
   for (const char c : s) {
-    if (c != ' ' && c != '\t') out += c;
-    else if (!out.empty() && out.back() != ' ') out += ' ';
+    if (c != ' ' && c != '\t')
+      out += c;
+    else if (!out.empty() && out.back() != ' ')
+      out += ' ';
   }
   while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
