@@ -105,7 +105,7 @@ void Simulation::form_bonds() {
 // Bond loads added to the contact forces; broken bonds logged and removed.
 bool Simulation::bond_forces(double span) {
   if (bonds_.empty()) return false;
-  if (bond_pass(bonds_, particles_, span, search_.list().slab_start, &bond_share_speed_) > 0) {
+  if (bond_pass(bonds_, particles_, span, search_.list().slab_start, shares_.bond_speed()) > 0) {
     bonds_.remove_broken(time_, particles_, bond_breaks_);
     bonds_.refresh(index_by_id_, particles_.size());
     return true;
@@ -140,7 +140,7 @@ void Simulation::bond_step() {
       for (std::size_t q = breaks_before; q < bond_breaks_.size(); ++q)
         released.emplace_back(index_by_id_[bond_breaks_[q].id_a], index_by_id_[bond_breaks_[q].id_b]);
       if (!search_.insert_pairs(std::move(released))) rebuild_lists();
-      near_valid_ = false;  // the new pairs are in no near list
+      near_.valid = false;  // the new pairs are in no near list
     }
   }
 }

@@ -360,7 +360,7 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
   }
   // The full scan; with `keep`, the pairs closer than the margin (excluded ones left out) are
   // kept for the pruned passes, through a small buffer appended without a branch.
-  const double margin = near_margin_;
+  const double margin = near_.margin;
   NearPair kept[capacity];
   std::size_t kept_count = 0;
   if (scan == PairScan::full_and_keep_near) near.clear();
@@ -411,28 +411,11 @@ void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vecto
 // (slab_phases.hpp): the work of each slab estimated from its particles, candidate pairs and
 // the contacts it had at the last pass. (The bond pass balances its bonds by itself.)
 void Simulation::balance_threads(bool pruned) {
-  const std::size_t n = particles_.size();
-  const NeighbourList& list = search_.list();
-  const std::size_t slabs = list.slab_count();
-  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
-  if (slab_contacts_.size() != slabs) slab_contacts_.assign(slabs, 0);
-  slab_cost_.resize(slabs);
-  for (std::size_t s = 0; s < slabs; ++s) {
-    const std::uint32_t a = list.slab_start[s], b = list.slab_start[s + 1];
-    const double tested = pruned ? static_cast<double>(near_[s].size()) : list.row_offset[b] - list.row_offset[a];
-    slab_cost_[s] = SlabWork::per_particle * (b - a) + SlabWork::per_candidate * tested + SlabWork::per_contact * slab_contacts_[s];
-  }
-  if (share_speed_.size() != threads) share_speed_.assign(threads, 1.0);
-  split_ = balanced_split(list.slab_start, slab_cost_, threads, n, share_speed_);
+  shares_.balance(search_.list(), particles_.size(), static_cast<std::size_t>(omp_get_max_threads()), pruned ? &near_ : nullptr);
 }
 
 std::vector<std::size_t> Simulation::thread_split() const {
-  const std::size_t n = particles_.size();
-  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
-  if (split_.size() == threads + 1 && split_.back() == n) return split_;
-  std::vector<std::size_t> even(threads + 1);
-  for (std::size_t t = 0; t <= threads; ++t) even[t] = n * t / threads;
-  return even;
+  return shares_.current(particles_.size(), static_cast<std::size_t>(omp_get_max_threads()));
 }
 
 // Contact forces and torques of the current positions. Forces, torques and rolling sums
@@ -444,37 +427,36 @@ void Simulation::compute_forces() {
   // A pruned pass while the near lists are valid and no gap can have closed by the margin
   // (with a tenth of it spare for round-off), else a full one that builds them again.
   const std::size_t lists = n < parallel_threshold ? 1 : search_.list().slab_count();
-  const bool prune = bodies_.empty() && near_margin_ > 0.0;
-  const bool use_near = prune && near_valid_ && near_.size() == lists && near_drift_ < 0.9 * near_margin_;
+  const bool prune = bodies_.empty() && near_.margin > 0.0;
+  const bool use_near = near_.usable(prune, lists);
   const PairScan scan = use_near ? PairScan::near : prune ? PairScan::full_and_keep_near : PairScan::full;
   if (use_near) {
     ++pass_counts_.pruned;
-    for (const auto& l : near_) pass_counts_.pruned_tests += l.size();
+    pass_counts_.pruned_tests += near_.tests();
   } else {
     ++pass_counts_.full;
-    near_.resize(prune ? lists : 0);
-    near_drift_ = 0.0;
-    near_valid_ = prune;
+    near_.start_full(prune, lists);
   }
   std::vector<NearPair> none;  // no near lists kept
   if (n < parallel_threshold) {
-    pair_rows(0, static_cast<Index>(n), total, prune ? near_[0] : none, scan);
+    pair_rows(0, static_cast<Index>(n), total, prune ? near_.lists[0] : none, scan);
   } else {
     // Even slabs, then odd slabs (slab_phases.hpp), each thread on its own share of the
     // particles, the share it sweeps at the next step; the tallies merged in thread order.
     balance_threads(use_near);
-    std::vector<PerThread<ForceTally>> tallies(split_.size() - 1);
-    std::vector<PerThread<double>> busy(split_.size() - 1);
-    slab_phases(slab_start, split_, [&](std::size_t s, std::size_t me) {
+    const std::vector<std::size_t>& split = shares_.split();
+    std::vector<PerThread<ForceTally>> tallies(split.size() - 1);
+    std::vector<PerThread<double>> busy(split.size() - 1);
+    slab_phases(slab_start, split, [&](std::size_t s, std::size_t me) {
       ForceTally& mine = tallies[me].value;
       const std::size_t before = mine.contacts + mine.wall_contacts;
       const double start = omp_get_wtime();
-      pair_rows(slab_start[s], slab_start[s + 1], mine, prune ? near_[s] : none, scan);
+      pair_rows(slab_start[s], slab_start[s + 1], mine, prune ? near_.lists[s] : none, scan);
       busy[me].value += omp_get_wtime() - start;
-      slab_contacts_[s] = static_cast<std::uint32_t>(mine.contacts + mine.wall_contacts - before);
+      shares_.slab_contacts(s) = static_cast<std::uint32_t>(mine.contacts + mine.wall_contacts - before);
     });
     for (const auto& t : tallies) total.merge(t.value);
-    update_share_speeds(split_, slab_start, slab_cost_, values_of(busy), share_speed_);
+    shares_.measured(slab_start, values_of(busy));
   }
   stats_.contacts = total.contacts;
   stats_.wall_contacts = total.wall_contacts;

@@ -139,9 +139,7 @@ EnergyReport Simulation::energy() const {
 }
 
 std::size_t Simulation::memory_bytes() const {
-  std::size_t near = near_.capacity() * sizeof(near_[0]);
-  for (const auto& l : near_) near += l.capacity() * sizeof(NearPair);
-  return particles_.bytes() + search_.list().bytes() + near + walls_.row_offset.capacity() * 4 + walls_.element.capacity() * 2 +
+  return particles_.bytes() + search_.list().bytes() + near_.bytes() + walls_.row_offset.capacity() * 4 + walls_.element.capacity() * 2 +
       walls_.rows.capacity() * sizeof(Index) + (walls_.tangential_history.capacity() + walls_.rolling_history.capacity()) * sizeof(Vec3) +
       index_by_id_.capacity() * sizeof(Index) + bonds_.bytes();
 }

@@ -28,24 +28,11 @@ namespace flail {
 
 // Inserts every factory copy due by now; true when one was placed.
 bool Simulation::insert_due() {
-  bool any = false;
-  for (std::uint32_t f = 0; f < factory_times_.size(); ++f) {
-    const FactorySpec& spec = scenario_.factories[f];
-    FactoryStatus& st = factory_status_[f];
-    const std::vector<double>& times = factory_times_[f];
-    while (st.next < times.size() && times[st.next] <= time_ + 1e-9 * dt_) {
-      const std::uint64_t copy = st.next++;
-      const auto placement = place_copy(spec, factory_copy_seed(factory_seed_[f], copy), particles_);
-      if (!placement) {
-        ++st.failed;
-        continue;
-      }
-      insert_copy(f, copy, placement->position, placement->orientation, false);
-      ++st.placed;
-      any = true;
-    }
-  }
-  return any;
+  return schedule_.insert_due(time_, dt_, [&](std::uint32_t f, std::uint64_t copy, std::uint64_t seed) {
+    const auto placement = place_copy(scenario_.factories[f], seed, particles_);
+    if (placement) insert_copy(f, copy, placement->position, placement->orientation, false);
+    return placement.has_value();
+  });
 }
 
 // Appends one copy's spheres, rigid bodies and bonds. With `restore` (reading a checkpoint)
@@ -101,7 +88,7 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
       bodies_.push_back(rigid_body_shape(ids, spheres, density, shape_cache_));  // its state comes from the checkpoint
     }
   }
-  inserted_.push_back(rec);
+  schedule_.record(rec);
   if (restore) return;
 
   const std::size_t n = p.size();

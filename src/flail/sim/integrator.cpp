@@ -28,7 +28,7 @@ Simulation::Sweep Simulation::advance_bodies(double span) {
     const bool gather = stiffness_pending_;
     if (gather) body_stiffness_.resize(bodies_.size());
     auto advance = [&](std::size_t k) {
-      return advance_rigid_body(bodies_[k], p, index_by_id_, span, dt, g, reference_velocity_, gather ? &member_stiffness_ : nullptr,
+      return advance_rigid_body(bodies_[k], p, index_by_id_, span, dt, g, bounds_.reference_velocity, gather ? &member_stiffness_ : nullptr,
                                 gather ? &body_stiffness_[k] : nullptr);
     };
     if (p.size() < parallel_threshold || nb < 8) {
@@ -67,7 +67,7 @@ double Simulation::sweep_range(std::size_t begin, std::size_t end, double span, 
   const double* __restrict ii = p.inv_inertia.data();
   const std::int32_t* __restrict body = p.body.data();
   const Vec3 gravity = scenario_.gravity;
-  const Vec3 u = reference_velocity_;
+  const Vec3 u = bounds_.reference_velocity;
   const double kick = span, drift = dt_;
   double fastest = 0.0;
   Vec3 sum_x = Vec3::Zero(), sum_v = Vec3::Zero(), sum_w = Vec3::Zero();
@@ -188,29 +188,24 @@ Simulation::Sweep Simulation::sweep(double span) {
 // The rebuild criterion's bounds after a sweep whose largest squared |v - u| was fastest_sq;
 // true when the lists must be built again.
 bool Simulation::advance_rebuild_bounds(double fastest_sq) {
-  const double dt = dt_;
-  const Vec3 u = reference_velocity_;
   const double pair_limit = 0.5 * search_.settings().skin, wall_limit = search_.settings().skin;
   ParticleStore& p = particles_;
   // Rebuild criterion (neighbour_list.hpp): the pairs' list holds while the displacements
-  // since the build stay within skin/2 of a vector common to all (spread_bound_), the walls'
-  // lists while no particle moved a whole skin (wall_bound_: they list the elements within
+  // since the build stay within skin/2 of a vector common to all (bounds_.spread), the walls'
+  // lists while no particle moved a whole skin (bounds_.wall: they list the elements within
   // radius + skin). This step moved each particle by v dt, which lies within `spread` of the
   // common u dt (u: the reference velocity, fixed at the build), and within |u| dt + spread
   // of where it was. The exact test, which reads every particle's position at the build,
   // runs only once a bound passes its limit, and then tightens both.
-  const double spread = std::sqrt(fastest_sq) * dt;
-  const double furthest = u.norm() * dt + spread;  // no particle moved further this step
-  spread_bound_ += spread;
-  wall_bound_ += furthest;
-  near_drift_ += 2.0 * spread;  // two particles closing on each other
-  mesh_near_.particle_bound += furthest;
+  const RebuildBounds::Step moved_by = bounds_.advance(std::sqrt(fastest_sq), dt_);
+  near_.drift += 2.0 * moved_by.spread;  // two particles closing on each other
+  mesh_near_.particle_bound += moved_by.furthest;
   bool moved = false;
-  if (spread_bound_ > pair_limit || wall_bound_ > wall_limit) {
+  if (bounds_.exceeded(pair_limit, wall_limit)) {
     const Displacements d = search_.displacements(p);
-    spread_bound_ = d.spread;
-    wall_bound_ = d.largest;
-    moved = spread_bound_ > pair_limit || wall_bound_ > wall_limit;
+    bounds_.spread = d.spread;
+    bounds_.wall = d.largest;
+    moved = bounds_.exceeded(pair_limit, wall_limit);
   }
   return moved;
 }

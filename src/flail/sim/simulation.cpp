@@ -194,12 +194,7 @@ std::size_t Simulation::set_up_factories() {
       if (!materials_.contains(sp.material))
         throw InputError(fmt::format("{}: factories[{}] '{}': unknown material '{}'", s.source, f, spec.name, sp.material));
     }
-    factory_times_.push_back(factory_times(spec));
-    factory_seed_.push_back(spec.seed != 0 ? spec.seed : factory_copy_seed(s.seed, 1000 + f));
-    FactoryStatus st;
-    st.planned = factory_times_.back().size();
-    factory_status_.push_back(st);
-    planned_ids += st.planned * spec.resolved.spheres.size();
+    planned_ids += schedule_.add(spec, s.seed) * spec.resolved.spheres.size();
   }
   return planned_ids;
 }
@@ -360,7 +355,7 @@ void Simulation::change_skin(double skin) {
   if (!(skin > 0.0) || !std::isfinite(skin)) throw InputError(fmt::format("neighbour skin {:g} m: expected a number > 0", skin));
   search_.set_skin(skin);
   scenario_.skin = skin;
-  near_margin_ = scenario_.prune_fraction * skin;
+  near_.margin = scenario_.prune_fraction * skin;
   rebuild_requested_ = true;
 }
 
@@ -376,7 +371,7 @@ void Simulation::set_up_search(double largest) {
   ns.skin = s.skin > 0.0 ? s.skin : 0.2 * largest;
   ns.rolling_history = type_c_;
   search_ = NeighbourSearch(ns);
-  near_margin_ = s.prune_fraction * ns.skin;
+  near_.margin = s.prune_fraction * ns.skin;
   // Mesh triangles binned at about the particle size (looked up every step with radius r).
   for (auto& m : meshes_) {
     const double extent = m.box.size().maxCoeff();
@@ -415,8 +410,7 @@ void Simulation::rebuild_lists() {
   if (particles_.size() == 0) {  // nothing yet (factories insert later)
     walls_ = WallContactList{};
     walls_.row_offset.assign(1, 0);
-    spread_bound_ = wall_bound_ = 0.0;
-    reference_velocity_.setZero();
+    bounds_.reset();
     return;
   }
   // Bonded pairs stay out of the list (the contact pass skips them anyway; a fibre's spheres
@@ -432,9 +426,8 @@ void Simulation::rebuild_lists() {
     };
   }
   const std::vector<Index> order = search_.rebuild(particles_, exclude);
-  spread_bound_ = wall_bound_ = 0.0;
-  reference_velocity_ = box_centre(particles_.velocity);
-  near_valid_ = false;  // new rows
+  bounds_.reset(box_centre(particles_.velocity));
+  near_.valid = false;  // new rows
   const std::size_t n = particles_.size();
   // The mesh near-list rows follow their particles to the new order (reordering moves no
   // particle, so the list stays valid as long as its bounds say; the rows keep their order,
@@ -623,7 +616,7 @@ void Simulation::step() {
   non_finite_ = swept.first_bad < particles_.size() ? static_cast<long>(swept.first_bad) : -1;
   if (non_finite_ >= 0) check_health();
   // 2. Factories (insertion.cpp), 3. neighbour rebuild when due.
-  if (!factory_times_.empty() && insert_due()) moved = true;
+  if (!schedule_.empty() && insert_due()) moved = true;
   if (moved || rebuild_requested_) rebuild_lists();
   rebuild_requested_ = false;
   // 4. Mesh contacts (mesh_pass.cpp) at the new poses, 5. walls and pairs (contact_pass.cpp).

@@ -18,8 +18,12 @@
 #include "flail/neighbour/neighbour_list.hpp"
 #include "flail/particles/particle_store.hpp"
 #include "flail/sim/bonds.hpp"
+#include "flail/sim/insertion_schedule.hpp"
+#include "flail/sim/near_lists.hpp"
+#include "flail/sim/rebuild_bounds.hpp"
 #include "flail/sim/rigid_bodies.hpp"
 #include "flail/sim/scenario.hpp"
+#include "flail/sim/thread_shares.hpp"
 
 namespace flail {
 
@@ -108,25 +112,6 @@ struct EnergyReport {
   double total() const { return kinetic_translational + kinetic_rotational + gravitational + elastic + bond_elastic; }
 };
 
-// One copy of a template that a factory inserted (docs/factory.md).
-struct InsertedCopy {
-  std::uint32_t factory = 0;  // index among the scenario's factories
-  std::uint64_t copy = 0;  // index among the factory's due copies
-  double time = 0.0;  // s
-  ParticleId first_id = 0;  // its spheres have ids first_id + template index
-  Vec3 position = Vec3::Zero();  // m, template origin
-  Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);  // quaternion (x, y, z, w)
-  std::uint32_t first_body = 0;  // index of its first rigid body (if any)
-};
-
-// Progress of one factory.
-struct FactoryStatus {
-  std::uint64_t planned = 0;  // copies due over the whole run
-  std::uint64_t next = 0;  // copies due so far (the next one's index)
-  std::uint64_t placed = 0;
-  std::uint64_t failed = 0;  // due but not placed (no free pose in `attempts` tries)
-};
-
 // Rayleigh time step of one sphere (EDEM; physics.md §1.6):
 //   T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766)
 double rayleigh_time(double radius, const Material& material);
@@ -169,7 +154,7 @@ class Simulation {
   void change_skin(double skin);
   const StepStatistics& statistics() const { return stats_; }
   // Contact passes so far that tested every candidate pair, that tested only the near ones
-  // (pruned), and the near pairs those tested in all (see near_margin_ below).
+  // (pruned), and the near pairs those tested in all (near_lists.hpp).
   struct PairPassCounts {
     std::uint64_t full = 0, pruned = 0, pruned_tests = 0;
   };
@@ -200,8 +185,8 @@ class Simulation {
   double contact_radius(ParticleId id) const { return contact_radius_by_id_[id]; }
 
   // Factories: the copies inserted so far (in insertion order) and each factory's progress.
-  const std::vector<InsertedCopy>& inserted() const { return inserted_; }
-  const std::vector<FactoryStatus>& factory_status() const { return factory_status_; }
+  const std::vector<InsertedCopy>& inserted() const { return schedule_.inserted(); }
+  const std::vector<FactoryStatus>& factory_status() const { return schedule_.status(); }
   // Particles created at t = 0 (ids 0 .. n - 1); inserted ones follow.
   std::size_t initial_particle_count() const { return initial_count_; }
   // Bonds configured: a bonds block or a factory template with bonds.
@@ -308,13 +293,7 @@ class Simulation {
   // The threads' shares of the particles (slab_phases.hpp): those of the last force pass when
   // they still cover the store, else equal shares.
   std::vector<std::size_t> thread_split() const;
-  // A candidate pair (row i, list entry k) kept by a full contact pass for the passes after it
-  // (pruned passes; see near_margin_).
-  struct NearPair {
-    Index i;
-    std::uint32_t k;
-    Index j;  // partner[k], kept to spare the pruned pass a dependent load
-  };
+  using NearPair = flail::NearPair;  // near_lists.hpp
   enum class PairScan { full, full_and_keep_near, near };
   void pair_rows(Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan);
   // pair_rows() with the scenario's contact law (contact/laws.hpp) compiled in.
@@ -426,23 +405,9 @@ class Simulation {
   ParticleId mesh_worst_id_ = 0;
   std::size_t mesh_worst_mesh_ = 0;
   std::string worst_wall_name_;  // the wall of the worst overlap, for messages
-  std::vector<std::size_t> split_;  // the threads' shares (balance_threads())
-  // Pruned contact passes (pair_rows()). A full pass tests every candidate pair of the list and
-  // keeps, per slab, those whose gap is below near_margin_; the passes after it test only
-  // those, while near_drift_ (how much any gap can have closed since: twice the sum of the
-  // velocities' spread times dt, step()) stays below the margin. Any other pair is still apart, so a pruned
-  // pass finds the same contacts in the same order as a full one: the forces are bitwise the
-  // same. A rebuild, inserted pairs, a restart or rigid bodies (members move with their body)
-  // make the next pass a full one.
-  std::vector<std::vector<NearPair>> near_;  // per slab (one list when the pass runs serially)
-  bool near_valid_ = false;
-  double near_drift_ = 0.0;  // m
-  double near_margin_ = 0.0;  // m, neighbour.prune_fraction of the skin
+  ThreadShares shares_;  // work sharing between threads (thread_shares.hpp)
+  NearLists near_;  // pruned contact passes (near_lists.hpp)
   PairPassCounts pass_counts_;
-  std::vector<std::uint32_t> slab_contacts_;  // contacts each slab's rows had at the last pass
-  std::vector<double> slab_cost_;  // scratch of balance_threads()
-  std::vector<double> share_speed_;  // the threads' relative speeds in the contact pass,
-  std::vector<double> bond_share_speed_;  // and in the bond pass (update_share_speeds())
   std::vector<Index> index_by_id_;
   bond::BondTypeTable bond_types_;
   BondStore bonds_;
@@ -452,10 +417,7 @@ class Simulation {
   BondLimit bond_limit_;
   BondLimit template_bond_limit_;  // bonds of the factories' templates
   bool uses_bonds_ = false;
-  std::vector<std::vector<double>> factory_times_;
-  std::vector<std::uint64_t> factory_seed_;
-  std::vector<FactoryStatus> factory_status_;
-  std::vector<InsertedCopy> inserted_;
+  InsertionSchedule schedule_;  // factories (insertion_schedule.hpp)
   ParticleId next_id_ = 0;
   std::size_t initial_count_ = 0;
   StepStatistics stats_;
@@ -472,15 +434,7 @@ class Simulation {
   bool worst_is_wall_ = false;
   long non_finite_ = -1;
   bool half_step_ = false;
-  // Upper bounds since the last build (step()): of the displacements' distance from a vector
-  // common to all (pairs' list valid while below skin/2), and of any displacement (walls'
-  // lists, valid while below the skin).
-  double spread_bound_ = 0.0;  // m
-  double wall_bound_ = 0.0;  // m
-  // The velocity the spread is measured from until the next build: the centre of the
-  // velocities' bounding box at the build (any vector is valid; this one keeps the spread
-  // small when the particles move together).
-  Vec3 reference_velocity_ = Vec3::Zero();  // m/s
+  RebuildBounds bounds_;  // the rebuild criterion (rebuild_bounds.hpp)
 };
 
 }  // namespace flail

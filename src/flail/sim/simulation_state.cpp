@@ -89,16 +89,6 @@ void serialise_bonds(Archive& a, Bonds& bonds) {
   }
 }
 
-template <class Archive, class Copy>
-void serialise_copy(Archive& a, Copy& c) {
-  a(c.factory);
-  a(c.copy);
-  a(c.time);
-  a(c.first_id);
-  a(c.position);
-  a(c.orientation);
-  a(c.first_body);
-}
 }  // namespace
 
 void Simulation::write_state(std::ostream& out) const {
@@ -107,7 +97,7 @@ void Simulation::write_state(std::ostream& out) const {
 }
 
 void Simulation::read_state(std::istream& in) {
-  if (!inserted_.empty() || particles_.size() != initial_count_) throw std::runtime_error("read_state needs a fresh simulation");
+  if (!schedule_.inserted().empty() || particles_.size() != initial_count_) throw std::runtime_error("read_state needs a fresh simulation");
   io::StateReader a(in);
   serialise(a, *this);
 }
@@ -134,39 +124,21 @@ void Simulation::serialise(Archive& a, Self& s) {
   a(s.time_);
   a.flag(s.forces_ready_);
   a.flag(s.half_step_);
-  a(s.spread_bound_);
-  if (version_magic == state_magic) {
-    a(s.wall_bound_);
-    a(s.reference_velocity_);
-  } else if constexpr (reading) {
-    // A version 1 bound is of every displacement: it bounds their spread (about 0) as well.
-    s.wall_bound_ = s.spread_bound_;
-    s.reference_velocity_.setZero();
-  }
+  RebuildBounds::serialise(a, s.bounds_, version_magic == state_magic);
   // Factories: their progress and the copies inserted so far (read: inserted again).
-  auto factories = static_cast<std::uint64_t>(s.factory_status_.size());
-  a(factories);
-  if (reading && factories != s.factory_status_.size()) throw std::runtime_error("checkpoint holds another number of factories");
-  for (auto& st : s.factory_status_) a(st);
-  auto copies = static_cast<std::uint64_t>(s.inserted_.size());
-  a(copies);
-  if constexpr (reading) {
-    std::size_t expected = s.initial_count_;
-    for (std::uint64_t k = 0; k < copies; ++k) {
-      InsertedCopy c;
-      serialise_copy(a, c);
-      if (c.factory >= s.factory_status_.size() || c.first_id != s.next_id_) throw std::runtime_error("checkpoint is damaged (factory copies)");
+  std::size_t expected = s.initial_count_;
+  InsertionSchedule::serialise(a, s.schedule_, [&](const InsertedCopy& c) {
+    if constexpr (reading) {
+      if (c.first_id != s.next_id_) throw std::runtime_error("checkpoint is damaged (factory copies)");
       Eigen::Quaterniond q;
       q.coeffs() = c.orientation;
       s.insert_copy(c.factory, c.copy, c.position, q, true);
-      s.inserted_.back().time = c.time;
+      s.schedule_.last().time = c.time;
       expected += s.scenario_.factories[c.factory].resolved.spheres.size();
     }
-    if (count != expected) {
-      throw std::runtime_error(fmt::format("checkpoint holds {} particles; the scenario has {} at this point", count, expected));
-    }
-  } else {
-    for (const auto& c : s.inserted_) serialise_copy(a, c);
+  });
+  if (reading && count != expected) {
+    throw std::runtime_error(fmt::format("checkpoint holds {} particles; the scenario has {} at this point", count, expected));
   }
   // Particles (every field of the store), the neighbour list, walls, mesh contacts, bodies.
   const_cast<ParticleStore&>(s.particles_).for_each_field([&](auto& field) { a(field); });
@@ -174,7 +146,7 @@ void Simulation::serialise(Archive& a, Self& s) {
   a(owned);
   if constexpr (reading) s.particles_.owned = owned;
   NeighbourSearch::serialise(a, s.search_);
-  if constexpr (reading) s.near_valid_ = false;
+  if constexpr (reading) s.near_.valid = false;
   serialise_walls(a, s.walls_);
   a(s.index_by_id_);
   serialise_mesh_contacts(a, s.mesh_contacts_);
