@@ -48,7 +48,6 @@ class InsertionSchedule {
     return st.planned;
   }
   bool empty() const { return times_.empty(); }
-  std::size_t factories() const { return times_.size(); }
 
   // Calls place(f, copy, seed) for every copy due by `time` (a copy due within 1e-9 dt of it
   // counts), factory by factory in due order; place returns whether the copy was placed.
