@@ -41,22 +41,57 @@ const KeyTable<Toy>& toy_keys() {
   return keys;
 }
 
-Toy read_toy(const std::string& text) {
-  const auto root = flail::io::load_yaml_string(text, "toy.yaml");
+// The table's struct read from `block:` of `text`, every key of it read by the table.
+template <class S>
+S read_block(const std::string& text, const char* file, const KeyTable<S>& keys) {
+  const auto root = flail::io::load_yaml_string(text, file);
   const auto block = root.map("block");
-  Toy t;
-  flail::io::read_keys(block, toy_keys(), t);
+  S s;
+  flail::io::read_keys(block, keys, s);
   block.reject_unknown_keys();
-  return t;
+  return s;
 }
 
-std::string error_of(const std::string& text) {
+// The reader's message, or "(no error)".
+template <class Read>
+std::string message_of(Read read) {
   try {
-    read_toy(text);
+    read();
   } catch (const flail::InputError& e) {
     return e.what();
   }
-  return "";
+  return "(no error)";
+}
+
+Toy read_toy(const std::string& text) { return read_block(text, "toy.yaml", toy_keys()); }
+
+// Two groups of alternatives: a rate in r/min or rad/s (one of them required) and a size given
+// absolutely or as a scale (at most one, neither keeps the default).
+struct Rates {
+  double rate = 0.0;
+  double size = 0.001;
+  double scale = 1.0;
+  std::uint64_t count = 0;
+};
+
+const KeyTable<Rates>& rate_keys() {
+  using flail::io::Scale;
+  static const KeyTable<Rates> keys = {
+      {.name = "speed_rpm", .member = &Rates::rate, .range = Range::open(-1e6, 1e6), .scale = Scale::rpm, .required = true, .one_of = 1},
+      {.name = "rate_rad_s", .member = &Rates::rate, .range = Range::open(-1e6, 1e6), .required = true, .one_of = 1},
+      {.name = "size_m", .member = &Rates::size, .range = Range::positive(), .one_of = 2},
+      {.name = "size_scale", .member = &Rates::scale, .range = Range::positive(), .one_of = 2},
+      {.name = "count", .member = &Rates::count, .integers = {1, 10}, .required = true},
+  };
+  return keys;
+}
+
+Rates read_rates(const std::string& text) { return read_block(text, "rates.yaml", rate_keys()); }
+std::string rates_error(const std::string& text) {
+  return message_of([&] { read_rates(text); });
+}
+std::string error_of(const std::string& text) {
+  return message_of([&] { read_toy(text); });
 }
 }  // namespace
 
@@ -92,6 +127,39 @@ TEST(KeyTable, EachRowKeepsItsRangeAndTheErrorNamesFileLineAndKey) {
   EXPECT_NE(m.find("cone"), std::string::npos) << m;  // the accepted values
   m = error_of("block: {lenght_m: 1}\n");  // a key no row reads
   EXPECT_NE(m.find("lenght_m"), std::string::npos) << m;
+}
+
+// Rows with the same `one_of` are alternatives: the one given is read in its unit, two given
+// or none of a required group are refused naming both keys; the other group may be left out
+// (its defaults stay); a required integer must be given.
+TEST(KeyTable, AlternativesAreReadOneAtATimeAndTwoOrNoneAreRefusedByName) {
+  Rates r = read_rates("block: {speed_rpm: 60, count: 2}\n");
+  EXPECT_EQ(r.rate, 60.0 * 2.0 * flail::pi / 60.0);
+  EXPECT_EQ(r.size, 0.001);
+  EXPECT_EQ(r.scale, 1.0);
+  EXPECT_EQ(r.count, 2u);
+  r = read_rates("block: {rate_rad_s: 3.5, size_scale: 1.2, count: 1}\n");
+  EXPECT_EQ(r.rate, 3.5);
+  EXPECT_EQ(r.scale, 1.2);
+  EXPECT_EQ(r.size, 0.001);
+  std::string m = rates_error("block:\n  speed_rpm: 60\n  rate_rad_s: 6.28\n  count: 1\n");
+  EXPECT_NE(m.find("rates.yaml:3:"), std::string::npos) << m;  // at the second of the two
+  EXPECT_NE(m.find("block.rate_rad_s: give exactly one of speed_rpm and rate_rad_s, not both"), std::string::npos) << m;
+  m = rates_error("block: {count: 1}\n");
+  EXPECT_NE(m.find("block.speed_rpm: required key is missing; give exactly one of speed_rpm and rate_rad_s"), std::string::npos) << m;
+  m = rates_error("block: {speed_rpm: 60, size_m: 0.002, size_scale: 2, count: 1}\n");
+  EXPECT_NE(m.find("block.size_scale: give one of size_m and size_scale, not both"), std::string::npos) << m;
+  m = rates_error("block: {speed_rpm: 60}\n");
+  EXPECT_NE(m.find("block.count: required key is missing; expected an integer in [1, 10]"), std::string::npos) << m;
+  // Listed with the other key named: required (or the other), and "not with" it.
+  std::vector<flail::io::KeyInfo> rows;
+  flail::io::describe_keys(rows, "block", rate_keys(), Rates{});
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].default_value, "required (or rate_rad_s)");
+  EXPECT_EQ(rows[0].accepts, "(-1e+06, 1e+06); not with rate_rad_s");
+  EXPECT_EQ(rows[2].default_value, "0.001");
+  EXPECT_EQ(rows[3].accepts, "(0, inf]; not with size_m");
+  EXPECT_EQ(rows[4].default_value, "required");
 }
 
 TEST(KeyTable, TheWriterEmitsEveryRowInTheTablesOrder) {
@@ -306,13 +374,19 @@ TEST(ScenarioKeys, MotionsReadTheirRatesInTheirUnitsAndWriteThemInRadiansPerSeco
     flail::io::read_scenario_string(head + "    motion: [{type: rotation, speed_rpm: 60, angular_velocity_rad_s: 6.28}]\n", "both.yaml");
     ADD_FAILURE() << "both rates were accepted";
   } catch (const flail::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("walls[0].motion[0].angular_velocity_rad_s: give one of speed_rpm"), std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find("walls[0].motion[0].angular_velocity_rad_s: give exactly one of speed_rpm and angular_velocity_rad_s, not both"),
+        std::string::npos)
+        << e.what();
   }
   try {
     flail::io::read_scenario_string(head + "    motion: [{type: rotation, axis: [0, 0, 1]}]\n", "none.yaml");
     ADD_FAILURE() << "a rotation without a rate was accepted";
   } catch (const flail::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("angular_velocity_rad_s: required key is missing"), std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find("walls[0].motion[0].speed_rpm: required key is missing; give exactly one of speed_rpm and angular_velocity_rad_s"),
+        std::string::npos)
+        << e.what();
   }
 }
 

@@ -46,7 +46,11 @@ struct Key {
   IntegerRange integers;  // an integer's
   std::vector<std::string> choices;  // a text's (empty: any text)
   Scale scale = Scale::none;  // a number's key unit
-  bool required = false;  // a number or text without a default: the key must be given
+  bool required = false;  // a key without a default: it must be given
+  // Rows of one table with the same nonzero number are alternatives for one quantity (a rate in
+  // r/min or rad/s, a count or a mass rate): at most one of them may be given, and exactly one
+  // where the rows are `required`. The reader checks it and names both keys.
+  int one_of = 0;
 };
 
 template <class S>
@@ -123,6 +127,14 @@ inline void read_value(const YamlMap& m, const char* name, Vec3& v, const Range&
                        bool required) {
   v = required ? m.vector3(name) : m.vector3(name, v);
 }
+// An integer without a default: the key must be given.
+template <class T>
+requires std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>
+void read_value(const YamlMap& m, const char* name, T& v, const Range& r, const IntegerRange& i, const std::vector<std::string>& c, Scale,
+                bool required) {
+  if (required && !m.has(name)) m.fail(name, fmt::format("required key is missing; expected an integer in [{}, {}]", i.lo, i.hi));
+  read_value(m, name, v, r, i, c);
+}
 template <class T>
 void read_value(const YamlMap& m, const char* name, T& v, const Range& r, const IntegerRange& i, const std::vector<std::string>& c, Scale, bool) {
   read_value(m, name, v, r, i, c);
@@ -141,22 +153,59 @@ inline std::string accepts(const std::string&, const Range&, const IntegerRange&
   return c.empty() ? std::string("text") : fmt::format("one of {}", fmt::join(c, ", "));
 }
 
+// The keys of alternatives `group`, as a message names them: "a and b" (or "a, b and c").
+template <class S>
+std::string alternatives(const KeyTable<S>& keys, int group) {
+  std::vector<std::string> names;
+  for (const Key<S>& k : keys)
+    if (k.one_of == group) names.emplace_back(k.name);
+  std::string text = names.front();
+  for (std::size_t i = 1; i < names.size(); ++i) text += (i + 1 == names.size() ? " and " : ", ") + names[i];
+  return text;
+}
+
+// Checks each group of alternatives in `m`: no two of its keys given, and one where the group is
+// required.
+template <class S>
+void check_alternatives(const YamlMap& m, const KeyTable<S>& keys) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const int group = keys[i].one_of;
+    bool first = group != 0;
+    for (std::size_t j = 0; j < i && first; ++j) first = keys[j].one_of != group;
+    if (!first) continue;
+    bool required = false;
+    for (const Key<S>& k : keys) required = required || (k.one_of == group && k.required);
+    const char* given = nullptr;
+    for (const Key<S>& k : keys) {
+      if (k.one_of != group || !m.has(k.name)) continue;
+      if (given != nullptr) m.fail(k.name, fmt::format("give {} of {}, not both", required ? "exactly one" : "one", alternatives(keys, group)));
+      given = k.name;
+    }
+    if (given == nullptr && required) m.fail(keys[i].name, fmt::format("required key is missing; give exactly one of {}", alternatives(keys, group)));
+  }
+}
+
 }  // namespace detail
 
-// Reads every row's key of `m` into `s`; a missing key keeps the member's value.
+// Reads every row's key of `m` into `s`; a missing key keeps the member's value. Of a group of
+// alternatives only the key given is read.
 template <class S>
 void read_keys(const YamlMap& m, const KeyTable<S>& keys, S& s) {
-  for (const Key<S>& k : keys)
+  detail::check_alternatives(m, keys);
+  for (const Key<S>& k : keys) {
+    if (k.one_of != 0 && !m.has(k.name)) continue;
+    const bool required = k.required && k.one_of == 0;
     std::visit(
         [&](auto member) {
           if constexpr (std::is_same_v<decltype(member), TextAccess<S>>) {
             const std::string now = member.get(s);
-            member.set(s, k.required ? m.text(k.name) : k.choices.empty() ? m.text(k.name, now) : m.choice(k.name, now, k.choices));
+            member.set(s, required ? m.text(k.name) : k.choices.empty() ? m.text(k.name, now) : m.choice(k.name, now, k.choices));
           } else {
-            detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices, k.scale, k.required);
+            detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices, k.scale, required);
           }
         },
         k.member);
+  }
 }
 
 // Writes every row's key and value of `s`, in the table's order.
@@ -180,34 +229,44 @@ void emit_keys(YAML::Emitter& e, const KeyTable<S>& keys, const S& s) {
         k.member);
 }
 
-// The rows under `prefix` (e.g. "threshing.drum"), with the defaults of `defaults`.
+// The rows under `prefix` (e.g. "threshing.drum"), with the defaults of `defaults`. A row of a
+// group of alternatives names the others: "required (or b)" where one must be given, and "not
+// with b" beside its accepted values.
 template <class S>
 void describe_keys(std::vector<KeyInfo>& out, const std::string& prefix, const KeyTable<S>& keys, const S& defaults) {
   for (const Key<S>& k : keys) {
+    KeyInfo info;
+    info.path = prefix.empty() ? std::string(k.name) : prefix + "." + k.name;
     std::visit(
         [&](auto member) {
           if constexpr (std::is_same_v<decltype(member), TextAccess<S>>) {
-            out.push_back({prefix.empty() ? std::string(k.name) : prefix + "." + k.name, k.required ? std::string("required") : member.get(defaults),
-                           detail::accepts(std::string(), k.range, k.integers, k.choices)});
-            return;
+            info.default_value = member.get(defaults);
+            info.accepts = detail::accepts(std::string(), k.range, k.integers, k.choices);
           } else {
             const auto& v = defaults.*member;
-            std::string text;
-            if (k.required) {
-              text = "required";
-            } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) {
-              text = v ? "true" : "false";
+            if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) {
+              info.default_value = v ? "true" : "false";
             } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
-              text = fmt::format("{:.12g}", detail::to_key(v, k.scale));  // 12 digits: 60 deg, not 59.99999999999999
+              info.default_value = fmt::format("{:.12g}", detail::to_key(v, k.scale));  // 12 digits: 60 deg, not 59.99999999999999
             } else if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Vec3>) {
-              text = fmt::format("[{:.12g}, {:.12g}, {:.12g}]", v[0], v[1], v[2]);
+              info.default_value = fmt::format("[{:.12g}, {:.12g}, {:.12g}]", v[0], v[1], v[2]);
             } else {
-              text = fmt::format("{}", v);
+              info.default_value = fmt::format("{}", v);
             }
-            out.push_back({prefix.empty() ? std::string(k.name) : prefix + "." + k.name, text, detail::accepts(v, k.range, k.integers, k.choices)});
+            info.accepts = detail::accepts(v, k.range, k.integers, k.choices);
           }
         },
         k.member);
+    if (k.required) info.default_value = "required";
+    if (k.one_of != 0) {
+      KeyTable<S> others;
+      for (const Key<S>& o : keys)
+        if (o.one_of == k.one_of && std::string(o.name) != k.name) others.push_back(o);
+      const std::string names = detail::alternatives(others, k.one_of);
+      if (k.required) info.default_value = fmt::format("required (or {})", names);
+      info.accepts += fmt::format("; not with {}", names);
+    }
+    out.push_back(info);
   }
 }
 

@@ -76,7 +76,6 @@ ParticleGroupSpec read_group(const YamlMap& m, std::size_t index) {
     g.region = read_region(m.map("region"));
     if (g.fill == "random") {
       read_keys(m, random_fill_keys(), g);
-      if (g.count == 0) m.fail("count", "required for fill: random; expected a whole number >= 1");
     } else {
       read_keys(m, lattice_keys(), g);
       if (g.spacing > 0.0 && g.spacing < 2.0 * g.radius.largest()) {
@@ -89,9 +88,6 @@ ParticleGroupSpec read_group(const YamlMap& m, std::size_t index) {
   // Contact radius for bond formation: absolute or a scale of each sphere's radius.
   double largest = g.radius.largest();
   for (const auto& sp : g.spheres) largest = std::max(largest, sp.radius);
-  if (m.has("contact_radius_m") && m.has("contact_radius_scale")) {
-    m.fail("contact_radius_scale", "give at most one of contact_radius_m (m) and contact_radius_scale (-, times the radius)");
-  }
   read_keys(m, bond_radius_keys(), g);
   if (m.has("contact_radius_m") && g.contact_radius < largest) {
     m.fail("contact_radius_m",
@@ -108,10 +104,6 @@ std::vector<bond::BondType> read_bond_types(const YamlMap& root) {
   for (const auto& m : root.list_of_maps("bond_types")) {
     bond::BondType t;
     read_keys(m, bond_type_keys(), t);
-    if (m.has("bonded_disk_radius_m") == m.has("bonded_disk_scale")) {
-      m.fail("bonded_disk_scale",
-             "give exactly one of bonded_disk_radius_m (m, absolute) and bonded_disk_scale (-, times the smaller radius, in (0, 1])");
-    }
     const std::string criterion = m.choice("break_criterion", "potyondy_cundall", {"potyondy_cundall", "edem_compatible"});
     t.break_criterion = criterion == "potyondy_cundall" ? bond::BreakCriterion::potyondy_cundall : bond::BreakCriterion::edem_compatible;
     m.reject_unknown_keys();
@@ -178,9 +170,6 @@ std::vector<MotionSpec> read_motion(const YamlMap& wall) {
         read_keys(m, tilt_keys(), spec);
       } else {
         read_keys(m, rotation_keys(), spec);
-        if (m.has("speed_rpm") && m.has("angular_velocity_rad_s"))
-          m.fail("angular_velocity_rad_s", "give one of speed_rpm (r/min) and angular_velocity_rad_s (rad/s), not both");
-        if (!m.has("speed_rpm")) m.number("angular_velocity_rad_s", rotation_rate_keys()[1].range);  // one of them is required
         read_keys(m, rotation_rate_keys(), spec);
       }
       if (spec.axis.norm() < 1e-12) m.fail(type == "tilt" ? "edge_direction" : "axis", "must not be the zero vector");
@@ -272,7 +261,6 @@ FactorySpec read_factory(const YamlMap& m, std::size_t index, const std::string&
   const YamlMap plant_block = m.map("plant");
   read_plant_source(plant_block, file, plant);
   plant_block.reject_unknown_keys();
-  if (m.has("count") == m.has("mass_rate_kg_s")) m.fail("count", "give exactly one of count (copies) and mass_rate_kg_s (kg/s)");
   read_keys(m, factory_keys(), f);
   if (!(f.end > f.start)) m.fail("end_s", fmt::format("must be larger than start_s ({:g} s)", f.start));
   if (f.direction.norm() < 1e-12) m.fail("direction", "must not be the zero vector");

@@ -73,7 +73,6 @@ const KeyTable<Interaction>& interaction_keys() {
   return keys;
 }
 
-// Exactly one of bonded_disk_radius_m and bonded_disk_scale (scenario_io.cpp checks it).
 const KeyTable<bond::BondType>& bond_type_keys() {
   using T = bond::BondType;
   static const KeyTable<T> keys = {
@@ -85,8 +84,8 @@ const KeyTable<bond::BondType>& bond_type_keys() {
        .range = Range::non_negative(),
        .required = true},  // 0: breaks at once
       {.name = "critical_shear_stress_pa", .member = &T::critical_shear_stress, .range = Range::non_negative(), .required = true},
-      {.name = "bonded_disk_radius_m", .member = &T::bonded_disk_radius, .range = Range::positive()},
-      {.name = "bonded_disk_scale", .member = &T::bonded_disk_scale, .range = Range::left_open(0.0, 1.0)},
+      {.name = "bonded_disk_radius_m", .member = &T::bonded_disk_radius, .range = Range::positive(), .required = true, .one_of = 1},
+      {.name = "bonded_disk_scale", .member = &T::bonded_disk_scale, .range = Range::left_open(0.0, 1.0), .required = true, .one_of = 1},
       {.name = "damping_ratio", .member = &T::damping_ratio, .range = Range::closed(0.0, 1.0)},
   };
   return keys;
@@ -357,12 +356,12 @@ const KeyTable<MotionSpec>& rotation_keys() {
   return keys;
 }
 
-// One of the two (scenario_io.cpp checks it); the writer gives rad/s.
+// Exactly one of the two; the writer gives rad/s.
 const KeyTable<MotionSpec>& rotation_rate_keys() {
   using M = MotionSpec;
   static const KeyTable<M> keys = {
-      {.name = "speed_rpm", .member = &M::angular_velocity, .range = Range::open(-1e6, 1e6), .scale = Scale::rpm},
-      {.name = "angular_velocity_rad_s", .member = &M::angular_velocity, .range = Range::open(-1e7, 1e7)},
+      {.name = "speed_rpm", .member = &M::angular_velocity, .range = Range::open(-1e6, 1e6), .scale = Scale::rpm, .required = true, .one_of = 1},
+      {.name = "angular_velocity_rad_s", .member = &M::angular_velocity, .range = Range::open(-1e7, 1e7), .required = true, .one_of = 1},
   };
   return keys;
 }
@@ -419,7 +418,7 @@ const KeyTable<ParticleGroupSpec>& lattice_keys() {
 
 const KeyTable<ParticleGroupSpec>& random_fill_keys() {
   static const KeyTable<ParticleGroupSpec> keys = {
-      {.name = "count", .member = &ParticleGroupSpec::count, .integers = {1, 100'000'000}, .required = true},  // scenario_io.cpp checks it is given
+      {.name = "count", .member = &ParticleGroupSpec::count, .integers = {1, 100'000'000}, .required = true},
   };
   return keys;
 }
@@ -427,8 +426,8 @@ const KeyTable<ParticleGroupSpec>& random_fill_keys() {
 const KeyTable<ParticleGroupSpec>& bond_radius_keys() {
   using G = ParticleGroupSpec;
   static const KeyTable<G> keys = {
-      {.name = "contact_radius_m", .member = &G::contact_radius, .range = Range::positive()},
-      {.name = "contact_radius_scale", .member = &G::contact_radius_scale, .range = Range::closed(1.0, 100.0)},
+      {.name = "contact_radius_m", .member = &G::contact_radius, .range = Range::positive(), .one_of = 1},
+      {.name = "contact_radius_scale", .member = &G::contact_radius_scale, .range = Range::closed(1.0, 100.0), .one_of = 1},
   };
   return keys;
 }
@@ -488,15 +487,15 @@ const KeyTable<RegionSpec>& cylinder_region_keys() {
   return keys;
 }
 
-// Exactly one of count and mass_rate_kg_s; end_s after start_s; direction not zero
-// (scenario_io.cpp checks them).
+// Exactly one of count and mass_rate_kg_s; end_s after start_s and direction not zero
+// (scenario_io.cpp checks those two).
 const KeyTable<FactorySpec>& factory_keys() {
   using F = FactorySpec;
   static const KeyTable<F> keys = {
       {.name = "name", .member = &F::name},  // default: factory<k>, k its place in the list
       {.name = "part", .member = &F::part, .choices = plant::template_parts()},
-      {.name = "count", .member = &F::count, .integers = {1, 100'000'000}},
-      {.name = "mass_rate_kg_s", .member = &F::mass_rate, .range = Range::positive()},
+      {.name = "count", .member = &F::count, .integers = {1, 100'000'000}, .required = true, .one_of = 1},
+      {.name = "mass_rate_kg_s", .member = &F::mass_rate, .range = Range::positive(), .required = true, .one_of = 1},
       {.name = "start_s", .member = &F::start, .range = Range::non_negative()},
       {.name = "end_s", .member = &F::end, .range = Range::positive(), .required = true},
       {.name = "velocity_m_s", .member = &F::velocity},
