@@ -226,31 +226,41 @@ TEST(StudyResults, OnTwentyPlantsTheRateFallsWithTheDrumSpeed) {
   EXPECT_EQ(b600["runs"].get<std::size_t>(), 5u);
 }
 
-// docs/study.md §3.5's seam calibration on twenty plants: the first two strengths' pooled rates
-// (grain-weighted over their runs, from results.csv) straddle the bench's 8.25 %, which lies
-// inside the 100 kPa interval and above the 86 989 Pa one; the straight line in log10 of the
-// strength through them gives 8.25 % at 95.1 kPa, the third level, where the same two seeds
-// verify it: the bench's 8.25 % lies inside that level's 95 % interval, its pooled rate between
-// the other two. The campaign's own line through the three point means puts 8.25 % at 95.8 kPa.
+// docs/study.md §3.5's seam calibration on twenty plants: seeds 1 and 2 of the first two
+// strengths (grain-weighted, from results.csv) straddle the bench's 8.25 %, and the straight line
+// in log10 of the strength through them gives 8.25 % at 95.1 kPa, the third level. Over all
+// three seeds the pooled rates rise with the strength, the bench's 8.25 % lies inside the
+// 100 kPa and 95.1 kPa intervals and above the 86 989 Pa one; the campaign's own line through
+// the three point means puts 8.25 % at 97.1 kPa.
 TEST(StudyResults, OnTwentyPlantsTheSeamCalibratedBetweenTwoStrengthsIsVerifiedAtItsValue) {
   const fs::path dir = results / "threshing-20-plants-seam";
   const flail::doe::CsvTable t = flail::doe::read_csv(dir / "results.csv");
   const std::vector<double> strength = t.numeric_column("seam_strength_pa"), rate = t.numeric_column("non_threshing_rate_pct"),
                             grains = t.numeric_column("grains_fed"), seed = t.numeric_column("seed");
-  std::map<double, std::pair<double, double>> pooled;  // strength: sum of rate x grains, sum of grains
-  for (std::size_t r = 0; r < rate.size(); ++r) pooled[strength[r]].first += rate[r] * grains[r], pooled[strength[r]].second += grains[r];
+  constexpr std::size_t seeds = 3;
+  ASSERT_EQ(rate.size(), 3 * seeds);
+  // strength: sum of rate x grains, sum of grains (of seeds 1 and 2; of all)
+  std::map<double, std::pair<double, double>> first_two, pooled;
+  for (std::size_t r = 0; r < rate.size(); ++r) {
+    EXPECT_EQ(seed[r], static_cast<double>(r % seeds + 1));  // seeds 1, 2, 3 at every level
+    pooled[strength[r]].first += rate[r] * grains[r], pooled[strength[r]].second += grains[r];
+    if (seed[r] <= 2) first_two[strength[r]].first += rate[r] * grains[r], first_two[strength[r]].second += grains[r];
+  }
   ASSERT_EQ(pooled.size(), 3u);
-  const auto rate_at = [&](double s) { return pooled.at(s).first / pooled.at(s).second; };
+  const auto at = [](const auto& sums, double s) { return sums.at(s).first / sums.at(s).second; };
   const double s1 = 86989.1180750098, s2 = 1.0e5, s3 = 95126.5;
-  const double y1 = rate_at(s1), y2 = rate_at(s2), y3 = rate_at(s3);
-  EXPECT_LT(y1, 8.25);
-  EXPECT_GT(y2, 8.25);
-  const double at = std::pow(10.0, std::log10(s1) + (8.25 - y1) / (y2 - y1) * (std::log10(s2) - std::log10(s1)));
-  EXPECT_NEAR(at, s3, 0.5);  // the third level is that value, to the pascal
-  EXPECT_GT(y3, y1);
+  const double f1 = at(first_two, s1), f2 = at(first_two, s2);
+  EXPECT_LT(f1, 8.25);
+  EXPECT_GT(f2, 8.25);
+  const double chosen = std::pow(10.0, std::log10(s1) + (8.25 - f1) / (f2 - f1) * (std::log10(s2) - std::log10(s1)));
+  EXPECT_NEAR(chosen, s3, 0.5);  // the third level is that value, to the pascal
+  EXPECT_NEAR(at(first_two, s3), 7.32, 0.005);  // docs/study.md: 7.32 % with seeds 1 and 2
+  const double y1 = at(pooled, s1), y2 = at(pooled, s2), y3 = at(pooled, s3);
+  EXPECT_LT(y1, y3);
   EXPECT_LT(y3, y2);
-  EXPECT_NEAR(y3, 7.32, 0.005);  // docs/study.md: 7.32 %, 11.3 % below the bench
-  for (std::size_t r = 0; r < rate.size(); ++r) EXPECT_EQ(seed[r], static_cast<double>(r % 2 + 1));  // seeds 1 and 2 at every level
+  EXPECT_NEAR(y1, 4.35, 0.005);  // docs/study.md: 4.35, 5.60 and 10.60 % pooled over three seeds
+  EXPECT_NEAR(y3, 5.60, 0.005);
+  EXPECT_NEAR(y2, 10.60, 0.005);
   const auto report = nlohmann::json::parse(read_text(dir / "report.json"));
   const auto b = report["non_threshing_bootstrap"];
   ASSERT_EQ(b.size(), 3u);
@@ -260,18 +270,18 @@ TEST(StudyResults, OnTwentyPlantsTheSeamCalibratedBetweenTwoStrengthsIsVerifiedA
   EXPECT_LT(b[2]["ci95_low_pct"].get<double>(), 8.25);
   EXPECT_GT(b[2]["ci95_high_pct"].get<double>(), 8.25);
   EXPECT_NEAR(b[2]["rate_pct"].get<double>(), y3, 1e-9);
-  // The campaign's fit: a line in log10 strength through the three means, 8.25 % at 95.8 kPa.
+  for (const auto& point : b) EXPECT_EQ(point["runs"].get<std::size_t>(), seeds);
+  // The campaign's fit: a line in log10 strength through the three means, 8.25 % at 97.1 kPa.
   const auto fit = report["fit"];
   EXPECT_EQ(fit["scale"], "log");
   ASSERT_EQ(fit["coefficients"].size(), 2u);
   const double c0 = fit["coefficients"][0].get<double>(), c1 = fit["coefficients"][1].get<double>();
   const double calibrated = report["calibrated"][0].get<double>();
   EXPECT_NEAR(c0 + c1 * std::log10(calibrated), 8.25, 1e-6);
-  EXPECT_NEAR(calibrated, 95.8e3, 0.05e3);
-  // The first level is the 600 r/min campaign's seeds 1 and 2, reused: the same rates.
+  EXPECT_NEAR(calibrated, 97.1e3, 0.05e3);
+  // The first level is the 600 r/min campaign's seeds, reused: the same rates.
   const flail::doe::CsvTable at600 = flail::doe::read_csv(results / "threshing-20-plants" / "results.csv");
-  EXPECT_EQ(rate[0], at600.numeric_column("non_threshing_rate_pct")[0]);
-  EXPECT_EQ(rate[1], at600.numeric_column("non_threshing_rate_pct")[1]);
+  for (std::size_t r = 0; r < seeds; ++r) EXPECT_EQ(rate[r], at600.numeric_column("non_threshing_rate_pct")[r]);
 }
 
 // docs/study.md §2's claim on the threshing bench's time step: the two campaigns differ only in
