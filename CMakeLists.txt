@@ -28,7 +28,10 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checkpoint check
 
 # Warnings for our own code only.
 add_library(flail_warnings INTERFACE)
-target_compile_options(flail_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# -Wno-missing-field-initializers: the key tables' rows are designated initialisers that leave
+# out the fields they do not need on purpose (GCC 12 warns on each; the fields keep their
+# defaults).
+target_compile_options(flail_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-missing-field-initializers)
 
 # Bitwise determinism across thread counts needs no value-changing optimisations.
 # -fno-math-errno changes no value: std::sqrt becomes the bare instruction, without the

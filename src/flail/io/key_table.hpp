@@ -262,9 +262,11 @@ void describe_keys(std::vector<KeyInfo>& out, const std::string& prefix, const K
       KeyTable<S> others;
       for (const Key<S>& o : keys)
         if (o.one_of == k.one_of && std::string(o.name) != k.name) others.push_back(o);
-      const std::string names = detail::alternatives(others, k.one_of);
-      if (k.required) info.default_value = fmt::format("required (or {})", names);
-      info.accepts += fmt::format("; not with {}", names);
+      if (!others.empty()) {  // a group of one row is a plain key
+        const std::string names = detail::alternatives(others, k.one_of);
+        if (k.required) info.default_value = fmt::format("required (or {})", names);
+        info.accepts += fmt::format("; not with {}", names);
+      }
     }
     out.push_back(info);
   }
