@@ -153,14 +153,15 @@ inline std::string accepts(const std::string&, const Range&, const IntegerRange&
   return c.empty() ? std::string("text") : fmt::format("one of {}", fmt::join(c, ", "));
 }
 
-// The keys of alternatives `group`, as a message names them: "a and b" (or "a, b and c").
+// The keys of alternatives `group` but `except`, as a message names them: "a and b" (or "a, b
+// and c"); empty where there are none.
 template <class S>
-std::string alternatives(const KeyTable<S>& keys, int group) {
+std::string alternatives(const KeyTable<S>& keys, int group, const std::string& except = "") {
   std::vector<std::string> names;
   for (const Key<S>& k : keys)
-    if (k.one_of == group) names.emplace_back(k.name);
-  std::string text = names.front();
-  for (std::size_t i = 1; i < names.size(); ++i) text += (i + 1 == names.size() ? " and " : ", ") + names[i];
+    if (k.one_of == group && k.name != except) names.emplace_back(k.name);
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
   return text;
 }
 
@@ -258,15 +259,10 @@ void describe_keys(std::vector<KeyInfo>& out, const std::string& prefix, const K
         },
         k.member);
     if (k.required) info.default_value = "required";
-    if (k.one_of != 0) {
-      KeyTable<S> others;
-      for (const Key<S>& o : keys)
-        if (o.one_of == k.one_of && std::string(o.name) != k.name) others.push_back(o);
-      if (!others.empty()) {  // a group of one row is a plain key
-        const std::string names = detail::alternatives(others, k.one_of);
-        if (k.required) info.default_value = fmt::format("required (or {})", names);
-        info.accepts += fmt::format("; not with {}", names);
-      }
+    const std::string others = k.one_of != 0 ? detail::alternatives(keys, k.one_of, k.name) : std::string();
+    if (!others.empty()) {  // a group of one row is a plain key
+      if (k.required) info.default_value = fmt::format("required (or {})", others);
+      info.accepts += fmt::format("; not with {}", others);
     }
     out.push_back(info);
   }
