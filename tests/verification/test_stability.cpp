@@ -94,3 +94,54 @@ TEST_P(DeepContactStep, CentralDifferenceBoundSeparatesDecayFromGrowth) {
 
 INSTANTIATE_TEST_SUITE_P(OverlapAndDamping, DeepContactStep,
                          ::testing::Values(std::make_pair(0.1, 0.5), std::make_pair(0.5, 0.5), std::make_pair(0.5, 0.232), std::make_pair(1.0, 0.9)));
+
+namespace {
+
+// What the first step says of spheres that overlap at t = 0 by the given fractions of their
+// radius (1 mm): the first with the plane `floor`, two with each other, the last with the mesh
+// plate `lid` (one sphere each, ids 0, 1 and 2, 3 in that order).
+std::string first_step_error(double floor, double pair, double lid) {
+  test::Materials m;
+  const std::string yaml = test::materials_yaml(m) +
+      fmt::format(R"(
+time: {{duration_s: 1.0e-3, rayleigh_fraction: 0.2}}
+divergence: {{max_overlap_fraction: 0.3}}
+walls:
+  - {{name: floor, type: plane, material: plate, point_m: [0, 0, 0], normal: [0, 0, 1]}}
+  - name: lid
+    type: mesh
+    material: plate
+    primitive: {{shape: plate, centre_m: [0, 0, 0.1], normal: [0, 0, -1], length_m: 0.2, width_m: 0.2}}
+particles:
+  - material: ball
+    fill: list
+    spheres:
+      - {{position_m: [0, 0, {}], radius_m: 1.0e-3}}
+      - {{position_m: [0.02, 0, 0.05], radius_m: 1.0e-3}}
+      - {{position_m: [{}, 0, 0.05], radius_m: 1.0e-3}}
+      - {{position_m: [-0.02, 0, {}], radius_m: 1.0e-3}}
+)",
+                  1e-3 * (1.0 - floor), 0.02 + 2e-3 - 1e-3 * pair, 0.1 - 1e-3 * (1.0 - lid));
+  omp_set_num_threads(1);
+  try {
+    Simulation sim(test::scenario_from(yaml));
+    sim.step();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+// The t = 0 check names the deepest of the pass's overlaps, whichever pass found it: the wall
+// and pair tallies of the contact pass and the mesh pass's (sim/worst_overlap.hpp).
+TEST(StartingOverlap, TheDeepestIsNamedWhicheverPassFoundIt) {
+  const std::string on_floor = first_step_error(0.5, 0.4, 0.35);
+  EXPECT_NE(on_floor.find("particle 0 and the wall 'floor' overlap by 0.5 "), std::string::npos) << on_floor;
+  const std::string pair = first_step_error(0.4, 0.5, 0.35);
+  EXPECT_NE(pair.find("particles 1 and 2 overlap by 0.5 "), std::string::npos) << pair;
+  const std::string on_lid = first_step_error(0.4, 0.35, 0.5);
+  EXPECT_NE(on_lid.find("particle 3 and the wall 'lid' overlap by 0.5 "), std::string::npos) << on_lid;
+  EXPECT_EQ(first_step_error(0.2, 0.2, 0.2), "");  // all below the limit: no error
+}

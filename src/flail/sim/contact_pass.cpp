@@ -51,12 +51,7 @@ template <class Law>
     add_wall_loads(i, pp, res, normal, lever, p.angular_velocity[i], type_c ? &walls_.rolling_history[k] : nullptr);
     ++tally.wall_contacts;
     const double fraction = overlap / r;
-    if (fraction > tally.worst_fraction) {
-      tally.worst_fraction = fraction;
-      tally.worst_a = p.id[i];
-      tally.worst_is_wall = true;
-      tally.worst_wall = w.wall;
-    }
+    if (fraction > tally.worst.fraction) tally.worst.set_wall(fraction, p.id[i], w.wall);
   }
 }
 
@@ -155,12 +150,8 @@ Simulation::PairPass Simulation::pair_pass() {
   ++tally.contacts;
   const double smaller = std::min(radius[i], radius[j]);
   const double dn = loads.overlap;
-  if (dn > tally.worst_fraction * smaller) {  // divides only for a new worst
-    tally.worst_fraction = std::max(tally.worst_fraction, dn / smaller);
-    tally.worst_a = p.id[i];
-    tally.worst_b = p.id[j];
-    tally.worst_is_wall = false;
-  }
+  if (dn > tally.worst.fraction * smaller)
+    tally.worst.set_pair(std::max(tally.worst.fraction, dn / smaller), p.id[i], p.id[j]);  // divides only for a new worst
 }
 
 template <class T, class Law>
@@ -460,19 +451,11 @@ void Simulation::compute_forces() {
   }
   stats_.contacts = total.contacts;
   stats_.wall_contacts = total.wall_contacts;
-  stats_.max_overlap_fraction = total.worst_fraction;
-  worst_a_ = total.worst_a;
-  worst_b_ = total.worst_b;
-  worst_is_wall_ = total.worst_is_wall;
-  if (worst_is_wall_ && total.worst_wall < scenario_.walls.size()) worst_wall_name_ = scenario_.walls[total.worst_wall].name;
   stats_.wall_contacts += mesh_contact_count_;
-  if (mesh_worst_ > stats_.max_overlap_fraction) {
-    stats_.max_overlap_fraction = mesh_worst_;
-    worst_a_ = mesh_worst_id_;
-    worst_wall_name_ = meshes_[mesh_worst_mesh_].name;
-    worst_is_wall_ = true;
-  }
-  mesh_worst_ = 0.0;
+  worst_ = total.worst;
+  if (mesh_worst_.fraction > worst_.fraction) worst_ = mesh_worst_;
+  stats_.max_overlap_fraction = worst_.fraction;
+  mesh_worst_ = WorstOverlap{};
 }
 
 }  // namespace flail

@@ -33,21 +33,25 @@ void Simulation::check_health() {
   }
   if (steps_ == 0 && stats_.max_overlap_fraction > scenario_.max_overlap_fraction) {
     // Not a blow-up: the initial state is wrong (a fill region crossing a wall, say).
-    const std::string who = worst_is_wall_ ? fmt::format("particle {} and the wall '{}'", worst_a_, worst_wall_name_)
-                                           : fmt::format("particles {} and {}", worst_a_, worst_b_);
+    const std::string who = worst_contact();
     throw InputError(
         fmt::format("{}: particles: at t = 0 {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
                     "check that the fill regions and listed spheres lie inside the walls and do not overlap",
                     scenario_.source, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction));
   }
   if (stats_.max_overlap_fraction > scenario_.max_overlap_fraction) {
-    const std::string who = worst_is_wall_ ? fmt::format("particle {} and the wall '{}'", worst_a_, worst_wall_name_)
-                                           : fmt::format("particles {} and {}", worst_a_, worst_b_);
+    const std::string who = worst_contact();
     throw DivergenceError(
         fmt::format("diverged at t = {:.6g} s (step {}): {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
                     "the time step {:.3g} s is probably too large for the impact speeds (Rayleigh time {:.3g} s){}",
                     time_, steps_, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction, dt_, rayleigh_, contact_step_hint()));
   }
+}
+
+std::string Simulation::worst_contact() const {
+  if (!worst_.with_wall) return fmt::format("particles {} and {}", worst_.a, worst_.b);
+  const std::string wall = worst_.wall < scenario_.walls.size() ? scenario_.walls[worst_.wall].name : std::string("?");
+  return fmt::format("particle {} and the wall '{}'", worst_.a, wall);
 }
 
 // The stable step of the worst contact on its own: a mass m on the tangent Hertz stiffness
@@ -58,17 +62,16 @@ void Simulation::check_health() {
 // small overlaps. Empty when the contact cannot be found any more.
 std::string Simulation::contact_step_hint() const {
   const ParticleStore& p = particles_;
-  const long ia = index_of(worst_a_);
+  const long ia = index_of(worst_.a);
   if (ia < 0) return {};
   const auto a = static_cast<std::size_t>(ia);
   double r_eff = p.radius[a], r_small = p.radius[a], m_light = p.mass(a);
   MaterialIndex other = p.material[a];
-  if (worst_is_wall_) {
-    const auto spec = std::find_if(scenario_.walls.begin(), scenario_.walls.end(), [&](const WallSpec& w) { return w.name == worst_wall_name_; });
-    if (spec == scenario_.walls.end() || !materials_.contains(spec->material)) return {};
-    other = materials_.index_of(spec->material);
+  if (worst_.with_wall) {
+    if (worst_.wall >= scenario_.walls.size() || !materials_.contains(scenario_.walls[worst_.wall].material)) return {};
+    other = materials_.index_of(scenario_.walls[worst_.wall].material);
   } else {
-    const long ib = index_of(worst_b_);
+    const long ib = index_of(worst_.b);
     if (ib < 0) return {};
     const auto b = static_cast<std::size_t>(ib);
     r_eff = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);

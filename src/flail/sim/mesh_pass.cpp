@@ -60,9 +60,7 @@ void Simulation::mesh_contacts_with(const Law& law) {
   struct alignas(cache_line) Block {  // one per thread, each on its own cache lines
     MeshContactList part;  // rows of the block (row_offset relative to the block)
     std::size_t contacts = 0;
-    double worst = 0.0;
-    ParticleId worst_id = 0;
-    std::size_t worst_mesh = 0;
+    WorstOverlap worst;
   };
   if (!mesh_near_valid()) build_mesh_near();
   const MeshNearList& near = mesh_near_;
@@ -111,11 +109,7 @@ void Simulation::mesh_contacts_with(const Law& law) {
           b.part.force.push_back(res.force);
           b.part.point.push_back(point);
           ++b.contacts;
-          if (c.overlap / r > b.worst) {
-            b.worst = c.overlap / r;
-            b.worst_id = p.id[i];
-            b.worst_mesh = mi;
-          }
+          if (c.overlap / r > b.worst.fraction) b.worst.set_wall(c.overlap / r, p.id[i], m.wall);
         }
       }
       b.part.row_offset[i - begin + 1] = static_cast<std::uint32_t>(b.part.mesh.size());
@@ -153,11 +147,7 @@ void Simulation::mesh_contacts_with(const Law& law) {
     joined.force.insert(joined.force.end(), b.part.force.begin(), b.part.force.end());
     joined.point.insert(joined.point.end(), b.part.point.begin(), b.part.point.end());
     contacts += b.contacts;
-    if (b.worst > mesh_worst_) {
-      mesh_worst_ = b.worst;
-      mesh_worst_id_ = b.worst_id;
-      mesh_worst_mesh_ = b.worst_mesh;
-    }
+    if (b.worst.fraction > mesh_worst_.fraction) mesh_worst_ = b.worst;
   }
   mesh_contacts_ = std::move(joined);
   mesh_contact_count_ = contacts;

@@ -24,6 +24,7 @@
 #include "flail/sim/rigid_bodies.hpp"
 #include "flail/sim/scenario.hpp"
 #include "flail/sim/thread_shares.hpp"
+#include "flail/sim/worst_overlap.hpp"
 
 namespace flail {
 
@@ -231,22 +232,11 @@ class Simulation {
   // What one thread saw during a force pass; merged after the pass.
   struct ForceTally {
     std::size_t contacts = 0, wall_contacts = 0;
-    double worst_fraction = 0.0;
-    ParticleId worst_a = 0, worst_b = 0;
-    bool worst_is_wall = false;
-    std::uint16_t worst_wall = 0;  // index among the scenario's walls
+    WorstOverlap worst;
     void merge(const ForceTally& o) {
       contacts += o.contacts;
       wall_contacts += o.wall_contacts;
-      // Ties broken by ids so the reported pair does not depend on the thread count.
-      if (o.worst_fraction > worst_fraction ||
-          (o.worst_fraction == worst_fraction && o.worst_fraction > 0.0 && std::make_pair(o.worst_a, o.worst_b) < std::make_pair(worst_a, worst_b))) {
-        worst_fraction = o.worst_fraction;
-        worst_a = o.worst_a;
-        worst_b = o.worst_b;
-        worst_is_wall = o.worst_is_wall;
-        worst_wall = o.worst_wall;
-      }
+      worst.merge(o.worst);  // ties broken by ids, so the contact named does not depend on the thread count
     }
   };
 
@@ -371,6 +361,7 @@ class Simulation {
   Vec3 rolling_torque(std::size_t i, double span) const;
   void check_health();
   std::string contact_step_hint() const;  // for an overlap divergence: the worst contact's own step limit
+  std::string worst_contact() const;  // "particles 3 and 7" or "particle 3 and the wall 'drum'"
 
   SimulationSpec scenario_;
   MaterialTable materials_;
@@ -401,10 +392,7 @@ class Simulation {
   MeshContactList mesh_contacts_;
   MeshNearList mesh_near_;
   std::size_t mesh_contact_count_ = 0;
-  double mesh_worst_ = 0.0;  // largest mesh overlap fraction of the step
-  ParticleId mesh_worst_id_ = 0;
-  std::size_t mesh_worst_mesh_ = 0;
-  std::string worst_wall_name_;  // the wall of the worst overlap, for messages
+  WorstOverlap mesh_worst_;  // of the step's mesh pass, merged into worst_ by the force pass
   ThreadShares shares_;  // work sharing between threads (thread_shares.hpp)
   NearLists near_;  // pruned contact passes (near_lists.hpp)
   PairPassCounts pass_counts_;
@@ -429,9 +417,7 @@ class Simulation {
   bool forces_ready_ = false;
   bool rebuild_requested_ = false;  // change_skin(): rebuild at the next step
   bool type_c_ = false;
-  // Worst overlap of the last force pass, for the divergence message.
-  ParticleId worst_a_ = 0, worst_b_ = 0;
-  bool worst_is_wall_ = false;
+  WorstOverlap worst_;  // of the last force pass, for the divergence message
   long non_finite_ = -1;
   bool half_step_ = false;
   RebuildBounds bounds_;  // the rebuild criterion (rebuild_bounds.hpp)
