@@ -231,18 +231,18 @@ TEST(StudyResults, OnTwentyPlantsTheRateFallsWithTheDrumSpeed) {
 // in log10 of the strength through them gives 8.25 % at 95.1 kPa, the third level. Over all
 // its seeds the pooled rates rise with the strength, the bench's 8.25 % lies inside the
 // 100 kPa and 95.1 kPa intervals and above the 86 989 Pa one; the campaign's own line through
-// the three point means puts 8.25 % at 98.2 kPa.
+// the three point means puts 8.25 % at 99.1 kPa.
 TEST(StudyResults, OnTwentyPlantsTheSeamCalibratedBetweenTwoStrengthsIsVerifiedAtItsValue) {
   const fs::path dir = results / "threshing-20-plants-seam";
   const flail::doe::CsvTable t = flail::doe::read_csv(dir / "results.csv");
   const std::vector<double> strength = t.numeric_column("seam_strength_pa"), rate = t.numeric_column("non_threshing_rate_pct"),
                             grains = t.numeric_column("grains_fed"), seed = t.numeric_column("seed");
-  constexpr std::size_t seeds = 4;
+  constexpr std::size_t seeds = 5;
   ASSERT_EQ(rate.size(), 3 * seeds);
   // strength: sum of rate x grains, sum of grains (of seeds 1 and 2; of all)
   std::map<double, std::pair<double, double>> first_two, pooled;
   for (std::size_t r = 0; r < rate.size(); ++r) {
-    EXPECT_EQ(seed[r], static_cast<double>(r % seeds + 1));  // seeds 1 to 4 at every level
+    EXPECT_EQ(seed[r], static_cast<double>(r % seeds + 1));  // seeds 1 to 5 at every level
     pooled[strength[r]].first += rate[r] * grains[r], pooled[strength[r]].second += grains[r];
     if (seed[r] <= 2) first_two[strength[r]].first += rate[r] * grains[r], first_two[strength[r]].second += grains[r];
   }
@@ -258,9 +258,9 @@ TEST(StudyResults, OnTwentyPlantsTheSeamCalibratedBetweenTwoStrengthsIsVerifiedA
   const double y1 = at(pooled, s1), y2 = at(pooled, s2), y3 = at(pooled, s3);
   EXPECT_LT(y1, y3);
   EXPECT_LT(y3, y2);
-  EXPECT_NEAR(y1, 3.71, 0.005);  // docs/study.md: 3.71, 6.21 and 9.46 % pooled over four seeds
-  EXPECT_NEAR(y3, 6.21, 0.005);
-  EXPECT_NEAR(y2, 9.46, 0.005);
+  EXPECT_NEAR(y1, 3.82, 0.005);  // docs/study.md: 3.82, 6.32 and 8.86 % pooled over five seeds
+  EXPECT_NEAR(y3, 6.32, 0.005);
+  EXPECT_NEAR(y2, 8.86, 0.005);
   const auto report = nlohmann::json::parse(read_text(dir / "report.json"));
   const auto b = report["non_threshing_bootstrap"];
   ASSERT_EQ(b.size(), 3u);
@@ -271,14 +271,14 @@ TEST(StudyResults, OnTwentyPlantsTheSeamCalibratedBetweenTwoStrengthsIsVerifiedA
   EXPECT_GT(b[2]["ci95_high_pct"].get<double>(), 8.25);
   EXPECT_NEAR(b[2]["rate_pct"].get<double>(), y3, 1e-9);
   for (const auto& point : b) EXPECT_EQ(point["runs"].get<std::size_t>(), seeds);
-  // The campaign's fit: a line in log10 strength through the three means, 8.25 % at 98.2 kPa.
+  // The campaign's fit: a line in log10 strength through the three means, 8.25 % at 99.1 kPa.
   const auto fit = report["fit"];
   EXPECT_EQ(fit["scale"], "log");
   ASSERT_EQ(fit["coefficients"].size(), 2u);
   const double c0 = fit["coefficients"][0].get<double>(), c1 = fit["coefficients"][1].get<double>();
   const double calibrated = report["calibrated"][0].get<double>();
   EXPECT_NEAR(c0 + c1 * std::log10(calibrated), 8.25, 1e-6);
-  EXPECT_NEAR(calibrated, 98.2e3, 0.05e3);
+  EXPECT_NEAR(calibrated, 99.14e3, 0.05e3);
   // The first level is the 600 r/min campaign's seeds, reused: the same rates.
   const flail::doe::CsvTable at600 = flail::doe::read_csv(results / "threshing-20-plants" / "results.csv");
   for (std::size_t r = 0; r < seeds; ++r) EXPECT_EQ(rate[r], at600.numeric_column("non_threshing_rate_pct")[r]);
