@@ -151,13 +151,14 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
 
 // The campaigns beside the chain (docs/study.md §2, §3.4, §3.5): the three pile sizes, the
 // 100-glume pile's time-step and stiffness variants, the 20-plant threshing bench at 600
-// r/min and at 500 and 700 r/min, and the 3-plant bench at the study's step and a quarter of it. Each committed report's point means, sds and ns are those of
+// r/min and at 500 and 700 r/min (at 86 989 Pa and at the 20-plant calibration), and the 3-plant bench at the study's step and a quarter of it. Each committed report's point means, sds and ns are those of
 // its results.csv, its campaign.yaml is the scenario file's text, and (threshing) the pooled
 // rate of each point's bootstrap row is the grain-weighted mean of its runs' rates.
 TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
   struct Side {
     const char* folder;
     const char* campaign;
+    std::size_t runs = 2;  // the fewest runs of a point (one: a campaign of one seed per point)
   };
   for (const Side& side :
        {Side{"pile-size/pile-100", "pile-size/pile-100.yaml"}, Side{"pile-size/pile-200", "pile-size/pile-200.yaml"},
@@ -165,7 +166,8 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
         Side{"pile-size/pile-100-g1mpa", "pile-size/pile-100-g1mpa.yaml"}, Side{"pile-size/pile-100-g100mpa", "pile-size/pile-100-g100mpa.yaml"},
         Side{"threshing-20-plants", "threshing-20-plants.yaml"}, Side{"threshing-20-plants-speeds", "threshing-20-plants-speeds.yaml"},
         Side{"threshing-dt/bench-dt", "threshing-dt/bench-dt.yaml"}, Side{"threshing-dt/bench-dt4", "threshing-dt/bench-dt4.yaml"},
-        Side{"threshing-20-plants-seam", "threshing-20-plants-seam.yaml"}}) {
+        Side{"threshing-20-plants-seam", "threshing-20-plants-seam.yaml"},
+        Side{"threshing-20-plants-calibrated", "threshing-20-plants-calibrated.yaml", 1}}) {
     const fs::path dir = results / side.folder;
     ASSERT_TRUE(fs::exists(dir / "report.json")) << dir;
     EXPECT_EQ(read_text(dir / "campaign.yaml"), read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "study" / side.campaign)) << side.folder;
@@ -194,9 +196,9 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
       const auto& pt = report["points"][k];
       const Stats st = stats(values);
       EXPECT_EQ(pt["n"].get<std::size_t>(), st.n) << what;
-      EXPECT_GE(st.n, 2u) << what;  // every point beside the chain has repeats
+      EXPECT_GE(st.n, side.runs) << what;  // every point beside the chain has repeats, but where the side says
       expect_close(pt["mean"].get<double>(), st.mean, what + " mean");
-      expect_close(pt["sd"].get<double>(), st.sd, what + " sd");
+      if (st.n > 1) expect_close(pt["sd"].get<double>(), st.sd, what + " sd");
       if (threshing) {
         const auto& b = report["non_threshing_bootstrap"][k];
         expect_close(b["rate_pct"].get<double>(), pooled[k].first / pooled[k].second, what + " pooled rate");
@@ -224,6 +226,43 @@ TEST(StudyResults, OnTwentyPlantsTheRateFallsWithTheDrumSpeed) {
   EXPECT_EQ(b500["runs"].get<std::size_t>(), 3u);
   EXPECT_EQ(b700["runs"].get<std::size_t>(), 3u);
   EXPECT_EQ(b600["runs"].get<std::size_t>(), 5u);
+}
+
+// docs/study.md §3.5's drum speed at the seam strength calibrated on twenty plants: the campaign
+// runs at the seam campaign's calibrated value (its report.json), one seed per speed; the rate at
+// 500 r/min lies above the bench's 8.25 %, the one at 700 r/min below it, and at both speeds the
+// calibrated seam leaves more grains unthreshed than the 3-plant calibration's 86 989 Pa does
+// with the same seed (the same plants; threshing-20-plants-speeds' seed 1).
+TEST(StudyResults, OnTwentyPlantsAtTheCalibratedSeamTheRateFallsWithTheDrumSpeed) {
+  const auto seam = nlohmann::json::parse(read_text(results / "threshing-20-plants-seam" / "report.json"));
+  const double calibrated = seam["calibrated"][0].get<double>();
+  const flail::doe::CsvTable t = flail::doe::read_csv(results / "threshing-20-plants-calibrated" / "results.csv");
+  const flail::doe::CsvTable weaker = flail::doe::read_csv(results / "threshing-20-plants-speeds" / "results.csv");
+  const std::vector<double> strength = t.numeric_column("seam_strength_pa"), speed = t.numeric_column("drum_speed_rpm"),
+                            rate = t.numeric_column("non_threshing_rate_pct"), seed = t.numeric_column("seed");
+  ASSERT_EQ(rate.size(), 2u);
+  for (std::size_t r = 0; r < 2; ++r) {
+    EXPECT_NEAR(strength[r], calibrated, 1e-9 * calibrated);
+    EXPECT_EQ(seed[r], 1.0);
+  }
+  EXPECT_EQ(speed[0], 500.0);
+  EXPECT_EQ(speed[1], 700.0);
+  EXPECT_NEAR(rate[0], 28.93, 0.005);  // docs/study.md: 28.93 % at 500 r/min, 7.14 % at 700 r/min
+  EXPECT_NEAR(rate[1], 7.14, 0.005);
+  EXPECT_GT(rate[0], 8.25);
+  EXPECT_LT(rate[1], 8.25);
+  // The 86 989 Pa campaign's seed 1 at each speed (its rows: 500 r/min seeds 1-3, then 700).
+  const std::vector<double> w_speed = weaker.numeric_column("drum_speed_rpm"), w_rate = weaker.numeric_column("non_threshing_rate_pct"),
+                            w_seed = weaker.numeric_column("seed");
+  for (std::size_t k = 0; k < 2; ++k) {
+    bool found = false;
+    for (std::size_t r = 0; r < w_rate.size(); ++r) {
+      if (w_speed[r] != speed[k] || w_seed[r] != 1.0) continue;
+      found = true;
+      EXPECT_GT(rate[k], w_rate[r]) << speed[k] << " r/min";
+    }
+    EXPECT_TRUE(found) << speed[k] << " r/min";
+  }
 }
 
 // docs/study.md §3.5's seam calibration on twenty plants: seeds 1 and 2 of the first two
