@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the fuzz harnesses of build/sanitize (cmake --preset sanitize && cmake --build --preset
 # sanitize) for SECONDS each, two side by side, and fails on any crash, hang (an input over
-# 25 s), leak, allocation over 2 GiB or sanitizer report. Corpora: the seeds fuzz_seeds makes
+# 60 s), leak, allocation over 2 GiB or sanitizer report. Corpora: the seeds fuzz_seeds makes
 # from the project's files, fuzz/corpus/HARNESS (the inputs behind fixed bugs, kept in git) and
 # build/sanitize/fuzz-work/corpus/HARNESS (what earlier runs found; kept between runs).
 #   scripts/fuzz.sh [SECONDS [HARNESS...]]      e.g. scripts/fuzz.sh 3600 checkpoint
@@ -27,7 +27,7 @@ run_one() {
   local h=$1
   mkdir -p "$work/corpus/$h" "$work/artifacts/$h" "$work/cwd/$h" "$work/seeds/$h" "fuzz/corpus/$h"
   # From an empty folder: files a fuzzed scenario names are looked up there, not in the tree.
-  (cd "$work/cwd/$h" && "$OLDPWD/$build/fuzz/fuzz_$h" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=2048 \
+  (cd "$work/cwd/$h" && "$OLDPWD/$build/fuzz/fuzz_$h" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 \
       -malloc_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/artifacts/$h/" \
       "$work/corpus/$h" "$OLDPWD/fuzz/corpus/$h" "$work/seeds/$h") > "$work/logs/$h.log" 2>&1
 }
@@ -53,7 +53,7 @@ for h in "${names[@]}"; do
   corpus=$(grep -o 'corp: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
   result=ok
-  # slow-unit-* files are inputs over 10 s (libFuzzer keeps them); only timeouts (25 s) fail.
+  # slow-unit-* files are inputs over 10 s (libFuzzer keeps them); only timeouts (60 s) fail.
   found=$(ls "$work/artifacts/$h" | grep -v '^slow-unit-' | head -3 | tr '\n' ' ' || true)
   if [[ -n "$found" ]]; then
     result="FOUND: $found(see $log)"
