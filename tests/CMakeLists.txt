@@ -15,7 +15,7 @@ endfunction()
 
 flail_test(unit_tests unit/test_material.cpp unit/test_hertz_mindlin.cpp unit/test_linear_spring.cpp unit/test_rolling.cpp
            unit/test_neighbour.cpp unit/test_scenario.cpp unit/test_fill.cpp unit/test_progress.cpp
-           unit/test_scenario_keys.cpp)
+           unit/test_scenario_keys.cpp unit/test_passes.cpp)
 flail_test(verification_tests verification/test_impact.cpp verification/test_rolling_sliding.cpp
            verification/test_energy.cpp verification/test_determinism.cpp verification/test_meshes.cpp verification/test_rigid_loop.cpp
            verification/test_bonds_loop.cpp verification/test_stability.cpp verification/test_rebuild.cpp)

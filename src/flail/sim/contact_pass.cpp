@@ -109,7 +109,7 @@ Simulation::PairPass Simulation::pair_pass() {
           materials_.size(),
           !bodies_.empty(),
           type_c_,
-          !bonds_.empty() && !scenario_.bonds.contact_while_bonded,
+          bonds_.skips_bonded_contacts(),
           dt_,
           scenario_.contact.rolling_damping_ratio,
           contact::lane_parameters(*pair_table),
@@ -371,7 +371,7 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
         std::uint32_t close = 0;
         if constexpr (keep) close = d_sq < (reach + margin) * (reach + margin) ? 1u : 0u;
         if constexpr (exclusions) {
-          if ((keep ? close : touching) && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.joins(i, j)))) touching = close = 0;
+          if ((keep ? close : touching) && ((bi >= 0 && body[j] == bi) || (skip_bonded && bonds_.store.joins(i, j)))) touching = close = 0;
         }
         tested(i, j, k, touching);
         if constexpr (keep) {
@@ -451,11 +451,11 @@ void Simulation::compute_forces() {
   }
   stats_.contacts = total.contacts;
   stats_.wall_contacts = total.wall_contacts;
-  stats_.wall_contacts += mesh_contact_count_;
+  stats_.wall_contacts += mesh_.contact_count;
   worst_ = total.worst;
-  if (mesh_worst_.fraction > worst_.fraction) worst_ = mesh_worst_;
+  if (mesh_.worst.fraction > worst_.fraction) worst_ = mesh_.worst;
   stats_.max_overlap_fraction = worst_.fraction;
-  mesh_worst_ = WorstOverlap{};
+  mesh_.worst = WorstOverlap{};
 }
 
 }  // namespace flail

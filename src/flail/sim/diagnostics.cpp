@@ -108,7 +108,7 @@ EnergyReport Simulation::energy() const {
   const NeighbourList& list = search_.list();
   // Only pairs that exert a contact force store Hertz energy: not two members of one rigid
   // body, nor an intact bonded pair unless bonds.contact_while_bonded (as in pair_rows).
-  const bool skip_bonded = !bonds_.empty() && !scenario_.bonds.contact_while_bonded;
+  const bool skip_bonded = bonds_.skips_bonded_contacts();
   for (std::size_t i = 0; i + 1 < list.row_offset.size(); ++i) {
     for (std::uint32_t k = list.row_offset[i]; k < list.row_offset[i + 1]; ++k) {
       const Index j = list.partner[k];
@@ -116,7 +116,7 @@ EnergyReport Simulation::energy() const {
       const double dist = (p.position[i] - p.position[j]).norm();
       if (dist >= reach) continue;
       if (p.body[i] >= 0 && p.body[j] == p.body[i]) continue;
-      if (skip_bonded && bonds_.joins(static_cast<Index>(i), j)) continue;
+      if (skip_bonded && bonds_.store.joins(static_cast<Index>(i), j)) continue;
       const double r_eff = p.radius[i] * p.radius[j] / reach;
       // m* of the particles' own masses (linear_spring's kn; a rigid member's contact in the
       // pass may see another mass, contact.member_damping): Hertz does not use it.
@@ -134,9 +134,10 @@ EnergyReport Simulation::energy() const {
   }
   // Intact bonds: axial, shear, twisting and bending springs (indices refreshed after every
   // rebuild and break, so valid between steps).
-  for (std::size_t k = 0; k < bonds_.size(); ++k) {
-    const double d = (p.position[static_cast<std::size_t>(bonds_.index_a[k])] - p.position[static_cast<std::size_t>(bonds_.index_b[k])]).norm();
-    e.bond_elastic += bond::bond_elastic_energy(bonds_.parameters[k], bonds_.state[k], d).total();
+  const BondStore& bonds = bonds_.store;
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    const double d = (p.position[static_cast<std::size_t>(bonds.index_a[k])] - p.position[static_cast<std::size_t>(bonds.index_b[k])]).norm();
+    e.bond_elastic += bond::bond_elastic_energy(bonds.parameters[k], bonds.state[k], d).total();
   }
   return e;
 }
@@ -144,7 +145,7 @@ EnergyReport Simulation::energy() const {
 std::size_t Simulation::memory_bytes() const {
   return particles_.bytes() + search_.list().bytes() + near_.bytes() + walls_.row_offset.capacity() * 4 + walls_.element.capacity() * 2 +
       walls_.rows.capacity() * sizeof(Index) + (walls_.tangential_history.capacity() + walls_.rolling_history.capacity()) * sizeof(Vec3) +
-      index_by_id_.capacity() * sizeof(Index) + bonds_.bytes();
+      index_by_id_.capacity() * sizeof(Index) + bonds_.store.bytes();
 }
 
 }  // namespace flail

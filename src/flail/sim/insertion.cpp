@@ -64,7 +64,7 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
     }
   }
   next_id_ += static_cast<ParticleId>(t.spheres.size());
-  for (const auto& sp : t.spheres) contact_radius_by_id_.push_back(sp.contact_radius > 0.0 ? sp.contact_radius : sp.radius);
+  for (const auto& sp : t.spheres) bonds_.contact_radius_by_id.push_back(sp.contact_radius > 0.0 ? sp.contact_radius : sp.radius);
 
   // Rigid bodies by label, in label order; from the copy's lab positions (bitwise the same
   // when restored, so the principal frames agree).
@@ -99,17 +99,17 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
     if (rows.size() == old_n + 1) rows.resize(n + 1, rows.back());
   };
   extend(walls_.row_offset);
-  extend(mesh_contacts_.row_offset);
+  extend(mesh_.contacts.row_offset);
   extend(search_.list().row_offset);
   for (const auto& b : t.bonds) {
     const ParticleId a = rec.first_id + b.a, c = rec.first_id + b.b;
     const auto ia = static_cast<std::size_t>(index_by_id_[a]), ic = static_cast<std::size_t>(index_by_id_[c]);
-    const auto type = static_cast<std::uint32_t>(bond_types_.index_of(b.type));
-    bonds_.add(a, c, type, bond::resolve(bond_types_[type], p.radius[ia], p.radius[ic]), bond::form_bond(p.position[ia], p.position[ic]));
+    const auto type = static_cast<std::uint32_t>(bonds_.types.index_of(b.type));
+    bonds_.store.add(a, c, type, bond::resolve(bonds_.types[type], p.radius[ia], p.radius[ic]), bond::form_bond(p.position[ia], p.position[ic]));
   }
   if (!t.bonds.empty()) {
-    bonds_.sort_by_ids();
-    bonds_.refresh(index_by_id_, n);
+    bonds_.store.sort_by_ids();
+    bonds_.store.refresh(index_by_id_, n);
   }
 }
 

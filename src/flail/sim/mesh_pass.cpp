@@ -1,5 +1,7 @@
-// Mesh walls of Simulation: their poses, the mesh contacts (near lists per particle) and the
-// loads on each mesh.
+// Mesh walls (mesh_pass.hpp): the near list per particle, its reordering, the loads on each
+// mesh; and Simulation's mesh pass, the contacts of every particle with every mesh.
+#include "flail/sim/mesh_pass.hpp"
+
 #include "flail/sim/simulation.hpp"
 
 #include <algorithm>
@@ -27,8 +29,9 @@
 namespace flail {
 
 void Simulation::reschedule_motion(const std::string& name, std::size_t k, double start, double stop) {
-  auto mesh = std::find_if(meshes_.begin(), meshes_.end(), [&](const MeshWall& m) { return m.name == name; });
-  if (mesh == meshes_.end()) throw InputError(fmt::format("reschedule_motion: no mesh '{}'", name));
+  std::vector<MeshWall>& meshes = mesh_.walls;
+  auto mesh = std::find_if(meshes.begin(), meshes.end(), [&](const MeshWall& m) { return m.name == name; });
+  if (mesh == meshes.end()) throw InputError(fmt::format("reschedule_motion: no mesh '{}'", name));
   if (k >= mesh->motion.steps().size()) throw InputError(fmt::format("reschedule_motion: mesh '{}' has no motion step {}", name, k));
   if (mesh->motion.steps()[k].start < time_ || start < time_ || !(stop >= start))
     throw InputError(fmt::format("reschedule_motion: mesh '{}' step {}: only a step that has not begun can move, to start >= now", name, k));
@@ -38,23 +41,20 @@ void Simulation::reschedule_motion(const std::string& name, std::size_t k, doubl
   spec.stop = stop;
 }
 
-void Simulation::place_meshes(double t) {
-  for (auto& m : meshes_) m.pose = m.motion.pose(t);
-}
-
 // Contacts of every particle with every mesh at the current positions and poses. Each
 // thread takes a contiguous block of particles and collects its contacts in order; the
 // blocks are then joined, so the list is in particle order whatever the thread count. The
 // history of a contact is taken from the previous step's row of the same particle.
 template <class Law>
 void Simulation::mesh_contacts_with(const Law& law) {
-  if (meshes_.empty()) return;
+  const std::vector<MeshWall>& meshes = mesh_.walls;
+  if (meshes.empty()) return;
   ParticleStore& p = particles_;
   const std::size_t n = p.size();
   const double dt = dt_;
   const double t_now = time_;
   const bool type_c = type_c_;
-  const MeshContactList& old = mesh_contacts_;
+  const MeshContactList& old = mesh_.contacts;
   const bool have_old = old.row_offset.size() == n + 1;
 
   struct alignas(cache_line) Block {  // one per thread, each on its own cache lines
@@ -62,11 +62,11 @@ void Simulation::mesh_contacts_with(const Law& law) {
     std::size_t contacts = 0;
     WorstOverlap worst;
   };
-  if (!mesh_near_valid()) build_mesh_near();
-  const MeshNearList& near = mesh_near_;
+  if (!mesh_.near_valid(p, search_.settings().skin)) mesh_.build_near(p, search_.settings().skin);
+  const MeshNearList& near = mesh_.near;
   // Lab-to-body transforms of this step, once per mesh rather than once per particle.
-  std::vector<Eigen::Isometry3d> to_body(meshes_.size());
-  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) to_body[mi] = meshes_[mi].pose.inverse();
+  std::vector<Eigen::Isometry3d> to_body(meshes.size());
+  for (std::size_t mi = 0; mi < meshes.size(); ++mi) to_body[mi] = meshes[mi].pose.inverse();
   auto run_block = [&](std::size_t begin, std::size_t end, Block& b) {
     std::vector<geometry::TriangleContact> found;
     b.part.row_offset.assign(end - begin + 1, 0);
@@ -79,7 +79,7 @@ void Simulation::mesh_contacts_with(const Law& law) {
         while (k1 < near.row_offset[i + 1] && near.mesh[k1] == mi) ++k1;
         const std::span<const std::uint32_t> candidates(near.triangle.data() + k0, k1 - k0);
         k0 = k1;
-        const MeshWall& m = meshes_[mi];
+        const MeshWall& m = meshes[mi];
         const Vec3 x_body = to_body[mi] * p.position[i];
         geometry::sphere_mesh_contacts(m.body, x_body, r, candidates, found);
         for (const auto& c : found) {
@@ -147,10 +147,10 @@ void Simulation::mesh_contacts_with(const Law& law) {
     joined.force.insert(joined.force.end(), b.part.force.begin(), b.part.force.end());
     joined.point.insert(joined.point.end(), b.part.point.begin(), b.part.point.end());
     contacts += b.contacts;
-    if (b.worst.fraction > mesh_worst_.fraction) mesh_worst_ = b.worst;
+    if (b.worst.fraction > mesh_.worst.fraction) mesh_.worst = b.worst;
   }
-  mesh_contacts_ = std::move(joined);
-  mesh_contact_count_ = contacts;
+  mesh_.contacts = std::move(joined);
+  mesh_.contact_count = contacts;
 }
 
 void Simulation::mesh_contacts() {
@@ -171,13 +171,11 @@ double mesh_displacement_bound(const geometry::BoundingBox& box, const Eigen::Is
 }
 }  // namespace
 
-std::size_t Simulation::mesh_contacts_by_full_query() const {
-  const ParticleStore& p = particles_;
+std::size_t MeshPass::contacts_by_full_query(const ParticleStore& p) const {
   std::vector<std::uint32_t> candidates;
   std::vector<geometry::TriangleContact> found;
   std::size_t count = 0;
-  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) {
-    const MeshWall& m = meshes_[mi];
+  for (const MeshWall& m : walls) {
     const Eigen::Isometry3d to_body = m.pose.inverse();
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Vec3 x_body = to_body * p.position[i];
@@ -189,32 +187,25 @@ std::size_t Simulation::mesh_contacts_by_full_query() const {
   return count;
 }
 
-bool Simulation::mesh_near_valid() {
-  MeshNearList& near = mesh_near_;
-  const std::size_t n = particles_.size();
-  if (near.row_offset.size() != n + 1 || near.pose_at_build.size() != meshes_.size()) return false;
-  const double skin = search_.settings().skin;
+bool MeshPass::near_valid(const ParticleStore& p, double skin) {
+  const std::size_t n = p.size();
+  if (near.row_offset.size() != n + 1 || near.pose_at_build.size() != walls.size()) return false;
   double mesh_moved = 0.0;
-  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) {
-    if (meshes_[mi].motion.moves())
-      mesh_moved = std::max(mesh_moved, mesh_displacement_bound(meshes_[mi].box, near.pose_at_build[mi], meshes_[mi].pose));
+  for (std::size_t mi = 0; mi < walls.size(); ++mi) {
+    if (walls[mi].motion.moves()) mesh_moved = std::max(mesh_moved, mesh_displacement_bound(walls[mi].box, near.pose_at_build[mi], walls[mi].pose));
   }
   if (near.particle_bound + mesh_moved <= skin) return true;
   // The bound (fastest speed times dt, summed) has passed: the true largest move decides.
-  near.particle_bound = displacement_extent(particles_.position, near.position_at_build).largest;
+  near.particle_bound = displacement_extent(p.position, near.position_at_build).largest;
   return near.particle_bound + mesh_moved <= skin;
 }
 
 // For each particle, the triangles within r + skin: the grid's candidates of the inflated
-// sphere, kept when their closest point is within reach. Blocks of particles per thread,
-// joined in order (the same list for any thread count).
-void Simulation::build_mesh_near() {
-  MeshNearList& near = mesh_near_;
-  const ParticleStore& p = particles_;
+// sphere, kept when their closest point is within reach.
+void MeshPass::build_near(const ParticleStore& p, double skin) {
   const std::size_t n = p.size();
-  const double skin = search_.settings().skin;
-  std::vector<Eigen::Isometry3d> to_body(meshes_.size());
-  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) to_body[mi] = meshes_[mi].pose.inverse();
+  std::vector<Eigen::Isometry3d> to_body(walls.size());
+  for (std::size_t mi = 0; mi < walls.size(); ++mi) to_body[mi] = walls[mi].pose.inverse();
   struct alignas(cache_line) Block {  // one per thread, each on its own cache lines
     std::vector<std::uint32_t> count;
     std::vector<std::uint16_t> mesh;
@@ -226,8 +217,8 @@ void Simulation::build_mesh_near() {
     for (std::size_t i = begin; i < end; ++i) {
       const double reach = p.radius[i] + skin;
       const std::size_t before = b.triangle.size();
-      for (std::size_t mi = 0; mi < meshes_.size(); ++mi) {
-        const MeshWall& m = meshes_[mi];
+      for (std::size_t mi = 0; mi < walls.size(); ++mi) {
+        const MeshWall& m = walls[mi];
         const Vec3 x_body = to_body[mi] * p.position[i];
         if (((x_body.array() < m.box.lower.array() - reach) || (x_body.array() > m.box.upper.array() + reach)).any()) continue;
         m.grid.candidates(x_body, reach, candidates);
@@ -266,17 +257,58 @@ void Simulation::build_mesh_near() {
   }
   for (std::size_t i = 0; i < n; ++i) near.row_offset[i + 1] += near.row_offset[i];
   near.position_at_build.assign(p.position.begin(), p.position.end());
-  near.pose_at_build.resize(meshes_.size());
-  for (std::size_t mi = 0; mi < meshes_.size(); ++mi) near.pose_at_build[mi] = meshes_[mi].pose;
+  near.pose_at_build.resize(walls.size());
+  for (std::size_t mi = 0; mi < walls.size(); ++mi) near.pose_at_build[mi] = walls[mi].pose;
   near.particle_bound = 0.0;
   ++near.builds;
 }
 
-std::vector<MeshLoad> Simulation::mesh_loads() const {
-  std::vector<MeshLoad> loads(meshes_.size());
-  std::vector<Vec3> origin(meshes_.size(), Vec3::Zero()), axis(meshes_.size(), Vec3::Zero());
-  for (std::size_t m = 0; m < meshes_.size(); ++m) {
-    for (const auto& step : meshes_[m].motion.steps()) {
+void MeshPass::reorder(const std::vector<Index>& order, std::size_t n) {
+  if (near.row_offset.size() == n + 1 && order.size() == n) {
+    std::vector<std::uint32_t> row(n + 1, 0);
+    std::vector<std::uint16_t> mesh(near.mesh.size());
+    std::vector<std::uint32_t> triangle(near.triangle.size());
+    std::vector<Vec3> at_build(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Index oi = order[i];
+      const std::uint32_t from = near.row_offset[oi], to = near.row_offset[oi + 1];
+      std::copy(near.mesh.begin() + from, near.mesh.begin() + to, mesh.begin() + row[i]);
+      std::copy(near.triangle.begin() + from, near.triangle.begin() + to, triangle.begin() + row[i]);
+      row[i + 1] = row[i] + (to - from);
+      at_build[i] = near.position_at_build[oi];
+    }
+    near.row_offset = std::move(row);
+    near.mesh = std::move(mesh);
+    near.triangle = std::move(triangle);
+    near.position_at_build = std::move(at_build);
+  } else {
+    near.row_offset.clear();  // built again before the next mesh pass
+  }
+  if (contacts.row_offset.size() == n + 1) {
+    const MeshContactList& old = contacts;
+    MeshContactList moved;
+    moved.row_offset.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Index oi = order[i];
+      for (std::uint32_t k = old.row_offset[oi]; k < old.row_offset[oi + 1]; ++k) {
+        moved.mesh.push_back(old.mesh[k]);
+        moved.triangle.push_back(old.triangle[k]);
+        moved.tangential_history.push_back(old.tangential_history[k]);
+        if (!old.rolling_history.empty()) moved.rolling_history.push_back(old.rolling_history[k]);
+        moved.force.push_back(old.force[k]);
+        moved.point.push_back(old.point[k]);
+      }
+      moved.row_offset[i + 1] = static_cast<std::uint32_t>(moved.mesh.size());
+    }
+    contacts = std::move(moved);
+  }
+}
+
+std::vector<MeshLoad> MeshPass::loads(double t) const {
+  std::vector<MeshLoad> loads(walls.size());
+  std::vector<Vec3> origin(walls.size(), Vec3::Zero()), axis(walls.size(), Vec3::Zero());
+  for (std::size_t m = 0; m < walls.size(); ++m) {
+    for (const auto& step : walls[m].motion.steps()) {
       if (step.kind == MotionSpec::Kind::rotation) {
         origin[m] = step.point;
         axis[m] = step.axis;
@@ -284,19 +316,19 @@ std::vector<MeshLoad> Simulation::mesh_loads() const {
       }
     }
   }
-  const MeshContactList& c = mesh_contacts_;
+  const MeshContactList& c = contacts;
   for (std::size_t k = 0; k < c.mesh.size(); ++k) {
     const std::size_t m = c.mesh[k];
     const Vec3 on_part = -c.force[k];
     loads[m].force += on_part;
     loads[m].torque += (c.point[k] - origin[m]).cross(on_part);
   }
-  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+  for (std::size_t m = 0; m < walls.size(); ++m) {
     loads[m].axial_torque = loads[m].torque.dot(axis[m]);
     // Power delivered by the part to the particles: -(torque of the particles' load) . omega.
-    loads[m].power = -loads[m].torque.dot(meshes_[m].motion.angular_velocity(time_));
-    for (const auto& step : meshes_[m].motion.steps()) {
-      if (step.kind == MotionSpec::Kind::translation && step.active(time_)) loads[m].power -= loads[m].force.dot(step.velocity);
+    loads[m].power = -loads[m].torque.dot(walls[m].motion.angular_velocity(t));
+    for (const auto& step : walls[m].motion.steps()) {
+      if (step.kind == MotionSpec::Kind::translation && step.active(t)) loads[m].power -= loads[m].force.dot(step.velocity);
     }
   }
   return loads;

@@ -143,7 +143,7 @@ Simulation::Simulation(SimulationSpec scenario) : scenario_(std::move(scenario))
   check_probes(planned_ids);
   set_up_bonds(group_ends);
   choose_time_step(limits.smallest_what);
-  check_bond_time_step("");
+  bonds_.check_time_step(dt_, scenario_.force_time_step, scenario_.source, "");
   set_up_search(limits.largest);
 }
 
@@ -156,7 +156,7 @@ void Simulation::set_up_walls() {
     e.material = materials_.index_of(spec.material);
     e.wall = static_cast<std::uint16_t>(w);
     if (spec.type == "mesh") {
-      meshes_.push_back(make_mesh_wall(spec, e.material, e.wall, s.source));
+      mesh_.walls.push_back(make_mesh_wall(spec, e.material, e.wall, s.source));
     } else if (spec.type == "plane") {
       e.kind = WallElement::Kind::plane;
       e.point = spec.point;
@@ -266,14 +266,16 @@ void Simulation::check_probes(std::size_t planned_ids) const {
 // factories' templates.
 void Simulation::set_up_bonds(const std::vector<std::size_t>& group_ends) {
   const SimulationSpec& s = scenario_;
+  BondPass& bp = bonds_;
+  bp.settings = s.bonds;
   for (auto t : s.bond_types) {
     if (!s.bonds.breakable) {  // breakage off: every type unbreakable, stiffness and damping kept
       t.critical_normal_stress = std::numeric_limits<double>::infinity();
       t.critical_shear_stress = std::numeric_limits<double>::infinity();
     }
-    bond_types_.add(t);
+    bp.types.add(t);
   }
-  contact_radius_by_id_ = particles_.radius;  // ids are 0..n-1 in creation order here
+  bp.contact_radius_by_id = particles_.radius;  // ids are 0..n-1 in creation order here
   {
     bool scaled = false;
     for (const auto& g : s.groups) scaled = scaled || g.contact_radius > 0.0 || g.contact_radius_scale > 0.0;
@@ -284,8 +286,8 @@ void Simulation::set_up_bonds(const std::vector<std::size_t>& group_ends) {
         const ParticleGroupSpec& g = s.groups[gi];
         const std::size_t end = group_ends[gi];
         for (std::size_t id = begin; id < end; ++id) {
-          if (g.contact_radius > 0.0) contact_radius_by_id_[id] = g.contact_radius;
-          if (g.contact_radius_scale > 0.0) contact_radius_by_id_[id] = g.contact_radius_scale * particles_.radius[id];
+          if (g.contact_radius > 0.0) bp.contact_radius_by_id[id] = g.contact_radius;
+          if (g.contact_radius_scale > 0.0) bp.contact_radius_by_id[id] = g.contact_radius_scale * particles_.radius[id];
         }
         begin = end;
       }
@@ -298,37 +300,31 @@ void Simulation::set_up_bonds(const std::vector<std::size_t>& group_ends) {
                                    e.id_b, particles_.size(), particles_.size() - 1));
     }
   }
-  bonds_pending_ = s.bonds.any();
-  if (bonds_pending_) bond_limit_ = bond_limit_of(bond_candidates());
+  bp.pending = s.bonds.any();
+  if (bp.pending) bp.limit = bp.limit_of(bp.candidates(particles_, initial_count_), particles_, index_by_id_);
   // Bonds of the factories' templates: their critical step from the template geometry
   // (each sphere's own mass: a rigid member's body is heavier, so this errs on the safe side).
   for (std::size_t f = 0; f < s.factories.size(); ++f) {
     const auto& t = s.factories[f].resolved;
     for (const auto& b : t.bonds) {
-      if (!bond_types_.contains(b.type))
+      if (!bp.types.contains(b.type))
         throw InputError(fmt::format("{}: factories[{}] '{}': unknown bond type '{}'", s.source, f, s.factories[f].name, b.type));
-      const auto type = static_cast<std::uint32_t>(bond_types_.index_of(b.type));
+      const auto type = static_cast<std::uint32_t>(bp.types.index_of(b.type));
       const TemplateSphere& sa = t.spheres[b.a];
       const TemplateSphere& sb = t.spheres[b.b];
       auto mass = [&](const TemplateSphere& x) {
         return materials_[materials_.index_of(x.material)].density * 4.0 / 3.0 * pi * x.radius * x.radius * x.radius;
       };
       const double ma = mass(sa), mb = mass(sb);
-      const bond::BondParameters bp = bond::resolve(bond_types_[type], sa.radius, sb.radius);
-      const bond::BondTimeStep ts = bond::bond_critical_time_step(bp, ma, mb, 0.4 * ma * sa.radius * sa.radius, 0.4 * mb * sb.radius * sb.radius,
-                                                                  sa.radius, sb.radius, (sa.position - sb.position).norm());
-      if (ts.critical < template_bond_limit_.time_step) {
-        template_bond_limit_.time_step = ts.critical;
-        template_bond_limit_.type = type;
-        template_bond_limit_.a = b.a;
-        template_bond_limit_.b = b.b;
-        template_bond_limit_.mode = ts.critical == ts.axial ? "axial" : ts.critical == ts.twisting ? "twisting" : "shear-bending";
-      }
+      const bond::BondParameters params = bond::resolve(bp.types[type], sa.radius, sb.radius);
+      bp.template_limit.offer(bond::bond_critical_time_step(params, ma, mb, 0.4 * ma * sa.radius * sa.radius, 0.4 * mb * sb.radius * sb.radius,
+                                                            sa.radius, sb.radius, (sa.position - sb.position).norm()),
+                              type, b.a, b.b);
     }
-    uses_bonds_ = uses_bonds_ || !t.bonds.empty();
+    bp.configured = bp.configured || !t.bonds.empty();
   }
-  uses_bonds_ = uses_bonds_ || s.bonds.any();
-  if (template_bond_limit_.time_step < bond_limit_.time_step) bond_limit_ = template_bond_limit_;
+  bp.configured = bp.configured || s.bonds.any();
+  if (bp.template_limit.time_step < bp.limit.time_step) bp.limit = bp.template_limit;
 }
 
 // The time step: the scenario's, or the Rayleigh fraction's (and, with bonds, at most a
@@ -339,8 +335,8 @@ void Simulation::choose_time_step(const std::string& smallest_what) {
   // With bonds the automatic step is also at most a fraction (default 0.2, physics.md
   // §3.10) of the smallest bond critical step: a sphere with several bonds vibrates faster
   // than the two-body limit (a chain by up to sqrt(2)), so the limit itself is not enough.
-  if (s.time_step <= 0.0 && std::isfinite(bond_limit_.time_step)) {
-    dt_ = std::min(dt_, s.bonds.time_step_fraction * bond_limit_.time_step);
+  if (s.time_step <= 0.0 && std::isfinite(bonds_.limit.time_step)) {
+    dt_ = std::min(dt_, s.bonds.time_step_fraction * bonds_.limit.time_step);
   }
   if (dt_ > rayleigh_limit_ && !s.force_time_step) {
     throw InputError(
@@ -373,7 +369,7 @@ void Simulation::set_up_search(double largest) {
   search_ = NeighbourSearch(ns);
   near_.margin = s.prune_fraction * ns.skin;
   // Mesh triangles binned at about the particle size (looked up every step with radius r).
-  for (auto& m : meshes_) {
+  for (auto& m : mesh_.walls) {
     const double extent = m.box.size().maxCoeff();
     const double cell = std::max(2.0 * largest, extent / 256.0);
     m.grid = geometry::TriangleGrid(m.body, cell);
@@ -393,14 +389,6 @@ void Simulation::update_body_frames() {
   });
 }
 
-bool Simulation::list_excludes_bonds() const { return !scenario_.bonds.contact_while_bonded; }
-
-std::vector<std::size_t> Simulation::intact_bonds_per_type() const {
-  std::vector<std::size_t> count(bond_types_.size(), 0);
-  for (std::uint32_t t : bonds_.type) ++count[t];
-  return count;
-}
-
 long Simulation::index_of(ParticleId id) const {
   if (id >= index_by_id_.size()) return -1;
   return static_cast<long>(index_by_id_[id]);
@@ -418,81 +406,26 @@ void Simulation::rebuild_lists() {
   // as they are before this rebuild (index_by_id_ and the bonds' rows are of the old order).
   // A pair whose bond breaks is put into its row at the end of that step (step()).
   NeighbourSearch::Exclusion exclude;
-  if (!bonds_.empty() && list_excludes_bonds() && bonds_.row_offset.size() == particles_.size() + 1) {
-    exclude = [this](ParticleId a, ParticleId b) {
+  const BondStore& bonds = bonds_.store;
+  if (!bonds.empty() && bonds_.excludes_bonded() && bonds.row_offset.size() == particles_.size() + 1) {
+    exclude = [this, &bonds](ParticleId a, ParticleId b) {
       if (a >= index_by_id_.size() || b >= index_by_id_.size()) return false;
       const Index ia = index_by_id_[a], ib = index_by_id_[b];
-      return ia < particles_.size() && bonds_.joins(ia, ib);
+      return ia < particles_.size() && bonds.joins(ia, ib);
     };
   }
   const std::vector<Index> order = search_.rebuild(particles_, exclude);
   bounds_.reset(box_centre(particles_.velocity));
   near_.valid = false;  // new rows
   const std::size_t n = particles_.size();
-  // The mesh near-list rows follow their particles to the new order (reordering moves no
-  // particle, so the list stays valid as long as its bounds say; the rows keep their order,
-  // so the mesh pass finds the same contacts in the same order). With particles inserted
-  // since its build it is built again before the next mesh pass.
-  reorder_mesh_near_list(order);
-  // Mesh contact rows follow their particles to the new order.
-  reorder_mesh_contacts(order);
+  mesh_.reorder(order, n);  // the mesh near-list and contact rows follow their particles
   ParticleId max_id = 0;
   for (std::size_t i = 0; i < n; ++i) max_id = std::max(max_id, particles_.id[i]);
   index_by_id_.assign(max_id + 1, std::numeric_limits<Index>::max());
   for (std::size_t i = 0; i < n; ++i) index_by_id_[particles_.id[i]] = static_cast<Index>(i);
-  if (!bonds_.empty()) bonds_.refresh(index_by_id_, n);  // bonds follow their particles
+  if (!bonds_.store.empty()) bonds_.store.refresh(index_by_id_, n);  // bonds follow their particles
 
   rebuild_wall_list(order);
-}
-
-// The mesh near-list rows follow their particles to the new order (`order`: the old index of
-// each new one).
-void Simulation::reorder_mesh_near_list(const std::vector<Index>& order) {
-  const std::size_t n = particles_.size();
-  if (mesh_near_.row_offset.size() == n + 1 && order.size() == n) {
-    MeshNearList& near = mesh_near_;
-    std::vector<std::uint32_t> row(n + 1, 0);
-    std::vector<std::uint16_t> mesh(near.mesh.size());
-    std::vector<std::uint32_t> triangle(near.triangle.size());
-    std::vector<Vec3> at_build(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Index oi = order[i];
-      const std::uint32_t from = near.row_offset[oi], to = near.row_offset[oi + 1];
-      std::copy(near.mesh.begin() + from, near.mesh.begin() + to, mesh.begin() + row[i]);
-      std::copy(near.triangle.begin() + from, near.triangle.begin() + to, triangle.begin() + row[i]);
-      row[i + 1] = row[i] + (to - from);
-      at_build[i] = near.position_at_build[oi];
-    }
-    near.row_offset = std::move(row);
-    near.mesh = std::move(mesh);
-    near.triangle = std::move(triangle);
-    near.position_at_build = std::move(at_build);
-  } else {
-    mesh_near_.row_offset.clear();  // built again before the next mesh pass
-  }
-}
-
-// Mesh contact rows follow their particles to the new order.
-void Simulation::reorder_mesh_contacts(const std::vector<Index>& order) {
-  const std::size_t n = particles_.size();
-  if (mesh_contacts_.row_offset.size() == n + 1) {
-    const MeshContactList& old = mesh_contacts_;
-    MeshContactList moved;
-    moved.row_offset.assign(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Index oi = order[i];
-      for (std::uint32_t k = old.row_offset[oi]; k < old.row_offset[oi + 1]; ++k) {
-        moved.mesh.push_back(old.mesh[k]);
-        moved.triangle.push_back(old.triangle[k]);
-        moved.tangential_history.push_back(old.tangential_history[k]);
-        if (!old.rolling_history.empty()) moved.rolling_history.push_back(old.rolling_history[k]);
-        moved.force.push_back(old.force[k]);
-        moved.point.push_back(old.point[k]);
-      }
-      moved.row_offset[i + 1] = static_cast<std::uint32_t>(moved.mesh.size());
-    }
-    mesh_contacts_ = std::move(moved);
-  }
 }
 
 // Wall candidates within radius + skin, history carried over from the old list. Each
@@ -581,9 +514,9 @@ void Simulation::initialise() {
   // Bonds formed at t = 0 carry nothing at their formation state; the pass at the initial
   // state integrates no increment (span 0): the first step's v(1/2) dt is the first one.
   // They form before the first contact pass, which skips bonded pairs.
-  if (bonds_pending_ && scenario_.bonds.formation_time <= 1e-9 * dt_) {
+  if (bonds_.pending && scenario_.bonds.formation_time <= 1e-9 * dt_) {
     form_bonds();
-    if (list_excludes_bonds()) rebuild_lists();  // the new bonds leave the list
+    if (bonds_.excludes_bonded()) rebuild_lists();  // the new bonds leave the list
   }
   place_meshes(time_);
   update_body_frames();

@@ -17,8 +17,10 @@
 #include "flail/material/material.hpp"
 #include "flail/neighbour/neighbour_list.hpp"
 #include "flail/particles/particle_store.hpp"
+#include "flail/sim/bond_pass.hpp"
 #include "flail/sim/bonds.hpp"
 #include "flail/sim/insertion_schedule.hpp"
+#include "flail/sim/mesh_pass.hpp"
 #include "flail/sim/near_lists.hpp"
 #include "flail/sim/rebuild_bounds.hpp"
 #include "flail/sim/rigid_bodies.hpp"
@@ -40,62 +42,6 @@ struct WallContactList {
     for (std::size_t i = 0; i + 1 < row_offset.size(); ++i)
       if (row_offset[i + 1] != row_offset[i]) rows.push_back(static_cast<Index>(i));
   }
-};
-
-// A machine part as a triangle mesh: geometry in its body frame (its pose at t = 0),
-// triangles binned once in that frame; particles are looked up in the body frame, so a
-// moving part never needs re-binning.
-struct MeshWall {
-  std::string name;
-  std::uint16_t wall = 0;  // index among the scenario's walls
-  geometry::TriangleMesh body;
-  geometry::TriangleGrid grid;
-  geometry::BoundingBox box;  // body frame
-  geometry::MeshReport report;  // counts, watertightness, area (printed at start)
-  Motion motion;
-  Vec3 surface_velocity = Vec3::Zero();  // conveyor belt (m/s, lab frame)
-  MaterialIndex material = 0;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // at the current time
-};
-
-// Particle-mesh contacts of the current step, CSR by particle; rebuilt every step (parts
-// move fast relative to the particles), with the history looked up from the previous step.
-struct MeshContactList {
-  std::vector<std::uint32_t> row_offset;
-  std::vector<std::uint16_t> mesh;
-  std::vector<std::uint32_t> triangle;
-  std::vector<Vec3> tangential_history;
-  std::vector<Vec3> rolling_history;  // type C only (else empty)
-  std::vector<Vec3> force;  // N, on the particle
-  std::vector<Vec3> point;  // m, contact point (lab)
-};
-
-// Triangles that may touch each particle (a Verlet list for meshes): for every particle, the
-// triangles of every mesh within radius + skin of it, in the particle's and the mesh's
-// positions at the build, as (mesh, triangle) rows sorted by mesh then triangle. A triangle
-// within r of a particle now was within r + skin at the build as long as the particle has
-// moved less than d_p and no point of the mesh more than d_m with d_p + d_m <= skin; the list
-// is built again before that can fail (and at every neighbour-list rebuild, which reorders
-// the particles). The contacts found through it are exactly those of a full grid query (the
-// extra candidates are tested and rejected), so when the list is rebuilt never changes a
-// result: a resumed run builds it afresh.
-struct MeshNearList {
-  std::vector<std::uint32_t> row_offset;  // size n + 1 when valid, else empty
-  std::vector<std::uint16_t> mesh;
-  std::vector<std::uint32_t> triangle;
-  std::vector<Vec3> position_at_build;  // m, lab, per particle
-  std::vector<Eigen::Isometry3d> pose_at_build;  // per mesh
-  double particle_bound = 0.0;  // m, bound of any particle's move since the build
-  std::size_t builds = 0;
-};
-
-// Load on one machine part from the current contacts (rolling-friction torques excluded,
-// as in EDEM's default geometry torque).
-struct MeshLoad {
-  Vec3 force = Vec3::Zero();  // N
-  Vec3 torque = Vec3::Zero();  // N m, about the part's first rotation axis point (or origin)
-  double axial_torque = 0.0;  // N m, about that axis
-  double power = 0.0;  // W, torque . angular velocity (power the part puts in)
 };
 
 struct StepStatistics {
@@ -141,9 +87,9 @@ class Simulation {
   const ParticleStore& particles() const { return particles_; }
   ParticleStore& particles() { return particles_; }
   const std::vector<WallElement>& wall_elements() const { return elements_; }
-  const std::vector<MeshWall>& meshes() const { return meshes_; }
+  const std::vector<MeshWall>& meshes() const { return mesh_.walls; }
   const std::vector<RigidBody>& rigid_bodies() const { return bodies_; }
-  std::vector<MeshLoad> mesh_loads() const;
+  std::vector<MeshLoad> mesh_loads() const { return mesh_.loads(time_); }
   // Runs step k of mesh `name`'s motion between start and stop instead (start >= now; the
   // step must not have begun). Throws InputError otherwise. The scenario is updated too, so
   // scenario() writes what ran.
@@ -163,9 +109,9 @@ class Simulation {
   // Mesh contacts of the last mesh pass, and the same count by a full grid query of every
   // particle against every mesh at the current positions and poses (for tests: the near
   // list must never miss one); near_list_builds counts MeshNearList builds.
-  std::size_t mesh_contact_count() const { return mesh_contact_count_; }
-  std::size_t mesh_contacts_by_full_query() const;
-  std::size_t mesh_near_list_builds() const { return mesh_near_.builds; }
+  std::size_t mesh_contact_count() const { return mesh_.contact_count; }
+  std::size_t mesh_contacts_by_full_query() const { return mesh_.contacts_by_full_query(particles_); }
+  std::size_t mesh_near_list_builds() const { return mesh_.near.builds; }
   EnergyReport energy() const;
 
   // Velocities at the current time (the store holds half-step values between steps).
@@ -173,17 +119,17 @@ class Simulation {
   Vec3 angular_velocity(std::size_t i) const;
 
   // Parallel bonds (docs/bonds.md §4): the intact ones, the break log, the types.
-  const BondStore& bonds() const { return bonds_; }
-  const std::vector<BondBreak>& bond_breaks() const { return bond_breaks_; }
-  const bond::BondTypeTable& bond_types() const { return bond_types_; }
-  bool bonds_formed() const { return !bonds_pending_; }
-  std::vector<std::size_t> intact_bonds_per_type() const;
+  const BondStore& bonds() const { return bonds_.store; }
+  const std::vector<BondBreak>& bond_breaks() const { return bonds_.breaks; }
+  const bond::BondTypeTable& bond_types() const { return bonds_.types; }
+  bool bonds_formed() const { return !bonds_.pending; }
+  std::vector<std::size_t> intact_bonds_per_type() const { return bonds_.intact_per_type(); }
   // Smallest critical time step over the bonds (bond_critical_time_step; infinity without
   // bonds), evaluated for the bonds the initial state would form, and refreshed when
   // they form. The run refuses a dt above it.
-  double bond_time_step() const { return bond_limit_.time_step; }
+  double bond_time_step() const { return bonds_.limit.time_step; }
   // Contact radius of a particle (bond formation), by id.
-  double contact_radius(ParticleId id) const { return contact_radius_by_id_[id]; }
+  double contact_radius(ParticleId id) const { return bonds_.contact_radius_by_id[id]; }
 
   // Factories: the copies inserted so far (in insertion order) and each factory's progress.
   const std::vector<InsertedCopy>& inserted() const { return schedule_.inserted(); }
@@ -191,7 +137,7 @@ class Simulation {
   // Particles created at t = 0 (ids 0 .. n - 1); inserted ones follow.
   std::size_t initial_particle_count() const { return initial_count_; }
   // Bonds configured: a bonds block or a factory template with bonds.
-  bool uses_bonds() const { return uses_bonds_; }
+  bool uses_bonds() const { return bonds_.configured; }
 
   // Index of a particle by id (after sorting); -1 when absent.
   long index_of(ParticleId id) const;
@@ -207,8 +153,6 @@ class Simulation {
 
  private:
   // The parts of rebuild_lists() after the neighbour rebuild (`order`: old index of each new one).
-  void reorder_mesh_near_list(const std::vector<Index>& order);
-  void reorder_mesh_contacts(const std::vector<Index>& order);
   void rebuild_wall_list(const std::vector<Index>& order);
 
   // Set-up (simulation.cpp), in the constructor's order.
@@ -240,21 +184,6 @@ class Simulation {
     }
   };
 
-  // A bond to form: the two ids (a < b) and the type index.
-  struct BondCandidate {
-    ParticleId a = 0, b = 0;
-    std::uint32_t type = 0;
-  };
-  // The bond with the smallest critical time step and why.
-  struct BondLimit {
-    double time_step = std::numeric_limits<double>::infinity();  // s
-    std::uint32_t type = 0;
-    ParticleId a = 0, b = 0;
-    const char* mode = "";
-  };
-  std::vector<BondCandidate> bond_candidates() const;
-  BondLimit bond_limit_of(const std::vector<BondCandidate>& bonds) const;
-  void check_bond_time_step(const char* when) const;
   // The integrator sweep (integrator.cpp): largest squared |v - u| and first non-finite particle.
   struct Sweep {
     double fastest_sq = 0.0;
@@ -264,20 +193,19 @@ class Simulation {
   Sweep advance_bodies(double span);  // fastest_sq: the bodies' largest |v - u| bound (not squared); first_bad: a bad body
   double sweep_range(std::size_t begin, std::size_t end, double span, std::size_t& first_bad);
   bool advance_rebuild_bounds(double fastest_sq);
+  // The bond pass (bond_pass.cpp) with this run's particles, indices and threads.
   void bond_step();
   void form_bonds();
   bool bond_forces(double span);  // true when a bond broke
-  bool list_excludes_bonds() const;
 
   bool insert_due();
   void insert_copy(std::uint32_t factory, std::uint64_t copy, const Vec3& position, const Eigen::Quaterniond& orientation, bool restore);
   void rebuild_lists();
-  void place_meshes(double t);
+  void place_meshes(double t) { mesh_.place(t); }
+  // The mesh pass (mesh_pass.cpp): the contacts of every particle with every mesh, their loads.
   void mesh_contacts();
   template <class Law>
   void mesh_contacts_with(const Law& law);
-  void build_mesh_near();  // MeshNearList at the current positions and poses
-  bool mesh_near_valid();  // false: the list may miss a triangle now (or is empty): build it again
   void compute_forces();
   void balance_threads(bool pruned);  // pruned: the pass tests the near lists only
   // The threads' shares of the particles (slab_phases.hpp): those of the last force pass when
@@ -369,7 +297,7 @@ class Simulation {
   ParticleStore particles_;
   NeighbourSearch search_;
   WallContactList walls_;
-  std::vector<MeshWall> meshes_;
+  MeshPass mesh_;  // mesh walls, near list, contacts (mesh_pass.hpp)
   std::vector<RigidBody> bodies_;
   // Per rigid body, as of the current positions: its centre of mass and lab-frame inverse
   // inertia tensor, for the mass its members' contacts feel (contact_inverse_mass()).
@@ -389,22 +317,11 @@ class Simulation {
   bool stiffness_pending_ = false;
   void update_body_frames();
   RigidShapeCache shape_cache_;  // mass properties of the body shapes met so far (rigid_bodies.hpp)
-  MeshContactList mesh_contacts_;
-  MeshNearList mesh_near_;
-  std::size_t mesh_contact_count_ = 0;
-  WorstOverlap mesh_worst_;  // of the step's mesh pass, merged into worst_ by the force pass
   ThreadShares shares_;  // work sharing between threads (thread_shares.hpp)
   NearLists near_;  // pruned contact passes (near_lists.hpp)
   PairPassCounts pass_counts_;
   std::vector<Index> index_by_id_;
-  bond::BondTypeTable bond_types_;
-  BondStore bonds_;
-  std::vector<BondBreak> bond_breaks_;
-  std::vector<double> contact_radius_by_id_;  // m
-  bool bonds_pending_ = false;  // bonds configured and not yet formed
-  BondLimit bond_limit_;
-  BondLimit template_bond_limit_;  // bonds of the factories' templates
-  bool uses_bonds_ = false;
+  BondPass bonds_;  // bond types, intact bonds, break log, limits (bond_pass.hpp)
   InsertionSchedule schedule_;  // factories (insertion_schedule.hpp)
   ParticleId next_id_ = 0;
   std::size_t initial_count_ = 0;

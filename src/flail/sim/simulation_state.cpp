@@ -41,17 +41,6 @@ void serialise_walls(Archive& a, Walls& w) {
   a(w.rolling_history);
 }
 
-template <class Archive, class Meshes>
-void serialise_mesh_contacts(Archive& a, Meshes& m) {
-  a(m.row_offset);
-  a(m.mesh);
-  a(m.triangle);
-  a(m.tangential_history);
-  a(m.rolling_history);
-  a(m.force);
-  a(m.point);
-}
-
 template <class Archive, class Bodies>
 void serialise_bodies(Archive& a, Bodies& bodies) {
   auto count = static_cast<std::uint64_t>(bodies.size());
@@ -64,28 +53,6 @@ void serialise_bodies(Archive& a, Bodies& bodies) {
     a(q);
     if constexpr (Archive::reading) b.state.orientation.coeffs() = q;
     a(b.state.angular_momentum);
-  }
-}
-
-template <class Archive, class Bonds>
-void serialise_bonds(Archive& a, Bonds& bonds) {
-  a(bonds.id_a);
-  a(bonds.id_b);
-  a(bonds.type);
-  a(bonds.parameters);
-  const std::size_t n = bonds.id_a.size();
-  if constexpr (Archive::reading) {
-    if (bonds.id_b.size() != n || bonds.type.size() != n || bonds.parameters.size() != n)
-      throw std::runtime_error("checkpoint is damaged (bond arrays)");
-    bonds.rebuild_constants();
-    bonds.state.resize(n);
-  }
-  for (auto& st : bonds.state) {
-    a(st.reference_length);
-    a(st.axis);
-    a(st.shear_force);
-    a(st.twisting_moment);
-    a(st.bending_moment);
   }
 }
 
@@ -149,10 +116,7 @@ void Simulation::serialise(Archive& a, Self& s) {
   if constexpr (reading) s.near_.valid = false;
   serialise_walls(a, s.walls_);
   a(s.index_by_id_);
-  serialise_mesh_contacts(a, s.mesh_contacts_);
-  auto mesh_count = static_cast<std::uint64_t>(s.mesh_contact_count_);
-  a(mesh_count);
-  if constexpr (reading) s.mesh_contact_count_ = mesh_count;
+  MeshPass::serialise(a, s.mesh_);
   serialise_bodies(a, s.bodies_);
   if (s.member_damping_ == MemberDamping::shared) {
     if constexpr (reading) {
@@ -174,9 +138,7 @@ void Simulation::serialise(Archive& a, Self& s) {
   }
   a(s.stats_);
   // Bonds: pending flag, the intact bonds and their state, the break log.
-  a.flag(s.bonds_pending_);
-  serialise_bonds(a, s.bonds_);
-  a(s.bond_breaks_);
+  BondPass::serialise(a, s.bonds_);
   if constexpr (reading) {
     // Indices from the file are used to index the store: each in range (or the absent mark).
     constexpr Index absent = std::numeric_limits<Index>::max();
@@ -184,14 +146,14 @@ void Simulation::serialise(Archive& a, Self& s) {
     for (const Index i : s.index_by_id_) {
       if (i != absent && i >= count) throw std::runtime_error("checkpoint is damaged (particle index)");
     }
-    const auto& b = s.bonds_;
+    const auto& b = s.bonds_.store;
     for (std::size_t k = 0; k < b.id_a.size(); ++k) {
-      if (b.id_a[k] >= s.index_by_id_.size() || b.id_b[k] >= s.index_by_id_.size() || b.type[k] >= s.bond_types_.size() ||
+      if (b.id_a[k] >= s.index_by_id_.size() || b.id_b[k] >= s.index_by_id_.size() || b.type[k] >= s.bonds_.types.size() ||
           s.index_by_id_[b.id_a[k]] == absent || s.index_by_id_[b.id_b[k]] == absent) {
         throw std::runtime_error("checkpoint is damaged (bond ids)");
       }
     }
-    s.bonds_.refresh(s.index_by_id_, s.particles_.size());
+    s.bonds_.store.refresh(s.index_by_id_, s.particles_.size());
     s.place_meshes(s.time_);
   }
   magic = version_magic;
