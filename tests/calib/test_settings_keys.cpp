@@ -17,6 +17,20 @@ namespace {
 
 std::string key_name(const std::string& path) { return path.substr(path.rfind('.') + 1); }
 
+// A bounce campaign of a glass sphere without its settings block (line 12 is the next).
+const std::string bounce_campaign = R"(name: keys
+rig: bounce
+specimen: {kind: sphere, radius_mm: 2, material: glass}
+materials:
+  - {name: glass, density_kg_m3: 2500, poisson_ratio: 0.25, shear_modulus_pa: 1.0e8}
+interactions:
+  - {materials: [glass, steel], restitution: 0.5, static_friction: 0.5, rolling_friction: 0.01}
+factors:
+  - {name: e, parameter: restitution, pairs: [[glass, steel]]}
+design: {type: levels, levels: [0.4, 0.6]}
+target: {value: 3}
+)";
+
 }  // namespace
 
 TEST(CampaignKeys, TheDocsNameEveryKeyAndTheirTablesGiveTheCodesDefault) {
@@ -44,19 +58,7 @@ TEST(CampaignKeys, TheDocsNameEveryKeyAndTheirTablesGiveTheCodesDefault) {
 }
 
 TEST(CampaignKeys, ARowKeepsItsUnitAndRange) {
-  const std::string base = R"(name: keys
-rig: bounce
-specimen: {kind: sphere, radius_mm: 2, material: glass}
-materials:
-  - {name: glass, density_kg_m3: 2500, poisson_ratio: 0.25, shear_modulus_pa: 1.0e8}
-interactions:
-  - {materials: [glass, steel], restitution: 0.5, static_friction: 0.5, rolling_friction: 0.01}
-factors:
-  - {name: e, parameter: restitution, pairs: [[glass, steel]]}
-design: {type: levels, levels: [0.4, 0.6]}
-target: {value: 3}
-settings: {drop_height_mm: 50, release_tilt_deg: 30}
-)";
+  const std::string base = bounce_campaign + "settings: {drop_height_mm: 50, release_tilt_deg: 30}\n";
   const flail::calib::Campaign c = flail::calib::read_campaign_string(base, "keys.yaml");
   EXPECT_DOUBLE_EQ(c.rig.bounce.drop_height, 0.05);  // mm in the file, m in the struct
   EXPECT_NEAR(c.rig.bounce.release_tilt, 30.0 * flail::pi / 180.0, 1e-15);  // degrees in the file, radians in the struct
@@ -83,4 +85,43 @@ settings: {drop_height_mm: 50, release_tilt_deg: 30}
     EXPECT_NE(m.find("settings.release_tilt_deg"), std::string::npos) << m;
     EXPECT_NE(m.find("[0, 90]"), std::string::npos) << m;
   }
+}
+
+TEST(CampaignKeys, TheOlderRandomOrientationKeyIsARowThatStandsForOrientation) {
+  const std::string& base = bounce_campaign;
+  auto read = [&](const std::string& settings) { return flail::calib::read_campaign_string(base + settings, "keys.yaml").rig.bounce.orientation; };
+  EXPECT_EQ(read(""), "random");  // the struct's default
+  EXPECT_EQ(read("settings: {random_orientation: false}\n"), "aligned");
+  EXPECT_EQ(read("settings: {random_orientation: true}\n"), "random");
+  EXPECT_EQ(read("settings: {orientation: flat}\n"), "flat");
+  try {
+    read("settings: {orientation: flat, random_orientation: true}\n");
+    FAIL() << "both orientation keys were accepted";
+  } catch (const flail::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("keys.yaml:12:"), std::string::npos) << m;
+    EXPECT_NE(m.find("settings.random_orientation: give one of orientation and random_orientation, not both"), std::string::npos) << m;
+  }
+  try {
+    read("settings: {random_orientation: maybe}\n");
+    FAIL() << "a random_orientation that is not true or false was accepted";
+  } catch (const flail::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected true or false"), std::string::npos) << e.what();
+  }
+  // Listed with the default it stands for and the key it excludes; the threshing rig's drum
+  // speed with its default in words.
+  bool listed_orientation = false, listed_speed = false;
+  for (const auto& k : flail::calib::campaign_keys()) {
+    if (k.path == "campaign (bounce): settings.random_orientation") {
+      listed_orientation = true;
+      EXPECT_EQ(k.default_value, "true");
+      EXPECT_EQ(k.accepts, "true or false; not with orientation");
+    }
+    if (k.path == "campaign (threshing): settings.drum_speed_rpm") {
+      listed_speed = true;
+      EXPECT_EQ(k.default_value, "the scenario's");
+    }
+  }
+  EXPECT_TRUE(listed_orientation);
+  EXPECT_TRUE(listed_speed);
 }

@@ -58,7 +58,6 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     t.scenario = std::filesystem::absolute(path).lexically_normal().string();
     if (!std::filesystem::is_regular_file(t.scenario)) m.fail("scenario", fmt::format("cannot read the threshing scenario {}", t.scenario));
     io::read_keys(m, threshing_settings_keys(), t);
-    if (m.has("drum_speed_rpm")) t.drum_speed_rpm = m.number("drum_speed_rpm", Range::non_negative());
     try {
       t.scenario_text = read_text(t.scenario);
       base = io::read_scenario_string(t.scenario_text, t.scenario);
@@ -68,8 +67,6 @@ void read_settings(const YamlMap& m, RigSpec& r, std::optional<Scenario>& base) 
     if (!base->threshing.enabled) m.fail("scenario", fmt::format("{} has no `threshing` block (docs/threshing.md)", t.scenario));
   } else if (r.rig == "bounce") {
     BounceSettings& b = r.bounce;
-    if (m.has("random_orientation") && m.has("orientation")) m.fail("random_orientation", "give orientation or random_orientation, not both");
-    if (m.has("random_orientation")) b.orientation = m.boolean("random_orientation", true) ? "random" : "aligned";  // the older key
     io::read_keys(m, bounce_keys(), b);
   } else if (r.rig == "incline") {
     InclineSettings& in = r.incline;

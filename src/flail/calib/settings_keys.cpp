@@ -10,7 +10,12 @@ const io::KeyTable<BounceSettings>& bounce_keys() {
   static const io::KeyTable<B> keys = {
       {.name = "drop_height_mm", .member = &B::drop_height, .range = Range::positive(), .scale = Scale::milli},
       {.name = "plate_material", .member = &B::plate_material},
-      {.name = "orientation", .member = &B::orientation, .choices = {"random", "aligned", "flat", "upright"}},
+      {.name = "orientation", .member = &B::orientation, .choices = {"random", "aligned", "flat", "upright"}, .one_of = 1},
+      // The older key: true is orientation random, false aligned.
+      {.name = "random_orientation",
+       .member = io::FlagAccess<B>{[](const B& b) { return b.orientation == "random"; },
+                                   [](B& b, bool random) { b.orientation = random ? "random" : "aligned"; }},
+       .one_of = 1},
       {.name = "drop_reference", .member = &B::drop_reference, .choices = {"lowest_point", "centre_of_mass"}},
       {.name = "release_tilt_deg", .member = &B::release_tilt, .range = Range::closed(0, 90), .scale = Scale::degree},
       {.name = "max_time_s", .member = &B::max_time, .range = Range::non_negative()},
@@ -100,6 +105,7 @@ const io::KeyTable<ThreshingSettings>& threshing_settings_keys() {
   static const io::KeyTable<T> keys = {
       {.name = "duration_s", .member = &T::duration, .range = Range::non_negative()},
       {.name = "plants", .member = &T::plants, .integers = {0, 1000000}},
+      {.name = "drum_speed_rpm", .member = &T::drum_speed_rpm, .range = Range::non_negative(), .default_text = "the scenario's"},
       {.name = "time_step_s", .member = &T::time_step, .range = Range::non_negative()},
       {.name = "output_interval_s", .member = &T::output_interval, .range = Range::non_negative()},
       {.name = "vtk", .member = &T::vtk},

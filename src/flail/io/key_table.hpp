@@ -37,9 +37,19 @@ struct TextAccess {
   void (*set)(S&, const std::string&);
 };
 
+// A true/false key that fills another member (an older key kept for the files that use it, as
+// a boolean that picks one of two texts): read through `set` only where it is given (so it
+// belongs in a group of alternatives with the key it stands for), listed through `get`; never
+// written back (the key it stands for is).
+template <class S>
+struct FlagAccess {
+  bool (*get)(const S&);
+  void (*set)(S&, bool);
+};
+
 template <class S>
 struct Key {
-  using Member = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*, Vec3 S::*, TextAccess<S>>;
+  using Member = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*, Vec3 S::*, TextAccess<S>, FlagAccess<S>>;
   const char* name;
   Member member;
   Range range;  // a number's accepted values
@@ -51,6 +61,9 @@ struct Key {
   // r/min or rad/s, a count or a mass rate): at most one of them may be given, and exactly one
   // where the rows are `required`. The reader checks it and names both keys.
   int one_of = 0;
+  // The default in words, for a member whose default is no value of the key (NaN: "taken from
+  // the scenario"); listed instead of the member's value.
+  const char* default_text = nullptr;
 };
 
 template <class S>
@@ -201,6 +214,8 @@ void read_keys(const YamlMap& m, const KeyTable<S>& keys, S& s) {
           if constexpr (std::is_same_v<decltype(member), TextAccess<S>>) {
             const std::string now = member.get(s);
             member.set(s, required ? m.text(k.name) : k.choices.empty() ? m.text(k.name, now) : m.choice(k.name, now, k.choices));
+          } else if constexpr (std::is_same_v<decltype(member), FlagAccess<S>>) {
+            if (m.has(k.name)) member.set(s, m.boolean(k.name, member.get(s)));
           } else {
             detail::read_value(m, k.name, s.*member, k.range, k.integers, k.choices, k.scale, required);
           }
@@ -209,22 +224,25 @@ void read_keys(const YamlMap& m, const KeyTable<S>& keys, S& s) {
   }
 }
 
-// Writes every row's key and value of `s`, in the table's order.
+// Writes every row's key and value of `s`, in the table's order (a FlagAccess row's member is
+// written by the row it stands for).
 template <class S>
 void emit_keys(YAML::Emitter& e, const KeyTable<S>& keys, const S& s) {
   for (const Key<S>& k : keys)
     std::visit(
         [&](auto member) {
-          e << YAML::Key << k.name << YAML::Value;
-          if constexpr (std::is_same_v<decltype(member), TextAccess<S>>) {
-            e << member.get(s);
-          } else if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, double>) {
-            e << detail::to_key(s.*member, k.scale);
-          } else if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, Vec3>) {
-            const Vec3& v = s.*member;
-            e << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq;
-          } else {
-            e << s.*member;
+          if constexpr (!std::is_same_v<decltype(member), FlagAccess<S>>) {
+            e << YAML::Key << k.name << YAML::Value;
+            if constexpr (std::is_same_v<decltype(member), TextAccess<S>>) {
+              e << member.get(s);
+            } else if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, double>) {
+              e << detail::to_key(s.*member, k.scale);
+            } else if constexpr (std::is_same_v<std::decay_t<decltype(s.*member)>, Vec3>) {
+              const Vec3& v = s.*member;
+              e << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq;
+            } else {
+              e << s.*member;
+            }
           }
         },
         k.member);
@@ -243,6 +261,9 @@ void describe_keys(std::vector<KeyInfo>& out, const std::string& prefix, const K
           if constexpr (std::is_same_v<decltype(member), TextAccess<S>>) {
             info.default_value = member.get(defaults);
             info.accepts = detail::accepts(std::string(), k.range, k.integers, k.choices);
+          } else if constexpr (std::is_same_v<decltype(member), FlagAccess<S>>) {
+            info.default_value = member.get(defaults) ? "true" : "false";
+            info.accepts = detail::accepts(false, k.range, k.integers, k.choices);
           } else {
             const auto& v = defaults.*member;
             if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) {
@@ -258,6 +279,7 @@ void describe_keys(std::vector<KeyInfo>& out, const std::string& prefix, const K
           }
         },
         k.member);
+    if (k.default_text != nullptr) info.default_value = k.default_text;
     if (k.required) info.default_value = "required";
     const std::string others = k.one_of != 0 ? detail::alternatives(keys, k.one_of, k.name) : std::string();
     if (!others.empty()) {  // a group of one row is a plain key
