@@ -107,7 +107,7 @@ Simulation::PairPass Simulation::pair_pass() {
           list.history_set.data(),
           pair_table,
           materials_.size(),
-          !bodies_.empty(),
+          !rigid_.empty(),
           type_c_,
           bonds_.skips_bonded_contacts(),
           dt_,
@@ -418,7 +418,7 @@ void Simulation::compute_forces() {
   // A pruned pass while the near lists are valid and no gap can have closed by the margin
   // (with a tenth of it spare for round-off), else a full one that builds them again.
   const std::size_t lists = n < parallel_threshold ? 1 : search_.list().slab_count();
-  const bool prune = bodies_.empty() && near_.margin > 0.0;
+  const bool prune = rigid_.empty() && near_.margin > 0.0;
   const bool use_near = near_.usable(prune, lists);
   const PairScan scan = use_near ? PairScan::near : prune ? PairScan::full_and_keep_near : PairScan::full;
   if (use_near) {

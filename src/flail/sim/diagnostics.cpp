@@ -94,7 +94,7 @@ std::string Simulation::contact_step_hint() const {
 EnergyReport Simulation::energy() const {
   const ParticleStore& p = particles_;
   EnergyReport e;
-  for (const auto& b : bodies_) {
+  for (const auto& b : rigid_.bodies) {
     e.kinetic_translational += 0.5 * b.mass * b.state.velocity.squaredNorm();
     e.kinetic_rotational += rigid::rotational_kinetic_energy(b.state.orientation, b.state.angular_momentum, b.principal_moments);
     e.gravitational -= b.mass * scenario_.gravity.dot(b.state.position);

@@ -49,7 +49,7 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
   rec.first_id = next_id_;
   rec.position = position;
   rec.orientation = orientation.coeffs();
-  rec.first_body = static_cast<std::uint32_t>(bodies_.size());
+  rec.first_body = static_cast<std::uint32_t>(rigid_.bodies.size());
   // The store holds half-step velocities after the first step: v(n + 1/2) = v0 - dt/2 g
   // gives v = v0 at the insertion time.
   const Vec3 v_store = half_step_ ? Vec3(spec.velocity - 0.5 * dt_ * scenario_.gravity) : spec.velocity;
@@ -77,7 +77,8 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
     if (!restore) {
       std::vector<std::size_t> ids;
       for (std::size_t k : members) ids.push_back(old_n + k);
-      bodies_.push_back(make_rigid_body(ids, p, density, v_store, Vec3::Zero(), static_cast<std::int32_t>(bodies_.size()), shape_cache_));
+      rigid_.bodies.push_back(
+          make_rigid_body(ids, p, density, v_store, Vec3::Zero(), static_cast<std::int32_t>(rigid_.bodies.size()), rigid_.shape_cache));
     } else {
       std::vector<ParticleId> ids;
       std::vector<rigid::MemberSphere> spheres;
@@ -85,7 +86,7 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
         ids.push_back(rec.first_id + static_cast<ParticleId>(k));
         spheres.push_back({lab[k], t.spheres[k].radius});
       }
-      bodies_.push_back(rigid_body_shape(ids, spheres, density, shape_cache_));  // its state comes from the checkpoint
+      rigid_.bodies.push_back(rigid_body_shape(ids, spheres, density, rigid_.shape_cache));  // its state comes from the checkpoint
     }
   }
   schedule_.record(rec);

@@ -22,17 +22,18 @@ Simulation::Sweep Simulation::advance_bodies(double span) {
   const double dt = dt_;
   const Vec3 g = scenario_.gravity;
   double body_fastest = 0.0;
-  std::size_t bad_body = bodies_.size();
-  if (!bodies_.empty()) {
-    const auto nb = static_cast<std::ptrdiff_t>(bodies_.size());
-    const bool gather = stiffness_pending_;
-    if (gather) body_stiffness_.resize(bodies_.size());
+  std::vector<RigidBody>& bodies = rigid_.bodies;
+  std::size_t bad_body = bodies.size();
+  if (!bodies.empty()) {
+    const auto nb = static_cast<std::ptrdiff_t>(bodies.size());
+    const bool gather = rigid_.stiffness_pending;
+    if (gather) rigid_.body_stiffness.resize(bodies.size());
     auto advance = [&](std::size_t k) {
-      return advance_rigid_body(bodies_[k], p, index_by_id_, span, dt, g, bounds_.reference_velocity, gather ? &member_stiffness_ : nullptr,
-                                gather ? &body_stiffness_[k] : nullptr);
+      return advance_rigid_body(bodies[k], p, index_by_id_, span, dt, g, bounds_.reference_velocity, gather ? &rigid_.member_stiffness : nullptr,
+                                gather ? &rigid_.body_stiffness[k] : nullptr);
     };
     if (p.size() < parallel_threshold || nb < 8) {
-      for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      for (std::size_t k = 0; k < bodies.size(); ++k) {
         const double bound = advance(k);
         if (!(bound >= 0.0)) bad_body = std::min(bad_body, k);
         body_fastest = std::max(body_fastest, bound);
@@ -45,7 +46,7 @@ Simulation::Sweep Simulation::advance_bodies(double span) {
         body_fastest = std::max(body_fastest, bound);
       }
     }
-    stiffness_pending_ = false;
+    rigid_.stiffness_pending = false;
   }
   return {body_fastest, bad_body};
 }
@@ -157,8 +158,8 @@ double Simulation::sweep_range(std::size_t begin, std::size_t end, double span, 
 Simulation::Sweep Simulation::sweep(double span) {
   const std::size_t n = particles_.size();
   Sweep bodies;
-  std::size_t bad_body = bodies_.size();
-  if (!bodies_.empty()) {
+  std::size_t bad_body = rigid_.bodies.size();
+  if (!rigid_.empty()) {
     bodies = advance_bodies(span);
     bad_body = bodies.first_bad;
   }
@@ -181,7 +182,8 @@ Simulation::Sweep Simulation::sweep(double span) {
     }
   }
   fastest_sq = std::max(fastest_sq, bodies.fastest_sq * bodies.fastest_sq);
-  if (bad_body < bodies_.size()) first_bad = std::min(first_bad, static_cast<std::size_t>(index_by_id_[bodies_[bad_body].members.front()]));
+  if (bad_body < rigid_.bodies.size())
+    first_bad = std::min(first_bad, static_cast<std::size_t>(index_by_id_[rigid_.bodies[bad_body].members.front()]));
   return {fastest_sq, first_bad};
 }
 

@@ -12,6 +12,7 @@
 
 #include "flail/contact/rolling_friction.hpp"
 #include "flail/core/error.hpp"
+#include "flail/core/parallel.hpp"
 #include "flail/rigid/mass_properties.hpp"
 
 namespace flail {
@@ -205,6 +206,16 @@ double advance_rigid_body(RigidBody& b, ParticleStore& p, const std::vector<Inde
   }
   const double bound = (st.velocity - u).norm() + w.norm() * b.reach;
   return std::isfinite(bound) && st.position.allFinite() ? bound : std::numeric_limits<double>::quiet_NaN();
+}
+
+void RigidBodies::update_frames() {
+  frames.resize(bodies.size());
+  parallel_for(bodies.size(), [&](std::size_t k) {
+    const RigidBody& b = bodies[k];
+    const Eigen::Matrix3d rotation = b.state.orientation.toRotationMatrix();
+    frames[k].centre = b.state.position;
+    frames[k].inverse_inertia = rotation * b.principal_moments.cwiseInverse().asDiagonal() * rotation.transpose();
+  });
 }
 
 }  // namespace flail

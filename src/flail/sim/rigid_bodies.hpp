@@ -7,8 +7,10 @@
 // NO_SQUISH rotation of the orientation with the angular momentum, rigid/rigid_body.hpp),
 // and the members are placed and given the body's velocity field. Members of one body never
 // collide (NeighbourSearch does not list them).
+#include <cmath>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "flail/material/material.hpp"
@@ -124,5 +126,115 @@ struct MemberStiffness {
 // NaN when the body's state is not finite.
 double advance_rigid_body(RigidBody& body, ParticleStore& particles, const std::vector<Index>& index_by_id, double span, double dt,
                           const Vec3& gravity, const Vec3& u, MemberStiffness* member_stiffness = nullptr, StiffnessTensor* stiffness = nullptr);
+
+// The rigid bodies as a component of the time step: the bodies, their frames as of the current
+// positions (the mass a member's contact feels), contact.member_damping with the stiffness
+// tensors it shares between a body's contacts, the shape cache, and its part of the
+// checkpoint. Simulation's sweep advances the bodies (integrator.cpp) and its contact passes
+// ask it for the masses (contact_inverse_mass, damping_inverse_mass).
+class RigidBodies {
+ public:
+  // Per body: its centre of mass and lab-frame inverse inertia tensor.
+  struct Frame {
+    Vec3 centre = Vec3::Zero();
+    Eigen::Matrix3d inverse_inertia = Eigen::Matrix3d::Zero();
+  };
+  bool empty() const { return bodies.empty(); }
+  // The frames at the bodies' current states.
+  void update_frames();
+  // Whether a body's contacts share its stiffness (member_damping shared, bodies present).
+  bool shares_stiffness() const { return damping == MemberDamping::shared && !bodies.empty(); }
+  // Before a contact pass over n particles: the tensors it records sized to the store.
+  void begin_pass(std::size_t n) {
+    if (!shares_stiffness()) return;
+    if (member_stiffness.size() != n) member_stiffness.reset(n);
+    body_stiffness.resize(bodies.size());
+  }
+  // After it: the members' tensors of the pass wait to be summed into their bodies when the
+  // bodies next advance (stiffness_pending).
+  void end_pass() { stiffness_pending = shares_stiffness(); }
+
+  // 1/m that particle i opposes to a contact along the unit normal n (through its centre):
+  // 1/m for a free sphere; for a member of a rigid body, 1/M + (r x n)^T I^-1 (r x n) with r
+  // from the body's centre of mass to the member's centre (the contact point lies on the
+  // member's centre line, so r x n is the lever of the contact point too).
+  double contact_inverse_mass(const ParticleStore& p, std::size_t i, const Vec3& n) const {
+    const std::int32_t b = p.body[i];
+    if (b < 0) return p.inv_mass[i];
+    const Frame& f = frames[static_cast<std::size_t>(b)];
+    const Vec3 lever = (p.position[i] - f.centre).cross(n);
+    return p.inv_mass[i] + lever.dot(f.inverse_inertia * lever);
+  }
+  // The 1/m that damps a contact of particle i along n (contact.member_damping): for a member
+  // of a rigid body, 1/M (body), contact_inverse_mass (contact_point), or (shared)
+  // 1/(s M) + (r x n)^T I^-1 (r x n) with s = min(1, S / (n^T K n)) the contact's share of
+  // the normal stiffness its body carried along n at the last pass: the contact moves its
+  // share s M of the body's mass, and its own lever turns the body. One contact (s = 1) is
+  // contact_point; k equal contacts carrying the body together (a flat landing) damp it as one
+  // contact of k times the stiffness would. The contact's own S = 2 E* sqrt(R* overlap) is
+  // recorded for the next pass. Writes only member i of member_stiffness: call it where
+  // particle i's loads are written.
+  double damping_inverse_mass(const ParticleStore& p, std::size_t i, const Vec3& n, double effective_youngs, double effective_radius,
+                              double overlap) {
+    const std::int32_t b = p.body[i];
+    if (b < 0 || damping == MemberDamping::body) return p.inv_mass[i];
+    if (damping == MemberDamping::contact_point) return contact_inverse_mass(p, i, n);
+    const double stiffness = 2.0 * effective_youngs * std::sqrt(effective_radius * overlap);
+    member_stiffness.add(i, stiffness, n);
+    const double carried = body_stiffness[static_cast<std::size_t>(b)].along(n);
+    const double translation = carried > stiffness ? p.inv_mass[i] * (carried / stiffness) : p.inv_mass[i];
+    return translation + (contact_inverse_mass(p, i, n) - p.inv_mass[i]);
+  }
+
+  // Its part of the checkpoint, both ways: each body's state, then (member_damping shared)
+  // the stiffness the next pass will use. index_by_id and n: the store's, to sum a pending
+  // pass when writing and size the tensors when reading.
+  template <class Archive, class Self>
+  static void serialise(Archive& a, Self& s, const std::vector<Index>& index_by_id, std::size_t n);
+
+  std::vector<RigidBody> bodies;
+  std::vector<Frame> frames;
+  MemberDamping damping = MemberDamping::contact_point;
+  // member_damping shared: normal stiffness tensors per particle, of the contacts of the last
+  // pass (summed into their body's and cleared when the bodies advance, so stiffness_pending
+  // says whether they hold a pass not yet summed); per body, of its members' contacts at the
+  // pass before the one being computed.
+  MemberStiffness member_stiffness;
+  std::vector<StiffnessTensor> body_stiffness;
+  bool stiffness_pending = false;
+  RigidShapeCache shape_cache;  // mass properties of the body shapes met so far
+};
+
+template <class Archive, class Self>
+void RigidBodies::serialise(Archive& a, Self& s, const std::vector<Index>& index_by_id, std::size_t n) {
+  auto count = static_cast<std::uint64_t>(s.bodies.size());
+  a(count);
+  if (Archive::reading && count != s.bodies.size()) throw std::runtime_error("checkpoint holds another number of rigid bodies");
+  for (auto& b : s.bodies) {
+    a(b.state.position);
+    a(b.state.velocity);
+    Eigen::Vector4d q = b.state.orientation.coeffs();
+    a(q);
+    if constexpr (Archive::reading) b.state.orientation.coeffs() = q;
+    a(b.state.angular_momentum);
+  }
+  if (s.damping != MemberDamping::shared) return;
+  if constexpr (Archive::reading) {
+    a(s.body_stiffness);
+    if (s.body_stiffness.size() != s.bodies.size()) throw std::runtime_error("checkpoint is damaged (body stiffness)");
+    s.member_stiffness.reset(n);
+    s.stiffness_pending = false;
+  } else {
+    // The stiffness the next pass will use: the bodies' sums of the last pass if the bodies
+    // have not summed it yet (they do when they next advance; a resumed run reads it summed).
+    std::vector<StiffnessTensor> next = s.body_stiffness;
+    if (s.stiffness_pending) {
+      next.assign(s.bodies.size(), StiffnessTensor{});
+      for (std::size_t k = 0; k < s.bodies.size(); ++k)
+        for (ParticleId id : s.bodies[k].members) next[k].add(s.member_stiffness.tensor[index_by_id[id]]);
+    }
+    a(next);
+  }
+}
 
 }  // namespace flail

@@ -128,7 +128,7 @@ Simulation::Simulation(SimulationSpec scenario) : scenario_(std::move(scenario))
   Rng rng(s.seed);
   std::vector<std::size_t> group_ends;
   create_particles(s.groups, s.source, materials_, particles_, rng, &group_ends);
-  bodies_ = make_rigid_bodies(s, group_ends, materials_, particles_, shape_cache_);
+  rigid_.bodies = make_rigid_bodies(s, group_ends, materials_, particles_, rigid_.shape_cache);
   if (particles_.size() == 0 && s.factories.empty()) throw InputError(fmt::format("{}: particles: the scenario creates no particles", s.source));
   if (particles_.size() >= std::numeric_limits<Index>::max()) throw InputError("too many particles for one process");
 
@@ -224,7 +224,7 @@ Simulation::SizeLimits Simulation::resolve_rayleigh_steps() {
   };
   {
     std::vector<double> member_mass(particles_.size(), 0.0);  // by id = index here
-    for (const RigidBody& b : bodies_)
+    for (const RigidBody& b : rigid_.bodies)
       for (std::size_t k = 0; k < b.members.size(); ++k) member_mass[b.members[k]] = member_least_mass(b, k);
     for (std::size_t i = 0; i < particles_.size(); ++i)
       consider(particles_.radius[i], particles_.material[i], fmt::format("particle {}", particles_.id[i]), member_mass[particles_.id[i]]);
@@ -241,7 +241,7 @@ Simulation::SizeLimits Simulation::resolve_rayleigh_steps() {
       std::vector<rigid::MemberSphere> spheres;
       for (std::size_t k : members) spheres.push_back({t.spheres[k].position, t.spheres[k].radius});
       const double density = materials_[materials_.index_of(t.spheres[members.front()].material)].density;
-      const RigidBody shape = rigid_body_shape({}, spheres, density, shape_cache_);
+      const RigidBody shape = rigid_body_shape({}, spheres, density, rigid_.shape_cache);
       for (std::size_t q = 0; q < members.size(); ++q) member_mass[members[q]] = member_least_mass(shape, q);
     }
     for (std::size_t k = 0; k < t.spheres.size(); ++k)
@@ -360,7 +360,7 @@ void Simulation::change_skin(double skin) {
 void Simulation::set_up_search(double largest) {
   const SimulationSpec& s = scenario_;
   type_c_ = s.contact.rolling_model == contact::RollingModel::type_c;
-  member_damping_ = s.contact.member_damping;
+  rigid_.damping = s.contact.member_damping;
   law_.model = s.contact.normal_model;
   law_.characteristic_velocity = s.contact.characteristic_velocity;
   NeighbourSettings ns;
@@ -377,16 +377,6 @@ void Simulation::set_up_search(double largest) {
   place_meshes(0.0);
   scenario_.skin = ns.skin;
   scenario_.time_step = dt_;  // the resolved scenario reproduces the exact step
-}
-
-void Simulation::update_body_frames() {
-  body_frames_.resize(bodies_.size());
-  parallel_for(bodies_.size(), [&](std::size_t k) {
-    const RigidBody& b = bodies_[k];
-    const Eigen::Matrix3d rotation = b.state.orientation.toRotationMatrix();
-    body_frames_[k].centre = b.state.position;
-    body_frames_[k].inverse_inertia = rotation * b.principal_moments.cwiseInverse().asDiagonal() * rotation.transpose();
-  });
 }
 
 long Simulation::index_of(ParticleId id) const {
@@ -519,14 +509,11 @@ void Simulation::initialise() {
     if (bonds_.excludes_bonded()) rebuild_lists();  // the new bonds leave the list
   }
   place_meshes(time_);
-  update_body_frames();
-  if (member_damping_ == MemberDamping::shared && !bodies_.empty()) {
-    if (member_stiffness_.size() != particles_.size()) member_stiffness_.reset(particles_.size());
-    body_stiffness_.resize(bodies_.size());
-  }
+  rigid_.update_frames();
+  rigid_.begin_pass(particles_.size());
   mesh_contacts();
   compute_forces();
-  stiffness_pending_ = member_damping_ == MemberDamping::shared && !bodies_.empty();
+  rigid_.end_pass();
   bond_forces(0.0);
   check_health();
   forces_ready_ = true;
@@ -554,14 +541,11 @@ void Simulation::step() {
   rebuild_requested_ = false;
   // 4. Mesh contacts (mesh_pass.cpp) at the new poses, 5. walls and pairs (contact_pass.cpp).
   place_meshes(time_);
-  update_body_frames();
-  if (member_damping_ == MemberDamping::shared && !bodies_.empty()) {
-    if (member_stiffness_.size() != particles_.size()) member_stiffness_.reset(particles_.size());
-    body_stiffness_.resize(bodies_.size());
-  }
+  rigid_.update_frames();
+  rigid_.begin_pass(particles_.size());
   mesh_contacts();
   compute_forces();
-  stiffness_pending_ = member_damping_ == MemberDamping::shared && !bodies_.empty();
+  rigid_.end_pass();
   // 6. Bonds (bond_pass.cpp), 7. health.
   bond_step();
   check_health();

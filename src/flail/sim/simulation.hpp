@@ -88,7 +88,7 @@ class Simulation {
   ParticleStore& particles() { return particles_; }
   const std::vector<WallElement>& wall_elements() const { return elements_; }
   const std::vector<MeshWall>& meshes() const { return mesh_.walls; }
-  const std::vector<RigidBody>& rigid_bodies() const { return bodies_; }
+  const std::vector<RigidBody>& rigid_bodies() const { return rigid_.bodies; }
   std::vector<MeshLoad> mesh_loads() const { return mesh_.loads(time_); }
   // Runs step k of mesh `name`'s motion between start and stop instead (start >= now; the
   // step must not have begun). Throws InputError otherwise. The scenario is updated too, so
@@ -237,35 +237,10 @@ class Simulation {
   static void scan_near(const PairPass& pass, const std::vector<NearPair>& near, Tested& tested);
   template <class Law>
   void wall_contacts(const Law& law, std::size_t i, ForceTally& tally);
-  // 1/m that particle i opposes to a contact along the unit normal n (through its centre):
-  // 1/m for a free sphere; for a member of a rigid body, 1/M + (r x n)^T I^-1 (r x n) with r
-  // from the body's centre of mass to the member's centre (the contact point lies on the
-  // member's centre line, so r x n is the lever of the contact point too).
-  double contact_inverse_mass(std::size_t i, const Vec3& n) const {
-    const std::int32_t b = particles_.body[i];
-    if (b < 0) return particles_.inv_mass[i];
-    const BodyFrame& f = body_frames_[static_cast<std::size_t>(b)];
-    const Vec3 lever = (particles_.position[i] - f.centre).cross(n);
-    return particles_.inv_mass[i] + lever.dot(f.inverse_inertia * lever);
-  }
-  // The 1/m that damps a contact of particle i along n (contact.member_damping): for a member
-  // of a rigid body, 1/M (body), contact_inverse_mass (contact_point), or (shared)
-  // 1/(s M) + (r x n)^T I^-1 (r x n) with s = min(1, S / (n^T K n)) the contact's share of
-  // the normal stiffness its body carried along n at the last pass: the contact moves its
-  // share s M of the body's mass, and its own lever turns the body. One contact (s = 1) is
-  // contact_point; k equal contacts carrying the body together (a flat landing) damp it as one
-  // contact of k times the stiffness would. The contact's own S = 2 E* sqrt(R* overlap) is
-  // recorded for the next pass. Writes only member i of member_stiffness_: call it where particle i's
-  // loads are written.
+  // The masses a contact of particle i feels along n (RigidBodies, rigid_bodies.hpp).
+  double contact_inverse_mass(std::size_t i, const Vec3& n) const { return rigid_.contact_inverse_mass(particles_, i, n); }
   double damping_inverse_mass(std::size_t i, const Vec3& n, double effective_youngs, double effective_radius, double overlap) {
-    const std::int32_t b = particles_.body[i];
-    if (b < 0 || member_damping_ == MemberDamping::body) return particles_.inv_mass[i];
-    if (member_damping_ == MemberDamping::contact_point) return contact_inverse_mass(i, n);
-    const double stiffness = 2.0 * effective_youngs * std::sqrt(effective_radius * overlap);
-    member_stiffness_.add(i, stiffness, n);
-    const double carried = body_stiffness_[static_cast<std::size_t>(b)].along(n);
-    const double translation = carried > stiffness ? particles_.inv_mass[i] * (carried / stiffness) : particles_.inv_mass[i];
-    return translation + (contact_inverse_mass(i, n) - particles_.inv_mass[i]);
+    return rigid_.damping_inverse_mass(particles_, i, n, effective_youngs, effective_radius, overlap);
   }
   // A wall or mesh contact's loads on particle i: the contact force, its torque about the
   // centre (lever: centre to contact point) and the rolling friction of the scenario's model
@@ -298,25 +273,8 @@ class Simulation {
   NeighbourSearch search_;
   WallContactList walls_;
   MeshPass mesh_;  // mesh walls, near list, contacts (mesh_pass.hpp)
-  std::vector<RigidBody> bodies_;
-  // Per rigid body, as of the current positions: its centre of mass and lab-frame inverse
-  // inertia tensor, for the mass its members' contacts feel (contact_inverse_mass()).
-  struct BodyFrame {
-    Vec3 centre = Vec3::Zero();
-    Eigen::Matrix3d inverse_inertia = Eigen::Matrix3d::Zero();
-  };
-  std::vector<BodyFrame> body_frames_;
-  // contact.member_damping: shared. Normal stiffness tensors: per particle, of the contacts of
-  // the last pass (summed into their body's and cleared when the bodies advance, so
-  // stiffness_pending_ says whether they hold a pass not yet summed); per body, of its
-  // members' contacts at the pass before the one being computed.
+  RigidBodies rigid_;  // bodies, frames, member damping, shape cache (rigid_bodies.hpp)
   contact::ContactLaw law_;  // contact.normal_model and its settings
-  MemberDamping member_damping_ = MemberDamping::contact_point;
-  MemberStiffness member_stiffness_;
-  std::vector<StiffnessTensor> body_stiffness_;
-  bool stiffness_pending_ = false;
-  void update_body_frames();
-  RigidShapeCache shape_cache_;  // mass properties of the body shapes met so far (rigid_bodies.hpp)
   ThreadShares shares_;  // work sharing between threads (thread_shares.hpp)
   NearLists near_;  // pruned contact passes (near_lists.hpp)
   PairPassCounts pass_counts_;

@@ -41,21 +41,6 @@ void serialise_walls(Archive& a, Walls& w) {
   a(w.rolling_history);
 }
 
-template <class Archive, class Bodies>
-void serialise_bodies(Archive& a, Bodies& bodies) {
-  auto count = static_cast<std::uint64_t>(bodies.size());
-  a(count);
-  if (Archive::reading && count != bodies.size()) throw std::runtime_error("checkpoint holds another number of rigid bodies");
-  for (auto& b : bodies) {
-    a(b.state.position);
-    a(b.state.velocity);
-    Eigen::Vector4d q = b.state.orientation.coeffs();
-    a(q);
-    if constexpr (Archive::reading) b.state.orientation.coeffs() = q;
-    a(b.state.angular_momentum);
-  }
-}
-
 }  // namespace
 
 void Simulation::write_state(std::ostream& out) const {
@@ -117,25 +102,7 @@ void Simulation::serialise(Archive& a, Self& s) {
   serialise_walls(a, s.walls_);
   a(s.index_by_id_);
   MeshPass::serialise(a, s.mesh_);
-  serialise_bodies(a, s.bodies_);
-  if (s.member_damping_ == MemberDamping::shared) {
-    if constexpr (reading) {
-      a(s.body_stiffness_);
-      if (s.body_stiffness_.size() != s.bodies_.size()) throw std::runtime_error("checkpoint is damaged (body stiffness)");
-      s.member_stiffness_.reset(s.particles_.size());
-      s.stiffness_pending_ = false;
-    } else {
-      // The stiffness the next pass will use: the bodies' sums of the last pass if the bodies
-      // have not summed it yet (they do when they next advance; a resumed run reads it summed).
-      std::vector<StiffnessTensor> next = s.body_stiffness_;
-      if (s.stiffness_pending_) {
-        next.assign(s.bodies_.size(), StiffnessTensor{});
-        for (std::size_t k = 0; k < s.bodies_.size(); ++k)
-          for (ParticleId id : s.bodies_[k].members) next[k].add(s.member_stiffness_.tensor[s.index_by_id_[id]]);
-      }
-      a(next);
-    }
-  }
+  RigidBodies::serialise(a, s.rigid_, s.index_by_id_, s.particles_.size());
   a(s.stats_);
   // Bonds: pending flag, the intact bonds and their state, the break log.
   BondPass::serialise(a, s.bonds_);
