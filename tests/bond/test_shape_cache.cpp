@@ -82,6 +82,36 @@ TEST(RigidShapeCache, AMirrorImageOrOtherRadiiAreNewShapes) {
   EXPECT_EQ(cache.hits(), 1u);
 }
 
+// The next run of a campaign builds a new Simulation, and so a new cache, that meets the same
+// specimen: the same spheres, bit for bit. It takes the process's kept integration, which is
+// bitwise what integrating again gives; a shape that differs in one bit is integrated.
+TEST(RigidShapeCache, AShapeIsIntegratedOncePerProcessAndANewCacheGetsTheSameBits) {
+  auto shape = body();
+  shape[0].centre.x() = 1.234567e-5;  // a shape no other test meets
+  const std::size_t before = RigidShapeCache::integrations();
+  RigidShapeCache first_run;
+  const auto a = first_run.mass_properties(shape, 1100.0);
+  EXPECT_EQ(RigidShapeCache::integrations(), before + 1);
+  RigidShapeCache second_run;
+  const auto b = second_run.mass_properties(shape, 1100.0);
+  EXPECT_EQ(RigidShapeCache::integrations(), before + 1);  // kept, not integrated again
+  EXPECT_EQ(second_run.shapes(), 1u);
+  EXPECT_EQ(second_run.hits(), 0u);
+  const auto direct = rigid::multi_sphere_mass_properties(shape, 1.0);
+  for (const auto* p : {&a, &b}) {
+    EXPECT_EQ(p->mass, 1100.0 * direct.volume);
+    EXPECT_EQ(p->volume, direct.volume);
+    EXPECT_EQ(p->centre_of_mass, direct.centre_of_mass);
+    EXPECT_EQ(p->principal_moments, 1100.0 * direct.principal_moments);
+    EXPECT_EQ(p->orientation.coeffs(), direct.orientation.coeffs());
+  }
+  auto other = shape;
+  other[3].radius = std::nextafter(other[3].radius, 1.0);
+  RigidShapeCache third_run;
+  third_run.mass_properties(other, 1100.0);
+  EXPECT_EQ(RigidShapeCache::integrations(), before + 2);
+}
+
 // MemberStiffness (contact.member_damping: shared): a body's sum over its members skips those
 // that had no contact; the sum equals, bit for bit, the sum over every member in member order
 // (components of both signs, the untouched members' +0.0 included), and it clears what it

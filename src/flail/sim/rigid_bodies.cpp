@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstring>
 #include <map>
+#include <mutex>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -18,6 +21,39 @@
 namespace flail {
 
 namespace {
+// The integrations of this process at density 1, by the exact bits of their spheres.
+struct KeptIntegrations {
+  std::mutex mutex;
+  std::map<std::string, rigid::MassProperties> by_spheres;
+  std::size_t runs = 0;
+};
+KeptIntegrations& kept_integrations() {
+  static KeptIntegrations kept;
+  return kept;
+}
+constexpr std::size_t kept_limit = 4096;  // shapes (a campaign meets a handful)
+
+rigid::MassProperties integrated_at_unit_density(std::span<const rigid::MemberSphere> spheres) {
+  std::string key(spheres.size() * 4 * sizeof(double), '\0');
+  char* out = key.data();
+  for (const auto& s : spheres) {
+    const double v[4] = {s.centre.x(), s.centre.y(), s.centre.z(), s.radius};
+    std::memcpy(out, v, sizeof v);
+    out += sizeof v;
+  }
+  KeptIntegrations& kept = kept_integrations();
+  {
+    const std::lock_guard<std::mutex> lock(kept.mutex);
+    const auto found = kept.by_spheres.find(key);
+    if (found != kept.by_spheres.end()) return found->second;
+  }
+  rigid::MassProperties unit = rigid::multi_sphere_mass_properties(spheres, 1.0);  // outside the lock: seconds for a glume
+  const std::lock_guard<std::mutex> lock(kept.mutex);
+  ++kept.runs;
+  if (kept.by_spheres.size() < kept_limit) kept.by_spheres.emplace(std::move(key), unit);
+  return unit;
+}
+
 // Properties integrated at density 1 (and perhaps moved) at `density`.
 rigid::MassProperties at_density(rigid::MassProperties unit, double density) {
   unit.mass = density * unit.volume;
@@ -59,9 +95,15 @@ rigid::MassProperties RigidShapeCache::mass_properties(std::span<const rigid::Me
   }
   Shape s;
   s.spheres.assign(spheres.begin(), spheres.end());
-  s.unit = rigid::multi_sphere_mass_properties(spheres, 1.0);
+  s.unit = integrated_at_unit_density(spheres);
   shapes_.push_back(s);
   return at_density(s.unit, density);
+}
+
+std::size_t RigidShapeCache::integrations() {
+  KeptIntegrations& kept = kept_integrations();
+  const std::lock_guard<std::mutex> lock(kept.mutex);
+  return kept.runs;
 }
 
 std::vector<RigidBody> make_rigid_bodies(const SimulationSpec& s, const std::vector<std::size_t>& group_ends, const MaterialTable& materials,

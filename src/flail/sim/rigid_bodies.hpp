@@ -40,11 +40,20 @@ struct RigidBody {
 // first, so each Simulation keeps its own cache and fills it in the order its bodies are
 // made; a run resumed from a checkpoint makes them in the same order and gets bitwise the same
 // bodies.
+//
+// A shape new to a cache is integrated once per process: the integrations are kept, keyed by
+// the exact bits of the centres and radii, and a later cache (the next run of a campaign, which
+// cuts the same specimen from the same template) that meets exactly those spheres takes the
+// kept result, which is bitwise what integrating them again gives (the integration is a
+// deterministic function of its input). Only identical inputs are shared, never a fit, so no
+// result depends on what another Simulation met first.
 class RigidShapeCache {
  public:
   rigid::MassProperties mass_properties(std::span<const rigid::MemberSphere> spheres, double density);
-  std::size_t shapes() const { return shapes_.size(); }  // integrations so far
+  std::size_t shapes() const { return shapes_.size(); }  // shapes met (not fitted to an earlier one)
   std::size_t hits() const { return hits_; }  // copies fitted
+  // Octree integrations this process has run (the kept ones are not run again).
+  static std::size_t integrations();
 
  private:
   struct Shape {
