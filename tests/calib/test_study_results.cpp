@@ -167,7 +167,7 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
         Side{"threshing-20-plants", "threshing-20-plants.yaml"}, Side{"threshing-20-plants-speeds", "threshing-20-plants-speeds.yaml"},
         Side{"threshing-dt/bench-dt", "threshing-dt/bench-dt.yaml"}, Side{"threshing-dt/bench-dt4", "threshing-dt/bench-dt4.yaml"},
         Side{"threshing-20-plants-seam", "threshing-20-plants-seam.yaml"},
-        Side{"threshing-20-plants-calibrated", "threshing-20-plants-calibrated.yaml", 1}}) {
+        Side{"threshing-20-plants-calibrated", "threshing-20-plants-calibrated.yaml"}}) {
     const fs::path dir = results / side.folder;
     ASSERT_TRUE(fs::exists(dir / "report.json")) << dir;
     EXPECT_EQ(read_text(dir / "campaign.yaml"), read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "study" / side.campaign)) << side.folder;
@@ -229,39 +229,55 @@ TEST(StudyResults, OnTwentyPlantsTheRateFallsWithTheDrumSpeed) {
 }
 
 // docs/study.md §3.5's drum speed at the seam strength calibrated on twenty plants: the campaign
-// runs at the seam campaign's calibrated value (its report.json), one seed per speed; the rate at
-// 500 r/min lies above the bench's 8.25 %, the one at 700 r/min below it, and at both speeds the
-// calibrated seam leaves more grains unthreshed than the 3-plant calibration's 86 989 Pa does
-// with the same seed (the same plants; threshing-20-plants-speeds' seed 1).
+// runs at the seam campaign's calibrated value (its report.json), seeds 1 and 2 per speed; every
+// run at 500 r/min lies above the bench's 8.25 % and every one at 700 r/min below it, the pooled
+// rates and intervals are those the docs quote, the 500 r/min interval lies wholly above the
+// 700 r/min one, and with each seed the calibrated seam leaves more grains unthreshed than the
+// 3-plant calibration's 86 989 Pa does (the same plants; threshing-20-plants-speeds' seeds).
 TEST(StudyResults, OnTwentyPlantsAtTheCalibratedSeamTheRateFallsWithTheDrumSpeed) {
   const auto seam = nlohmann::json::parse(read_text(results / "threshing-20-plants-seam" / "report.json"));
   const double calibrated = seam["calibrated"][0].get<double>();
-  const flail::doe::CsvTable t = flail::doe::read_csv(results / "threshing-20-plants-calibrated" / "results.csv");
+  const fs::path dir = results / "threshing-20-plants-calibrated";
+  const flail::doe::CsvTable t = flail::doe::read_csv(dir / "results.csv");
   const flail::doe::CsvTable weaker = flail::doe::read_csv(results / "threshing-20-plants-speeds" / "results.csv");
   const std::vector<double> strength = t.numeric_column("seam_strength_pa"), speed = t.numeric_column("drum_speed_rpm"),
                             rate = t.numeric_column("non_threshing_rate_pct"), seed = t.numeric_column("seed");
-  ASSERT_EQ(rate.size(), 2u);
-  for (std::size_t r = 0; r < 2; ++r) {
+  ASSERT_EQ(rate.size(), 4u);
+  // Rows: 500 r/min seeds 1 and 2, then 700 r/min (the campaign's design order).
+  const double speeds[4] = {500, 500, 700, 700}, seeds[4] = {1, 2, 1, 2};
+  const double quoted[4] = {28.93, 33.21, 7.14, 3.04};  // docs/study.md, per seed
+  for (std::size_t r = 0; r < 4; ++r) {
     EXPECT_NEAR(strength[r], calibrated, 1e-9 * calibrated);
-    EXPECT_EQ(seed[r], 1.0);
+    EXPECT_EQ(speed[r], speeds[r]);
+    EXPECT_EQ(seed[r], seeds[r]);
+    EXPECT_NEAR(rate[r], quoted[r], 0.005) << r;
+    if (speed[r] == 500.0) {
+      EXPECT_GT(rate[r], 8.25) << r;
+    } else {
+      EXPECT_LT(rate[r], 8.25) << r;
+    }
   }
-  EXPECT_EQ(speed[0], 500.0);
-  EXPECT_EQ(speed[1], 700.0);
-  EXPECT_NEAR(rate[0], 28.93, 0.005);  // docs/study.md: 28.93 % at 500 r/min, 7.14 % at 700 r/min
-  EXPECT_NEAR(rate[1], 7.14, 0.005);
-  EXPECT_GT(rate[0], 8.25);
-  EXPECT_LT(rate[1], 8.25);
-  // The 86 989 Pa campaign's seed 1 at each speed (its rows: 500 r/min seeds 1-3, then 700).
+  const auto boot = nlohmann::json::parse(read_text(dir / "report.json"))["non_threshing_bootstrap"];
+  ASSERT_EQ(boot.size(), 2u);
+  const double pooled[2] = {31.07, 5.09}, low[2] = {25.45, 2.23}, high[2] = {36.79, 8.75};  // docs/study.md
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_NEAR(boot[k]["rate_pct"].get<double>(), pooled[k], 0.005) << k;
+    EXPECT_NEAR(boot[k]["ci95_low_pct"].get<double>(), low[k], 0.005) << k;
+    EXPECT_NEAR(boot[k]["ci95_high_pct"].get<double>(), high[k], 0.005) << k;
+    EXPECT_EQ(boot[k]["runs"].get<std::size_t>(), 2u) << k;
+  }
+  EXPECT_GT(boot[0]["ci95_low_pct"].get<double>(), boot[1]["ci95_high_pct"].get<double>());
+  // The 86 989 Pa campaign's run with the same speed and seed.
   const std::vector<double> w_speed = weaker.numeric_column("drum_speed_rpm"), w_rate = weaker.numeric_column("non_threshing_rate_pct"),
                             w_seed = weaker.numeric_column("seed");
-  for (std::size_t k = 0; k < 2; ++k) {
+  for (std::size_t k = 0; k < 4; ++k) {
     bool found = false;
     for (std::size_t r = 0; r < w_rate.size(); ++r) {
-      if (w_speed[r] != speed[k] || w_seed[r] != 1.0) continue;
+      if (w_speed[r] != speed[k] || w_seed[r] != seed[k]) continue;
       found = true;
-      EXPECT_GT(rate[k], w_rate[r]) << speed[k] << " r/min";
+      EXPECT_GT(rate[k], w_rate[r]) << speed[k] << " r/min, seed " << seed[k];
     }
-    EXPECT_TRUE(found) << speed[k] << " r/min";
+    EXPECT_TRUE(found) << speed[k] << " r/min, seed " << seed[k];
   }
 }
 
