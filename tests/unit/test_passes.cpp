@@ -53,12 +53,12 @@ TEST(BondPassComponent, FormsTheOverlappingPairsAndTheListKeepsItsTypeWithTheSti
   pass.types.add(bond_type("soft", 1e10));
   pass.types.add(bond_type("stiff", 1e12));
   pass.settings.type = "soft";
-  pass.settings.list = {BondListEntry{1, 2, "stiff"}};
+  const std::vector<BondListEntry> list = {BondListEntry{1, 2, "stiff"}};
   // Contact radii 1.1 R: 0-1 and 1-2 overlap (2.2 R > 2 R), 0-2 (4 R apart) and 3 do not.
   pass.contact_radius_by_id.assign(p.size(), 1.1 * radius);
   pass.pending = true;
 
-  const auto found = pass.candidates(p, p.size());
+  const auto found = pass.candidates(p, p.size(), list);
   ASSERT_EQ(found.size(), 2u);
   EXPECT_EQ(found[0].a, 0u);
   EXPECT_EQ(found[0].b, 1u);
@@ -68,7 +68,7 @@ TEST(BondPassComponent, FormsTheOverlappingPairsAndTheListKeepsItsTypeWithTheSti
   EXPECT_EQ(found[1].type, 1u);  // stiff: the listed pair keeps its type
   // Particles at or after initial_count are an inserted copy's: they bring their own bonds,
   // so no pair with one of them forms from the contact radii (the list still does).
-  const auto before_copy = pass.candidates(p, 1);
+  const auto before_copy = pass.candidates(p, 1, list);
   ASSERT_EQ(before_copy.size(), 1u);
   EXPECT_EQ(before_copy[0].a, 1u);
   EXPECT_EQ(before_copy[0].type, 1u);
@@ -85,7 +85,7 @@ TEST(BondPassComponent, FormsTheOverlappingPairsAndTheListKeepsItsTypeWithTheSti
   EXPECT_LE(limit.time_step, axial * (1.0 + 1e-12));  // another mode may be smaller still
   EXPECT_GT(limit.time_step, 0.1 * axial);
 
-  pass.form(p, index, p.size());
+  pass.form(p, index, p.size(), list);
   EXPECT_FALSE(pass.pending);
   ASSERT_EQ(pass.store.size(), 2u);
   EXPECT_DOUBLE_EQ(pass.store.state[0].reference_length, 2.0 * radius);  // stress-free
@@ -100,9 +100,9 @@ TEST(BondPassComponent, RefusesAStepAboveTheBondsLimitNamingTheFileTheTypeAndThe
   const ParticleStore p = row_of_spheres();
   BondPass pass;
   pass.types.add(bond_type("stiff", 1e12));
-  pass.settings.list = {BondListEntry{0, 1, "stiff"}};
+  const std::vector<BondListEntry> list = {BondListEntry{0, 1, "stiff"}};
   pass.contact_radius_by_id.assign(p.size(), radius);
-  pass.form(p, identity_index(p.size()), p.size());
+  pass.form(p, identity_index(p.size()), p.size(), list);
   const double limit = pass.limit.time_step;
   ASSERT_TRUE(std::isfinite(limit));
   EXPECT_NO_THROW(pass.check_time_step(0.99 * limit, false, "bonded.yaml", ""));
@@ -123,9 +123,9 @@ TEST(BondPassComponent, ItsCheckpointPartReadsBackWhatWasWritten) {
   const ParticleStore p = row_of_spheres();
   BondPass pass;
   pass.types.add(bond_type("soft", 1e10));
-  pass.settings.list = {BondListEntry{0, 1, "soft"}, BondListEntry{1, 2, "soft"}};
+  const std::vector<BondListEntry> list = {BondListEntry{0, 1, "soft"}, BondListEntry{1, 2, "soft"}};
   pass.contact_radius_by_id.assign(p.size(), radius);
-  pass.form(p, identity_index(p.size()), p.size());
+  pass.form(p, identity_index(p.size()), p.size(), list);
   pass.store.state[1].shear_force = Vec3(1.0, -2.0, 3.0);
   pass.breaks.push_back(BondBreak{0.25, 2, 3, 0, bond::BondFailure::shear, 1.5e6, 2.5e6});
 

@@ -17,9 +17,9 @@ namespace {
 bool by_ids(const BondPass::Candidate& x, const BondPass::Candidate& y) { return std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b); }
 }  // namespace
 
-std::vector<BondPass::Candidate> BondPass::candidates(const ParticleStore& p, std::size_t initial_count) const {
+std::vector<BondPass::Candidate> BondPass::candidates(const ParticleStore& p, std::size_t initial_count, std::span<const BondListEntry> list) const {
   std::vector<Candidate> out;
-  for (const auto& e : settings.list) out.push_back({e.id_a, e.id_b, static_cast<std::uint32_t>(types.index_of(e.type))});
+  for (const auto& e : list) out.push_back({e.id_a, e.id_b, static_cast<std::uint32_t>(types.index_of(e.type))});
   std::sort(out.begin(), out.end(), by_ids);
   if (!settings.type.empty()) {
     const auto type = static_cast<std::uint32_t>(types.index_of(settings.type));
@@ -62,8 +62,8 @@ void BondPass::check_time_step(double dt, bool forced, const std::string& source
 // Stress-free: d0 = the current centre distance. Bonds of copies inserted before the
 // formation time are already there (formed when their copy came in); the formation adds
 // those of the scenario's own particles.
-void BondPass::form(const ParticleStore& p, const std::vector<Index>& index_by_id, std::size_t initial_count) {
-  const std::vector<Candidate> formed = candidates(p, initial_count);
+void BondPass::form(const ParticleStore& p, const std::vector<Index>& index_by_id, std::size_t initial_count, std::span<const BondListEntry> list) {
+  const std::vector<Candidate> formed = candidates(p, initial_count, list);
   for (const auto& c : formed) {
     const auto i = static_cast<std::size_t>(index_by_id[c.a]), j = static_cast<std::size_t>(index_by_id[c.b]);
     store.add(c.a, c.b, c.type, bond::resolve(types[c.type], p.radius[i], p.radius[j]), bond::form_bond(p.position[i], p.position[j]));
@@ -91,7 +91,7 @@ std::vector<std::size_t> BondPass::intact_per_type() const {
 }
 
 void Simulation::form_bonds() {
-  bonds_.form(particles_, index_by_id_, initial_count_);
+  bonds_.form(particles_, index_by_id_, initial_count_, scenario_.bonds.list);
   if (steps_ > 0) bonds_.check_time_step(dt_, scenario_.force_time_step, scenario_.source, fmt::format(" formed at t = {:.6g} s", time_));
 }
 

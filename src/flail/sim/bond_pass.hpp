@@ -1,5 +1,5 @@
 #pragma once
-// The bond pass as a component of the time step: its settings (the scenario's bonds block),
+// The bond pass as a component of the time step: its settings (of the scenario's bonds block),
 // the state it owns (bond types, the intact bonds, the break log, contact radii by id, whether
 // the bonds are still to form, and the critical time step they allow), and its part of the
 // checkpoint. Simulation (bond_pass.cpp: bond_step) calls it once per step after the contact
@@ -45,10 +45,20 @@ class BondPass {
     }
   };
 
+  // The bonds block as the pass uses it. The explicit list (bonds.list) stays the scenario's and
+  // is passed in where bonds form, so a run of many listed bonds holds it once.
+  struct Settings {
+    double formation_time = 0.0;  // s
+    std::string type;  // bond type of automatically formed bonds ("" = none)
+    double time_step_fraction = 0.2;
+    bool contact_while_bonded = false;
+  };
+  static Settings settings_of(const BondsSpec& b) { return {b.formation_time, b.type, b.time_step_fraction, b.contact_while_bonded}; }
+
   // Bonds to form at the formation time: the explicit list, then (with settings.type) every
   // pair of the first `initial_count` ids whose contact spheres overlap now; a pair in both
   // keeps its listed type. Sorted by ids.
-  std::vector<Candidate> candidates(const ParticleStore& p, std::size_t initial_count) const;
+  std::vector<Candidate> candidates(const ParticleStore& p, std::size_t initial_count, std::span<const BondListEntry> list) const;
   // The smallest critical step over the given bonds at the current positions.
   Limit limit_of(const std::vector<Candidate>& bonds, const ParticleStore& p, const std::vector<Index>& index_by_id) const;
   // Throws InputError when dt exceeds the bonds' critical step (unless forced); `source` is
@@ -58,7 +68,7 @@ class BondPass {
   bool due(double t, double dt) const { return pending && t + 1e-9 * dt >= settings.formation_time; }
   // Forms every candidate at the current positions (stress-free); limit becomes theirs (or
   // the templates', if smaller).
-  void form(const ParticleStore& p, const std::vector<Index>& index_by_id, std::size_t initial_count);
+  void form(const ParticleStore& p, const std::vector<Index>& index_by_id, std::size_t initial_count, std::span<const BondListEntry> list);
   // Adds the bonds' loads over `span` to the particles (span 0: the formation state); logs and
   // removes broken bonds at time t. share_speed: the threads' relative speeds (bonds.hpp). True
   // when a bond broke.
@@ -76,7 +86,7 @@ class BondPass {
   template <class Archive, class Self>
   static void serialise(Archive& a, Self& s);
 
-  BondsSpec settings;  // the scenario's bonds block
+  Settings settings;
   bond::BondTypeTable types;
   BondStore store;  // intact bonds
   std::vector<BondBreak> breaks;  // the break log, in time order

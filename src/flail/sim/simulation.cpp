@@ -267,7 +267,7 @@ void Simulation::check_probes(std::size_t planned_ids) const {
 void Simulation::set_up_bonds(const std::vector<std::size_t>& group_ends) {
   const SimulationSpec& s = scenario_;
   BondPass& bp = bonds_;
-  bp.settings = s.bonds;
+  bp.settings = BondPass::settings_of(s.bonds);
   for (auto t : s.bond_types) {
     if (!s.bonds.breakable) {  // breakage off: every type unbreakable, stiffness and damping kept
       t.critical_normal_stress = std::numeric_limits<double>::infinity();
@@ -301,7 +301,7 @@ void Simulation::set_up_bonds(const std::vector<std::size_t>& group_ends) {
     }
   }
   bp.pending = s.bonds.any();
-  if (bp.pending) bp.limit = bp.limit_of(bp.candidates(particles_, initial_count_), particles_, index_by_id_);
+  if (bp.pending) bp.limit = bp.limit_of(bp.candidates(particles_, initial_count_, s.bonds.list), particles_, index_by_id_);
   // Bonds of the factories' templates: their critical step from the template geometry
   // (each sphere's own mass: a rigid member's body is heavier, so this errs on the safe side).
   for (std::size_t f = 0; f < s.factories.size(); ++f) {
