@@ -72,7 +72,7 @@ void BondPass::form(const ParticleStore& p, const std::vector<Index>& index_by_i
   store.refresh(index_by_id, p.size());
   pending = false;
   limit = limit_of(formed, p, index_by_id);
-  if (template_limit.time_step < limit.time_step) limit = template_limit;
+  limit.keep_smaller(template_limit);
 }
 
 bool BondPass::forces(double span, double t, ParticleStore& p, const std::vector<Index>& index_by_id, std::span<const std::uint32_t> slab_start,

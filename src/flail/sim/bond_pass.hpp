@@ -43,6 +43,10 @@ class BondPass {
       b = id_b;
       mode = t.critical == t.axial ? "axial" : t.critical == t.twisting ? "twisting" : "shear-bending";
     }
+    // Keeps the smaller of this and o (the bonds formed against the templates').
+    void keep_smaller(const Limit& o) {
+      if (o.time_step < time_step) *this = o;
+    }
   };
 
   // The bonds block as the pass uses it. The explicit list (bonds.list) stays the scenario's and

@@ -324,7 +324,7 @@ void Simulation::set_up_bonds(const std::vector<std::size_t>& group_ends) {
     bp.configured = bp.configured || !t.bonds.empty();
   }
   bp.configured = bp.configured || s.bonds.any();
-  if (bp.template_limit.time_step < bp.limit.time_step) bp.limit = bp.template_limit;
+  bp.limit.keep_smaller(bp.template_limit);
 }
 
 // The time step: the scenario's, or the Rayleigh fraction's (and, with bonds, at most a
@@ -504,7 +504,7 @@ void Simulation::initialise() {
   // Bonds formed at t = 0 carry nothing at their formation state; the pass at the initial
   // state integrates no increment (span 0): the first step's v(1/2) dt is the first one.
   // They form before the first contact pass, which skips bonded pairs.
-  if (bonds_.pending && scenario_.bonds.formation_time <= 1e-9 * dt_) {
+  if (bonds_.pending && bonds_.settings.formation_time <= 1e-9 * dt_) {
     form_bonds();
     if (bonds_.excludes_bonded()) rebuild_lists();  // the new bonds leave the list
   }
