@@ -1,15 +1,21 @@
-// The bond and mesh passes as components (sim/bond_pass.hpp, sim/mesh_pass.hpp), without a
-// Simulation: the bonds a pass forms from contact radii and a list, the time step it allows and
-// refuses, its part of the checkpoint both ways, and the mesh rows that follow a reordering.
+// The bond, mesh and health passes as components (sim/bond_pass.hpp, sim/mesh_pass.hpp,
+// sim/health.hpp), without a Simulation: the bonds a pass forms from contact radii and a list,
+// the time step it allows and refuses, its part of the checkpoint both ways, the mesh rows that
+// follow a reordering, and the divergence checks with the contact and the stable step they name.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <string>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "flail/core/binary_stream.hpp"
 #include "flail/core/error.hpp"
 #include "flail/sim/bond_pass.hpp"
+#include "flail/sim/health.hpp"
 #include "flail/sim/mesh_pass.hpp"
 
 using namespace flail;
@@ -179,4 +185,96 @@ TEST(MeshPassComponent, NearAndContactRowsFollowTheirParticlesToANewOrder) {
   pass.reorder({0, 1, 2, 3}, 4);
   EXPECT_TRUE(pass.near.row_offset.empty());
   EXPECT_EQ(pass.contacts.row_offset.size(), 4u);
+}
+
+namespace {
+
+// What a check throws, as its message ("" when it throws nothing).
+template <class Error>
+std::string message_of(const HealthCheck& h, const HealthCheck::Moment& now, const HealthCheck::View& v) {
+  try {
+    h.check(now, v);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST(HealthComponent, NamesTheDeepestContactByIdsAndItsOwnStableStepAndTellsABadStartFromABlowUp) {
+  // Three equal spheres whose ids (10, 11, 12) differ from their indices (2, 1, 0).
+  ParticleStore p;
+  for (int k = 0; k < 3; ++k)
+    p.add_sphere(static_cast<ParticleId>(12 - k), 0, radius, density, Vec3(3.0 * radius * k, 0, 0), Vec3::Zero(), Vec3::Zero());
+  std::vector<Index> index(13, std::numeric_limits<Index>::max());
+  for (std::size_t i = 0; i < p.size(); ++i) index[p.id[i]] = static_cast<Index>(i);
+  MaterialTable materials;
+  materials.add(Material{"glume", density, 0.3, 1e7});
+  materials.add(Material{"steel", 7850.0, 0.3, 7.9e10});
+  materials.finalise();
+
+  HealthCheck h;
+  SimulationSpec spec;
+  spec.source = "bench.yaml";
+  spec.max_overlap_fraction = 0.3;
+  spec.walls.push_back(WallSpec{});
+  spec.walls.back().name = "floor";
+  spec.walls.back().material = "steel";
+  spec.walls.push_back(WallSpec{});
+  spec.walls.back().name = "drum";
+  spec.walls.back().material = "steel";
+  h.settings = HealthCheck::settings_of(spec);
+  const HealthCheck::View view{p, index, materials};
+  const HealthCheck::Moment later{0.01, 4000, 2.5e-6, 1e-5};
+
+  // The pair's 0.4 R is deeper than the mesh's 0.1 R: it is the one counted and named.
+  WorstOverlap pair, mesh;
+  pair.set_pair(0.4, 10, 11);
+  mesh.set_wall(0.1, 12, 1);
+  h.record_pass(5, 2, pair, mesh);
+  EXPECT_EQ(h.statistics().contacts, 5u);
+  EXPECT_EQ(h.statistics().wall_contacts, 2u);
+  EXPECT_EQ(h.statistics().max_overlap_fraction, 0.4);
+  const std::string blow_up = message_of<DivergenceError>(h, later, view);
+  EXPECT_NE(blow_up.find("diverged at t = 0.01 s (step 4000): particles 10 and 11 overlap by 0.4 of the smaller radius"), std::string::npos)
+      << blow_up;
+  // The contact alone: Sn = 2 E* sqrt(R* dn), R* = R / 2, dn = 0.4 R, on the mass of one sphere,
+  // stable for dt < 2 / w (sqrt(1 + z^2) - z), w = sqrt(Sn / m), z = damping factor / 2.
+  const PairParameters& pp = materials.pair(0, 0);
+  const double m = density * 4.0 / 3.0 * pi * radius * radius * radius;
+  const double sn = 2.0 * pp.effective_youngs * std::sqrt(0.5 * radius * 0.4 * radius);
+  const double z = 0.5 * pp.damping_factor;
+  const double stable = 2.0 / std::sqrt(sn / m) * (std::sqrt(1.0 + z * z) - z);
+  EXPECT_NE(blow_up.find(fmt::format("is stable only for a step below {:.3g} s", stable)), std::string::npos) << blow_up;
+  EXPECT_NE(blow_up.find(fmt::format("Sn = {:.3g} N/m on {:.3g} kg", sn, m)), std::string::npos) << blow_up;
+  // The same overlap at step 0 is a bad initial state, reported against the scenario file.
+  const std::string start = message_of<InputError>(h, HealthCheck::Moment{0.0, 0, 2.5e-6, 1e-5}, view);
+  EXPECT_EQ(start.rfind("bench.yaml: particles: at t = 0 particles 10 and 11 overlap by 0.4", 0), 0u) << start;
+
+  // A deeper mesh contact is named by the wall's name, its hint with the wall's material.
+  mesh.set_wall(0.5, 12, 1);
+  h.record_pass(5, 2, pair, mesh);
+  EXPECT_EQ(h.worst_contact(), "particle 12 and the wall 'drum'");
+  const double sn_wall = 2.0 * materials.pair(0, 1).effective_youngs * std::sqrt(radius * 0.5 * radius);
+  EXPECT_NE(message_of<DivergenceError>(h, later, view).find(fmt::format("Sn = {:.3g} N/m", sn_wall)), std::string::npos);
+
+  // Below the limit nothing is thrown; a non-finite particle is named by its id.
+  pair.set_pair(0.29, 10, 11);
+  mesh = WorstOverlap{};
+  h.record_pass(5, 2, pair, mesh);
+  EXPECT_EQ(message_of<std::exception>(h, later, view), "");
+  h.record_sweep(0);
+  EXPECT_TRUE(h.non_finite());
+  EXPECT_EQ(message_of<DivergenceError>(h, later, view), "diverged at t = 0.01 s (step 4000): particle 12 has a non-finite position or velocity");
+
+  // Its checkpoint part: the step statistics.
+  std::stringstream file;
+  io::StateWriter w(file);
+  HealthCheck::serialise(w, std::as_const(h));
+  HealthCheck back;
+  io::StateReader r(file);
+  HealthCheck::serialise(r, back);
+  EXPECT_EQ(back.statistics().contacts, 5u);
+  EXPECT_EQ(back.statistics().max_overlap_fraction, 0.29);
 }

@@ -2,7 +2,7 @@
 // force sits at a static overlap f r where the tangent Hertz stiffness Sn = 2 E* sqrt(r f r)
 // exceeds what the Rayleigh estimate assumes. Central differences with viscous damping are
 // stable for dt < 2 / omega (sqrt(1 + zeta^2) - zeta), omega = sqrt(Sn / m) (Belytschko et
-// al., Nonlinear Finite Elements, §6.3). Simulation::contact_step_hint gives this bound in the
+// al., Nonlinear Finite Elements, §6.3). HealthCheck::contact_step_hint (sim/health.hpp) gives this bound in the
 // divergence message; this test checks the bound against the integrator: 10 % below it a
 // perturbation dies out, 10 % above it grows.
 #include <gtest/gtest.h>

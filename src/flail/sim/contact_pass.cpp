@@ -449,12 +449,7 @@ void Simulation::compute_forces() {
     for (const auto& t : tallies) total.merge(t.value);
     shares_.measured(slab_start, values_of(busy));
   }
-  stats_.contacts = total.contacts;
-  stats_.wall_contacts = total.wall_contacts;
-  stats_.wall_contacts += mesh_.contact_count;
-  worst_ = total.worst;
-  if (mesh_.worst.fraction > worst_.fraction) worst_ = mesh_.worst;
-  stats_.max_overlap_fraction = worst_.fraction;
+  health_.record_pass(total.contacts, total.wall_contacts + mesh_.contact_count, total.worst, mesh_.worst);
   mesh_.worst = WorstOverlap{};
 }
 

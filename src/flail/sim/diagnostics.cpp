@@ -1,5 +1,5 @@
-// Health and energy of Simulation: the divergence checks (NaN, runaway overlap) with their
-// diagnosis, the energy report, the memory estimate.
+// The energy report and the memory estimate of Simulation (read-only queries over every
+// component; the divergence checks are the health pass, health.cpp).
 #include "flail/sim/simulation.hpp"
 
 #include <algorithm>
@@ -25,71 +25,6 @@
 #include "flail/sim/factory.hpp"
 
 namespace flail {
-
-void Simulation::check_health() {
-  if (non_finite_ >= 0) {
-    throw DivergenceError(fmt::format("diverged at t = {:.6g} s (step {}): particle {} has a non-finite position or velocity", time_, steps_,
-                                      particles_.id[static_cast<std::size_t>(non_finite_)]));
-  }
-  if (steps_ == 0 && stats_.max_overlap_fraction > scenario_.max_overlap_fraction) {
-    // Not a blow-up: the initial state is wrong (a fill region crossing a wall, say).
-    const std::string who = worst_contact();
-    throw InputError(
-        fmt::format("{}: particles: at t = 0 {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
-                    "check that the fill regions and listed spheres lie inside the walls and do not overlap",
-                    scenario_.source, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction));
-  }
-  if (stats_.max_overlap_fraction > scenario_.max_overlap_fraction) {
-    const std::string who = worst_contact();
-    throw DivergenceError(
-        fmt::format("diverged at t = {:.6g} s (step {}): {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
-                    "the time step {:.3g} s is probably too large for the impact speeds (Rayleigh time {:.3g} s){}",
-                    time_, steps_, who, stats_.max_overlap_fraction, scenario_.max_overlap_fraction, dt_, rayleigh_, contact_step_hint()));
-  }
-}
-
-std::string Simulation::worst_contact() const {
-  if (!worst_.with_wall) return fmt::format("particles {} and {}", worst_.a, worst_.b);
-  const std::string wall = worst_.wall < scenario_.walls.size() ? scenario_.walls[worst_.wall].name : std::string("?");
-  return fmt::format("particle {} and the wall '{}'", worst_.a, wall);
-}
-
-// The stable step of the worst contact on its own: a mass m on the tangent Hertz stiffness
-// Sn = 2 E* sqrt(R* dn) at the overlap reached, with its viscous damping (ratio zeta), is
-// stable under central differences for dt < 2 / omega (sqrt(1 + zeta^2) - zeta),
-// omega = sqrt(Sn / m). Sn grows with the overlap, so a light particle pressed deep into a
-// hard part (or between two) needs a smaller step than the Rayleigh estimate, which assumes
-// small overlaps. Empty when the contact cannot be found any more.
-std::string Simulation::contact_step_hint() const {
-  const ParticleStore& p = particles_;
-  const long ia = index_of(worst_.a);
-  if (ia < 0) return {};
-  const auto a = static_cast<std::size_t>(ia);
-  double r_eff = p.radius[a], r_small = p.radius[a], m_light = p.mass(a);
-  MaterialIndex other = p.material[a];
-  if (worst_.with_wall) {
-    if (worst_.wall >= scenario_.walls.size() || !materials_.contains(scenario_.walls[worst_.wall].material)) return {};
-    other = materials_.index_of(scenario_.walls[worst_.wall].material);
-  } else {
-    const long ib = index_of(worst_.b);
-    if (ib < 0) return {};
-    const auto b = static_cast<std::size_t>(ib);
-    r_eff = p.radius[a] * p.radius[b] / (p.radius[a] + p.radius[b]);
-    r_small = std::min(p.radius[a], p.radius[b]);
-    m_light = std::min(m_light, p.mass(b));
-    other = p.material[b];
-  }
-  const PairParameters& pp = materials_.pair(p.material[a], other);
-  const double overlap = stats_.max_overlap_fraction * r_small;
-  const double stiffness = 2.0 * pp.effective_youngs * std::sqrt(r_eff * overlap);
-  const double zeta = 0.5 * pp.damping_factor;
-  const double limit = 2.0 / std::sqrt(stiffness / m_light) * (std::sqrt(1.0 + zeta * zeta) - zeta);
-  return fmt::format(
-      ". At that overlap the contact alone (Sn = {:.3g} N/m on {:.3g} kg, damping ratio {:.2f}) is stable only for a step "
-      "below {:.3g} s ({:.0f} % of the Rayleigh time), less when the particle is pressed between several parts: "
-      "lower time.rayleigh_fraction (0.2 or below for light, soft particles struck by hard parts)",
-      stiffness, m_light, zeta, limit, 100.0 * limit / rayleigh_);
-}
 
 EnergyReport Simulation::energy() const {
   const ParticleStore& p = particles_;

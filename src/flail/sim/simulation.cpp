@@ -124,6 +124,7 @@ Simulation::Simulation(SimulationSpec scenario) : scenario_(std::move(scenario))
   }
   materials_.finalise();
   set_up_walls();
+  health_.settings = HealthCheck::settings_of(s);
 
   Rng rng(s.seed);
   std::vector<std::size_t> group_ends;
@@ -533,8 +534,8 @@ void Simulation::step() {
   half_step_ = true;
   ++steps_;
   time_ = static_cast<double>(steps_) * dt_;
-  non_finite_ = swept.first_bad < particles_.size() ? static_cast<long>(swept.first_bad) : -1;
-  if (non_finite_ >= 0) check_health();
+  health_.record_sweep(swept.first_bad < particles_.size() ? static_cast<long>(swept.first_bad) : -1);
+  if (health_.non_finite()) check_health();
   // 2. Factories (insertion.cpp), 3. neighbour rebuild when due.
   if (!schedule_.empty() && insert_due()) moved = true;
   if (moved || rebuild_requested_) rebuild_lists();

@@ -19,6 +19,7 @@
 #include "flail/particles/particle_store.hpp"
 #include "flail/sim/bond_pass.hpp"
 #include "flail/sim/bonds.hpp"
+#include "flail/sim/health.hpp"
 #include "flail/sim/insertion_schedule.hpp"
 #include "flail/sim/mesh_pass.hpp"
 #include "flail/sim/near_lists.hpp"
@@ -42,12 +43,6 @@ struct WallContactList {
     for (std::size_t i = 0; i + 1 < row_offset.size(); ++i)
       if (row_offset[i + 1] != row_offset[i]) rows.push_back(static_cast<Index>(i));
   }
-};
-
-struct StepStatistics {
-  std::size_t contacts = 0;  // particle-particle pairs in contact
-  std::size_t wall_contacts = 0;  // particle-wall pairs in contact
-  double max_overlap_fraction = 0;  // largest overlap / smaller radius
 };
 
 struct EnergyReport {
@@ -99,7 +94,7 @@ class Simulation {
   // mesh lists with it, and scenario() writes it. For benchmarks that time one state at
   // several skins; a run's results then differ in their bits from one at the scenario's skin.
   void change_skin(double skin);
-  const StepStatistics& statistics() const { return stats_; }
+  const StepStatistics& statistics() const { return health_.statistics(); }
   // Contact passes so far that tested every candidate pair, that tested only the near ones
   // (pruned), and the near pairs those tested in all (near_lists.hpp).
   struct PairPassCounts {
@@ -262,9 +257,8 @@ class Simulation {
                                                   scenario_.contact.rolling_damping_ratio, normal, relative_spin, dt_, *rolling_history);
   }
   Vec3 rolling_torque(std::size_t i, double span) const;
-  void check_health();
-  std::string contact_step_hint() const;  // for an overlap divergence: the worst contact's own step limit
-  std::string worst_contact() const;  // "particles 3 and 7" or "particle 3 and the wall 'drum'"
+  // The health pass (health.hpp) on the run as it stands.
+  void check_health() const { health_.check({time_, steps_, dt_, rayleigh_}, {particles_, index_by_id_, materials_}); }
 
   SimulationSpec scenario_;
   MaterialTable materials_;
@@ -283,7 +277,7 @@ class Simulation {
   InsertionSchedule schedule_;  // factories (insertion_schedule.hpp)
   ParticleId next_id_ = 0;
   std::size_t initial_count_ = 0;
-  StepStatistics stats_;
+  HealthCheck health_;  // step statistics, deepest overlap, divergence checks (health.hpp)
   double dt_ = 0.0;
   double rayleigh_ = 0.0;
   double rayleigh_limit_ = 0.0;
@@ -292,8 +286,6 @@ class Simulation {
   bool forces_ready_ = false;
   bool rebuild_requested_ = false;  // change_skin(): rebuild at the next step
   bool type_c_ = false;
-  WorstOverlap worst_;  // of the last force pass, for the divergence message
-  long non_finite_ = -1;
   bool half_step_ = false;
   RebuildBounds bounds_;  // the rebuild criterion (rebuild_bounds.hpp)
 };

@@ -103,7 +103,7 @@ void Simulation::serialise(Archive& a, Self& s) {
   a(s.index_by_id_);
   MeshPass::serialise(a, s.mesh_);
   RigidBodies::serialise(a, s.rigid_, s.index_by_id_, s.particles_.size());
-  a(s.stats_);
+  HealthCheck::serialise(a, s.health_);
   // Bonds: pending flag, the intact bonds and their state, the break log.
   BondPass::serialise(a, s.bonds_);
   if constexpr (reading) {
