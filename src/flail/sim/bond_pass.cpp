@@ -125,7 +125,7 @@ void Simulation::bond_step() {
       for (std::size_t q = breaks_before; q < bonds_.breaks.size(); ++q)
         released.emplace_back(index_by_id_[bonds_.breaks[q].id_a], index_by_id_[bonds_.breaks[q].id_b]);
       if (!search_.insert_pairs(std::move(released))) rebuild_lists();
-      near_.valid = false;  // the new pairs are in no near list
+      contact_.near.valid = false;  // the new pairs are in no near list
     }
   }
 }

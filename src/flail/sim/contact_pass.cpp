@@ -31,24 +31,24 @@ template <class Law>
 [[gnu::always_inline]] inline void Simulation::wall_contacts(const Law& law, std::size_t i, ForceTally& tally) {
   ParticleStore& p = particles_;
   const double dt = dt_;
-  const bool type_c = type_c_;
+  const bool type_c = contact_.settings.type_c;
   const double r = p.radius[i];
-  for (std::uint32_t k = walls_.row_offset[i]; k < walls_.row_offset[i + 1]; ++k) {
-    const WallElement& w = elements_[walls_.element[k]];
+  for (std::uint32_t k = contact_.walls.row_offset[i]; k < contact_.walls.row_offset[i + 1]; ++k) {
+    const WallElement& w = elements_[contact_.walls.element[k]];
     Vec3 normal = Vec3::UnitZ();
     const double dist = wall_distance(w, p.position[i], normal);
     const double overlap = r - dist;
     if (overlap <= 0.0) {
-      walls_.tangential_history[k].setZero();
-      if (type_c) walls_.rolling_history[k].setZero();
+      contact_.walls.tangential_history[k].setZero();
+      if (type_c) contact_.walls.rolling_history[k].setZero();
       continue;
     }
     const double lever = r - overlap;  // contact point on the wall surface
     const Vec3 v_rel = p.velocity[i] - lever * p.angular_velocity[i].cross(normal);
     const PairParameters& pp = materials_.pair(p.material[i], w.material);
-    const auto res =
-        law(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, overlap), normal, overlap, v_rel, dt, walls_.tangential_history[k]);
-    add_wall_loads(i, pp, res, normal, lever, p.angular_velocity[i], type_c ? &walls_.rolling_history[k] : nullptr);
+    const auto res = law(pp, r, 1.0 / damping_inverse_mass(i, normal, pp.effective_youngs, r, overlap), normal, overlap, v_rel, dt,
+                         contact_.walls.tangential_history[k]);
+    add_wall_loads(i, pp, res, normal, lever, p.angular_velocity[i], type_c ? &contact_.walls.rolling_history[k] : nullptr);
     ++tally.wall_contacts;
     const double fraction = overlap / r;
     if (fraction > tally.worst.fraction) tally.worst.set_wall(fraction, p.id[i], w.wall);
@@ -103,15 +103,15 @@ Simulation::PairPass Simulation::pair_pass() {
           list.row_offset.data(),
           list.partner.data(),
           list.tangential_history.data(),
-          type_c_ ? list.rolling_history.data() : nullptr,
+          contact_.settings.type_c ? list.rolling_history.data() : nullptr,
           list.history_set.data(),
           pair_table,
           materials_.size(),
           !rigid_.empty(),
-          type_c_,
+          contact_.settings.type_c,
           bonds_.skips_bonded_contacts(),
           dt_,
-          scenario_.contact.rolling_damping_ratio,
+          contact_.settings.rolling_damping_ratio,
           contact::lane_parameters(*pair_table),
           contact::lane_parameters(*pair_table, *pair_table)};
 }
@@ -342,7 +342,7 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
   };
   // Walls first, then the pairs: the same order whichever scan runs. Only the particles
   // with wall candidates are visited.
-  for (auto r = std::lower_bound(walls_.rows.begin(), walls_.rows.end(), begin); r != walls_.rows.end() && *r < end; ++r)
+  for (auto r = std::lower_bound(contact_.walls.rows.begin(), contact_.walls.rows.end(), begin); r != contact_.walls.rows.end() && *r < end; ++r)
     wall_contacts(law, *r, tally);
   if (scan == PairScan::near) {
     scan_near(pass, near, tested);
@@ -351,7 +351,7 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
   }
   // The full scan; with `keep`, the pairs closer than the margin (excluded ones left out) are
   // kept for the pruned passes, through a small buffer appended without a branch.
-  const double margin = near_.margin;
+  const double margin = contact_.near.margin;
   NearPair kept[capacity];
   std::size_t kept_count = 0;
   if (scan == PairScan::full_and_keep_near) near.clear();
@@ -395,14 +395,14 @@ void Simulation::pair_rows_with(const Law& law, Index begin, Index end, ForceTal
 }
 
 void Simulation::pair_rows(Index begin, Index end, ForceTally& tally, std::vector<NearPair>& near, PairScan scan) {
-  law_.with_law([&](const auto& law) { pair_rows_with(law, begin, end, tally, near, scan); });
+  contact_.settings.law.with_law([&](const auto& law) { pair_rows_with(law, begin, end, tally, near, scan); });
 }
 
 // The threads' shares of the particles for this step's contact pass and the next sweep
 // (slab_phases.hpp): the work of each slab estimated from its particles, candidate pairs and
 // the contacts it had at the last pass. (The bond pass balances its bonds by itself.)
 void Simulation::balance_threads(bool pruned) {
-  shares_.balance(search_.list(), particles_.size(), static_cast<std::size_t>(omp_get_max_threads()), pruned ? &near_ : nullptr);
+  shares_.balance(search_.list(), particles_.size(), static_cast<std::size_t>(omp_get_max_threads()), pruned ? &contact_.near : nullptr);
 }
 
 std::vector<std::size_t> Simulation::thread_split() const {
@@ -418,19 +418,19 @@ void Simulation::compute_forces() {
   // A pruned pass while the near lists are valid and no gap can have closed by the margin
   // (with a tenth of it spare for round-off), else a full one that builds them again.
   const std::size_t lists = n < parallel_threshold ? 1 : search_.list().slab_count();
-  const bool prune = rigid_.empty() && near_.margin > 0.0;
-  const bool use_near = near_.usable(prune, lists);
+  const bool prune = rigid_.empty() && contact_.near.margin > 0.0;
+  const bool use_near = contact_.near.usable(prune, lists);
   const PairScan scan = use_near ? PairScan::near : prune ? PairScan::full_and_keep_near : PairScan::full;
   if (use_near) {
-    ++pass_counts_.pruned;
-    pass_counts_.pruned_tests += near_.tests();
+    ++contact_.counts.pruned;
+    contact_.counts.pruned_tests += contact_.near.tests();
   } else {
-    ++pass_counts_.full;
-    near_.start_full(prune, lists);
+    ++contact_.counts.full;
+    contact_.near.start_full(prune, lists);
   }
   std::vector<NearPair> none;  // no near lists kept
   if (n < parallel_threshold) {
-    pair_rows(0, static_cast<Index>(n), total, prune ? near_.lists[0] : none, scan);
+    pair_rows(0, static_cast<Index>(n), total, prune ? contact_.near.lists[0] : none, scan);
   } else {
     // Even slabs, then odd slabs (slab_phases.hpp), each thread on its own share of the
     // particles, the share it sweeps at the next step; the tallies merged in thread order.
@@ -442,7 +442,7 @@ void Simulation::compute_forces() {
       ForceTally& mine = tallies[me].value;
       const std::size_t before = mine.contacts + mine.wall_contacts;
       const double start = omp_get_wtime();
-      pair_rows(slab_start[s], slab_start[s + 1], mine, prune ? near_.lists[s] : none, scan);
+      pair_rows(slab_start[s], slab_start[s + 1], mine, prune ? contact_.near.lists[s] : none, scan);
       busy[me].value += omp_get_wtime() - start;
       shares_.slab_contacts(s) = static_cast<std::uint32_t>(mine.contacts + mine.wall_contacts - before);
     });

@@ -56,15 +56,16 @@ EnergyReport Simulation::energy() const {
       // m* of the particles' own masses (linear_spring's kn; a rigid member's contact in the
       // pass may see another mass, contact.member_damping): Hertz does not use it.
       const double m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
-      e.elastic += law_.elastic_energy(materials_.pair(p.material[i], p.material[j]), r_eff, m_eff, reach - dist);
+      e.elastic += contact_.settings.law.elastic_energy(materials_.pair(p.material[i], p.material[j]), r_eff, m_eff, reach - dist);
     }
   }
-  for (std::size_t i = 0; i + 1 < walls_.row_offset.size(); ++i) {
-    for (std::uint32_t k = walls_.row_offset[i]; k < walls_.row_offset[i + 1]; ++k) {
-      const WallElement& w = elements_[walls_.element[k]];
+  for (std::size_t i = 0; i + 1 < contact_.walls.row_offset.size(); ++i) {
+    for (std::uint32_t k = contact_.walls.row_offset[i]; k < contact_.walls.row_offset[i + 1]; ++k) {
+      const WallElement& w = elements_[contact_.walls.element[k]];
       Vec3 normal = Vec3::UnitZ();
       const double overlap = p.radius[i] - wall_distance(w, p.position[i], normal);
-      if (overlap > 0.0) e.elastic += law_.elastic_energy(materials_.pair(p.material[i], w.material), p.radius[i], p.mass(i), overlap);
+      if (overlap > 0.0)
+        e.elastic += contact_.settings.law.elastic_energy(materials_.pair(p.material[i], w.material), p.radius[i], p.mass(i), overlap);
     }
   }
   // Intact bonds: axial, shear, twisting and bending springs (indices refreshed after every
@@ -78,9 +79,7 @@ EnergyReport Simulation::energy() const {
 }
 
 std::size_t Simulation::memory_bytes() const {
-  return particles_.bytes() + search_.list().bytes() + near_.bytes() + walls_.row_offset.capacity() * 4 + walls_.element.capacity() * 2 +
-      walls_.rows.capacity() * sizeof(Index) + (walls_.tangential_history.capacity() + walls_.rolling_history.capacity()) * sizeof(Vec3) +
-      index_by_id_.capacity() * sizeof(Index) + bonds_.store.bytes();
+  return particles_.bytes() + search_.list().bytes() + contact_.bytes() + index_by_id_.capacity() * sizeof(Index) + bonds_.store.bytes();
 }
 
 }  // namespace flail

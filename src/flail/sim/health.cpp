@@ -44,11 +44,10 @@ void HealthCheck::check(const Moment& now, const View& v) const {
                     settings.source, worst_contact(), stats_.max_overlap_fraction, limit));
   }
   if (stats_.max_overlap_fraction > limit) {
-    throw DivergenceError(
-        fmt::format("diverged at t = {:.6g} s (step {}): {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
-                    "the time step {:.3g} s is probably too large for the impact speeds (Rayleigh time {:.3g} s){}",
-                    now.time, now.steps, worst_contact(), stats_.max_overlap_fraction, limit, now.time_step, now.rayleigh,
-                    contact_step_hint(now, v)));
+    throw DivergenceError(fmt::format(
+        "diverged at t = {:.6g} s (step {}): {} overlap by {:.3g} of the smaller radius (limit divergence.max_overlap_fraction = {:g}); "
+        "the time step {:.3g} s is probably too large for the impact speeds (Rayleigh time {:.3g} s){}",
+        now.time, now.steps, worst_contact(), stats_.max_overlap_fraction, limit, now.time_step, now.rayleigh, contact_step_hint(now, v)));
   }
 }
 

@@ -99,7 +99,7 @@ void Simulation::insert_copy(std::uint32_t f, std::uint64_t copy, const Vec3& po
   auto extend = [&](std::vector<std::uint32_t>& rows) {
     if (rows.size() == old_n + 1) rows.resize(n + 1, rows.back());
   };
-  extend(walls_.row_offset);
+  extend(contact_.walls.row_offset);
   extend(mesh_.contacts.row_offset);
   extend(search_.list().row_offset);
   for (const auto& b : t.bonds) {

@@ -200,7 +200,7 @@ bool Simulation::advance_rebuild_bounds(double fastest_sq) {
   // of where it was. The exact test, which reads every particle's position at the build,
   // runs only once a bound passes its limit, and then tightens both.
   const RebuildBounds::Step moved_by = bounds_.advance(std::sqrt(fastest_sq), dt_);
-  near_.drift += 2.0 * moved_by.spread;  // two particles closing on each other
+  contact_.near.drift += 2.0 * moved_by.spread;  // two particles closing on each other
   mesh_.near.particle_bound += moved_by.furthest;
   bool moved = false;
   if (bounds_.exceeded(pair_limit, wall_limit)) {

@@ -53,7 +53,7 @@ void Simulation::mesh_contacts_with(const Law& law) {
   const std::size_t n = p.size();
   const double dt = dt_;
   const double t_now = time_;
-  const bool type_c = type_c_;
+  const bool type_c = contact_.settings.type_c;
   const MeshContactList& old = mesh_.contacts;
   const bool have_old = old.row_offset.size() == n + 1;
 
@@ -154,7 +154,7 @@ void Simulation::mesh_contacts_with(const Law& law) {
 }
 
 void Simulation::mesh_contacts() {
-  law_.with_law([&](const auto& law) { mesh_contacts_with(law); });
+  contact_.settings.law.with_law([&](const auto& law) { mesh_contacts_with(law); });
 }
 
 // Largest displacement of any point of mesh m between its pose at the last near-list build

@@ -352,7 +352,7 @@ void Simulation::change_skin(double skin) {
   if (!(skin > 0.0) || !std::isfinite(skin)) throw InputError(fmt::format("neighbour skin {:g} m: expected a number > 0", skin));
   search_.set_skin(skin);
   scenario_.skin = skin;
-  near_.margin = scenario_.prune_fraction * skin;
+  contact_.set_skin(skin);
   rebuild_requested_ = true;
 }
 
@@ -360,15 +360,13 @@ void Simulation::change_skin(double skin) {
 // the meshes' triangle grids; the resolved skin and step go back into the scenario.
 void Simulation::set_up_search(double largest) {
   const SimulationSpec& s = scenario_;
-  type_c_ = s.contact.rolling_model == contact::RollingModel::type_c;
+  contact_.settings = ContactPass::settings_of(s.contact, s.prune_fraction);
   rigid_.damping = s.contact.member_damping;
-  law_.model = s.contact.normal_model;
-  law_.characteristic_velocity = s.contact.characteristic_velocity;
   NeighbourSettings ns;
   ns.skin = s.skin > 0.0 ? s.skin : 0.2 * largest;
-  ns.rolling_history = type_c_;
+  ns.rolling_history = contact_.settings.type_c;
   search_ = NeighbourSearch(ns);
-  near_.margin = s.prune_fraction * ns.skin;
+  contact_.set_skin(ns.skin);
   // Mesh triangles binned at about the particle size (looked up every step with radius r).
   for (auto& m : mesh_.walls) {
     const double extent = m.box.size().maxCoeff();
@@ -387,8 +385,8 @@ long Simulation::index_of(ParticleId id) const {
 
 void Simulation::rebuild_lists() {
   if (particles_.size() == 0) {  // nothing yet (factories insert later)
-    walls_ = WallContactList{};
-    walls_.row_offset.assign(1, 0);
+    contact_.walls = WallContactList{};
+    contact_.walls.row_offset.assign(1, 0);
     bounds_.reset();
     return;
   }
@@ -407,7 +405,7 @@ void Simulation::rebuild_lists() {
   }
   const std::vector<Index> order = search_.rebuild(particles_, exclude);
   bounds_.reset(box_centre(particles_.velocity));
-  near_.valid = false;  // new rows
+  contact_.near.valid = false;  // new rows
   const std::size_t n = particles_.size();
   mesh_.reorder(order, n);  // the mesh near-list and contact rows follow their particles
   ParticleId max_id = 0;
@@ -424,8 +422,8 @@ void Simulation::rebuild_lists() {
 // is 6), counted, then filled, each in parallel over particles (rows in particle order).
 void Simulation::rebuild_wall_list(const std::vector<Index>& order) {
   const std::size_t n = particles_.size();
-  WallContactList old = std::move(walls_);
-  walls_ = WallContactList{};
+  WallContactList old = std::move(contact_.walls);
+  contact_.walls = WallContactList{};
   const bool have_old = old.row_offset.size() == n + 1;
   const double skin = search_.settings().skin;
   const std::size_t elements = elements_.size();
@@ -447,25 +445,25 @@ void Simulation::rebuild_wall_list(const std::vector<Index>& order) {
     count[i + 1] = c;
     if (masked) mask[i] = static_cast<std::uint8_t>(m);
   });
-  walls_.row_offset.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) walls_.row_offset[i + 1] = walls_.row_offset[i] + count[i + 1];
-  walls_.index_rows();
-  const std::size_t entries = walls_.row_offset[n];
-  walls_.element.resize(entries);
-  walls_.tangential_history.assign(entries, Vec3::Zero());
-  if (type_c_) walls_.rolling_history.assign(entries, Vec3::Zero());
+  contact_.walls.row_offset.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) contact_.walls.row_offset[i + 1] = contact_.walls.row_offset[i] + count[i + 1];
+  contact_.walls.index_rows();
+  const std::size_t entries = contact_.walls.row_offset[n];
+  contact_.walls.element.resize(entries);
+  contact_.walls.tangential_history.assign(entries, Vec3::Zero());
+  if (contact_.settings.type_c) contact_.walls.rolling_history.assign(entries, Vec3::Zero());
   parallel_for(n, [&](std::size_t i) {
     if (count[i + 1] == 0) return;
-    std::uint32_t k = walls_.row_offset[i];
+    std::uint32_t k = contact_.walls.row_offset[i];
     for (std::size_t e = 0; e < elements; ++e) {
       if (masked ? ((mask[i] >> e) & 1u) == 0 : !near(i, e)) continue;
-      walls_.element[k] = static_cast<std::uint16_t>(e);
+      contact_.walls.element[k] = static_cast<std::uint16_t>(e);
       if (have_old) {
         const Index oi = order[i];
         for (std::uint32_t q = old.row_offset[oi]; q < old.row_offset[oi + 1]; ++q) {
           if (old.element[q] != e) continue;
-          walls_.tangential_history[k] = old.tangential_history[q];
-          if (type_c_) walls_.rolling_history[k] = old.rolling_history[q];
+          contact_.walls.tangential_history[k] = old.tangential_history[q];
+          if (contact_.settings.type_c) contact_.walls.rolling_history[k] = old.rolling_history[q];
         }
       }
       ++k;

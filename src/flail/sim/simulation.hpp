@@ -19,6 +19,7 @@
 #include "flail/particles/particle_store.hpp"
 #include "flail/sim/bond_pass.hpp"
 #include "flail/sim/bonds.hpp"
+#include "flail/sim/contact_pass.hpp"
 #include "flail/sim/health.hpp"
 #include "flail/sim/insertion_schedule.hpp"
 #include "flail/sim/mesh_pass.hpp"
@@ -30,20 +31,6 @@
 #include "flail/sim/worst_overlap.hpp"
 
 namespace flail {
-
-// Candidate particle-wall contacts, rebuilt with the neighbour list (CSR by particle).
-struct WallContactList {
-  std::vector<std::uint32_t> row_offset;
-  std::vector<std::uint16_t> element;
-  std::vector<Vec3> tangential_history;
-  std::vector<Vec3> rolling_history;  // type C only
-  std::vector<Index> rows;  // the particles whose rows are not empty, ascending
-  void index_rows() {
-    rows.clear();
-    for (std::size_t i = 0; i + 1 < row_offset.size(); ++i)
-      if (row_offset[i + 1] != row_offset[i]) rows.push_back(static_cast<Index>(i));
-  }
-};
 
 struct EnergyReport {
   double kinetic_translational = 0.0;  // J
@@ -95,12 +82,9 @@ class Simulation {
   // several skins; a run's results then differ in their bits from one at the scenario's skin.
   void change_skin(double skin);
   const StepStatistics& statistics() const { return health_.statistics(); }
-  // Contact passes so far that tested every candidate pair, that tested only the near ones
-  // (pruned), and the near pairs those tested in all (near_lists.hpp).
-  struct PairPassCounts {
-    std::uint64_t full = 0, pruned = 0, pruned_tests = 0;
-  };
-  const PairPassCounts& pair_pass_counts() const { return pass_counts_; }
+  // Contact passes so far: full, pruned, and the near pairs the pruned ones tested (contact_pass.hpp).
+  using PairPassCounts = flail::PairPassCounts;
+  const PairPassCounts& pair_pass_counts() const { return contact_.counts; }
   // Mesh contacts of the last mesh pass, and the same count by a full grid query of every
   // particle against every mesh at the current positions and poses (for tests: the near
   // list must never miss one); near_list_builds counts MeshNearList builds.
@@ -247,14 +231,14 @@ class Simulation {
     p.force[i] += res.force;
     p.torque[i] -= lever * normal.cross(res.tangential);
     if (pp.rolling_friction <= 0.0) return;
-    if (!type_c_) {
+    if (!contact_.settings.type_c) {
       p.rolling_resistance[i] += contact::standard_rolling_magnitude(pp.rolling_friction, res.normal_elastic, lever);
       return;
     }
     const double r = p.radius[i];
     const double rolling_inertia = p.inertia(i) + p.mass(i) * r * r;
     p.torque[i] += contact::type_c_rolling_torque(pp.rolling_friction, res.normal_stiffness, res.normal_elastic, r, rolling_inertia,
-                                                  scenario_.contact.rolling_damping_ratio, normal, relative_spin, dt_, *rolling_history);
+                                                  contact_.settings.rolling_damping_ratio, normal, relative_spin, dt_, *rolling_history);
   }
   Vec3 rolling_torque(std::size_t i, double span) const;
   // The health pass (health.hpp) on the run as it stands.
@@ -265,13 +249,10 @@ class Simulation {
   std::vector<WallElement> elements_;
   ParticleStore particles_;
   NeighbourSearch search_;
-  WallContactList walls_;
   MeshPass mesh_;  // mesh walls, near list, contacts (mesh_pass.hpp)
   RigidBodies rigid_;  // bodies, frames, member damping, shape cache (rigid_bodies.hpp)
-  contact::ContactLaw law_;  // contact.normal_model and its settings
+  ContactPass contact_;  // law, rolling model, wall contacts, near lists, pass counts (contact_pass.hpp)
   ThreadShares shares_;  // work sharing between threads (thread_shares.hpp)
-  NearLists near_;  // pruned contact passes (near_lists.hpp)
-  PairPassCounts pass_counts_;
   std::vector<Index> index_by_id_;
   BondPass bonds_;  // bond types, intact bonds, break log, limits (bond_pass.hpp)
   InsertionSchedule schedule_;  // factories (insertion_schedule.hpp)
@@ -285,7 +266,6 @@ class Simulation {
   std::uint64_t steps_ = 0;
   bool forces_ready_ = false;
   bool rebuild_requested_ = false;  // change_skin(): rebuild at the next step
-  bool type_c_ = false;
   bool half_step_ = false;
   RebuildBounds bounds_;  // the rebuild criterion (rebuild_bounds.hpp)
 };

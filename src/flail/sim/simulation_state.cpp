@@ -31,16 +31,6 @@ constexpr std::uint64_t state_magic = 0x32544e5054484346ULL;  // "FCHPTNT2"
 // Version 1 (until the rebuild criterion's spread): one displacement bound, any particle's.
 constexpr std::uint64_t state_magic_v1 = 0x31544e5054484346ULL;  // "FCHPTNT1"
 
-// One routine per component's state, both ways (io::StateWriter / io::StateReader).
-template <class Archive, class Walls>
-void serialise_walls(Archive& a, Walls& w) {
-  a(w.row_offset);
-  a(w.element);
-  if constexpr (Archive::reading) w.index_rows();
-  a(w.tangential_history);
-  a(w.rolling_history);
-}
-
 }  // namespace
 
 void Simulation::write_state(std::ostream& out) const {
@@ -98,8 +88,7 @@ void Simulation::serialise(Archive& a, Self& s) {
   a(owned);
   if constexpr (reading) s.particles_.owned = owned;
   NeighbourSearch::serialise(a, s.search_);
-  if constexpr (reading) s.near_.valid = false;
-  serialise_walls(a, s.walls_);
+  ContactPass::serialise(a, s.contact_);
   a(s.index_by_id_);
   MeshPass::serialise(a, s.mesh_);
   RigidBodies::serialise(a, s.rigid_, s.index_by_id_, s.particles_.size());
