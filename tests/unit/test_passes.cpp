@@ -1,7 +1,8 @@
-// The bond, mesh and health passes as components (sim/bond_pass.hpp, sim/mesh_pass.hpp,
-// sim/health.hpp), without a Simulation: the bonds a pass forms from contact radii and a list,
-// the time step it allows and refuses, its part of the checkpoint both ways, the mesh rows that
-// follow a reordering, and the divergence checks with the contact and the stable step they name.
+// The bond, mesh, contact and health passes as components (sim/bond_pass.hpp, sim/mesh_pass.hpp,
+// sim/contact_pass.hpp, sim/health.hpp), without a Simulation: the bonds a pass forms from
+// contact radii and a list, the time step it allows and refuses, its part of the checkpoint both
+// ways, the mesh rows that follow a reordering, the contact pass's settings of the contact block,
+// and the divergence checks with the contact and the stable step they name.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "flail/core/binary_stream.hpp"
 #include "flail/core/error.hpp"
 #include "flail/sim/bond_pass.hpp"
+#include "flail/sim/contact_pass.hpp"
 #include "flail/sim/health.hpp"
 #include "flail/sim/mesh_pass.hpp"
 
@@ -277,4 +279,45 @@ TEST(HealthComponent, NamesTheDeepestContactByIdsAndItsOwnStableStepAndTellsABad
   HealthCheck::serialise(r, back);
   EXPECT_EQ(back.statistics().contacts, 5u);
   EXPECT_EQ(back.statistics().max_overlap_fraction, 0.29);
+}
+
+TEST(ContactPassComponent, TakesItsSettingsFromTheContactBlockAndKeepsTheWallHistoryInItsCheckpointPart) {
+  ContactSpec c;
+  c.normal_model = contact::NormalModel::linear_spring;
+  c.characteristic_velocity = 2.5;
+  c.rolling_model = contact::RollingModel::type_c;
+  c.rolling_damping_ratio = 0.4;
+  ContactPass pass;
+  pass.settings = ContactPass::settings_of(c, 0.25);
+  EXPECT_EQ(pass.settings.law.model, contact::NormalModel::linear_spring);
+  EXPECT_EQ(pass.settings.law.characteristic_velocity, 2.5);
+  EXPECT_TRUE(pass.settings.type_c);
+  EXPECT_EQ(pass.settings.rolling_damping_ratio, 0.4);
+  EXPECT_FALSE(ContactPass::settings_of(ContactSpec{}, 0.25).type_c);  // the standard model
+  // The near lists keep the pairs within the pruning share of the skin.
+  pass.set_skin(2e-4);
+  EXPECT_DOUBLE_EQ(pass.near.margin, 5e-5);
+
+  // Particle 0 touches walls 1 and 3, particle 1 none, particle 2 wall 0.
+  pass.walls.row_offset = {0, 2, 2, 3};
+  pass.walls.element = {1, 3, 0};
+  pass.walls.tangential_history = {Vec3(1, 2, 3), Vec3(-1, 0, 0), Vec3(0, 0, 5e-6)};
+  pass.walls.rolling_history = {Vec3(0, 1, 0), Vec3::Zero(), Vec3(0, 0, -1)};
+  pass.walls.index_rows();
+  EXPECT_EQ(pass.walls.rows, (std::vector<Index>{0, 2}));
+  pass.near.valid = true;
+
+  std::stringstream file;
+  io::StateWriter w(file);
+  ContactPass::serialise(w, std::as_const(pass));
+  ContactPass back;
+  back.near.valid = true;
+  io::StateReader r(file);
+  ContactPass::serialise(r, back);
+  EXPECT_EQ(back.walls.row_offset, pass.walls.row_offset);
+  EXPECT_EQ(back.walls.element, pass.walls.element);
+  EXPECT_EQ(back.walls.tangential_history, pass.walls.tangential_history);
+  EXPECT_EQ(back.walls.rolling_history, pass.walls.rolling_history);
+  EXPECT_EQ(back.walls.rows, (std::vector<Index>{0, 2}));  // indexed again on reading
+  EXPECT_FALSE(back.near.valid);  // a resumed run starts with a full pass
 }
