@@ -149,7 +149,8 @@ TEST(StudyResults, TheCommittedReportHasEveryStepAndItsNumbersAreThoseOfTheCommi
   EXPECT_GE(complete, 3u) << "Tables 2-4 at least";
 }
 
-// The campaigns beside the chain (docs/study.md §2, §3.4, §3.5): the three pile sizes, the
+// The campaigns beside the chain (docs/study.md §2, §3.4, §3.5): the three pile sizes, Table 5's
+// steepest ascent on the full pile (one pile per group), the
 // 100-glume pile's time-step and stiffness variants, the 20-plant threshing bench at 600
 // r/min and at 500 and 700 r/min (at 86 989 Pa and at the 20-plant calibration), and the 3-plant bench at the study's step and a quarter of it. Each committed report's point means, sds and ns are those of
 // its results.csv, its campaign.yaml is the scenario file's text, and (threshing) the pooled
@@ -167,7 +168,8 @@ TEST(StudyResults, TheCampaignsBesideTheChainAreThoseOfTheirCsvAndFiles) {
         Side{"threshing-20-plants", "threshing-20-plants.yaml"}, Side{"threshing-20-plants-speeds", "threshing-20-plants-speeds.yaml"},
         Side{"threshing-dt/bench-dt", "threshing-dt/bench-dt.yaml"}, Side{"threshing-dt/bench-dt4", "threshing-dt/bench-dt4.yaml"},
         Side{"threshing-20-plants-seam", "threshing-20-plants-seam.yaml"},
-        Side{"threshing-20-plants-calibrated", "threshing-20-plants-calibrated.yaml"}}) {
+        Side{"threshing-20-plants-calibrated", "threshing-20-plants-calibrated.yaml"},
+        Side{"full-steepest-ascent-1-repeat", "full/accumulation-steepest-ascent-1-repeat.yaml", 1}}) {
     const fs::path dir = results / side.folder;
     ASSERT_TRUE(fs::exists(dir / "report.json")) << dir;
     EXPECT_EQ(read_text(dir / "campaign.yaml"), read_text(fs::path(FLAIL_SOURCE_DIR) / "scenarios" / "study" / side.campaign)) << side.folder;
@@ -365,4 +367,48 @@ TEST(StudyResults, TheThreshingBenchAtAQuarterOfTheStepIsWithinTheScatter) {
     EXPECT_LT(std::abs(t), 2.10) << column << ": " << sa.mean << " against " << sb.mean;
   }
   EXPECT_EQ(a.numeric_column("seed"), b.numeric_column("seed"));
+}
+
+// docs/study.md §3.4's steepest ascent on the full pile (1 000 coarse half glumes, R = 20 mm, one
+// pile per group): every group's angle stands above Table 5's by more than twice one full pile's
+// repeat scatter (the sd of pile-size/pile-1000's five piles), so the study's path lies wholly
+// above the measured 22.86 deg; the best group (least |Y|) is A, the path's start; and one pile
+// per group does not resolve the path's trend: the least-squares slope over the groups is within
+// two of its standard errors (one pile's sd as the error of each group) both of zero and of
+// Table 5's own slope (0.746 deg per group).
+TEST(StudyResults, OnTheFullPileTheStudysSteepestAscentStandsAboveTheMeasuredAngle) {
+  auto angles = [&](const char* folder) {
+    const flail::doe::CsvTable t = flail::doe::read_csv(results / folder / "results.csv");
+    const auto value = t.column_index("repose_angle_deg"), phase = t.column_index("phase");
+    std::vector<double> v;
+    for (const auto& row : t.rows) {
+      double x = 0;
+      if (row[phase] == "design" && flail::doe::parse_number(row[value], x)) v.push_back(x);
+    }
+    return v;
+  };
+  const Stats one_pile = stats(angles("pile-size/pile-1000"));
+  ASSERT_EQ(one_pile.n, 5u);
+  const std::vector<double> path = angles("full-steepest-ascent-1-repeat");
+  const auto report = nlohmann::json::parse(read_text(results / "full-steepest-ascent-1-repeat" / "report.json"));
+  const auto study = report["study"]["responses"];
+  ASSERT_EQ(path.size(), 5u);  // A-E, one pile each, every one read
+  ASSERT_EQ(study.size(), 5u);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    EXPECT_GT(path[k] - study[k].get<double>(), 2.0 * one_pile.sd) << "group " << k;
+    EXPECT_GT(path[k], report["target"].get<double>()) << "group " << k;
+  }
+  EXPECT_EQ(report["best_point"].get<std::string>(), "A");
+  // Slope of angle on group index 0..4: sum (k - 2)(y - mean) / sum (k - 2)^2, its standard
+  // error sd / sqrt(sum (k - 2)^2) = sd / sqrt(10).
+  const Stats along = stats(path);
+  double sxy = 0.0;
+  for (std::size_t k = 0; k < path.size(); ++k) sxy += (static_cast<double>(k) - 2.0) * (path[k] - along.mean);
+  const double slope = sxy / 10.0;
+  const double error = one_pile.sd / std::sqrt(10.0);
+  double study_sxy = 0.0, study_mean = 0.0;
+  for (const auto& v : study) study_mean += v.get<double>() / 5.0;
+  for (std::size_t k = 0; k < study.size(); ++k) study_sxy += (static_cast<double>(k) - 2.0) * (study[k].get<double>() - study_mean);
+  EXPECT_LT(std::abs(slope), 2.0 * error) << "slope " << slope << " deg per group";
+  EXPECT_LT(std::abs(slope - study_sxy / 10.0), 2.0 * error) << "slope " << slope << " against Table 5's " << study_sxy / 10.0;
 }
