@@ -377,15 +377,13 @@ TEST(StudyResults, TheThreshingBenchAtAQuarterOfTheStepIsWithinTheScatter) {
 // two of its standard errors (one pile's sd as the error of each group) both of zero and of
 // Table 5's own slope (0.746 deg per group).
 TEST(StudyResults, OnTheFullPileTheStudysSteepestAscentStandsAboveTheMeasuredAngle) {
-  auto angles = [&](const char* folder) {
-    const flail::doe::CsvTable t = flail::doe::read_csv(results / folder / "results.csv");
-    const auto value = t.column_index("repose_angle_deg"), phase = t.column_index("phase");
-    std::vector<double> v;
-    for (const auto& row : t.rows) {
-      double x = 0;
-      if (row[phase] == "design" && flail::doe::parse_number(row[value], x)) v.push_back(x);
-    }
-    return v;
+  auto angles = [&](const char* folder) { return flail::doe::read_csv(results / folder / "results.csv").numeric_column("repose_angle_deg"); };
+  // Least-squares slope of the angle on the group index 0..4: sum (k - 2)(y - mean) / sum (k - 2)^2.
+  auto slope_over_groups = [](const std::vector<double>& y) {
+    const double mean = stats(y).mean;
+    double sxy = 0.0;
+    for (std::size_t k = 0; k < y.size(); ++k) sxy += (static_cast<double>(k) - 2.0) * (y[k] - mean);
+    return sxy / 10.0;
   };
   const Stats one_pile = stats(angles("pile-size/pile-1000"));
   ASSERT_EQ(one_pile.n, 5u);
@@ -399,16 +397,11 @@ TEST(StudyResults, OnTheFullPileTheStudysSteepestAscentStandsAboveTheMeasuredAng
     EXPECT_GT(path[k], report["target"].get<double>()) << "group " << k;
   }
   EXPECT_EQ(report["best_point"].get<std::string>(), "A");
-  // Slope of angle on group index 0..4: sum (k - 2)(y - mean) / sum (k - 2)^2, its standard
-  // error sd / sqrt(sum (k - 2)^2) = sd / sqrt(10).
-  const Stats along = stats(path);
-  double sxy = 0.0;
-  for (std::size_t k = 0; k < path.size(); ++k) sxy += (static_cast<double>(k) - 2.0) * (path[k] - along.mean);
-  const double slope = sxy / 10.0;
-  const double error = one_pile.sd / std::sqrt(10.0);
-  double study_sxy = 0.0, study_mean = 0.0;
-  for (const auto& v : study) study_mean += v.get<double>() / 5.0;
-  for (std::size_t k = 0; k < study.size(); ++k) study_sxy += (static_cast<double>(k) - 2.0) * (study[k].get<double>() - study_mean);
+  // The slope's standard error with one pile's sd per group: sd / sqrt(sum (k - 2)^2) = sd / sqrt(10).
+  const double slope = slope_over_groups(path), error = one_pile.sd / std::sqrt(10.0);
+  std::vector<double> table5;
+  for (const auto& v : study) table5.push_back(v.get<double>());
+  const double study_slope = slope_over_groups(table5);
   EXPECT_LT(std::abs(slope), 2.0 * error) << "slope " << slope << " deg per group";
-  EXPECT_LT(std::abs(slope - study_sxy / 10.0), 2.0 * error) << "slope " << slope << " against Table 5's " << study_sxy / 10.0;
+  EXPECT_LT(std::abs(slope - study_slope), 2.0 * error) << "slope " << slope << " against Table 5's " << study_slope;
 }

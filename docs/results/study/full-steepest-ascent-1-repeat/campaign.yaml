@@ -1,8 +1,8 @@
 # The study's steepest ascent (Table 5) on the full scale's pile, one pile per group (issue #21):
 # full/accumulation-steepest-ascent.yaml's rig and groups (1 000 coarse half glumes in a Q235
 # cylinder of radius 20 mm, the groups A-E from (0.20, 0.85, 0.055) by (0.05, 0.05, 0.005)),
-# run with one repeat instead of five so that the five piles fit one session on 2 cores (one
-# pile 27-31 min on a core, two side by side). One pile's angle scatters by 2.7 deg (sd,
+# run with one repeat instead of five so that the five piles fit one session on 2 cores (a pile
+# of pile-1000.yaml took 27-31 min on a core, two side by side; these took 43-51 min). One pile's angle scatters by 2.7 deg (sd,
 # scenarios/study/pile-size/pile-1000.yaml), about Table 5's whole rise from A to E (2.8 deg):
 # this reads where the full pile stands along the path, not the trend inside it. The glume-steel
 # values are flail's calibrated ones rounded (as in the full file).
